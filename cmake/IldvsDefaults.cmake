@@ -1,0 +1,50 @@
+# Project-wide compile settings, applied per target so generated code (idlc) keeps its own flags.
+
+if(ILDVS_SANITIZE)
+  string(REPLACE "," ";" _ildvs_sanitizers "${ILDVS_SANITIZE}")
+  foreach(_s IN LISTS _ildvs_sanitizers)
+    if(NOT _s MATCHES "^(address|undefined|thread|leak)$")
+      message(FATAL_ERROR "ILDVS_SANITIZE: unknown sanitizer '${_s}' (use address,undefined or thread)")
+    endif()
+  endforeach()
+  # Sanitizers apply to everything we compile and link, generated code included, or reports are incomplete.
+  add_compile_options(-fsanitize=${ILDVS_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${ILDVS_SANITIZE})
+endif()
+
+# ildvs_defaults(<target>): C++20 and -Wall -Wextra -Werror on project code.
+function(ildvs_defaults target)
+  target_compile_features(${target} PUBLIC cxx_std_20)
+  get_target_property(_type ${target} TYPE)
+  if(_type STREQUAL "INTERFACE_LIBRARY")
+    return()
+  endif()
+  target_compile_options(${target} PRIVATE
+    $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra -Wpedantic -Werror -Wshadow -Wnon-virtual-dtor -Wconversion
+                              -Wno-sign-conversion>)
+endfunction()
+
+# ildvs_library(<name> [SOURCES ...] [DEPS ...]): a static library under shared/ whose headers are included as
+# "<folder>/<header>.hpp" relative to shared/.
+function(ildvs_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  if(ARG_SOURCES)
+    add_library(${name} STATIC ${ARG_SOURCES})
+    target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR}/shared)
+    target_link_libraries(${name} PUBLIC ${ARG_DEPS})
+    set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  else()
+    add_library(${name} INTERFACE)
+    target_include_directories(${name} INTERFACE ${PROJECT_SOURCE_DIR}/shared)
+    target_link_libraries(${name} INTERFACE ${ARG_DEPS})
+  endif()
+  ildvs_defaults(${name})
+endfunction()
+
+# ildvs_executable(<name> SOURCES ... [DEPS ...])
+function(ildvs_executable name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS})
+  ildvs_defaults(${name})
+endfunction()

@@ -1,0 +1,67 @@
+#include "core/schemes.hpp"
+
+#include <cmath>
+
+#include "core/frames.hpp"
+
+namespace ildvs {
+namespace {
+
+bool quaternion_ok(const Eigen::Quaterniond& q) {
+  return q.coeffs().allFinite() && std::abs(q.squaredNorm() - 1.0) < 1e-6;
+}
+
+SchemeOutput failed(Status status, SchemeOutput out = {}) {
+  out.velocity_base.setZero();
+  out.velocity_camera.setZero();
+  out.sigma_camera.setZero();
+  out.status = status;
+  out.law.status = status;
+  return out;
+}
+
+}  // namespace
+
+SchemeOutput compute_scheme(const SchemeInput& in, const SchemeParams& p) {
+  SchemeOutput out;
+  if (!in.features.allFinite() || !in.desired.allFinite() || !in.sigma_base.allFinite() ||
+      !quaternion_ok(in.base_R_ee)) {
+    return failed(Status::non_finite_input);
+  }
+  if (!quaternion_ok(p.ee_T_cam.orientation) || !p.ee_T_cam.position.allFinite()) {
+    return failed(Status::invalid_parameters);
+  }
+  out.error = in.features - in.desired;
+  out.law.eta = out.error.norm();
+
+  if (p.scheme == Scheme::iil) {
+    out.velocity_base = in.sigma_base;
+    out.velocity_camera = base_to_camera(in.sigma_base, p.ee_T_cam, in.base_R_ee);
+    return out;
+  }
+
+  const InteractionResult L = corner_interaction(in.features, p.camera, p.depth);
+  if (L.status != Status::ok) return failed(L.status, out);
+  out.depth_m = L.depth_m;
+
+  // The part of σ that goes through the projector, and the part (paper split: the angular one) that bypasses it.
+  Twist projected_base = Twist::Zero();
+  Twist bypass_base = Twist::Zero();
+  if (p.scheme == Scheme::ildvs) {
+    if (p.split == SigmaSplit::full) {
+      projected_base = in.sigma_base;
+    } else {
+      projected_base.head<3>() = in.sigma_base.head<3>();
+      bypass_base.tail<3>() = in.sigma_base.tail<3>();
+    }
+  }
+  out.sigma_camera = base_to_camera(projected_base, p.ee_T_cam, in.base_R_ee);
+  out.law = primary_law(out.error, L.L, out.sigma_camera, p.law);
+  if (out.law.status != Status::ok) return failed(out.law.status, out);
+
+  out.velocity_base = camera_to_base(out.law.velocity, p.ee_T_cam, in.base_R_ee) + bypass_base;
+  out.velocity_camera = base_to_camera(out.velocity_base, p.ee_T_cam, in.base_R_ee);
+  return out;
+}
+
+}  // namespace ildvs

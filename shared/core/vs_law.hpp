@@ -1,0 +1,71 @@
+// The primary visual-servoing task: the classic law, the large-projection law on the error norm
+// (Marey & Chaumette, ICRA 2010) and the smooth switch between them (DESIGN §3.3). All twists are camera-frame.
+#pragma once
+
+#include "core/types.hpp"
+
+namespace ildvs {
+
+enum class PrimaryLaw : std::uint8_t {
+  switched,  // large projection far from the goal, classic near it (the IL-DVS law)
+  classic,   // classic IBVS only; σ is then (nearly) ignored with 8 features of full rank
+};
+
+struct LawParams {
+  double lambda = 0.5;   // gain, 1/s
+  double e0_px = 25.0;   // below: classic law (α = 0)
+  double e1_px = 50.0;   // above: large-projection law (α = 1)
+  PrimaryLaw primary = PrimaryLaw::switched;
+  // Large-projection guard: the law is undefined when g = ‖Lᵀe‖² → 0 (e = 0 or e in ker Lᵀ). It is taken as zero
+  // when g ≤ guard_ratio · η² · ‖L‖_F², a scale-free test since g ≤ η²‖L‖_F² always holds.
+  double guard_ratio = 1e-10;
+  // Singular values of L below pinv_tolerance · σ_max are treated as zero in L⁺ and in the null-space projector.
+  double pinv_tolerance = 1e-7;
+};
+
+// λ > 0, 0 ≤ e0 < e1, guard and tolerance in (0, 1), all finite.
+bool is_valid(const LawParams& params);
+
+// α(η): 0 below e0, 1 above e1, the logistic 1/(1 + exp(−12(η − e0)/(e1 − e0) + 6)) in between.
+double switch_alpha(double eta, double e0, double e1);
+
+// Which law produced the velocity.
+enum class LawBranch : std::uint8_t { none, classic, large_projection, blended };
+
+struct LawResult {
+  Twist velocity = Twist::Zero();  // camera frame
+  double eta = 0.0;                // ‖e‖, pixels
+  double alpha = 0.0;              // weight of the large-projection law
+  double g = 0.0;                  // eᵀ L Lᵀ e
+  LawBranch branch = LawBranch::none;
+  bool guard_active = false;  // g too small: the large-projection part fell back to the classic law
+  Status status = Status::ok;
+};
+
+// v_e = −λ L⁺ e + (I − L⁺L) σ.
+Twist classic_law(const CornerFeatures& error, const InteractionMatrix& L, const Twist& sigma, double lambda,
+                  double pinv_tolerance);
+
+// P_η = I − Lᵀe eᵀL / g. Precondition: g > 0.
+Matrix6d large_projector(const CornerFeatures& error, const InteractionMatrix& L);
+
+// v_η = −λ (η²/g) Lᵀe + P_η σ. Precondition: g > 0.
+Twist large_projection_law(const CornerFeatures& error, const InteractionMatrix& L, const Twist& sigma,
+                           double lambda);
+
+// The full primary law, with the guard. NaN/Inf anywhere in the inputs gives status non_finite_input and a zero
+// velocity; the result is never non-finite.
+LawResult primary_law(const CornerFeatures& error, const InteractionMatrix& L, const Twist& sigma,
+                      const LawParams& params);
+
+constexpr std::string_view to_string(LawBranch b) {
+  switch (b) {
+    case LawBranch::none: return "none";
+    case LawBranch::classic: return "classic";
+    case LawBranch::large_projection: return "large_projection";
+    case LawBranch::blended: return "blended";
+  }
+  return "unknown";
+}
+
+}  // namespace ildvs

@@ -1,0 +1,14 @@
+#include "subcommands.hpp"
+
+#include <array>
+
+namespace ildvs::tools {
+
+std::span<const Subcommand> subcommands() {
+  static constexpr std::array table{
+      Subcommand{"sim", "closed-loop visual-servoing simulation (the built-in demo)", sim_main},
+  };
+  return table;
+}
+
+}  // namespace ildvs::tools

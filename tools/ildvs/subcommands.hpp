@@ -1,0 +1,22 @@
+// The table of `ildvs` subcommands. Each lives in its own cmd_<name>.cpp with an entry point of this signature,
+// which receives argv starting at the subcommand's name and returns the process exit code.
+#pragma once
+
+#include <span>
+#include <string_view>
+
+namespace ildvs::tools {
+
+using SubcommandMain = int (*)(int argc, char** argv);
+
+struct Subcommand {
+  std::string_view name;
+  std::string_view summary;
+  SubcommandMain run;
+};
+
+std::span<const Subcommand> subcommands();
+
+int sim_main(int argc, char** argv);
+
+}  // namespace ildvs::tools
