@@ -1,2 +1,7 @@
-# The robot-bus interface (header only here; backends add their sources).
-ildvs_library(ildvs_bus DEPS ildvs_core)
+# The robot bus. ildvs_bus: the RobotBus interface, frame codecs of both protocols (pose mode, CiA 402 joint
+# mode), E2E checksum and counter, error-frame meaning, bus-load arithmetic, the DBC reader, and the two protocol
+# engines over the FrameTransport interface. No sockets here: those are in ildvs_bus_io.
+ildvs_library(ildvs_bus
+  SOURCES bit_packing.cpp can_frame.cpp e2e.cpp pose_protocol.cpp canopen.cpp emcy.cpp error_frames.cpp
+          bus_load.cpp bus_settings.cpp dbc.cpp frame_link.cpp pose_bus.cpp joint_bus.cpp
+  DEPS ildvs_core ildvs_kinematics)
