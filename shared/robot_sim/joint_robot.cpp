@@ -76,7 +76,16 @@ void JointRobot::inject_drive_fault(int joint, std::uint16_t code, std::vector<C
   out.push_back(canopen::encode_emergency({settings_.bus.joint.node_ids[joint], code, 0x01, {}}));
 }
 
+void JointRobot::boot(std::vector<CanFrame>& out) {
+  if (booted_ || faults_.silent) return;
+  booted_ = true;
+  for (int i = 0; i < n_; ++i) {
+    out.push_back(canopen::encode_heartbeat(settings_.bus.joint.node_ids[i], canopen::NmtState::boot_up));
+  }
+}
+
 void JointRobot::on_frame(const CanFrame& f, std::vector<CanFrame>& out) {
+  boot(out);  // a drive announces itself before it answers anything
   if (f.error || f.extended) return;
   if (f.id == canopen::kNmtId) {
     for (int i = 0; i < n_; ++i) {
@@ -160,12 +169,7 @@ void JointRobot::on_frame(const CanFrame& f, std::vector<CanFrame>& out) {
 }
 
 void JointRobot::tick(std::int64_t now_ns, std::vector<CanFrame>& out) {
-  if (!booted_ && !faults_.silent) {
-    booted_ = true;
-    for (int i = 0; i < n_; ++i) {
-      out.push_back(canopen::encode_heartbeat(settings_.bus.joint.node_ids[i], canopen::NmtState::boot_up));
-    }
-  }
+  boot(out);
   if (heartbeat_due(now_ns)) {
     for (int i = 0; i < n_; ++i)
       out.push_back(canopen::encode_heartbeat(settings_.bus.joint.node_ids[i], drives_[i].nmt));

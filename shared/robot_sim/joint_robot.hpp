@@ -33,6 +33,7 @@ class JointRobot final : public SimRobot {
     double target = 0.0;
     bool rpdo_since_sync = false;
   };
+  void boot(std::vector<bus::CanFrame>& out);
   void on_controlword(Drive& d, std::uint16_t control, int joint, std::vector<bus::CanFrame>& out);
   std::uint16_t statusword(const Drive& d) const;
   int joint_of_node(std::uint8_t node) const;
