@@ -1,6 +1,6 @@
 // The hardware-bus adapter interface the control loop calls every cycle (ros2_control's split: the controller
-// knows this interface, never a transport). Backends: a loopback robot for tests, SocketCAN and a UDP transport
-// carrying the same frames (pose mode and CiA 402 joint mode).
+// knows this interface, never a transport). Backends: a loopback robot for tests, SocketCAN and a UDP
+// transport carrying the same frames (pose mode and CiA 402 joint mode).
 //
 // Every method is called from the RT thread: implementations must not allocate, lock, log or block; the only
 // system calls allowed are the non-blocking bus write and read.
@@ -15,32 +15,33 @@ namespace ildvs::bus {
 // What the controller asks of the robot this cycle: a Cartesian end-effector target (base frame). Joint-mode
 // backends turn it into joint targets with their own inverse kinematics.
 struct RobotCommand {
-  std::uint64_t sequence = 0;         // increments every cycle
-  std::int64_t stamp_ns = 0;          // CLOCK_MONOTONIC when the command was made
-  Pose target;                        // base_T_ee target for this cycle
+  std::uint64_t sequence = 0;           // increments every cycle
+  std::int64_t stamp_ns = 0;            // CLOCK_MONOTONIC when the command was made
+  Pose target;                          // base_T_ee target for this cycle
   Twist velocity_base = Twist::Zero();  // the gated end-effector base twist that produced the target
-  bool enabled = false;               // false: hold position (no motion), e.g. idle or fault
+  bool enabled = false;                 // false: hold position (no motion), e.g. idle or fault
 };
 
 // What the robot reported most recently.
 struct RobotFeedback {
-  std::uint64_t sequence = 0;  // the robot's own counter
-  std::int64_t stamp_ns = 0;   // CLOCK_MONOTONIC at reception
-  Pose measured;               // measured base_T_ee
+  std::uint64_t sequence = 0;      // the robot's own counter
+  std::int64_t stamp_ns = 0;       // CLOCK_MONOTONIC at reception
+  Pose measured;                   // measured base_T_ee
   std::uint32_t robot_status = 0;  // backend-specific status bits (e.g. CiA 402 statusword)
 };
 
-// Bus and robot faults; a backend sets the bits, the daemon's state machine turns any of them into a latched fault.
+// Bus and robot faults; a backend sets the bits, the daemon's state machine turns any of them into a latched
+// fault.
 enum BusFault : std::uint32_t {
   bus_fault_none = 0,
   bus_fault_bus_off = 1u << 0,
   bus_fault_error_passive = 1u << 1,
-  bus_fault_tx_overflow = 1u << 2,       // ENOBUFS / queue full
-  bus_fault_counter_error = 1u << 3,     // rolling counter from the robot out of sequence
-  bus_fault_checksum_error = 1u << 4,    // corrupt frame from the robot
-  bus_fault_robot_emergency = 1u << 5,   // EMCY or robot-side error state
-  bus_fault_heartbeat_lost = 1u << 6,    // the robot's heartbeat stopped
-  bus_fault_io_error = 1u << 7,          // any other socket error
+  bus_fault_tx_overflow = 1u << 2,      // ENOBUFS / queue full
+  bus_fault_counter_error = 1u << 3,    // rolling counter from the robot out of sequence
+  bus_fault_checksum_error = 1u << 4,   // corrupt frame from the robot
+  bus_fault_robot_emergency = 1u << 5,  // EMCY or robot-side error state
+  bus_fault_heartbeat_lost = 1u << 6,   // the robot's heartbeat stopped
+  bus_fault_io_error = 1u << 7,         // any other socket error
 };
 
 struct BusHealth {

@@ -34,32 +34,36 @@ ArgParser& ArgParser::add(Option o) {
 }
 
 ArgParser& ArgParser::option(const std::string& name, double& value, const std::string& help) {
-  return add({name, "X", help, format_double(value), [&value](const std::string& t) -> std::optional<std::string> {
-                std::size_t used = 0;
-                double v = 0.0;
-                try {
-                  v = std::stod(t, &used);
-                } catch (const std::exception&) {
-                  used = 0;
-                }
-                if (used != t.size() || t.empty() || !std::isfinite(v)) {
-                  return "expects a finite number, got '" + t + "'";
-                }
-                value = v;
-                return std::nullopt;
-              }});
+  return add(
+      {name, "X", help, format_double(value), [&value](const std::string& t) -> std::optional<std::string> {
+         std::size_t used = 0;
+         double v = 0.0;
+         try {
+           v = std::stod(t, &used);
+         } catch (const std::exception&) {
+           used = 0;
+         }
+         if (used != t.size() || t.empty() || !std::isfinite(v)) {
+           return "expects a finite number, got '" + t + "'";
+         }
+         value = v;
+         return std::nullopt;
+       }});
 }
 
 ArgParser& ArgParser::option(const std::string& name, int& value, const std::string& help) {
-  return add({name, "N", help, std::to_string(value), [&value](const std::string& t) { return parse_integer(t, value); }});
+  return add({name, "N", help, std::to_string(value),
+              [&value](const std::string& t) { return parse_integer(t, value); }});
 }
 
 ArgParser& ArgParser::option(const std::string& name, std::int64_t& value, const std::string& help) {
-  return add({name, "N", help, std::to_string(value), [&value](const std::string& t) { return parse_integer(t, value); }});
+  return add({name, "N", help, std::to_string(value),
+              [&value](const std::string& t) { return parse_integer(t, value); }});
 }
 
 ArgParser& ArgParser::option(const std::string& name, std::uint64_t& value, const std::string& help) {
-  return add({name, "N", help, std::to_string(value), [&value](const std::string& t) { return parse_integer(t, value); }});
+  return add({name, "N", help, std::to_string(value),
+              [&value](const std::string& t) { return parse_integer(t, value); }});
 }
 
 ArgParser& ArgParser::option(const std::string& name, std::string& value, const std::string& help) {
@@ -73,16 +77,18 @@ ArgParser& ArgParser::option(const std::string& name, std::string& value, const 
 ArgParser& ArgParser::choice(const std::string& name, std::string& value, std::vector<std::string> choices,
                              const std::string& help) {
   std::string list;
-  for (const auto& c : choices) list += (list.empty() ? "" : "|") + c;
-  return add({name, list, help, value, [&value, choices, list](const std::string& t) -> std::optional<std::string> {
-                for (const auto& c : choices) {
-                  if (c == t) {
-                    value = t;
-                    return std::nullopt;
-                  }
-                }
-                return "expects one of " + list + ", got '" + t + "'";
-              }});
+  for (const auto& c : choices)
+    list += (list.empty() ? "" : "|") + c;
+  return add(
+      {name, list, help, value, [&value, choices, list](const std::string& t) -> std::optional<std::string> {
+         for (const auto& c : choices) {
+           if (c == t) {
+             value = t;
+             return std::nullopt;
+           }
+         }
+         return "expects one of " + list + ", got '" + t + "'";
+       }});
 }
 
 ArgParser& ArgParser::flag(const std::string& name, bool& value, const std::string& help) {
@@ -114,7 +120,8 @@ ArgParser& ArgParser::epilog(std::string text) {
 
 std::string ArgParser::usage() const {
   std::string u = "usage: " + program_ + " [options]";
-  for (const auto& p : positionals_) u += p.required ? " " + p.name : " [" + p.name + "]";
+  for (const auto& p : positionals_)
+    u += p.required ? " " + p.name : " [" + p.name + "]";
   if (rest_) u += rest_min_ > 0 ? " " + rest_name_ + "..." : " [" + rest_name_ + "...]";
   return u;
 }
@@ -124,7 +131,8 @@ std::string ArgParser::help() const {
   s << usage() << "\n\n" << summary_ << "\n";
   if (!positionals_.empty() || rest_) {
     s << "\narguments:\n";
-    for (const auto& p : positionals_) s << "  " << p.name << "\n      " << p.help << "\n";
+    for (const auto& p : positionals_)
+      s << "  " << p.name << "\n      " << p.help << "\n";
     if (rest_) s << "  " << rest_name_ << "...\n      " << rest_help_ << "\n";
   }
   s << "\noptions:\n  -h, --help\n      show this help and exit\n";
@@ -139,7 +147,8 @@ std::string ArgParser::help() const {
 
 std::optional<int> ArgParser::parse(int argc, char** argv) {
   std::vector<std::string> args;
-  for (int i = 1; i < argc; ++i) args.emplace_back(argv[i]);
+  for (int i = 1; i < argc; ++i)
+    args.emplace_back(argv[i]);
   return parse(args);
 }
 
@@ -160,7 +169,8 @@ std::optional<int> ArgParser::parse(const std::vector<std::string>& args) {
       only_positionals = true;
       continue;
     }
-    if (!only_positionals && a.size() > 1 && a[0] == '-' && !(std::isdigit(static_cast<unsigned char>(a[1])))) {
+    if (!only_positionals && a.size() > 1 && a[0] == '-' &&
+        !(std::isdigit(static_cast<unsigned char>(a[1])))) {
       std::string name = a;
       std::optional<std::string> inline_value;
       if (const auto eq = a.find('='); eq != std::string::npos) {
@@ -198,7 +208,8 @@ std::optional<int> ArgParser::parse(const std::vector<std::string>& args) {
   for (std::size_t i = next_positional; i < positionals_.size(); ++i) {
     if (positionals_[i].required) return fail("missing argument " + positionals_[i].name);
   }
-  if (rest_ && rest_->size() < rest_min_) return fail("needs at least " + std::to_string(rest_min_) + " " + rest_name_);
+  if (rest_ && rest_->size() < rest_min_)
+    return fail("needs at least " + std::to_string(rest_min_) + " " + rest_name_);
   return std::nullopt;
 }
 

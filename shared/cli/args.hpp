@@ -31,15 +31,16 @@ class ArgParser {
   // --name, no value.
   ArgParser& flag(const std::string& name, bool& value, const std::string& help);
   // Positional arguments, in order. A non-required one keeps its value when absent.
-  ArgParser& positional(const std::string& name, std::string& value, const std::string& help, bool required = true);
+  ArgParser& positional(const std::string& name, std::string& value, const std::string& help,
+                        bool required = true);
   // All remaining positional arguments (at least `min_count`).
   ArgParser& rest(const std::string& name, std::vector<std::string>& values, const std::string& help,
                   std::size_t min_count = 0);
   // Extra paragraph printed at the end of --help.
   ArgParser& epilog(std::string text);
 
-  // Parses argv[1..argc). Returns nullopt to continue, or the exit code to return now: 0 after --help (printed to
-  // stdout), 2 after an error (printed to stderr with the usage line).
+  // Parses argv[1..argc). Returns nullopt to continue, or the exit code to return now: 0 after --help
+  // (printed to stdout), 2 after an error (printed to stderr with the usage line).
   std::optional<int> parse(int argc, char** argv);
   std::optional<int> parse(const std::vector<std::string>& args);
 

@@ -67,8 +67,8 @@ void ProgressBar::draw(std::uint64_t done, std::string_view detail, bool final) 
     if (final) std::fputc('\n', stream_);
   } else {
     std::fprintf(stream_, "%s: %3d%% %llu/%llu %s %.*s\n", label_.c_str(), static_cast<int>(fraction * 100),
-                 static_cast<unsigned long long>(done), static_cast<unsigned long long>(total_), timing.c_str(),
-                 static_cast<int>(detail.size()), detail.data());
+                 static_cast<unsigned long long>(done), static_cast<unsigned long long>(total_),
+                 timing.c_str(), static_cast<int>(detail.size()), detail.data());
   }
   std::fflush(stream_);
 }

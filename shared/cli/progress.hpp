@@ -1,5 +1,5 @@
-// Progress reporting for long work: a redrawn bar with rate and ETA on a terminal, plain periodic lines otherwise
-// (logs, CI), so a pipe never fills with carriage returns.
+// Progress reporting for long work: a redrawn bar with rate and ETA on a terminal, plain periodic lines
+// otherwise (logs, CI), so a pipe never fills with carriage returns.
 #pragma once
 
 #include <chrono>

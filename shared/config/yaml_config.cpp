@@ -66,7 +66,9 @@ int Node::line_of(const YAML::Node& n) const {
   return m.line >= 0 ? m.line + 1 : 0;
 }
 
-int Node::line() const { return line_of(node_); }
+int Node::line() const {
+  return line_of(node_);
+}
 
 void Node::fail(std::string_view key, const std::string& problem) const {
   int line = this->line();
@@ -141,7 +143,8 @@ std::string Node::choice(std::string_view key, const std::vector<std::string>& c
   fail(key, "'" + v + "' is not one of " + list);
 }
 
-std::string Node::choice_or(std::string_view key, std::string fallback, const std::vector<std::string>& choices) const {
+std::string Node::choice_or(std::string_view key, std::string fallback,
+                            const std::vector<std::string>& choices) const {
   return has(key) ? choice(key, choices) : fallback;
 }
 
@@ -193,10 +196,13 @@ void Node::collect_unknown(const YAML::Node& n, const std::string& path) const {
       collect_unknown(kv.second, p);
     }
   } else if (n.IsSequence()) {
-    for (std::size_t i = 0; i < n.size(); ++i) collect_unknown(n[i], path + "[" + std::to_string(i) + "]");
+    for (std::size_t i = 0; i < n.size(); ++i)
+      collect_unknown(n[i], path + "[" + std::to_string(i) + "]");
   }
 }
 
-void Node::reject_unknown_keys() const { collect_unknown(node_, path_); }
+void Node::reject_unknown_keys() const {
+  collect_unknown(node_, path_);
+}
 
 }  // namespace ildvs::config

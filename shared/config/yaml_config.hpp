@@ -1,7 +1,9 @@
-// Strict reading of YAML configuration: every value is asked for by key with its type (and range), every error
-// names the file, the line and the key path, and keys nobody asked for are errors rather than silently ignored.
-// Each process has one schema function over this reader (e.g. daemon/controld_config.cpp).
+// Strict reading of YAML configuration: every value is asked for by key with its type (and range), every
+// error names the file, the line and the key path, and keys nobody asked for are errors rather than silently
+// ignored. Each process has one schema function over this reader (e.g. daemon/controld_config.cpp).
 #pragma once
+
+#include <yaml-cpp/yaml.h>
 
 #include <memory>
 #include <optional>
@@ -10,11 +12,11 @@
 #include <string>
 #include <string_view>
 #include <vector>
-#include <yaml-cpp/yaml.h>
 
 namespace ildvs::config {
 
-// "<file>:<line>: <key>: <problem>". file, line (1-based, 0 when unknown) and key are kept for tests and tools.
+// "<file>:<line>: <key>: <problem>". file, line (1-based, 0 when unknown) and key are kept for tests and
+// tools.
 class ConfigError : public std::runtime_error {
  public:
   ConfigError(std::string file, int line, std::string key, const std::string& problem);
@@ -49,7 +51,8 @@ class Node {
   double number_or(std::string_view key, double fallback, double lo, double hi) const;
   // One of `choices`.
   std::string choice(std::string_view key, const std::vector<std::string>& choices) const;
-  std::string choice_or(std::string_view key, std::string fallback, const std::vector<std::string>& choices) const;
+  std::string choice_or(std::string_view key, std::string fallback,
+                        const std::vector<std::string>& choices) const;
   // A fixed-length list of numbers.
   std::vector<double> numbers(std::string_view key, std::size_t count) const;
 
@@ -61,11 +64,12 @@ class Node {
   bool is_map() const { return node_.IsMap(); }
   bool is_sequence() const { return node_.IsSequence(); }
 
-  // Throws for every map key under this node that no get/child call asked for (call on the root after the schema
-  // has read everything).
+  // Throws for every map key under this node that no get/child call asked for (call on the root after the
+  // schema has read everything).
   void reject_unknown_keys() const;
 
-  // A ConfigError about `key` under this node (or this node itself when key is empty), for cross-field checks.
+  // A ConfigError about `key` under this node (or this node itself when key is empty), for cross-field
+  // checks.
   [[noreturn]] void fail(std::string_view key, const std::string& problem) const;
 
   const std::string& path() const { return path_; }

@@ -6,8 +6,8 @@
 namespace ildvs {
 
 bool is_valid(const Box& b) {
-  return std::isfinite(b.u_min) && std::isfinite(b.v_min) && std::isfinite(b.u_max) && std::isfinite(b.v_max) &&
-         b.u_max > b.u_min && b.v_max > b.v_min;
+  return std::isfinite(b.u_min) && std::isfinite(b.v_min) && std::isfinite(b.u_max) &&
+         std::isfinite(b.v_max) && b.u_max > b.u_min && b.v_max > b.v_min;
 }
 
 Box square(const Box& b) {
@@ -26,7 +26,9 @@ CornerFeatures corner_features(const Box& b) {
   return s;
 }
 
-Box box_from_corners(const CornerFeatures& s) { return {s(0), s(1), s(4), s(5)}; }
+Box box_from_corners(const CornerFeatures& s) {
+  return {s(0), s(1), s(4), s(5)};
+}
 
 NodeFeatures node_features(const Box& b, double w, double h) {
   return {100.0 * b.u_min / w, 100.0 * b.v_min / h, 100.0 * b.u_max / w, 100.0 * b.v_max / h};

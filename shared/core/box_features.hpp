@@ -19,8 +19,9 @@ struct Box {
 // Finite coordinates and positive width and height.
 bool is_valid(const Box& box);
 
-// Side = max(width, height), same centre. Boxes carry no orientation; squaring makes the feature independent of the
-// object's aspect in the image, and training data is squared the same way so the goal stays reachable (DESIGN §7).
+// Side = max(width, height), same centre. Boxes carry no orientation; squaring makes the feature independent
+// of the object's aspect in the image, and training data is squared the same way so the goal stays reachable
+// (DESIGN §7).
 Box square(const Box& box);
 
 // Corners in the order C1=(u_min,v_min), C2=(u_min,v_max), C3=(u_max,v_max), C4=(u_max,v_min).

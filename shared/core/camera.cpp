@@ -5,8 +5,8 @@
 namespace ildvs {
 
 bool is_valid(const CameraIntrinsics& c) {
-  return std::isfinite(c.fx) && std::isfinite(c.fy) && std::isfinite(c.cx) && std::isfinite(c.cy) && c.fx > 0.0 &&
-         c.fy > 0.0 && c.width > 0 && c.height > 0;
+  return std::isfinite(c.fx) && std::isfinite(c.fy) && std::isfinite(c.cx) && std::isfinite(c.cy) &&
+         c.fx > 0.0 && c.fy > 0.0 && c.width > 0 && c.height > 0;
 }
 
 Eigen::Vector2d pixel_to_normalised(const CameraIntrinsics& c, const Eigen::Vector2d& px) {
@@ -17,7 +17,8 @@ Eigen::Vector2d normalised_to_pixel(const CameraIntrinsics& c, const Eigen::Vect
   return {c.fx * xy.x() + c.cx, c.fy * xy.y() + c.cy};
 }
 
-std::optional<Eigen::Vector2d> project(const CameraIntrinsics& c, const Eigen::Vector3d& p, double min_depth) {
+std::optional<Eigen::Vector2d> project(const CameraIntrinsics& c, const Eigen::Vector3d& p,
+                                       double min_depth) {
   if (!(p.z() > min_depth) || !p.allFinite()) return std::nullopt;
   return normalised_to_pixel(c, Eigen::Vector2d(p.x() / p.z(), p.y() / p.z()));
 }

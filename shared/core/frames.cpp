@@ -13,7 +13,9 @@ Pose inverse(const Pose& ab) {
   return {-(q * ab.position), q};
 }
 
-Eigen::Vector3d transform_point(const Pose& ab, const Eigen::Vector3d& p) { return ab.position + ab.orientation * p; }
+Eigen::Vector3d transform_point(const Pose& ab, const Eigen::Vector3d& p) {
+  return ab.position + ab.orientation * p;
+}
 
 Matrix6d adjoint(const Pose& ab) {
   const Eigen::Matrix3d r = ab.orientation.toRotationMatrix();
@@ -24,9 +26,13 @@ Matrix6d adjoint(const Pose& ab) {
   return m;
 }
 
-Twist camera_to_ee(const Twist& v, const Pose& ee_T_cam) { return adjoint(ee_T_cam) * v; }
+Twist camera_to_ee(const Twist& v, const Pose& ee_T_cam) {
+  return adjoint(ee_T_cam) * v;
+}
 
-Twist ee_to_camera(const Twist& v, const Pose& ee_T_cam) { return adjoint(inverse(ee_T_cam)) * v; }
+Twist ee_to_camera(const Twist& v, const Pose& ee_T_cam) {
+  return adjoint(inverse(ee_T_cam)) * v;
+}
 
 Twist ee_to_base(const Twist& v, const Eigen::Quaterniond& base_R_ee) {
   Twist out;
@@ -35,7 +41,9 @@ Twist ee_to_base(const Twist& v, const Eigen::Quaterniond& base_R_ee) {
   return out;
 }
 
-Twist base_to_ee(const Twist& v, const Eigen::Quaterniond& base_R_ee) { return ee_to_base(v, base_R_ee.conjugate()); }
+Twist base_to_ee(const Twist& v, const Eigen::Quaterniond& base_R_ee) {
+  return ee_to_base(v, base_R_ee.conjugate());
+}
 
 Twist camera_to_base(const Twist& v, const Pose& ee_T_cam, const Eigen::Quaterniond& base_R_ee) {
   return ee_to_base(camera_to_ee(v, ee_T_cam), base_R_ee);

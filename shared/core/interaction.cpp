@@ -32,7 +32,8 @@ DepthEstimate estimate_depth(const CornerFeatures& s, const CameraIntrinsics& c,
   return {z, Status::ok};
 }
 
-InteractionResult corner_interaction(const CornerFeatures& s, const CameraIntrinsics& c, const DepthPolicy& policy) {
+InteractionResult corner_interaction(const CornerFeatures& s, const CameraIntrinsics& c,
+                                     const DepthPolicy& policy) {
   InteractionResult out;
   if (!is_valid(c) || !std::isfinite(policy.min_depth_m) || !(policy.min_depth_m > 0.0)) {
     out.status = Status::invalid_parameters;

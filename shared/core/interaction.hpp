@@ -24,8 +24,8 @@ struct DepthPolicy {
 Eigen::Matrix<double, 2, 6> point_interaction_normalised(double x, double y, double z);
 
 // The same in pixels: rows scaled by f_x and f_y, the point given in pixels.
-Eigen::Matrix<double, 2, 6> point_interaction_pixels(const CameraIntrinsics& camera, const Eigen::Vector2d& pixel,
-                                                     double z);
+Eigen::Matrix<double, 2, 6> point_interaction_pixels(const CameraIntrinsics& camera,
+                                                     const Eigen::Vector2d& pixel, double z);
 
 // Depth of the corners under `policy`; status bad_depth when it is below policy.min_depth_m or not finite.
 struct DepthEstimate {

@@ -44,7 +44,9 @@ class MovingAverage {
   }
 
   // Mean of the held samples; zero when empty.
-  Vector mean() const { return count_ == 0 ? Vector::Zero().eval() : (sum_ / static_cast<double>(count_)).eval(); }
+  Vector mean() const {
+    return count_ == 0 ? Vector::Zero().eval() : (sum_ / static_cast<double>(count_)).eval();
+  }
 
   std::size_t size() const { return count_; }
   std::size_t window() const { return window_; }
@@ -60,7 +62,8 @@ class MovingAverage {
  private:
   void resum() {
     sum_.setZero();
-    for (std::size_t i = 0; i < count_; ++i) sum_ += samples_[i];
+    for (std::size_t i = 0; i < count_; ++i)
+      sum_ += samples_[i];
   }
 
   std::array<Vector, Capacity> samples_{};
@@ -70,7 +73,8 @@ class MovingAverage {
   Vector sum_ = Vector::Zero();
 };
 
-// The perception pipeline's corner filter: the paper averages 50 frames; the capacity allows a few seconds at 30 fps.
+// The perception pipeline's corner filter: the paper averages 50 frames; the capacity allows a few seconds at
+// 30 fps.
 using CornerFilter = MovingAverage<8, 512>;
 
 }  // namespace ildvs

@@ -44,7 +44,8 @@ SchemeOutput compute_scheme(const SchemeInput& in, const SchemeParams& p) {
   if (L.status != Status::ok) return failed(L.status, out);
   out.depth_m = L.depth_m;
 
-  // The part of σ that goes through the projector, and the part (paper split: the angular one) that bypasses it.
+  // The part of σ that goes through the projector, and the part (paper split: the angular one) that bypasses
+  // it.
   Twist projected_base = Twist::Zero();
   Twist bypass_base = Twist::Zero();
   if (p.scheme == Scheme::ildvs) {

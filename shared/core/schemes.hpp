@@ -1,5 +1,5 @@
-// The three control schemes of the paper (DESIGN §3.4) as one function that the daemon, the simulators and the
-// offline tools all call: features + desired features + σ + parameters in, end-effector base twist out.
+// The three control schemes of the paper (DESIGN §3.4) as one function that the daemon, the simulators and
+// the offline tools all call: features + desired features + σ + parameters in, end-effector base twist out.
 #pragma once
 
 #include "core/camera.hpp"
@@ -14,8 +14,8 @@ enum class Scheme : std::uint8_t {
   ildvs,  // the switched law with the NODE's σ as secondary task
 };
 
-// How σ enters the law. Boxes carry no orientation, so the paper projects only σ's linear part and sends its angular
-// part to the robot untouched (`paper`); `full` projects the whole 6-D σ.
+// How σ enters the law. Boxes carry no orientation, so the paper projects only σ's linear part and sends its
+// angular part to the robot untouched (`paper`); `full` projects the whole 6-D σ.
 enum class SigmaSplit : std::uint8_t { paper, full };
 
 struct SchemeParams {
@@ -28,9 +28,9 @@ struct SchemeParams {
 };
 
 struct SchemeInput {
-  CornerFeatures features = CornerFeatures::Zero();          // s, pixels
-  CornerFeatures desired = CornerFeatures::Zero();           // s*, pixels
-  Twist sigma_base = Twist::Zero();                          // secondary task: end-effector base twist (NODE)
+  CornerFeatures features = CornerFeatures::Zero();  // s, pixels
+  CornerFeatures desired = CornerFeatures::Zero();   // s*, pixels
+  Twist sigma_base = Twist::Zero();                  // secondary task: end-effector base twist (NODE)
   Eigen::Quaterniond base_R_ee = Eigen::Quaterniond::Identity();  // measured end-effector orientation
 };
 
@@ -39,7 +39,7 @@ struct SchemeOutput {
   Twist velocity_camera = Twist::Zero();  // the same motion as a camera body twist
   Twist sigma_camera = Twist::Zero();     // the part of σ that entered the projection, camera frame
   CornerFeatures error = CornerFeatures::Zero();  // e = s − s*
-  LawResult law;                          // η, α, g, branch (η is filled for every scheme)
+  LawResult law;                                  // η, α, g, branch (η is filled for every scheme)
   double depth_m = 0.0;
   Status status = Status::ok;
 };
@@ -48,13 +48,18 @@ SchemeOutput compute_scheme(const SchemeInput& input, const SchemeParams& params
 
 constexpr std::string_view to_string(Scheme s) {
   switch (s) {
-    case Scheme::dvs: return "dvs";
-    case Scheme::iil: return "iil";
-    case Scheme::ildvs: return "ildvs";
+    case Scheme::dvs:
+      return "dvs";
+    case Scheme::iil:
+      return "iil";
+    case Scheme::ildvs:
+      return "ildvs";
   }
   return "unknown";
 }
 
-constexpr std::string_view to_string(SigmaSplit s) { return s == SigmaSplit::paper ? "paper" : "full"; }
+constexpr std::string_view to_string(SigmaSplit s) {
+  return s == SigmaSplit::paper ? "paper" : "full";
+}
 
 }  // namespace ildvs

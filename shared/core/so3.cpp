@@ -32,9 +32,13 @@ Eigen::Quaterniond quat_exp(const Eigen::Vector3d& u) {
   return q;
 }
 
-Eigen::Vector3d rotation_vector(const Eigen::Quaterniond& q) { return 2.0 * quat_log(q); }
+Eigen::Vector3d rotation_vector(const Eigen::Quaterniond& q) {
+  return 2.0 * quat_log(q);
+}
 
-Eigen::Quaterniond from_rotation_vector(const Eigen::Vector3d& phi) { return quat_exp(0.5 * phi); }
+Eigen::Quaterniond from_rotation_vector(const Eigen::Vector3d& phi) {
+  return quat_exp(0.5 * phi);
+}
 
 Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
   Eigen::Matrix3d m;

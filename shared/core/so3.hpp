@@ -27,8 +27,8 @@ Eigen::Quaterniond from_rotation_vector(const Eigen::Vector3d& phi);
 // [v]×, the cross-product matrix.
 Eigen::Matrix3d skew(const Eigen::Vector3d& v);
 
-// Right Jacobian of SO(3) at rotation vector φ: Exp(φ + δ) ≈ Exp(φ)·Exp(J_r(φ)·δ), so the body angular velocity of
-// R(t) = Exp(φ(t)) is ω_body = J_r(φ)·φ̇.
+// Right Jacobian of SO(3) at rotation vector φ: Exp(φ + δ) ≈ Exp(φ)·Exp(J_r(φ)·δ), so the body angular
+// velocity of R(t) = Exp(φ(t)) is ω_body = J_r(φ)·φ̇.
 Eigen::Matrix3d right_jacobian(const Eigen::Vector3d& phi);
 
 // The paper's orientation error ε = ‖Log(q ⊗ q̄_goal)‖ (half-angle, radians).

@@ -41,11 +41,16 @@ enum class Status : std::uint8_t {
 
 constexpr std::string_view to_string(Status s) {
   switch (s) {
-    case Status::ok: return "ok";
-    case Status::non_finite_input: return "non-finite input";
-    case Status::invalid_parameters: return "invalid parameters";
-    case Status::bad_depth: return "bad depth";
-    case Status::non_finite_output: return "non-finite output";
+    case Status::ok:
+      return "ok";
+    case Status::non_finite_input:
+      return "non-finite input";
+    case Status::invalid_parameters:
+      return "invalid parameters";
+    case Status::bad_depth:
+      return "bad depth";
+    case Status::non_finite_output:
+      return "non-finite output";
   }
   return "unknown";
 }

@@ -6,8 +6,8 @@
 namespace ildvs {
 namespace {
 
-// L⁺ and I − L⁺L from one eigen-decomposition of the 6×6 LᵀL: cheaper than an SVD of the 8×6 L, and both come out
-// consistent (the null-space projector is exactly the span of the discarded directions).
+// L⁺ and I − L⁺L from one eigen-decomposition of the 6×6 LᵀL: cheaper than an SVD of the 8×6 L, and both come
+// out consistent (the null-space projector is exactly the span of the discarded directions).
 struct PseudoInverse {
   Eigen::Matrix<double, 6, 8> pinv;
   Matrix6d null_projector;
@@ -34,8 +34,8 @@ PseudoInverse pseudo_inverse(const InteractionMatrix& L, double tolerance) {
 bool is_valid(const LawParams& p) {
   auto finite = [](double x) { return std::isfinite(x); };
   return finite(p.lambda) && finite(p.e0_px) && finite(p.e1_px) && finite(p.guard_ratio) &&
-         finite(p.pinv_tolerance) && p.lambda > 0.0 && p.e0_px >= 0.0 && p.e0_px < p.e1_px && p.guard_ratio > 0.0 &&
-         p.guard_ratio < 1.0 && p.pinv_tolerance > 0.0 && p.pinv_tolerance < 1.0;
+         finite(p.pinv_tolerance) && p.lambda > 0.0 && p.e0_px >= 0.0 && p.e0_px < p.e1_px &&
+         p.guard_ratio > 0.0 && p.guard_ratio < 1.0 && p.pinv_tolerance > 0.0 && p.pinv_tolerance < 1.0;
 }
 
 double switch_alpha(double eta, double e0, double e1) {
@@ -55,7 +55,8 @@ Matrix6d large_projector(const CornerFeatures& e, const InteractionMatrix& L) {
   return Matrix6d::Identity() - (lte * lte.transpose()) / lte.squaredNorm();
 }
 
-Twist large_projection_law(const CornerFeatures& e, const InteractionMatrix& L, const Twist& sigma, double lambda) {
+Twist large_projection_law(const CornerFeatures& e, const InteractionMatrix& L, const Twist& sigma,
+                           double lambda) {
   const Vector6d lte = L.transpose() * e;
   const double g = lte.squaredNorm();
   const double eta2 = e.squaredNorm();

@@ -1,5 +1,6 @@
 // The primary visual-servoing task: the classic law, the large-projection law on the error norm
-// (Marey & Chaumette, ICRA 2010) and the smooth switch between them (DESIGN §3.3). All twists are camera-frame.
+// (Marey & Chaumette, ICRA 2010) and the smooth switch between them (DESIGN §3.3). All twists are
+// camera-frame.
 #pragma once
 
 #include "core/types.hpp"
@@ -12,14 +13,15 @@ enum class PrimaryLaw : std::uint8_t {
 };
 
 struct LawParams {
-  double lambda = 0.5;   // gain, 1/s
-  double e0_px = 25.0;   // below: classic law (α = 0)
-  double e1_px = 50.0;   // above: large-projection law (α = 1)
+  double lambda = 0.5;  // gain, 1/s
+  double e0_px = 25.0;  // below: classic law (α = 0)
+  double e1_px = 50.0;  // above: large-projection law (α = 1)
   PrimaryLaw primary = PrimaryLaw::switched;
-  // Large-projection guard: the law is undefined when g = ‖Lᵀe‖² → 0 (e = 0 or e in ker Lᵀ). It is taken as zero
-  // when g ≤ guard_ratio · η² · ‖L‖_F², a scale-free test since g ≤ η²‖L‖_F² always holds.
+  // Large-projection guard: the law is undefined when g = ‖Lᵀe‖² → 0 (e = 0 or e in ker Lᵀ). It is taken as
+  // zero when g ≤ guard_ratio · η² · ‖L‖_F², a scale-free test since g ≤ η²‖L‖_F² always holds.
   double guard_ratio = 1e-10;
-  // Singular values of L below pinv_tolerance · σ_max are treated as zero in L⁺ and in the null-space projector.
+  // Singular values of L below pinv_tolerance · σ_max are treated as zero in L⁺ and in the null-space
+  // projector.
   double pinv_tolerance = 1e-7;
 };
 
@@ -53,17 +55,21 @@ Matrix6d large_projector(const CornerFeatures& error, const InteractionMatrix& L
 Twist large_projection_law(const CornerFeatures& error, const InteractionMatrix& L, const Twist& sigma,
                            double lambda);
 
-// The full primary law, with the guard. NaN/Inf anywhere in the inputs gives status non_finite_input and a zero
-// velocity; the result is never non-finite.
+// The full primary law, with the guard. NaN/Inf anywhere in the inputs gives status non_finite_input and a
+// zero velocity; the result is never non-finite.
 LawResult primary_law(const CornerFeatures& error, const InteractionMatrix& L, const Twist& sigma,
                       const LawParams& params);
 
 constexpr std::string_view to_string(LawBranch b) {
   switch (b) {
-    case LawBranch::none: return "none";
-    case LawBranch::classic: return "classic";
-    case LawBranch::large_projection: return "large_projection";
-    case LawBranch::blended: return "blended";
+    case LawBranch::none:
+      return "none";
+    case LawBranch::classic:
+      return "classic";
+    case LawBranch::large_projection:
+      return "large_projection";
+    case LawBranch::blended:
+      return "blended";
   }
   return "unknown";
 }

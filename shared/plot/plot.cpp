@@ -15,7 +15,9 @@ constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
 const cv::Scalar kInk(40, 40, 40);
 const cv::Scalar kGrid(225, 225, 225);
 
-cv::Scalar bgr(Color c) { return {static_cast<double>(c.b), static_cast<double>(c.g), static_cast<double>(c.r)}; }
+cv::Scalar bgr(Color c) {
+  return {static_cast<double>(c.b), static_cast<double>(c.g), static_cast<double>(c.r)};
+}
 
 struct Range {
   double lo = std::numeric_limits<double>::infinity();
@@ -107,7 +109,8 @@ void draw_panel(cv::Mat& img, const Panel& p, std::size_t& colour_index) {
       }
     }
   }
-  for (double y : p.y_lines) ry.add(ty(y));
+  for (double y : p.y_lines)
+    ry.add(ty(y));
   rx.pad();
   ry.pad();
 
@@ -128,12 +131,14 @@ void draw_panel(cv::Mat& img, const Panel& p, std::size_t& colour_index) {
     }
   }
   auto px = [&](double x, double y) {
-    return cv::Point2d(left + (x - rx.lo) / (rx.hi - rx.lo) * plot_w, top + (ry.hi - y) / (ry.hi - ry.lo) * plot_h);
+    return cv::Point2d(left + (x - rx.lo) / (rx.hi - rx.lo) * plot_w,
+                       top + (ry.hi - y) / (ry.hi - ry.lo) * plot_h);
   };
 
   std::vector<double> yticks;
   if (p.log_y) {
-    for (double t = std::ceil(ry.lo); t <= ry.hi; t += 1.0) yticks.push_back(t);
+    for (double t = std::ceil(ry.lo); t <= ry.hi; t += 1.0)
+      yticks.push_back(t);
     if (yticks.size() < 2) yticks = nice_ticks(ry.lo, ry.hi);
   } else {
     yticks = nice_ticks(ry.lo, ry.hi);
@@ -146,11 +151,12 @@ void draw_panel(cv::Mat& img, const Panel& p, std::size_t& colour_index) {
   for (double t : yticks) {
     const cv::Point2d a = px(rx.lo, t);
     cv::line(img, a, px(rx.hi, t), kGrid, 1);
-    put_text(img, tick_label(t, p.log_y && std::abs(t - std::round(t)) < 1e-9), {left - 6, static_cast<int>(a.y)},
-             0.4, kInk, 1);
+    put_text(img, tick_label(t, p.log_y && std::abs(t - std::round(t)) < 1e-9),
+             {left - 6, static_cast<int>(a.y)}, 0.4, kInk, 1);
   }
   cv::rectangle(img, cv::Point(left, top), cv::Point(w - right, h - bottom), kInk, 1);
-  for (double y : p.y_lines) draw_dashed(img, px(rx.lo, ty(y)), px(rx.hi, ty(y)), cv::Scalar(120, 120, 120), 1);
+  for (double y : p.y_lines)
+    draw_dashed(img, px(rx.lo, ty(y)), px(rx.hi, ty(y)), cv::Scalar(120, 120, 120), 1);
 
   std::vector<std::pair<std::string, cv::Scalar>> legend;
   for (const auto& s : p.series) {
@@ -189,15 +195,16 @@ void draw_panel(cv::Mat& img, const Panel& p, std::size_t& colour_index) {
     cv::Mat rotated;
     cv::rotate(strip, rotated, cv::ROTATE_90_COUNTERCLOCKWISE);
     const int y0 = std::clamp(top + static_cast<int>(plot_h / 2) - rotated.rows / 2, 0, h - rotated.rows);
-    if (rotated.rows <= h && rotated.cols <= left) rotated.copyTo(img(cv::Rect(2, y0, rotated.cols, rotated.rows)));
+    if (rotated.rows <= h && rotated.cols <= left)
+      rotated.copyTo(img(cv::Rect(2, y0, rotated.cols, rotated.rows)));
   }
   int ly = top + 12;
   for (const auto& [label, c] : legend) {
     int base = 0;
     const cv::Size sz = cv::getTextSize(label, kFont, 0.4, 1, &base);
     const int x1 = w - right - 10 - sz.width;
-    cv::rectangle(img, cv::Point(x1 - 30, ly - 9), cv::Point(w - right - 4, ly + 9), cv::Scalar(255, 255, 255),
-                  cv::FILLED);
+    cv::rectangle(img, cv::Point(x1 - 30, ly - 9), cv::Point(w - right - 4, ly + 9),
+                  cv::Scalar(255, 255, 255), cv::FILLED);
     cv::line(img, cv::Point(x1 - 26, ly), cv::Point(x1 - 6, ly), c, 2, cv::LINE_AA);
     put_text(img, label, {x1, ly}, 0.4, kInk, -1);
     ly += 18;
@@ -207,7 +214,7 @@ void draw_panel(cv::Mat& img, const Panel& p, std::size_t& colour_index) {
 }  // namespace
 
 Color palette(std::size_t i) {
-  static constexpr Color kColors[] = {{31, 119, 180}, {255, 127, 14}, {44, 160, 44},  {214, 39, 40},
+  static constexpr Color kColors[] = {{31, 119, 180},  {255, 127, 14}, {44, 160, 44},   {214, 39, 40},
                                       {148, 103, 189}, {140, 86, 75},  {227, 119, 194}, {127, 127, 127},
                                       {188, 189, 34},  {23, 190, 207}};
   return kColors[i % std::size(kColors)];
@@ -223,7 +230,8 @@ void save_png(const Figure& f, const std::string& path) {
   for (std::size_t i = 0; i < f.panels.size(); ++i) {
     const int r = static_cast<int>(i) / cols;
     const int c = static_cast<int>(i) % cols;
-    cv::Mat roi = img(cv::Rect(c * f.panel_width, title_h + r * f.panel_height, f.panel_width, f.panel_height));
+    cv::Mat roi =
+        img(cv::Rect(c * f.panel_width, title_h + r * f.panel_height, f.panel_width, f.panel_height));
     std::size_t panel_colours = 0;
     draw_panel(roi, f.panels[i], panel_colours);
     colour_index += panel_colours;

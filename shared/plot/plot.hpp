@@ -32,8 +32,8 @@ struct Panel {
   std::string x_label;
   std::string y_label;
   std::vector<Series> series;
-  bool log_y = false;         // non-positive values are dropped
-  bool equal_aspect = false;  // one unit is the same length on both axes (top and side views)
+  bool log_y = false;           // non-positive values are dropped
+  bool equal_aspect = false;    // one unit is the same length on both axes (top and side views)
   std::vector<double> y_lines;  // horizontal reference lines (thresholds)
 };
 
@@ -45,7 +45,8 @@ struct Figure {
   int panel_height = 400;
 };
 
-// Renders the figure and writes it as PNG. Throws std::runtime_error naming the path when it cannot be written.
+// Renders the figure and writes it as PNG. Throws std::runtime_error naming the path when it cannot be
+// written.
 void save_png(const Figure& figure, const std::string& path);
 
 }  // namespace ildvs::plot

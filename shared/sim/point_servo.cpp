@@ -9,8 +9,8 @@ namespace ildvs::sim {
 
 PointScene square_target(double side_m) {
   const double h = 0.5 * side_m;
-  // Camera axes: x right, y down, z forward. Seen from a camera at (0, 0, −d) looking along +z, these project to
-  // (u_min, v_min), (u_min, v_max), (u_max, v_max), (u_max, v_min).
+  // Camera axes: x right, y down, z forward. Seen from a camera at (0, 0, −d) looking along +z, these project
+  // to (u_min, v_min), (u_min, v_max), (u_max, v_max), (u_max, v_min).
   return {{Eigen::Vector3d(-h, -h, 0.0), Eigen::Vector3d(-h, h, 0.0), Eigen::Vector3d(h, h, 0.0),
            Eigen::Vector3d(h, -h, 0.0)}};
 }
@@ -57,7 +57,8 @@ PointServoResult simulate_point_servo(const PointServoConfig& cfg, const SigmaFu
     }
     result.final_eta = out.law.eta;
     if (k % record_every == 0 || k == steps) {
-      result.trace.push_back({t, pose, out.law.eta, out.law.alpha, out.law.branch, out.velocity_camera, in.features});
+      result.trace.push_back(
+          {t, pose, out.law.eta, out.law.alpha, out.law.branch, out.velocity_camera, in.features});
     }
     if (k < steps) pose = integrate_base_twist(pose, out.velocity_base, dt);
   }

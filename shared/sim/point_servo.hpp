@@ -1,5 +1,5 @@
-// Closed-loop simulation of visual servoing on four 3-D points seen by an ideal camera that moves as commanded:
-// the smallest closed loop around compute_scheme, with the camera itself as the end effector.
+// Closed-loop simulation of visual servoing on four 3-D points seen by an ideal camera that moves as
+// commanded: the smallest closed loop around compute_scheme, with the camera itself as the end effector.
 #pragma once
 
 #include <array>
@@ -45,7 +45,8 @@ struct PointServoSample {
 struct PointServoResult {
   std::vector<PointServoSample> trace;
   double final_eta = 0.0;
-  Status status = Status::ok;  // first non-ok status of the law, or a point fell behind the camera (bad_depth)
+  Status status =
+      Status::ok;  // first non-ok status of the law, or a point fell behind the camera (bad_depth)
 };
 
 // σ(t, world_T_cam) as an end-effector (= camera) base twist; empty for σ = 0.

@@ -1,6 +1,7 @@
-// `ildvs sim`: the closed-loop point-feature simulation. Four 3-D points (the corners of a square target) seen by
-// an ideal camera that moves as the law commands, at the control rate. Runs classic IBVS, the switched
-// large-projection law, and the switched law with a constant secondary task σ, and draws what happened.
+// `ildvs sim`: the closed-loop point-feature simulation. Four 3-D points (the corners of a square target)
+// seen by an ideal camera that moves as the law commands, at the control rate. Runs classic IBVS, the
+// switched large-projection law, and the switched law with a constant secondary task σ, and draws what
+// happened.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -26,7 +27,9 @@ struct Case {
   sim::PointServoResult result;
 };
 
-double deg(double d) { return d * std::numbers::pi / 180.0; }
+double deg(double d) {
+  return d * std::numbers::pi / 180.0;
+}
 
 Twist parse_twist(const std::string& text) {
   std::stringstream in(text);
@@ -54,9 +57,9 @@ void write_csv(const std::string& path, const std::vector<Case>& cases) {
   for (const auto& c : cases) {
     for (const auto& s : c.result.trace) {
       const auto& p = s.world_T_cam;
-      out << c.name << ',' << s.t << ',' << p.position.x() << ',' << p.position.y() << ',' << p.position.z() << ','
-          << p.orientation.w() << ',' << p.orientation.x() << ',' << p.orientation.y() << ',' << p.orientation.z()
-          << ',' << s.eta << ',' << s.alpha << ',' << to_string(s.branch) << '\n';
+      out << c.name << ',' << s.t << ',' << p.position.x() << ',' << p.position.y() << ',' << p.position.z()
+          << ',' << p.orientation.w() << ',' << p.orientation.x() << ',' << p.orientation.y() << ','
+          << p.orientation.z() << ',' << s.eta << ',' << s.alpha << ',' << to_string(s.branch) << '\n';
     }
   }
 }
@@ -69,7 +72,8 @@ void write_png(const std::string& path, const std::vector<Case>& cases, const Co
   plot::Panel eta{"error norm", "time [s]", "eta [px]", {}, true, false, {law.e0_px, law.e1_px}};
   plot::Panel top{"camera path, top view", "x [m]", "y [m]", {}, false, true, {}};
   plot::Panel side{"camera path, side view", "x [m]", "z [m]", {}, false, true, {}};
-  plot::Panel image{"corner paths in the image (dashed: desired box)", "u [px]", "v [px]", {}, false, true, {}};
+  plot::Panel image{
+      "corner paths in the image (dashed: desired box)", "u [px]", "v [px]", {}, false, true, {}};
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const auto& c = cases[i];
     const plot::Color col = plot::palette(i);
@@ -77,7 +81,8 @@ void write_png(const std::string& path, const std::vector<Case>& cases, const Co
     plot::Series xy{c.name, {}, {}, col};
     plot::Series xz{c.name, {}, {}, col};
     std::array<plot::Series, 4> corners;
-    for (int k = 0; k < 4; ++k) corners[k] = {k == 0 ? c.name : "", {}, {}, col, false, 1};
+    for (int k = 0; k < 4; ++k)
+      corners[k] = {k == 0 ? c.name : "", {}, {}, col, false, 1};
     for (const auto& s : c.result.trace) {
       e.x.push_back(s.t);
       e.y.push_back(s.eta);
@@ -93,7 +98,8 @@ void write_png(const std::string& path, const std::vector<Case>& cases, const Co
     eta.series.push_back(e);
     top.series.push_back(xy);
     side.series.push_back(xz);
-    for (auto& k : corners) image.series.push_back(k);
+    for (auto& k : corners)
+      image.series.push_back(k);
   }
   plot::Series goal{"desired", {}, {}, plot::Color{0, 0, 0}, true, 1};
   for (int k : {0, 1, 2, 3, 0}) {
@@ -109,10 +115,11 @@ void write_png(const std::string& path, const std::vector<Case>& cases, const Co
 }  // namespace
 
 int sim_main(int argc, char** argv) {
-  cli::ArgParser args("ildvs sim",
-                      "Closed-loop visual-servoing simulation on four points (a 10 cm square target). Runs classic\n"
-                      "IBVS, the switched large-projection law (sigma = 0) and the switched law with a constant\n"
-                      "secondary task, prints a summary and writes a plot and a CSV trace.");
+  cli::ArgParser args(
+      "ildvs sim",
+      "Closed-loop visual-servoing simulation on four points (a 10 cm square target). Runs classic\n"
+      "IBVS, the switched large-projection law (sigma = 0) and the switched law with a constant\n"
+      "secondary task, prints a summary and writes a plot and a CSV trace.");
   double dx = 0.15, dy = -0.10, dz = -0.15, roll = 10, pitch = -15, yaw = 25;
   double distance = 0.4, duration = 12.0, rate = 1000.0, lambda = 1.0, e0 = 25.0, e1 = 50.0;
   std::string sigma_text = "0.03,-0.03,0,0,0,0.05";
@@ -129,7 +136,8 @@ int sim_main(int argc, char** argv) {
       .option("--lambda", lambda, "VS gain [1/s]")
       .option("--e0", e0, "switch threshold: classic law below [px]")
       .option("--e1", e1, "switch threshold: large projection above [px]")
-      .option("--sigma", sigma_text, "the secondary task of the third run, a camera twist vx,vy,vz,wx,wy,wz [m/s, rad/s]")
+      .option("--sigma", sigma_text,
+              "the secondary task of the third run, a camera twist vx,vy,vz,wx,wy,wz [m/s, rad/s]")
       .option("--out", out_dir, "output folder for sim.png and sim.csv");
   if (auto rc = args.parse(argc, argv)) return *rc;
   if (!(distance > 0.05) || !(duration > 0) || !(rate >= 1) || !(rate <= 1e5)) {
@@ -169,7 +177,8 @@ int sim_main(int argc, char** argv) {
     cfg.scheme.law.primary = c.law;
     cfg.scheme.scheme = c.scheme;
     cfg.scheme.split = SigmaSplit::full;
-    // σ is given as a camera twist; the scheme takes it as an end-effector base twist (camera = end effector).
+    // σ is given as a camera twist; the scheme takes it as an end-effector base twist (camera = end
+    // effector).
     sim::SigmaFunction f;
     if (c.with_sigma) f = [&](double, const Pose& p) { return ee_to_base(sigma, p.orientation); };
     c.result = sim::simulate_point_servo(cfg, f);
@@ -178,16 +187,19 @@ int sim_main(int argc, char** argv) {
   CornerFeatures desired;
   sim::project_scene(cfg.scene, cfg.scheme.camera, cfg.goal_world_T_cam, desired);
   std::printf("start: %.0f cm and %.1f deg from the goal; %g s at %g Hz, lambda %g, e0/e1 %g/%g px\n",
-              100 * offset.position.norm(), angle_between_deg(offset.orientation, Eigen::Quaterniond::Identity()),
-              duration, rate, lambda, e0, e1);
+              100 * offset.position.norm(),
+              angle_between_deg(offset.orientation, Eigen::Quaterniond::Identity()), duration, rate, lambda,
+              e0, e1);
   std::printf("%-26s %10s %10s %12s %12s %s\n", "run", "eta0[px]", "eta[px]", "t(<1px)[s]", "pose err[mm]",
               "status");
   for (const auto& c : cases) {
     const auto& r = c.result;
     const double pos_err =
-        r.trace.empty() ? NAN : 1000 * (r.trace.back().world_T_cam.position - cfg.goal_world_T_cam.position).norm();
-    std::printf("%-26s %10.1f %10.4f %12.3f %12.2f %s\n", c.name.c_str(), r.trace.empty() ? NAN : r.trace[0].eta,
-                r.final_eta, time_below(r, 1.0), pos_err, std::string(to_string(r.status)).c_str());
+        r.trace.empty() ? NAN
+                        : 1000 * (r.trace.back().world_T_cam.position - cfg.goal_world_T_cam.position).norm();
+    std::printf("%-26s %10.1f %10.4f %12.3f %12.2f %s\n", c.name.c_str(),
+                r.trace.empty() ? NAN : r.trace[0].eta, r.final_eta, time_below(r, 1.0), pos_err,
+                std::string(to_string(r.status)).c_str());
   }
   std::filesystem::create_directories(out_dir);
   write_csv(out_dir + "/sim.csv", cases);

@@ -9,8 +9,9 @@
 namespace {
 
 void print_help(std::FILE* out) {
-  std::fprintf(out, "usage: ildvs <command> [options]   (ildvs <command> --help for its options)\n\n"
-                    "Imitation-learning-based direct visual servoing: operator tools.\n\ncommands:\n");
+  std::fprintf(out,
+               "usage: ildvs <command> [options]   (ildvs <command> --help for its options)\n\n"
+               "Imitation-learning-based direct visual servoing: operator tools.\n\ncommands:\n");
   for (const auto& c : ildvs::tools::subcommands()) {
     std::fprintf(out, "  %-10.*s %.*s\n", static_cast<int>(c.name.size()), c.name.data(),
                  static_cast<int>(c.summary.size()), c.summary.data());

@@ -1,5 +1,5 @@
-// The table of `ildvs` subcommands. Each lives in its own cmd_<name>.cpp with an entry point of this signature,
-// which receives argv starting at the subcommand's name and returns the process exit code.
+// The table of `ildvs` subcommands. Each lives in its own cmd_<name>.cpp with an entry point of this
+// signature, which receives argv starting at the subcommand's name and returns the process exit code.
 #pragma once
 
 #include <span>

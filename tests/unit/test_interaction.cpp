@@ -1,0 +1,86 @@
+// The point-feature interaction matrix against finite differences of real projections (DESIGN §3.2).
+#include <gtest/gtest.h>
+
+#include "core/box_features.hpp"
+#include "core/frames.hpp"
+#include "core/interaction.hpp"
+#include "test_helpers.hpp"
+
+namespace ildvs {
+namespace {
+
+// Pixel of a camera-frame point after the camera moved for time t at constant body twist v:
+// the point in the moved camera frame is R(tω)ᵀ(P − t v) to first order, which is all a derivative at t = 0
+// needs.
+Eigen::Vector2d pixel_after(const CameraIntrinsics& c, const Eigen::Vector3d& p, const Twist& v, double t) {
+  const Eigen::Vector3d moved = from_rotation_vector(t * v.tail<3>()).conjugate() * (p - t * v.head<3>());
+  return *project(c, moved);
+}
+
+TEST(InteractionMatrix, MatchesFiniteDifferencesOfProjectedPoints) {
+  test::Random rng(20);
+  const CameraIntrinsics cam = test::test_camera();
+  for (int trial = 0; trial < 200; ++trial) {
+    const Eigen::Vector3d p(rng.uniform(-0.3, 0.3), rng.uniform(-0.2, 0.2), rng.uniform(0.1, 2.0));
+    const Twist v = rng.matrix<6, 1>();
+    const Eigen::Vector2d px = *project(cam, p);
+    const double h = 1e-5;
+    const Eigen::Vector2d fd = (pixel_after(cam, p, v, h) - pixel_after(cam, p, v, -h)) / (2 * h);
+    const Eigen::Vector2d model = point_interaction_pixels(cam, px, p.z()) * v;
+    EXPECT_LE((model - fd).norm(), 1e-6 * fd.norm()) << "trial " << trial;
+  }
+}
+
+TEST(InteractionMatrix, StacksTheFourCornersAtThePolicyDepth) {
+  const CameraIntrinsics cam = test::test_camera();
+  const CornerFeatures s = corner_features(Box{200, 150, 350, 300});
+  const InteractionResult r = corner_interaction(s, cam, DepthPolicy::constant(0.5));
+  ASSERT_EQ(r.status, Status::ok);
+  EXPECT_EQ(r.depth_m, 0.5);
+  for (int i = 0; i < 4; ++i) {
+    const Eigen::Matrix<double, 2, 6> corner = point_interaction_pixels(cam, s.segment<2>(2 * i), 0.5);
+    EXPECT_TRUE((r.L.block<2, 6>(2 * i, 0) - corner).isZero());
+  }
+  // Row 0 of corner C1 = (200, 150): x = (200 − 320)/600 = −0.2, so ∂u/∂v_x = −f_x/Z = −1200.
+  EXPECT_NEAR(r.L(0, 0), -1200.0, 1e-9);
+  EXPECT_NEAR(r.L(0, 2), 600.0 * -0.2 / 0.5, 1e-9);
+}
+
+TEST(DepthPolicy, ObjectSizeGivesFocalLengthTimesSizeOverSide) {
+  const CameraIntrinsics cam = test::test_camera();
+  // A 150 px box of a 0.1 m object at f_x = 600: Z = 600 · 0.1 / 150 = 0.4 m.
+  const DepthEstimate d =
+      estimate_depth(corner_features(Box{100, 100, 250, 250}), cam, DepthPolicy::from_object_size(0.1));
+  EXPECT_EQ(d.status, Status::ok);
+  EXPECT_NEAR(d.depth_m, 0.4, 1e-12);
+}
+
+TEST(DepthPolicy, RejectsTinyZeroAndNonFiniteDepths) {
+  const CameraIntrinsics cam = test::test_camera();
+  const CornerFeatures s = corner_features(Box{100, 100, 250, 250});
+  EXPECT_EQ(corner_interaction(s, cam, DepthPolicy::constant(0.0)).status, Status::bad_depth);
+  EXPECT_EQ(corner_interaction(s, cam, DepthPolicy::constant(-0.3)).status, Status::bad_depth);
+  EXPECT_EQ(corner_interaction(s, cam, DepthPolicy::constant(0.005)).status, Status::bad_depth);
+  EXPECT_EQ(corner_interaction(s, cam, DepthPolicy::constant(std::nan(""))).status, Status::bad_depth);
+  const CornerFeatures degenerate = corner_features(Box{100, 100, 100, 100});
+  EXPECT_EQ(corner_interaction(degenerate, cam, DepthPolicy::from_object_size(0.1)).status,
+            Status::bad_depth);
+  // An object 0.1 m wide spanning 10⁵ px would be 0.6 mm away: refused, not a huge 1/Z.
+  const CornerFeatures huge = corner_features(Box{-5e4, -5e4, 5e4, 5e4});
+  EXPECT_EQ(corner_interaction(huge, cam, DepthPolicy::from_object_size(0.1)).status, Status::bad_depth);
+  const InteractionResult r = corner_interaction(s, cam, DepthPolicy::constant(0.0));
+  EXPECT_TRUE(r.L.isZero());
+}
+
+TEST(InteractionMatrix, RejectsBadIntrinsicsAndNonFiniteFeatures) {
+  CornerFeatures s = corner_features(Box{100, 100, 250, 250});
+  CameraIntrinsics cam = test::test_camera();
+  cam.fx = 0.0;
+  EXPECT_EQ(corner_interaction(s, cam, DepthPolicy::constant(0.5)).status, Status::invalid_parameters);
+  s(2) = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(corner_interaction(s, test::test_camera(), DepthPolicy::constant(0.5)).status,
+            Status::non_finite_input);
+}
+
+}  // namespace
+}  // namespace ildvs
