@@ -5,3 +5,8 @@ ildvs_library(ildvs_bus
   SOURCES bit_packing.cpp can_frame.cpp e2e.cpp pose_protocol.cpp canopen.cpp emcy.cpp error_frames.cpp
           bus_load.cpp bus_settings.cpp dbc.cpp frame_link.cpp pose_bus.cpp joint_bus.cpp
   DEPS ildvs_core ildvs_kinematics)
+
+# The edge: SocketCAN and UDP transports, the `bus:` config section, and make_robot_bus() for the daemon.
+ildvs_library(ildvs_bus_io
+  SOURCES socket_receive.cpp socketcan_transport.cpp udp_transport.cpp bus_config.cpp make_robot_bus.cpp
+  DEPS ildvs_bus ildvs_config)

@@ -7,6 +7,41 @@
 
 namespace ildvs::bus {
 
+std::vector<IdFilter> receive_filters(const BusSettings& s, Role role) {
+  std::vector<IdFilter> f;
+  if (s.protocol == Protocol::pose) {
+    if (role == Role::controller) {
+      f.push_back({pose::kMeasuredPositionId, 0x7FC});  // 0x110..0x113: measured pose and status
+      f.push_back({canopen::kHeartbeatBase + s.pose.robot_node, 0x7FF});
+    } else {
+      f.push_back({pose::kTargetPositionId, 0x7FC});  // 0x100..0x103: targets
+      f.push_back({canopen::kSyncId, 0x7FF});
+    }
+    return f;
+  }
+  if (role == Role::robot) {
+    f.push_back({canopen::kNmtId, 0x7FF});
+    f.push_back({canopen::kSyncId, 0x7FF});
+  }
+  for (const std::uint8_t n : s.joint.node_ids) {
+    if (role == Role::controller) {
+      f.push_back({canopen::kTpdo1Base + n, 0x7FF});
+      f.push_back({canopen::kHeartbeatBase + n, 0x7FF});
+      f.push_back({canopen::kEmcyBase + n, 0x7FF});
+    } else {
+      f.push_back({canopen::kRpdo1Base + n, 0x7FF});
+    }
+  }
+  return f;
+}
+
+bool accepted(std::span<const IdFilter> filters, std::uint32_t id) {
+  for (const auto& f : filters) {
+    if ((id & f.mask) == (f.id & f.mask)) return true;
+  }
+  return false;
+}
+
 std::vector<FrameShape> cycle_frames(const BusSettings& s) {
   const double heartbeats_per_cycle = 1.0 / (s.heartbeat_period_s * s.cycle_rate_hz);
   const bool fd = s.can_fd;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,20 @@ struct BusSettings {
   PoseSettings pose;
   JointSettings joint;
 };
+
+// Which end of the bus a transport serves: the controller receives feedback, the (simulated) robot receives
+// commands. Receive filters and the UDP port pair follow from it.
+enum class Role : std::uint8_t { controller, robot };
+
+// An acceptance filter: a frame is received when (frame.id & mask) == (id & mask). 11-bit data frames only.
+struct IdFilter {
+  std::uint32_t id = 0;
+  std::uint32_t mask = 0x7FF;
+};
+
+// The frames `role` needs from the bus (error frames are subscribed separately).
+std::vector<IdFilter> receive_filters(const BusSettings& settings, Role role);
+bool accepted(std::span<const IdFilter> filters, std::uint32_t id);
 
 // The frames one cycle puts on the bus (commands, SYNC, feedback, and heartbeats pro rata).
 std::vector<FrameShape> cycle_frames(const BusSettings& settings);

@@ -36,15 +36,15 @@ enum BusFault : std::uint32_t {
   bus_fault_none = 0,
   bus_fault_bus_off = 1u << 0,
   bus_fault_error_passive = 1u << 1,
-  bus_fault_tx_overflow = 1u << 2,      // ENOBUFS / queue full
-  bus_fault_counter_error = 1u << 3,    // rolling counter from the robot out of sequence
-  bus_fault_checksum_error = 1u << 4,   // corrupt frame from the robot
-  bus_fault_robot_emergency = 1u << 5,  // EMCY or robot-side error state
-  bus_fault_heartbeat_lost = 1u << 6,   // the robot's heartbeat stopped
-  bus_fault_io_error = 1u << 7,         // any other socket error
+  bus_fault_tx_overflow = 1u << 2,       // ENOBUFS / queue full
+  bus_fault_counter_error = 1u << 3,     // rolling counter from the robot out of sequence
+  bus_fault_checksum_error = 1u << 4,    // corrupt frame from the robot
+  bus_fault_robot_emergency = 1u << 5,   // EMCY or robot-side error state
+  bus_fault_heartbeat_lost = 1u << 6,    // the robot's heartbeat stopped
+  bus_fault_io_error = 1u << 7,          // any other socket error
   bus_fault_feedback_timeout = 1u << 8,  // no complete feedback within the configured time
-  // The target cannot be sent: out of the frame's range, or (joint mode) unreachable for the inverse kinematics
-  // within the joint limits.
+  // The target cannot be sent: out of the frame's range, or (joint mode) unreachable for the inverse
+  // kinematics within the joint limits.
   bus_fault_command_rejected = 1u << 9,
 };
 

@@ -185,6 +185,12 @@ std::vector<Node> Node::items() const {
   return out;
 }
 
+std::vector<Node> Node::list(std::string_view key) const {
+  const YAML::Node c = lookup(key);
+  if (!c.IsSequence()) fail(key, "expected a list");
+  return Node(doc_, c, key_path(key)).items();
+}
+
 void Node::collect_unknown(const YAML::Node& n, const std::string& path) const {
   if (n.IsMap()) {
     for (const auto& kv : n) {

@@ -61,6 +61,8 @@ class Node {
   std::optional<Node> optional_child(std::string_view key) const;
   // The elements of a sequence node.
   std::vector<Node> items() const;
+  // The elements of a required sequence child (e.g. a list of maps).
+  std::vector<Node> list(std::string_view key) const;
   bool is_map() const { return node_.IsMap(); }
   bool is_sequence() const { return node_.IsSequence(); }
 

@@ -1,0 +1,153 @@
+#include "bus/bus_config.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "core/so3.hpp"
+#include "kinematics/franka_panda.hpp"
+
+namespace ildvs::bus {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+Pose parse_pose(const config::Node& n) {
+  Pose p;
+  const auto xyz = n.numbers("position", 3);
+  p.position = {xyz[0], xyz[1], xyz[2]};
+  if (n.has("rpy_deg")) {
+    const auto rpy = n.numbers("rpy_deg", 3);
+    p.orientation = Eigen::AngleAxisd(rpy[2] * kDeg, Eigen::Vector3d::UnitZ()) *
+                    Eigen::AngleAxisd(rpy[1] * kDeg, Eigen::Vector3d::UnitY()) *
+                    Eigen::AngleAxisd(rpy[0] * kDeg, Eigen::Vector3d::UnitX());
+  }
+  return p;
+}
+
+// A DH description: {name, convention, joints: [{a, d, alpha_deg, theta_offset_deg, min_deg, max_deg,
+// max_velocity_deg_s}, ...], base: {position, rpy_deg}, tool: {position, rpy_deg}}.
+kinematics::KinematicChain parse_kinematics(const config::Node& k) {
+  kinematics::KinematicChain c;
+  c.name = k.get_or<std::string>("name", "custom");
+  c.convention = k.choice("convention", {"modified", "standard"}) == "standard"
+                     ? kinematics::DhConvention::standard
+                     : kinematics::DhConvention::modified;
+  for (const auto& row : k.list("joints")) {
+    kinematics::DhJoint d;
+    d.a = row.get<double>("a");
+    d.d = row.get<double>("d");
+    d.alpha = row.get<double>("alpha_deg") * kDeg;
+    d.theta_offset = row.get_or<double>("theta_offset_deg", 0.0) * kDeg;
+    d.min = row.get<double>("min_deg") * kDeg;
+    d.max = row.get<double>("max_deg") * kDeg;
+    d.max_velocity = row.number("max_velocity_deg_s", 1e-3, 1e4) * kDeg;
+    c.joints.push_back(d);
+  }
+  if (const auto base = k.optional_child("base")) c.base_T_link0 = parse_pose(*base);
+  if (const auto tool = k.optional_child("tool")) c.flange_T_tool = parse_pose(*tool);
+  const std::string problem = kinematics::validate(c);
+  if (!problem.empty()) k.fail("joints", problem);
+  return c;
+}
+
+}  // namespace
+
+BusSettings parse_bus_config(const config::Node& b, double cycle_rate_hz) {
+  BusSettings s;
+  s.cycle_rate_hz = cycle_rate_hz;
+  s.transport.kind =
+      b.choice("backend", {"socketcan", "udp"}) == "udp" ? TransportKind::udp : TransportKind::socketcan;
+  s.transport.interface = b.get_or<std::string>("interface", s.transport.interface);
+  if (const auto udp = b.optional_child("udp")) {
+    s.transport.udp_local_port = static_cast<std::uint16_t>(udp->number_or("local_port", 47100, 1024, 65535));
+    s.transport.udp_peer_port = static_cast<std::uint16_t>(udp->number_or("peer_port", 47101, 1024, 65535));
+    if (s.transport.udp_local_port == s.transport.udp_peer_port)
+      udp->fail("peer_port", "must differ from local_port");
+  }
+  s.transport.receive_buffer_bytes = static_cast<int>(
+      b.number_or("receive_buffer_bytes", s.transport.receive_buffer_bytes, 65536, 64 << 20));
+  s.protocol = b.choice("protocol", {"pose", "joint"}) == "joint" ? Protocol::joint : Protocol::pose;
+  s.can_fd = b.get_or<bool>("can_fd", false);
+  s.bitrates.nominal_bps = b.number_or("bitrate", 1e6, 10e3, 1e6);
+  if (s.can_fd) {
+    s.bitrates.data_bps = b.number("data_bitrate", s.bitrates.nominal_bps, 12e6);
+  } else if (b.has("data_bitrate")) {
+    b.fail("data_bitrate", "only used with can_fd: true");
+  }
+  s.max_load = b.number_or("max_load", s.max_load, 0.05, 1.0);
+  s.feedback_timeout_ns = static_cast<std::int64_t>(b.number_or("feedback_timeout_ms", 20, 1, 10000) * 1e6);
+  s.heartbeat_period_s = b.number_or("heartbeat_period_ms", 100, 1, 10000) / 1e3;
+  s.heartbeat_timeout_ns =
+      static_cast<std::int64_t>(b.number_or("heartbeat_timeout_ms", 300, 1, 60000) * 1e6);
+  if (s.heartbeat_timeout_ns <= static_cast<std::int64_t>(s.heartbeat_period_s * 1e9)) {
+    b.fail("heartbeat_timeout_ms", "must exceed heartbeat_period_ms (CiA 301 recommends about 3 periods)");
+  }
+  if (static_cast<double>(s.feedback_timeout_ns) * cycle_rate_hz < 2e9) {
+    b.fail("feedback_timeout_ms", "must span at least 2 control cycles");
+  }
+
+  if (const auto p = b.optional_child("pose")) {
+    s.pose.robot_node = static_cast<std::uint8_t>(p->number_or("robot_node", s.pose.robot_node, 1, 127));
+  }
+  const auto j = b.optional_child("joint");
+  if (s.protocol == Protocol::joint || j) {
+    s.joint.chain = kinematics::franka_panda();
+    if (j && j->has("kinematics")) s.joint.chain = parse_kinematics(j->child("kinematics"));
+    s.joint.node_ids.clear();
+    if (j && j->has("node_ids")) {
+      const auto ids = j->numbers("node_ids", static_cast<std::size_t>(s.joint.chain.dof()));
+      for (const double id : ids) {
+        if (id < 1 || id > 127 || id != std::floor(id))
+          j->fail("node_ids", "node ids are integers in 1..127");
+        s.joint.node_ids.push_back(static_cast<std::uint8_t>(id));
+      }
+    } else {
+      for (int i = 0; i < s.joint.chain.dof(); ++i)
+        s.joint.node_ids.push_back(static_cast<std::uint8_t>(i + 1));
+    }
+    if (j) {
+      s.joint.counts_per_rad =
+          j->number_or("counts_per_revolution", 524288, 16, 1 << 30) / (2 * std::numbers::pi);
+      s.joint.max_tracking_error_m =
+          j->number_or("max_tracking_error_m", s.joint.max_tracking_error_m, 1e-5, 1.0);
+      s.joint.max_tracking_error_rad =
+          j->number_or("max_tracking_error_deg", s.joint.max_tracking_error_rad / kDeg, 1e-3, 90) * kDeg;
+      if (const auto ik = j->optional_child("ik")) {
+        s.joint.ik.damping = ik->number_or("damping", s.joint.ik.damping, 1e-6, 1.0);
+        s.joint.ik.max_iterations =
+            static_cast<int>(ik->number_or("iterations", s.joint.ik.max_iterations, 1, 100));
+      }
+    }
+  }
+  const std::string problem = check_settings(s);
+  if (!problem.empty()) b.fail("", problem);
+  return s;
+}
+
+std::string describe_settings(const BusSettings& s) {
+  std::ostringstream o;
+  o << "bus: " << describe_configuration(s) << "\n";
+  o << "  backend: " << (s.transport.kind == TransportKind::udp ? "udp" : "socketcan");
+  if (s.transport.kind == TransportKind::udp) {
+    o << " (127.0.0.1:" << s.transport.udp_local_port << " -> :" << s.transport.udp_peer_port << ")\n";
+  } else {
+    o << " (" << s.transport.interface << ")\n";
+  }
+  const BusLoad load = bus_load(s);
+  o << "  bus load: " << describe_bus_load(load, "cycle") << "\n";
+  o << "  feedback timeout " << static_cast<double>(s.feedback_timeout_ns) / 1e6 << " ms, heartbeat "
+    << s.heartbeat_period_s * 1e3 << " ms (timeout " << static_cast<double>(s.heartbeat_timeout_ns) / 1e6
+    << " ms)\n";
+  if (s.protocol == Protocol::joint) {
+    o << "  kinematics: " << s.joint.chain.name << ", " << s.joint.chain.dof() << " joints, node ids";
+    for (const auto n : s.joint.node_ids)
+      o << " " << static_cast<int>(n);
+    o << ", " << s.joint.counts_per_rad * 2 * std::numbers::pi << " counts/rev\n";
+  } else {
+    o << "  robot node " << static_cast<int>(s.pose.robot_node) << "\n";
+  }
+  return o.str();
+}
+
+}  // namespace ildvs::bus

@@ -1,0 +1,20 @@
+// The `bus:` section of a process's YAML config (the daemon includes it in its one schema; ildvs-simrobot and
+// `ildvs bus-check` read the same section). Every key is documented in docs/can.md and config/bus.yaml.
+#pragma once
+
+#include <string>
+
+#include "bus/bus_settings.hpp"
+#include "config/yaml_config.hpp"
+
+namespace ildvs::bus {
+
+// Reads and validates the section (`bus` is the node of the section itself). cycle_rate_hz is the control
+// loop's rate from the caller's own schema. Throws config::ConfigError naming the file, line and key,
+// including the bus-load refusal with its numbers.
+BusSettings parse_bus_config(const config::Node& bus, double cycle_rate_hz);
+
+// The effective settings, one key per line, for a process to print at start-up (no default is silent).
+std::string describe_settings(const BusSettings& settings);
+
+}  // namespace ildvs::bus

@@ -1,0 +1,28 @@
+// recvmsg with the kernel's reception timestamp (SO_TIMESTAMPNS, CLOCK_REALTIME, converted to
+// CLOCK_MONOTONIC) and its drop counter (SO_RXQ_OVFL): the one receive path of both socket transports. No
+// allocation.
+#pragma once
+
+#include <sys/types.h>
+
+#include <cstddef>
+#include <cstdint>
+
+namespace ildvs::bus::detail {
+
+// Enables SO_TIMESTAMPNS and SO_RXQ_OVFL on `fd`; false with errno set when the kernel refuses.
+bool enable_receive_metadata(int fd);
+
+struct Received {
+  ssize_t bytes = -1;         // recvmsg's result (-1 with errno)
+  std::int64_t stamp_ns = 0;  // CLOCK_MONOTONIC; the time of the call when the kernel gave no timestamp
+  std::uint32_t drops = 0;    // the socket's cumulative drop count, when reported
+  bool has_drops = false;
+};
+
+Received receive_with_metadata(int fd, void* buffer, std::size_t size);
+
+// poll() for readability, for non-RT callers.
+bool wait_readable(int fd, int timeout_ms);
+
+}  // namespace ildvs::bus::detail
