@@ -1,4 +1,13 @@
+# Options and settings loading shared by the bus tools (ildvs bus-check, ildvs-simrobot).
+add_library(ildvs_tool_bus STATIC common/bus_options.cpp)
+target_include_directories(ildvs_tool_bus PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ildvs_tool_bus PUBLIC ildvs_bus_io ildvs_cli)
+ildvs_defaults(ildvs_tool_bus)
+
 # The `ildvs` operator tool: one executable, one subcommand per file under ildvs/.
 ildvs_executable(ildvs
-  SOURCES ildvs/main.cpp ildvs/subcommands.cpp ildvs/cmd_sim.cpp
-  DEPS ildvs_sim ildvs_cli ildvs_plot)
+  SOURCES ildvs/main.cpp ildvs/subcommands.cpp ildvs/cmd_sim.cpp ildvs/cmd_bus_check.cpp
+  DEPS ildvs_sim ildvs_cli ildvs_plot ildvs_tool_bus)
+
+# ildvs-simrobot: a simulated arm on the robot bus (both backends, both protocols, fault injection).
+ildvs_executable(ildvs-simrobot SOURCES simrobot/main.cpp DEPS ildvs_tool_bus ildvs_robot_sim)

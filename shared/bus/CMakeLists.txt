@@ -3,7 +3,7 @@
 # engines over the FrameTransport interface. No sockets here: those are in ildvs_bus_io.
 ildvs_library(ildvs_bus
   SOURCES bit_packing.cpp can_frame.cpp e2e.cpp pose_protocol.cpp canopen.cpp emcy.cpp error_frames.cpp
-          bus_load.cpp bus_settings.cpp dbc.cpp frame_link.cpp pose_bus.cpp joint_bus.cpp
+          bus_load.cpp bus_settings.cpp dbc.cpp frame_link.cpp pose_bus.cpp joint_bus.cpp fault_names.cpp
   DEPS ildvs_core ildvs_kinematics)
 
 # The edge: SocketCAN and UDP transports, the `bus:` config section, and make_robot_bus() for the daemon.

@@ -91,7 +91,7 @@ BusSettings parse_bus_config(const config::Node& b, double cycle_rate_hz) {
     s.pose.robot_node = static_cast<std::uint8_t>(p->number_or("robot_node", s.pose.robot_node, 1, 127));
   }
   const auto j = b.optional_child("joint");
-  if (s.protocol == Protocol::joint || j) {
+  {  // always complete (Panda, nodes 1..n by default), so a tool can switch the protocol on its command line
     s.joint.chain = kinematics::franka_panda();
     if (j && j->has("kinematics")) s.joint.chain = parse_kinematics(j->child("kinematics"));
     s.joint.node_ids.clear();

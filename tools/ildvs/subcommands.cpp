@@ -7,6 +7,8 @@ namespace ildvs::tools {
 std::span<const Subcommand> subcommands() {
   static constexpr std::array table{
       Subcommand{"sim", "closed-loop visual-servoing simulation (the built-in demo)", sim_main},
+      Subcommand{"bus-check", "drive the robot bus at the control rate: lost frames, faults, round trip",
+                 bus_check_main},
   };
   return table;
 }

@@ -18,5 +18,6 @@ struct Subcommand {
 std::span<const Subcommand> subcommands();
 
 int sim_main(int argc, char** argv);
+int bus_check_main(int argc, char** argv);
 
 }  // namespace ildvs::tools

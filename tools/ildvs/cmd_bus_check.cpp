@@ -1,0 +1,222 @@
+// `ildvs bus-check`: drives a real RobotBus (make_robot_bus, the daemon's factory) at the control rate
+// against a robot on the bus (ildvs-simrobot or the real arm) and reports what a deployment needs to know:
+// every command answered, no frame lost, no fault, loop timing; with --rtt, the command → feedback round
+// trip. The loop is the daemon's in miniature: absolute-time sleeps, nothing allocated or printed between the
+// first and last cycle.
+#include <sched.h>
+#include <sys/mman.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <numbers>
+#include <vector>
+
+#include "bus/bus_config.hpp"
+#include "bus/clock.hpp"
+#include "bus/fault_names.hpp"
+#include "bus/make_robot_bus.hpp"
+#include "cli/args.hpp"
+#include "common/bus_options.hpp"
+#include "subcommands.hpp"
+
+namespace ildvs::tools {
+namespace {
+
+void sleep_until(std::int64_t t_ns) {
+  timespec ts{static_cast<time_t>(t_ns / 1'000'000'000), static_cast<long>(t_ns % 1'000'000'000)};
+  while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) != 0) {
+  }
+}
+
+// SCHED_FIFO and locked memory when permitted; says once what it got.
+void try_realtime(int priority) {
+  if (priority <= 0) return;
+  sched_param p{};
+  p.sched_priority = priority;
+  const bool fifo = sched_setscheduler(0, SCHED_FIFO, &p) == 0;
+  const bool locked = mlockall(MCL_CURRENT | MCL_FUTURE) == 0;
+  std::fprintf(stderr, "bus-check: %s, memory %s\n", fifo ? "SCHED_FIFO" : "SCHED_OTHER (no RT privileges)",
+               locked ? "locked" : "not locked");
+}
+
+double percentile_us(std::vector<std::int64_t>& v, double p) {
+  if (v.empty()) return NAN;
+  const std::size_t k =
+      std::min(v.size() - 1, static_cast<std::size_t>(p * static_cast<double>(v.size() - 1) + 0.5));
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+  return static_cast<double>(v[k]) / 1e3;
+}
+
+// A 2 cm circle in the horizontal plane around `start` at 0.5 Hz (6 cm/s): small, smooth, always reachable.
+bus::RobotCommand circle_command(const Pose& start, std::uint64_t k, double rate_hz, double amplitude) {
+  bus::RobotCommand c;
+  c.sequence = k;
+  c.enabled = true;
+  c.target = start;
+  const double phase = 2.0 * std::numbers::pi * 0.5 * static_cast<double>(k) / rate_hz;
+  c.target.position += Eigen::Vector3d(amplitude * (std::cos(phase) - 1.0), amplitude * std::sin(phase), 0.0);
+  return c;
+}
+
+}  // namespace
+
+int bus_check_main(int argc, char** argv) {
+  cli::ArgParser args(
+      "ildvs bus-check",
+      "Drive the robot bus at the control rate against a robot (ildvs-simrobot or the arm) and "
+      "report lost frames, faults, loop timing and (--rtt) the command-feedback round trip.");
+  BusOptions bus_options;
+  add_bus_options(args, bus_options);
+  std::uint64_t cycles = 10000;
+  double amplitude = 0.02;
+  double wait_s = 5.0;
+  bool rtt = false;
+  std::string expect_fault;
+  int priority = 80;
+  args.option("--cycles", cycles, "control cycles to run (10 s at 1 kHz by default)");
+  args.option("--amplitude", amplitude, "radius of the commanded circle, m (0: hold the start pose)");
+  args.option("--wait", wait_s, "seconds to wait for the robot's first feedback (and enabled drives)");
+  args.flag("--rtt", rtt, "after each command, poll until its feedback arrives and record the round trip");
+  args.option("--expect-fault", expect_fault,
+              "succeed when this fault appears (and stop), fail if it does not: " + bus::all_fault_names());
+  args.option("--priority", priority, "SCHED_FIFO priority for the loop when permitted (0: do not try)");
+  args.epilog(
+      "Exit status: 0 when every command was answered with no fault (or the expected fault appeared), 1\n"
+      "otherwise, 2 for bad arguments or config. The summary is one key=value line on stdout.");
+  if (auto code = args.parse(argc, argv)) return *code;
+  std::uint32_t expected_bit = 0;
+  if (!expect_fault.empty()) {
+    const auto b = bus::fault_bit(expect_fault);
+    if (!b) {
+      std::fprintf(stderr, "ildvs bus-check: --expect-fault '%s' is not one of %s\n", expect_fault.c_str(),
+                   bus::all_fault_names().c_str());
+      return 2;
+    }
+    expected_bit = *b;
+  }
+  if (cycles == 0 || cycles > 100'000'000 || !(amplitude >= 0.0 && amplitude <= 0.2) || !(wait_s > 0.0)) {
+    std::fprintf(stderr,
+                 "ildvs bus-check: --cycles must be in 1..1e8, --amplitude in [0, 0.2] m, --wait > 0\n");
+    return 2;
+  }
+  bus::BusSettings settings;
+  try {
+    settings = load_bus_settings(bus_options);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ildvs bus-check: %s\n", e.what());
+    return 2;
+  }
+  std::fprintf(stderr, "%s", bus::describe_settings(settings).c_str());
+  const auto bus = bus::make_robot_bus(settings);
+  const auto period = static_cast<std::int64_t>(1e9 / bus_options.rate_hz);
+  const std::uint32_t all_drives = (1u << settings.joint.chain.dof()) - 1u;
+
+  // Warm-up (not timed): hold until the robot answers and, in joint mode, every drive is enabled.
+  bus::RobotCommand hold;
+  bus::RobotFeedback fb;
+  bool have = false, ready = false;
+  std::uint64_t sent = 0;
+  std::int64_t t = bus::monotonic_now_ns();
+  const std::int64_t deadline = t + static_cast<std::int64_t>(wait_s * 1e9);
+  while (!ready && t < deadline) {
+    t += period;
+    sleep_until(t);
+    have = bus->poll(fb) || have;
+    ready =
+        have && (settings.protocol == bus::Protocol::pose || (fb.robot_status & all_drives) == all_drives);
+    if (ready) break;
+    if (have) hold.target = fb.measured;
+    hold.sequence = sent++;
+    hold.stamp_ns = bus::monotonic_now_ns();
+    bus->send(hold);
+  }
+  if (!ready) {
+    std::fprintf(stderr, "ildvs bus-check: %s within %.1f s (bus faults: %s)\n",
+                 have ? "the drives did not reach operation enabled" : "no feedback from the robot", wait_s,
+                 bus::fault_names(bus->health().faults).c_str());
+    return 1;
+  }
+  const Pose start = fb.measured;
+  // Faults from before the robot answered (timeouts while it was starting) are cleared as an operator would.
+  if (const std::uint32_t early = bus->health().faults; early != 0) {
+    std::fprintf(stderr, "bus-check: faults during warm-up (%s) cleared by reset\n",
+                 bus::fault_names(early).c_str());
+    bus->reset();
+  }
+
+  std::vector<std::int64_t> wake(cycles), trip;
+  if (rtt) trip.reserve(cycles);
+  try_realtime(priority);
+  std::printf("bus-check: running %llu cycles at %g Hz\n", static_cast<unsigned long long>(cycles),
+              bus_options.rate_hz);
+  std::fflush(stdout);
+
+  std::uint64_t overruns = 0, ran = 0;
+  std::int64_t fault_cycle = -1;
+  t = bus::monotonic_now_ns();
+  for (std::uint64_t k = 0; k < cycles; ++k) {
+    t += period;
+    if (bus::monotonic_now_ns() > t + period) {  // more than a period late: start again from now, no burst
+      ++overruns;
+      t = bus::monotonic_now_ns();
+    }
+    sleep_until(t);
+    const std::int64_t woke = bus::monotonic_now_ns();
+    wake[k] = woke - t;
+    if (!rtt) bus->poll(fb);
+    bus::RobotCommand c = circle_command(start, k, bus_options.rate_hz, amplitude);
+    c.stamp_ns = woke;
+    bus->send(c);
+    ++sent;
+    if (rtt) {
+      // Poll until the feedback of this command's cycle, at most 80 % of the period.
+      const std::int64_t give_up = woke + period * 8 / 10;
+      const timespec pause{0, 20'000};
+      while (fb.sequence < sent && bus::monotonic_now_ns() < give_up) {
+        if (!bus->poll(fb)) nanosleep(&pause, nullptr);
+      }
+      if (fb.sequence >= sent) trip.push_back(fb.stamp_ns - c.stamp_ns);
+    }
+    ++ran;
+    const std::uint32_t faults = bus->health().faults;
+    if (faults != 0 && fault_cycle < 0) fault_cycle = static_cast<std::int64_t>(k);
+    if (expected_bit != 0 && (faults & expected_bit)) break;
+  }
+  // Drain: the last commands' feedback is still on its way; stop as soon as everything is answered.
+  const std::int64_t drain_until = bus::monotonic_now_ns() + 500'000'000;
+  while (fb.sequence < sent && bus::monotonic_now_ns() < drain_until) {
+    if (!bus->poll(fb)) {
+      const timespec ms{0, 1'000'000};
+      nanosleep(&ms, nullptr);
+    }
+  }
+  wake.resize(ran);
+  const bus::BusHealth h = bus->health();
+  const std::uint64_t answered = fb.sequence;
+  const std::uint64_t lost = sent > answered ? sent - answered : 0;
+  std::printf(
+      "bus-check: cycles=%llu sent=%llu answered=%llu lost=%llu faults=%s first_fault_cycle=%lld errors=%llu "
+      "frames_sent=%llu frames_received=%llu overruns=%llu wake_p50_us=%.1f wake_p99_us=%.1f "
+      "wake_max_us=%.1f",
+      static_cast<unsigned long long>(ran), static_cast<unsigned long long>(sent),
+      static_cast<unsigned long long>(answered), static_cast<unsigned long long>(lost),
+      bus::fault_names(h.faults).c_str(), static_cast<long long>(fault_cycle),
+      static_cast<unsigned long long>(h.errors), static_cast<unsigned long long>(h.frames_sent),
+      static_cast<unsigned long long>(h.frames_received), static_cast<unsigned long long>(overruns),
+      percentile_us(wake, 0.5), percentile_us(wake, 0.99), percentile_us(wake, 1.0));
+  if (rtt) {
+    std::printf(" rtt_samples=%zu", trip.size());
+    std::printf(" rtt_p50_us=%.1f", percentile_us(trip, 0.5));
+    std::printf(" rtt_p99_us=%.1f", percentile_us(trip, 0.99));
+    std::printf(" rtt_max_us=%.1f", percentile_us(trip, 1.0));
+  }
+  if (h.emergency_node != 0)
+    std::printf(" emcy_node=%u emcy_code=0x%04X", h.emergency_node, h.emergency_code);
+  std::printf("\n");
+  if (expected_bit != 0) return (h.faults & expected_bit) ? 0 : 1;
+  return (h.faults == bus::bus_fault_none && lost == 0) ? 0 : 1;
+}
+
+}  // namespace ildvs::tools
