@@ -96,8 +96,9 @@ int JointBus::index_of_tpdo(const CanFrame& f) const noexcept {
 bool JointBus::poll(RobotFeedback& out) noexcept {
   bool fresh = false;
   CanFrame f;
+  int read = 0;
   const std::uint32_t all = (1u << n_) - 1u;
-  for (int k = 0; k < kPollBudget && link_.receive(f); ++k) {
+  for (; read < kPollBudget && link_.receive(f); ++read) {
     if (const int i = index_of_tpdo(f); i >= 0) {
       const auto pdo = canopen::decode_tpdo1(f, drives_[i].node);
       if (!pdo) continue;
@@ -143,7 +144,10 @@ bool JointBus::poll(RobotFeedback& out) noexcept {
       }
     }
   }
-  check_timeouts(clock_());
+  // With the budget used up, frames are still queued (a backlog after a scheduling stall): the robot is not
+  // silent, and the frames that would renew the timeouts have not been read yet. Judge timeouts once caught
+  // up.
+  if (read < kPollBudget) check_timeouts(clock_());
   return fresh;
 }
 

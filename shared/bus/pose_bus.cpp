@@ -38,7 +38,8 @@ bool PoseBus::send(const RobotCommand& command) noexcept {
 bool PoseBus::poll(RobotFeedback& out) noexcept {
   bool fresh = false;
   CanFrame f;
-  for (int i = 0; i < kPollBudget && link_.receive(f); ++i) {
+  int read = 0;
+  for (; read < kPollBudget && link_.receive(f); ++read) {
     if (canopen::decode_heartbeat(f, settings_.pose.robot_node)) {
       last_heartbeat_ns_ = f.stamp_ns;
       continue;
@@ -71,7 +72,10 @@ bool PoseBus::poll(RobotFeedback& out) noexcept {
     last_feedback_ns_ = f.stamp_ns;
     fresh = true;
   }
-  check_timeouts(clock_());
+  // With the budget used up, frames are still queued (a backlog after a scheduling stall): the robot is not
+  // silent, and the frames that would renew the timeouts have not been read yet. Judge timeouts once caught
+  // up.
+  if (read < kPollBudget) check_timeouts(clock_());
   return fresh;
 }
 

@@ -128,6 +128,30 @@ TEST_P(PoseBusTest, SilentRobotTimesOutThenResetClearsOnlyWhenItAnswers) {
   EXPECT_EQ(rig.bus->health().faults, bus_fault_none);
 }
 
+TEST_P(PoseBusTest, ABacklogAfterAStallIsNotSilence) {
+  Rig rig(pose_settings(GetParam()));
+  const Pose start = rig.robot->pose();
+  for (int k = 0; k < 5; ++k)
+    rig.cycle(circle(start, k));
+  // The controller is descheduled for 200 ms while the bus keeps going: 200 cycles of feedback queue up.
+  for (int k = 5; k < 205; ++k) {
+    rig.bus->send(circle(start, k));
+    rig.deliver();
+    testing::FakeClock::now_ns += 1'000'000;
+    rig.robot->tick(testing::FakeClock::now_ns, rig.out);
+    rig.flush();
+  }
+  RobotFeedback fb;
+  int polls = 0;
+  while (fb.sequence < 205 && polls < 10) {
+    rig.bus->poll(fb);
+    ++polls;
+  }
+  EXPECT_EQ(fb.sequence, 205u);
+  EXPECT_GT(polls, 1);  // the backlog took more than one poll budget
+  EXPECT_EQ(rig.bus->health().faults, bus_fault_none);
+}
+
 TEST_P(PoseBusTest, ErrorFramesBecomeBusOffAndErrorPassive) {
   Rig rig(pose_settings(GetParam()));
   const Pose start = rig.robot->pose();

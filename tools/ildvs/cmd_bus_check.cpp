@@ -75,12 +75,14 @@ int bus_check_main(int argc, char** argv) {
   bool rtt = false;
   std::string expect_fault;
   int priority = 80;
+  double drain_s = 2.0;
   args.option("--cycles", cycles, "control cycles to run (10 s at 1 kHz by default)");
   args.option("--amplitude", amplitude, "radius of the commanded circle, m (0: hold the start pose)");
   args.option("--wait", wait_s, "seconds to wait for the robot's first feedback (and enabled drives)");
   args.flag("--rtt", rtt, "after each command, poll until its feedback arrives and record the round trip");
   args.option("--expect-fault", expect_fault,
               "succeed when this fault appears (and stop), fail if it does not: " + bus::all_fault_names());
+  args.option("--drain", drain_s, "after the last cycle, wait up to this long for the remaining feedback, s");
   args.option("--priority", priority, "SCHED_FIFO priority for the loop when permitted (0: do not try)");
   args.epilog(
       "Exit status: 0 when every command was answered with no fault (or the expected fault appeared), 1\n"
@@ -96,9 +98,11 @@ int bus_check_main(int argc, char** argv) {
     }
     expected_bit = *b;
   }
-  if (cycles == 0 || cycles > 100'000'000 || !(amplitude >= 0.0 && amplitude <= 0.2) || !(wait_s > 0.0)) {
-    std::fprintf(stderr,
-                 "ildvs bus-check: --cycles must be in 1..1e8, --amplitude in [0, 0.2] m, --wait > 0\n");
+  if (cycles == 0 || cycles > 100'000'000 || !(amplitude >= 0.0 && amplitude <= 0.2) || !(wait_s > 0.0) ||
+      !(drain_s >= 0.0)) {
+    std::fprintf(
+        stderr,
+        "ildvs bus-check: --cycles must be in 1..1e8, --amplitude in [0, 0.2] m, --wait > 0, --drain >= 0\n");
     return 2;
   }
   bus::BusSettings settings;
@@ -185,7 +189,7 @@ int bus_check_main(int argc, char** argv) {
     if (expected_bit != 0 && (faults & expected_bit)) break;
   }
   // Drain: the last commands' feedback is still on its way; stop as soon as everything is answered.
-  const std::int64_t drain_until = bus::monotonic_now_ns() + 500'000'000;
+  const std::int64_t drain_until = bus::monotonic_now_ns() + static_cast<std::int64_t>(drain_s * 1e9);
   while (fb.sequence < sent && bus::monotonic_now_ns() < drain_until) {
     if (!bus->poll(fb)) {
       const timespec ms{0, 1'000'000};

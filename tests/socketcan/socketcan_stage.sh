@@ -1,0 +1,110 @@
+#!/bin/sh
+# The SocketCAN stage, run inside the user-mode Linux guest by run_uml.sh (vcan0: CAN FD MTU, vcan1: classic).
+# 1. the SocketCAN gtest binary (transport, filters, FD, error frames, candump comparison);
+# 2. ildvs bus-check (the RobotBus the daemon uses, through make_robot_bus) against ildvs-simrobot at 1 kHz:
+#    pose mode on classic CAN for 10 s, joint mode (CiA 402, IK) on CAN FD for 3 s; no lost frame on either side;
+# 3. error frames written by a raw socket (cansend) put the running bus-check in fault: bus-off, error-passive.
+# bus-check runs with --priority 0: the guest has one CPU, and a SCHED_FIFO loop would starve the simulated robot
+# (on a robot PC the arm is another machine).
+# Environment from run_uml.sh: ILDVS_BUILD (build tree), ILDVS_SOURCE (source tree); $1 is a writable directory.
+set -u
+B=$ILDVS_BUILD
+S=$ILDVS_SOURCE
+CFG=$S/tests/socketcan/uml_bus.yaml
+LOG=/tmp
+echo "ILDVS-STAGE-BEGIN"
+failures=0
+
+pass() { echo "PASS $1"; }
+fail() { echo "FAIL $1: $2"; failures=$((failures + 1)); }
+
+# Waits (polling, with a deadline) until FILE contains PATTERN.
+wait_for() {
+  file=$1 pattern=$2 seconds=$3
+  n=0
+  while ! grep -q "$pattern" "$file" 2>/dev/null; do
+    n=$((n + 1))
+    [ "$n" -gt $((seconds * 20)) ] && return 1
+    sleep 0.05
+  done
+  return 0
+}
+
+# The value of key=value in the last line of FILE that has it.
+value_of() { sed -n "s/.*[ :]$2=\([^ ]*\).*/\1/p" "$1" | tail -n 1; }
+
+if "$B/tests/socketcan/ildvs_socketcan_tests" --gtest_brief=1 >"$LOG/gtest.log" 2>&1; then
+  pass "socketcan gtest: $(grep 'PASSED' "$LOG/gtest.log")"
+else
+  cat "$LOG/gtest.log"
+  fail "socketcan gtest" "see above"
+fi
+
+# exchange NAME PROTOCOL CAN_FD CYCLES: bus-check against simrobot, every command answered, nothing lost.
+exchange() {
+  name=$1 protocol=$2 fd=$3 cycles=$4
+  "$B/tools/ildvs-simrobot" --config "$CFG" --protocol "$protocol" --can-fd "$fd" >"$LOG/sim-$name.log" 2>&1 &
+  sim=$!
+  if ! wait_for "$LOG/sim-$name.log" "simrobot: ready" 20; then
+    kill "$sim" 2>/dev/null
+    fail "$name" "ildvs-simrobot did not start: $(cat "$LOG/sim-$name.log")"
+    return
+  fi
+  "$B/tools/ildvs" bus-check --config "$CFG" --protocol "$protocol" --can-fd "$fd" --cycles "$cycles" --priority 0 --drain 30 \
+    >"$LOG/check-$name.log" 2>"$LOG/check-$name.err"
+  rc=$?
+  kill -INT "$sim"
+  wait "$sim"
+  grep "^bus-check: cycles" "$LOG/check-$name.log"
+  grep "^simrobot: stats" "$LOG/sim-$name.log"
+  sent=$(value_of "$LOG/check-$name.log" sent)
+  answered=$(value_of "$LOG/check-$name.log" answered)
+  syncs=$(value_of "$LOG/sim-$name.log" syncs)
+  commands=$(value_of "$LOG/sim-$name.log" commands)
+  gaps=$(value_of "$LOG/sim-$name.log" command_gaps)
+  missing=$(value_of "$LOG/sim-$name.log" missing_commands)
+  rejected=$(value_of "$LOG/sim-$name.log" rejected)
+  if [ "$rc" -ne 0 ]; then
+    cat "$LOG/check-$name.err"
+    fail "$name" "bus-check exit $rc"
+  elif [ "$sent" != "$answered" ] || [ "$syncs" != "$sent" ] || [ "$commands" != "$sent" ] ||
+       [ "$gaps" != 0 ] || [ "$missing" != 0 ] || [ "$rejected" != 0 ]; then
+    fail "$name" "sent=$sent answered=$answered robot syncs=$syncs commands=$commands gaps=$gaps missing=$missing"
+  else
+    pass "$name: $sent commands, $answered feedback sets, none lost"
+  fi
+}
+
+# expect_error_frame NAME FAULT CANSEND_FRAME: bus-check runs until FAULT; cansend writes the error frame.
+expect_error_frame() {
+  name=$1 fault=$2 frame=$3
+  "$B/tools/ildvs-simrobot" --config "$CFG" >"$LOG/sim-$name.log" 2>&1 &
+  sim=$!
+  wait_for "$LOG/sim-$name.log" "simrobot: ready" 20
+  "$B/tools/ildvs" bus-check --config "$CFG" --cycles 20000 --priority 0 --expect-fault "$fault" \
+    >"$LOG/check-$name.log" 2>"$LOG/check-$name.err" &
+  check=$!
+  if wait_for "$LOG/check-$name.log" "bus-check: running" 20; then
+    cansend vcan0 "$frame"
+  fi
+  wait "$check"
+  rc=$?
+  kill -INT "$sim"
+  wait "$sim"
+  grep "^bus-check: cycles" "$LOG/check-$name.log"
+  if [ "$rc" -eq 0 ] && grep -q "faults=[a-z_|]*$fault" "$LOG/check-$name.log"; then
+    pass "$name: error frame $frame -> $fault"
+  else
+    cat "$LOG/check-$name.err"
+    fail "$name" "bus-check exit $rc, expected fault $fault"
+  fi
+}
+
+exchange pose-classic-1kHz-10s pose false 10000
+exchange joint-fd-1kHz-3s joint true 3000
+# CAN_ERR_FLAG|CAN_ERR_BUSOFF; CAN_ERR_FLAG|CAN_ERR_CRTL with data[1] = CAN_ERR_CRTL_TX_PASSIVE.
+expect_error_frame error-frame-bus-off bus_off 20000040#0000000000000000
+expect_error_frame error-frame-error-passive error_passive 20000004#0020000000000000
+
+echo "stage: $failures failure(s)"
+[ "$failures" -eq 0 ]
