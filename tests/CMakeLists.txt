@@ -11,6 +11,7 @@ endfunction()
 
 add_subdirectory(unit)
 add_subdirectory(socketcan)
+add_subdirectory(integration)
 if(ILDVS_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

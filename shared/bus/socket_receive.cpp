@@ -16,7 +16,35 @@ bool enable_receive_metadata(int fd) {
          setsockopt(fd, SOL_SOCKET, SO_RXQ_OVFL, &on, sizeof on) == 0;
 }
 
-Received receive_with_metadata(int fd, void* buffer, std::size_t size) {
+namespace {
+std::int64_t read_ns(clockid_t id) noexcept {
+  timespec ts{};
+  clock_gettime(id, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
+}
+}  // namespace
+
+void StampMapper::measure(std::int64_t realtime_ns) noexcept {
+  std::int64_t best_width = -1;
+  for (int i = 0; i < 3; ++i) {
+    const std::int64_t m0 = read_ns(CLOCK_MONOTONIC);
+    const std::int64_t r = read_ns(CLOCK_REALTIME);
+    const std::int64_t m1 = read_ns(CLOCK_MONOTONIC);
+    if (best_width < 0 || m1 - m0 < best_width) {
+      best_width = m1 - m0;
+      offset_ns_ = r - (m0 + (m1 - m0) / 2);
+    }
+  }
+  measured_at_ = realtime_ns;
+  valid_ = true;
+}
+
+std::int64_t StampMapper::to_monotonic(std::int64_t realtime_ns) noexcept {
+  if (!valid_ || realtime_ns - measured_at_ > 100'000'000 || realtime_ns < measured_at_) measure(realtime_ns);
+  return realtime_ns - offset_ns_;
+}
+
+Received receive_with_metadata(int fd, void* buffer, std::size_t size, StampMapper& stamps) {
   iovec iov{buffer, size};
   alignas(cmsghdr) char control[CMSG_SPACE(sizeof(timespec)) + CMSG_SPACE(sizeof(std::uint32_t))];
   msghdr msg{};
@@ -27,24 +55,21 @@ Received receive_with_metadata(int fd, void* buffer, std::size_t size) {
   Received r;
   r.bytes = recvmsg(fd, &msg, MSG_DONTWAIT);
   if (r.bytes < 0) return r;
-  const std::int64_t mono = monotonic_now_ns();
-  r.stamp_ns = mono;
+  bool stamped = false;
   for (cmsghdr* c = CMSG_FIRSTHDR(&msg); c != nullptr; c = CMSG_NXTHDR(&msg, c)) {
     if (c->cmsg_level != SOL_SOCKET) continue;
     if (c->cmsg_type == SO_TIMESTAMPNS) {
       timespec kernel{};
       std::memcpy(&kernel, CMSG_DATA(c), sizeof kernel);
-      timespec real{};
-      clock_gettime(CLOCK_REALTIME, &real);
-      // How long ago the kernel stamped the frame, on the realtime clock, applied to the monotonic clock.
-      const std::int64_t age = (static_cast<std::int64_t>(real.tv_sec) - kernel.tv_sec) * 1'000'000'000 +
-                               (real.tv_nsec - kernel.tv_nsec);
-      if (age >= 0 && age < 10'000'000'000) r.stamp_ns = mono - age;
+      r.stamp_ns =
+          stamps.to_monotonic(static_cast<std::int64_t>(kernel.tv_sec) * 1'000'000'000 + kernel.tv_nsec);
+      stamped = true;
     } else if (c->cmsg_type == SO_RXQ_OVFL) {
       std::memcpy(&r.drops, CMSG_DATA(c), sizeof r.drops);
       r.has_drops = true;
     }
   }
+  if (!stamped) r.stamp_ns = monotonic_now_ns();
   return r;
 }
 

@@ -20,7 +20,22 @@ struct Received {
   bool has_drops = false;
 };
 
-Received receive_with_metadata(int fd, void* buffer, std::size_t size);
+// Maps kernel reception stamps (CLOCK_REALTIME) to CLOCK_MONOTONIC. The offset between the clocks is measured
+// by bracketing a realtime read between two monotonic reads (tightest of three) and re-measured when the
+// stamps have moved on by 100 ms or jumped backwards (a clock step), so most frames cost no clock read at
+// all.
+class StampMapper {
+ public:
+  std::int64_t to_monotonic(std::int64_t realtime_ns) noexcept;
+
+ private:
+  void measure(std::int64_t realtime_ns) noexcept;
+  std::int64_t offset_ns_ = 0;    // realtime − monotonic
+  std::int64_t measured_at_ = 0;  // the realtime stamp at the last measurement
+  bool valid_ = false;
+};
+
+Received receive_with_metadata(int fd, void* buffer, std::size_t size, StampMapper& stamps);
 
 // poll() for readability, for non-RT callers.
 bool wait_readable(int fd, int timeout_ms);

@@ -109,7 +109,7 @@ TxResult SocketCanTransport::send(const CanFrame& f) noexcept {
 
 RxResult SocketCanTransport::receive(CanFrame& out) noexcept {
   canfd_frame k{};
-  const detail::Received r = detail::receive_with_metadata(fd_socket_, &k, sizeof k);
+  const detail::Received r = detail::receive_with_metadata(fd_socket_, &k, sizeof k, stamps_);
   if (r.bytes < 0) return (errno == EAGAIN || errno == EWOULDBLOCK) ? RxResult::empty : RxResult::error;
   if (r.has_drops) drops_ = r.drops;
   if (r.bytes != CAN_MTU && r.bytes != CANFD_MTU) return RxResult::error;

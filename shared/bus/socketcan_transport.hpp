@@ -9,6 +9,7 @@
 
 #include "bus/bus_settings.hpp"
 #include "bus/frame_transport.hpp"
+#include "bus/socket_receive.hpp"
 
 namespace ildvs::bus {
 
@@ -41,6 +42,7 @@ class SocketCanTransport final : public FrameTransport {
   int fd_socket_ = -1;
   bool fd_ = false;
   std::uint64_t drops_ = 0;
+  detail::StampMapper stamps_;
 };
 
 }  // namespace ildvs::bus

@@ -98,7 +98,7 @@ RxResult UdpTransport::receive(CanFrame& out) noexcept {
   std::uint8_t buf[kUdpHeaderBytes + kFdMaxLen + 1];
   // Skips frames the filters reject; bounded so a flood cannot keep the caller here.
   for (int i = 0; i < 1024; ++i) {
-    const detail::Received r = detail::receive_with_metadata(fd_, buf, sizeof buf);
+    const detail::Received r = detail::receive_with_metadata(fd_, buf, sizeof buf, stamps_);
     if (r.bytes < 0) {
       if (errno == EAGAIN || errno == EWOULDBLOCK) return RxResult::empty;
       if (errno == ECONNREFUSED) continue;

@@ -9,6 +9,7 @@
 
 #include "bus/bus_settings.hpp"
 #include "bus/frame_transport.hpp"
+#include "bus/socket_receive.hpp"
 
 namespace ildvs::bus {
 
@@ -44,6 +45,7 @@ class UdpTransport final : public FrameTransport {
   int fd_ = -1;
   UdpOptions options_;
   std::uint64_t drops_ = 0;
+  detail::StampMapper stamps_;
 };
 
 }  // namespace ildvs::bus

@@ -15,8 +15,12 @@ LOG=/tmp
 echo "ILDVS-STAGE-BEGIN"
 failures=0
 
-pass() { echo "PASS $1"; }
-fail() { echo "FAIL $1: $2"; failures=$((failures + 1)); }
+# Seconds since the guest booted, and the time each step took (the guest is slow when the host is loaded).
+uptime_s() { cut -d' ' -f1 /proc/uptime; }
+step_start=$(uptime_s)
+took() { awk -v a="$step_start" -v b="$(uptime_s)" 'BEGIN { printf "%.1f s", b - a }'; step_start=$(uptime_s); }
+pass() { echo "PASS $1 ($(took))"; }
+fail() { echo "FAIL $1: $2 ($(took))"; failures=$((failures + 1)); }
 
 # Waits (polling, with a deadline) until FILE contains PATTERN.
 wait_for() {

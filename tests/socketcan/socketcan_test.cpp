@@ -67,8 +67,9 @@ TEST(SocketCan, ClassicFdAndExtendedFramesRoundTripWithKernelTimestamps) {
     ASSERT_TRUE(receive_within(rx, got));
     const std::int64_t after = monotonic_now_ns();
     EXPECT_TRUE(same_wire_frame(f, got)) << "id 0x" << std::hex << f.id;
-    // The kernel stamp, moved to CLOCK_MONOTONIC, lies between the write and the read.
-    EXPECT_GE(got.stamp_ns, before - 1'000'000);
+    // The kernel stamp, moved to CLOCK_MONOTONIC, lies between the write and the read (give or take the
+    // width of the clock-offset measurement, which a preempted guest can stretch to milliseconds).
+    EXPECT_GE(got.stamp_ns, before - 5'000'000);
     EXPECT_LE(got.stamp_ns, after);
   }
 }

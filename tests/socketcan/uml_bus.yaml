@@ -1,12 +1,13 @@
-# The bus inside the user-mode Linux guest (tests/socketcan). Timeouts are generous on purpose: the guest is one
-# virtual CPU on a shared 2-core VM, and its scheduling stalls reach a few hundred ms under load (measured:
-# p99 wake-up latency 2-180 ms with two 1 kHz processes). The tests count lost frames, they do not time them.
+# The bus inside the user-mode Linux guest (tests/socketcan). Timeouts are 10 s on purpose: the guest is one
+# virtual CPU on a shared 2-core VM, every syscall costs ptrace round trips, and under load its processes stall
+# for seconds (measured here: a 13 s stage took 3 min of wall time at load average 9). These tests count lost
+# frames, they do not time anything; the timeouts themselves are tested on the FakeBus (tests/unit).
 bus:
   backend: socketcan
   interface: vcan0
   protocol: pose
   can_fd: false
-  feedback_timeout_ms: 2000
+  feedback_timeout_ms: 10000
   heartbeat_period_ms: 100
-  heartbeat_timeout_ms: 3000
+  heartbeat_timeout_ms: 10000
   receive_buffer_bytes: 4194304

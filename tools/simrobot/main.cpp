@@ -44,7 +44,8 @@ int run(int argc, char** argv) {
   double duration_s = 0.0;
   double time_constant_s = 0.01;
   Injection inj;
-  args.option("--duration", duration_s, "stop after this many seconds (0: until SIGINT/SIGTERM)");
+  args.option("--duration", duration_s,
+              "stop this many seconds after the controller's first frame (0: at SIGINT/SIGTERM)");
   args.option("--time-constant", time_constant_s, "first-order response of the arm to its targets, s");
   args.option("--drop-feedback-every", inj.drop_feedback_every,
               "skip the feedback of every Nth cycle (0: never)");
@@ -62,6 +63,7 @@ int run(int argc, char** argv) {
   args.option("--emcy-code", inj.emcy_code,
               "joint mode: the EMCY error code sent (e.g. 0x2310 over-current)");
   args.epilog(
+      "Times (--*-after, --duration) count from the first frame the controller sends.\n"
       "Faults injected here must become fault bits in the controller: drop/counter -> counter_error, "
       "checksum ->\n"
       "checksum_error, silent -> feedback_timeout and heartbeat_lost, emcy -> robot_emergency.");
@@ -112,9 +114,11 @@ int run(int argc, char** argv) {
   std::printf("simrobot: ready (%s)\n", bus::describe_configuration(settings).c_str());
   std::fflush(stdout);
 
-  const std::int64_t start = bus::monotonic_now_ns();
+  // Injection times count from the first frame the controller sends, not from this process's start.
+  std::int64_t start = -1;
+  std::int64_t now = 0;  // one clock read per loop (syscalls are dear inside user-mode Linux)
   auto after = [&](double s) {
-    return s >= 0 && bus::monotonic_now_ns() - start >= static_cast<std::int64_t>(s * 1e9);
+    return s >= 0 && start >= 0 && now - start >= static_cast<std::int64_t>(s * 1e9);
   };
   std::vector<bus::CanFrame> out;
   out.reserve(256);
@@ -126,10 +130,12 @@ int run(int argc, char** argv) {
       for (int i = 0; i < 1024; ++i) {
         const auto r = transport->receive(f);
         if (r != bus::RxResult::frame) break;
+        if (start < 0) start = f.stamp_ns;
         robot->on_frame(f, out);
       }
     }
-    robot->tick(bus::monotonic_now_ns(), out);
+    now = bus::monotonic_now_ns();
+    robot->tick(now, out);
     if (after(inj.silent_after_s)) robot->faults().silent = true;
     if (!emcy_sent && settings.protocol == bus::Protocol::joint && after(inj.emcy_after_s)) {
       static_cast<robot_sim::JointRobot&>(*robot).inject_drive_fault(inj.emcy_joint - 1, emcy_code, out);

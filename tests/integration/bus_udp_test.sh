@@ -1,0 +1,86 @@
+#!/bin/sh
+# The robot bus over the user-space UDP transport, between real processes on this machine (no CAN needed):
+# ildvs bus-check (make_robot_bus, the daemon's factory) against ildvs-simrobot on both protocols, then the fault
+# injections of ildvs-simrobot each becoming the fault bit the issue names. Usage: bus_udp_test.sh BUILD SOURCE.
+set -u
+B=$1
+S=$2
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+# Ports of their own (not the defaults), so a developer's running demo cannot collide with the test.
+cat >"$dir/bus.yaml" <<YAML
+bus:
+  backend: udp
+  udp: {local_port: 47210, peer_port: 47211}
+  protocol: pose
+  can_fd: true
+  data_bitrate: 5000000
+  feedback_timeout_ms: 200
+  heartbeat_timeout_ms: 500
+YAML
+failures=0
+
+wait_for() {
+  n=0
+  while ! grep -q "$2" "$1" 2>/dev/null; do
+    n=$((n + 1))
+    [ "$n" -gt 200 ] && return 1
+    sleep 0.05
+  done
+}
+
+# run NAME "SIMROBOT ARGS" "BUS-CHECK ARGS" CHECK: CHECK is "clean" (every command answered, no fault) or the
+# name of the fault bus-check must see.
+run() {
+  name=$1 sim_args=$2 check_args=$3 expect=$4
+  # shellcheck disable=SC2086
+  "$B/tools/ildvs-simrobot" --config "$dir/bus.yaml" $sim_args >"$dir/sim.log" 2>&1 &
+  sim=$!
+  if ! wait_for "$dir/sim.log" "simrobot: ready"; then
+    echo "FAIL $name: simrobot did not start: $(cat "$dir/sim.log")"
+    kill "$sim" 2>/dev/null
+    failures=$((failures + 1))
+    return
+  fi
+  if [ "$expect" = clean ]; then
+    # shellcheck disable=SC2086
+    "$B/tools/ildvs" bus-check --config "$dir/bus.yaml" --priority 0 $check_args >"$dir/check.log" 2>"$dir/check.err"
+  else
+    # shellcheck disable=SC2086
+    "$B/tools/ildvs" bus-check --config "$dir/bus.yaml" --priority 0 --cycles 5000 --expect-fault "$expect" \
+      $check_args >"$dir/check.log" 2>"$dir/check.err"
+  fi
+  rc=$?
+  kill -INT "$sim"
+  wait "$sim"
+  line=$(grep "^bus-check: cycles" "$dir/check.log")
+  stats=$(grep "^simrobot: stats" "$dir/sim.log")
+  gaps=$(echo "$stats" | sed -n 's/.*command_gaps=\([0-9]*\).*/\1/p')
+  if [ "$rc" -eq 0 ] && { [ "$expect" != clean ] || [ "$gaps" = 0 ]; }; then
+    echo "PASS $name: $line"
+  else
+    echo "FAIL $name (exit $rc): $line"
+    echo "  $stats"
+    cat "$dir/check.err"
+    failures=$((failures + 1))
+  fi
+}
+
+run pose-fd "" "--cycles 2000" clean
+run pose-classic "--can-fd false" "--can-fd false --cycles 2000" clean
+run joint-fd-ik "--protocol joint" "--protocol joint --cycles 2000" clean
+run drop-feedback "--drop-feedback-every 500" "" counter_error
+run corrupt-counter "--corrupt-counter-every 500" "" counter_error
+run corrupt-checksum "--corrupt-checksum-every 500" "" checksum_error
+run silent-robot "--silent-after 0.5" "" feedback_timeout
+run heartbeat-lost "--silent-after 0.5" "" heartbeat_lost
+# A flooded bus: the robot's frames queue behind the flood (on SocketCAN the kernel filters drop it before it
+# queues; over UDP the filtering is in user space, as on a real bus where higher priorities starve the robot).
+run flood "--flood-after 0.5" "" feedback_timeout
+run drive-emcy "--protocol joint --emcy-after 0.5 --emcy-joint 3 --emcy-code 0x2310" "--protocol joint" robot_emergency
+grep -q "emcy_node=3 emcy_code=0x2310" "$dir/check.log" || {
+  echo "FAIL drive-emcy: the EMCY node and code are not reported: $(cat "$dir/check.log")"
+  failures=$((failures + 1))
+}
+echo "bus_udp_test: $failures failure(s)"
+[ "$failures" -eq 0 ]
