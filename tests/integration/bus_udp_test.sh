@@ -29,8 +29,8 @@ wait_for() {
   done
 }
 
-# run NAME "SIMROBOT ARGS" "BUS-CHECK ARGS" CHECK: CHECK is "clean" (every command answered, no fault) or the
-# name of the fault bus-check must see.
+# run NAME "SIMROBOT ARGS" "BUS-CHECK ARGS" CHECK: CHECK is "clean" (every command answered, no fault),
+# "nolost" (every command answered; faults allowed) or the name of the fault bus-check must see.
 run() {
   name=$1 sim_args=$2 check_args=$3 expect=$4
   # shellcheck disable=SC2086
@@ -42,7 +42,7 @@ run() {
     failures=$((failures + 1))
     return
   fi
-  if [ "$expect" = clean ]; then
+  if [ "$expect" = clean ] || [ "$expect" = nolost ]; then
     # shellcheck disable=SC2086
     "$B/tools/ildvs" bus-check --config "$dir/bus.yaml" --priority 0 $check_args >"$dir/check.log" 2>"$dir/check.err"
   else
@@ -56,7 +56,10 @@ run() {
   line=$(grep "^bus-check: cycles" "$dir/check.log")
   stats=$(grep "^simrobot: stats" "$dir/sim.log")
   gaps=$(echo "$stats" | sed -n 's/.*command_gaps=\([0-9]*\).*/\1/p')
-  if [ "$rc" -eq 0 ] && { [ "$expect" != clean ] || [ "$gaps" = 0 ]; }; then
+  lost=$(echo "$line" | sed -n 's/.* lost=\([0-9]*\).*/\1/p')
+  if [ "$expect" = nolost ] && [ "$lost" = 0 ] && [ "$gaps" = 0 ]; then
+    echo "PASS $name: $line"
+  elif [ "$expect" != nolost ] && [ "$rc" -eq 0 ] && { [ "$expect" != clean ] || [ "$gaps" = 0 ]; }; then
     echo "PASS $name: $line"
   else
     echo "FAIL $name (exit $rc): $line"
@@ -74,9 +77,10 @@ run corrupt-counter "--corrupt-counter-every 500" "" counter_error
 run corrupt-checksum "--corrupt-checksum-every 500" "" checksum_error
 run silent-robot "--silent-after 0.5" "" feedback_timeout
 run heartbeat-lost "--silent-after 0.5" "" heartbeat_lost
-# A flooded bus: the robot's frames queue behind the flood (on SocketCAN the kernel filters drop it before it
-# queues; over UDP the filtering is in user space, as on a real bus where higher priorities starve the robot).
-run flood "--flood-after 0.5" "" feedback_timeout
+# A flooded bus (over 100 000 frames/s of id 0x001): nothing the robot sent may be lost. Whether the robot's
+# frames queued behind the flood long enough to time out depends on scheduling (user-space filtering here; on
+# SocketCAN the kernel filters drop the flood before it queues), so faults are allowed but not required.
+run flood "--flood-after 0.5" "--cycles 3000" nolost
 run drive-emcy "--protocol joint --emcy-after 0.5 --emcy-joint 3 --emcy-code 0x2310" "--protocol joint" robot_emergency
 grep -q "emcy_node=3 emcy_code=0x2310" "$dir/check.log" || {
   echo "FAIL drive-emcy: the EMCY node and code are not reported: $(cat "$dir/check.log")"
