@@ -7,3 +7,4 @@ function(ildvs_benchmark name)
 endfunction()
 
 ildvs_benchmark(bench_core SOURCES bench_core.cpp DEPS ildvs_core)
+ildvs_benchmark(bench_bus SOURCES bench_bus.cpp DEPS ildvs_bus_io)

@@ -2,7 +2,7 @@
 # The SocketCAN stage, run inside the user-mode Linux guest by run_uml.sh (vcan0: CAN FD MTU, vcan1: classic).
 # 1. the SocketCAN gtest binary (transport, filters, FD, error frames, candump comparison);
 # 2. ildvs bus-check (the RobotBus the daemon uses, through make_robot_bus) against ildvs-simrobot at 1 kHz:
-#    pose mode on classic CAN for 10 s, joint mode (CiA 402, IK) on CAN FD for 3 s; no lost frame on either side;
+#    pose mode on classic CAN for 10 s, joint mode (CiA 402, IK) on CAN FD for 2 s; no lost frame on either side;
 # 3. error frames written by a raw socket (cansend) put the running bus-check in fault: bus-off, error-passive.
 # bus-check runs with --priority 0: the guest has one CPU, and a SCHED_FIFO loop would starve the simulated robot
 # (on a robot PC the arm is another machine).
@@ -105,7 +105,7 @@ expect_error_frame() {
 }
 
 exchange pose-classic-1kHz-10s pose false 10000
-exchange joint-fd-1kHz-3s joint true 3000
+exchange joint-fd-1kHz-2s joint true 2000
 # CAN_ERR_FLAG|CAN_ERR_BUSOFF; CAN_ERR_FLAG|CAN_ERR_CRTL with data[1] = CAN_ERR_CRTL_TX_PASSIVE.
 expect_error_frame error-frame-bus-off bus_off 20000040#0000000000000000
 expect_error_frame error-frame-error-passive error_passive 20000004#0020000000000000

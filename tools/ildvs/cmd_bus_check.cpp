@@ -1,6 +1,6 @@
 // `ildvs bus-check`: drives a real RobotBus (make_robot_bus, the daemon's factory) at the control rate
 // against a robot on the bus (ildvs-simrobot or the real arm) and reports what a deployment needs to know:
-// every command answered, no frame lost, no fault, loop timing; with --rtt, the command → feedback round
+// every command answered, no frame lost, no fault, loop timing, and the command → feedback round
 // trip. The loop is the daemon's in miniature: absolute-time sleeps, nothing allocated or printed between the
 // first and last cycle.
 #include <sched.h>
@@ -66,20 +66,18 @@ int bus_check_main(int argc, char** argv) {
   cli::ArgParser args(
       "ildvs bus-check",
       "Drive the robot bus at the control rate against a robot (ildvs-simrobot or the arm) and "
-      "report lost frames, faults, loop timing and (--rtt) the command-feedback round trip.");
+      "report lost frames, faults, loop timing and the command-feedback round trip.");
   BusOptions bus_options;
   add_bus_options(args, bus_options);
   std::uint64_t cycles = 10000;
   double amplitude = 0.02;
   double wait_s = 5.0;
-  bool rtt = false;
   std::string expect_fault;
   int priority = 80;
   double drain_s = 2.0;
   args.option("--cycles", cycles, "control cycles to run (10 s at 1 kHz by default)");
   args.option("--amplitude", amplitude, "radius of the commanded circle, m (0: hold the start pose)");
   args.option("--wait", wait_s, "seconds to wait for the robot's first feedback (and enabled drives)");
-  args.flag("--rtt", rtt, "after each command, poll until its feedback arrives and record the round trip");
   args.option("--expect-fault", expect_fault,
               "succeed when this fault appears (and stop), fail if it does not: " + bus::all_fault_names());
   args.option("--drain", drain_s, "after the last cycle, wait up to this long for the remaining feedback, s");
@@ -118,6 +116,11 @@ int bus_check_main(int argc, char** argv) {
   const std::uint32_t all_drives = (1u << settings.joint.chain.dof()) - 1u;
 
   // Warm-up (not timed): hold until the robot answers and, in joint mode, every drive is enabled.
+  // Send time of every command by its 1-based number: the robot answers SYNCs in order, so feedback set n
+  // answers command n, and the round trip is the feedback's kernel arrival stamp minus the command's send
+  // time.
+  constexpr std::uint64_t kRing = 8192;
+  std::vector<std::int64_t> send_ns(kRing);
   bus::RobotCommand hold;
   bus::RobotFeedback fb;
   bool have = false, ready = false;
@@ -134,6 +137,7 @@ int bus_check_main(int argc, char** argv) {
     if (have) hold.target = fb.measured;
     hold.sequence = sent++;
     hold.stamp_ns = bus::monotonic_now_ns();
+    send_ns[sent % kRing] = hold.stamp_ns;
     bus->send(hold);
   }
   if (!ready) {
@@ -151,7 +155,7 @@ int bus_check_main(int argc, char** argv) {
   }
 
   std::vector<std::int64_t> wake(cycles), trip;
-  if (rtt) trip.reserve(cycles);
+  trip.reserve(cycles);
   try_realtime(priority);
   std::printf("bus-check: running %llu cycles at %g Hz\n", static_cast<unsigned long long>(cycles),
               bus_options.rate_hz);
@@ -169,20 +173,14 @@ int bus_check_main(int argc, char** argv) {
     sleep_until(t);
     const std::int64_t woke = bus::monotonic_now_ns();
     wake[k] = woke - t;
-    if (!rtt) bus->poll(fb);
+    if (bus->poll(fb) && fb.sequence >= 1 && fb.sequence <= sent && sent - fb.sequence < kRing) {
+      trip.push_back(fb.stamp_ns - send_ns[(fb.sequence - 1) % kRing]);
+    }
     bus::RobotCommand c = circle_command(start, k, bus_options.rate_hz, amplitude);
     c.stamp_ns = woke;
+    send_ns[sent % kRing] = woke;
     bus->send(c);
     ++sent;
-    if (rtt) {
-      // Poll until the feedback of this command's cycle, at most 80 % of the period.
-      const std::int64_t give_up = woke + period * 8 / 10;
-      const timespec pause{0, 20'000};
-      while (fb.sequence < sent && bus::monotonic_now_ns() < give_up) {
-        if (!bus->poll(fb)) nanosleep(&pause, nullptr);
-      }
-      if (fb.sequence >= sent) trip.push_back(fb.stamp_ns - c.stamp_ns);
-    }
     ++ran;
     const std::uint32_t faults = bus->health().faults;
     if (faults != 0 && fault_cycle < 0) fault_cycle = static_cast<std::int64_t>(k);
@@ -210,12 +208,10 @@ int bus_check_main(int argc, char** argv) {
       static_cast<unsigned long long>(h.errors), static_cast<unsigned long long>(h.frames_sent),
       static_cast<unsigned long long>(h.frames_received), static_cast<unsigned long long>(overruns),
       percentile_us(wake, 0.5), percentile_us(wake, 0.99), percentile_us(wake, 1.0));
-  if (rtt) {
-    std::printf(" rtt_samples=%zu", trip.size());
-    std::printf(" rtt_p50_us=%.1f", percentile_us(trip, 0.5));
-    std::printf(" rtt_p99_us=%.1f", percentile_us(trip, 0.99));
-    std::printf(" rtt_max_us=%.1f", percentile_us(trip, 1.0));
-  }
+  std::printf(" rtt_samples=%zu", trip.size());
+  std::printf(" rtt_p50_us=%.1f", percentile_us(trip, 0.5));
+  std::printf(" rtt_p99_us=%.1f", percentile_us(trip, 0.99));
+  std::printf(" rtt_max_us=%.1f", percentile_us(trip, 1.0));
   if (h.emergency_node != 0)
     std::printf(" emcy_node=%u emcy_code=0x%04X", h.emergency_node, h.emergency_code);
   std::printf("\n");
