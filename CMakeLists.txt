@@ -18,10 +18,11 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(IldvsDefaults)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio dnn)
 find_package(yaml-cpp REQUIRED)
 
 add_subdirectory(shared)
+add_subdirectory(perception_proc)
 add_subdirectory(tools)
 
 if(ILDVS_BUILD_TESTS)

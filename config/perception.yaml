@@ -1,0 +1,30 @@
+# ildvs-perception default configuration: USB camera, CenterNet (COCO), a cup as the target, features over DDS.
+# Relative paths are relative to this file. Every key and its range: docs/perception.md.
+camera_id: 0
+source:
+  kind: camera          # camera | video | images
+  device: /dev/video0
+  width: 640
+  height: 480
+  fps: 30
+  reopen_period_s: 1.0  # retry an absent or disconnected camera this often
+detector:
+  kind: centernet       # centernet | yolo | color
+  model: ../third_party_models/centernet/centernet.pb   # made by tools/fetch-models
+  names: coco.names
+  confidence: 0.3
+  nms_iou: 0.45
+  threads: 2
+target:
+  class: cup
+  min_confidence: 0.4
+  max_misses: 5         # K: consecutive frames without the target before an explicit "lost" sample
+  min_iou: 0.2          # overlap with the last box that still counts as the same object
+filter_window: 50       # N-frame moving average of the squared corners (the paper's 50)
+output:
+  annotate: none        # none | images | video
+publish:
+  kind: dds             # dds | none
+  domain_id: 0
+  dds_config: cyclonedds.xml
+stats_period_s: 5

@@ -1,0 +1,179 @@
+// The OpenCV DNN backends: YOLO (Darknet cfg + weights, ONNX YOLOv5/YOLOv8) and the converted CenterNet.
+#include <chrono>
+#include <functional>
+#include <stdexcept>
+
+#include <opencv2/dnn.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "detector.hpp"
+#include "detectors.hpp"
+#include "vision/centernet_decode.hpp"
+#include "vision/image_mapping.hpp"
+#include "vision/nms.hpp"
+#include "vision/yolo_decode.hpp"
+
+namespace ildvs::perception {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+std::int64_t since(Clock::time_point t) {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - t).count();
+}
+
+vision::TensorView view_of(const cv::Mat& m) {
+  if (m.type() != CV_32F || !m.isContinuous()) throw std::runtime_error("network output is not a dense float tensor");
+  vision::TensorView t;
+  t.data = {m.ptr<float>(), m.total()};
+  t.dims = std::min(m.dims, 4);
+  for (int i = 0; i < t.dims; ++i) t.shape[static_cast<std::size_t>(i)] = m.size[i];
+  return t;
+}
+
+void check_image(const cv::Mat& bgr) {
+  if (bgr.empty() || bgr.type() != CV_8UC3) throw std::runtime_error("detector needs a non-empty 8-bit BGR image");
+}
+
+// The image placed in the net input: resized by the mapping, padded with YOLO's customary grey (114).
+cv::Mat fit(const cv::Mat& bgr, const vision::ImageMapping& m) {
+  cv::Mat resized;
+  cv::resize(bgr, resized, {m.scaled_width(), m.scaled_height()}, 0, 0, cv::INTER_LINEAR);
+  if (resized.cols == m.net_width && resized.rows == m.net_height) return resized;
+  cv::Mat canvas(m.net_height, m.net_width, CV_8UC3, cv::Scalar(114, 114, 114));
+  resized.copyTo(canvas(cv::Rect(static_cast<int>(m.pad_x), static_cast<int>(m.pad_y), resized.cols, resized.rows)));
+  return canvas;
+}
+
+cv::dnn::Net load(const std::string& what, const std::function<cv::dnn::Net()>& reader, int threads) {
+  cv::dnn::Net net;
+  try {
+    net = reader();
+  } catch (const cv::Exception& e) {
+    throw std::runtime_error(what + ": cannot be loaded by OpenCV DNN: " + e.msg);
+  }
+  if (net.empty()) throw std::runtime_error(what + ": OpenCV DNN read no network from it");
+  net.setPreferableBackend(cv::dnn::DNN_BACKEND_OPENCV);
+  net.setPreferableTarget(cv::dnn::DNN_TARGET_CPU);
+  cv::setNumThreads(threads);
+  return net;
+}
+
+class YoloDetector final : public Detector {
+ public:
+  explicit YoloDetector(const DetectorConfig& c) : c_(c) {
+    const bool darknet = c.layout == vision::YoloLayout::darknet;
+    what_ = darknet ? c.darknet_cfg + " + " + c.model : c.model;
+    net_ = load(what_, [&] {
+      return darknet ? cv::dnn::readNetFromDarknet(c.darknet_cfg, c.model) : cv::dnn::readNetFromONNX(c.model);
+    }, c.threads);
+    outputs_ = net_.getUnconnectedOutLayersNames();
+    params_ = {c.layout, static_cast<int>(c.class_names.size()), static_cast<float>(c.confidence)};
+    // Warm-up on a blank frame: checks that every output has the configured layout and class count.
+    DetectorTiming t;
+    try {
+      detect(cv::Mat(c.input_height, c.input_width, CV_8UC3, cv::Scalar::all(0)), t);
+    } catch (const std::exception& e) {
+      throw std::runtime_error(what_ + ": " + e.what());
+    }
+  }
+
+  std::vector<vision::Detection> detect(const cv::Mat& bgr, DetectorTiming& timing) override {
+    check_image(bgr);
+    const auto t0 = Clock::now();
+    const auto mapping = c_.letterbox ? vision::letterbox(bgr.cols, bgr.rows, c_.input_width, c_.input_height)
+                                      : vision::stretch(bgr.cols, bgr.rows, c_.input_width, c_.input_height);
+    net_.setInput(cv::dnn::blobFromImage(fit(bgr, mapping), 1.0 / 255.0, {}, {}, /*swapRB=*/true, false));
+    std::vector<cv::Mat> outs;
+    try {
+      net_.forward(outs, outputs_);
+    } catch (const cv::Exception& e) {
+      throw std::runtime_error("inference failed: " + e.msg);
+    }
+    timing.inference_ns = since(t0);
+    const auto t1 = Clock::now();
+    std::vector<vision::Detection> candidates;
+    for (const cv::Mat& out : outs) {
+      const auto view = view_of(out);
+      vision::check_yolo_shape(view, params_);
+      const auto d = vision::decode_yolo(view, params_, mapping);
+      candidates.insert(candidates.end(), d.begin(), d.end());
+    }
+    auto kept = vision::non_max_suppression(std::move(candidates), {c_.nms_iou, true, 100});
+    timing.post_ns = since(t1);
+    return kept;
+  }
+
+  const std::vector<std::string>& class_names() const override { return c_.class_names; }
+  std::string describe() const override {
+    return "yolo (" + std::string(vision::to_string(c_.layout)) + ", " + std::to_string(c_.input_width) + "x" +
+           std::to_string(c_.input_height) + (c_.letterbox ? " letterbox" : " stretch") + ") " + what_;
+  }
+
+ private:
+  DetectorConfig c_;
+  std::string what_;
+  cv::dnn::Net net_;
+  std::vector<std::string> outputs_;
+  vision::YoloDecodeParams params_;
+};
+
+class CenterNetDetector final : public Detector {
+ public:
+  // Output names given by tools/centernet/fetch-and-convert (the model's own head names).
+  static constexpr const char* heatmap_output = "tower_0/keypoints";
+  static constexpr const char* distances_output = "tower_0/wh";
+
+  explicit CenterNetDetector(const DetectorConfig& c) : c_(c) {
+    net_ = load(c.model, [&] { return cv::dnn::readNetFromTensorflow(c.model); }, c.threads);
+    for (const char* name : {heatmap_output, distances_output}) {
+      if (net_.getLayerId(name) < 0) {
+        throw std::runtime_error(c.model + ": no layer '" + name +
+                                 "': not a graph made by tools/centernet/fetch-and-convert");
+      }
+    }
+    params_ = {static_cast<int>(c.class_names.size()), 4, static_cast<float>(c.confidence), 100};
+    DetectorTiming t;
+    try {
+      detect(cv::Mat(512, 512, CV_8UC3, cv::Scalar::all(0)), t);
+    } catch (const std::exception& e) {
+      throw std::runtime_error(c.model + ": " + e.what());
+    }
+  }
+
+  std::vector<vision::Detection> detect(const cv::Mat& bgr, DetectorTiming& timing) override {
+    check_image(bgr);
+    const auto t0 = Clock::now();
+    const auto mapping = vision::stretch(bgr.cols, bgr.rows, c_.input_width, c_.input_height);
+    // The model takes RGB in 0..255, stretched to 512 x 512 (as @vladmandic/human feeds it).
+    net_.setInput(cv::dnn::blobFromImage(bgr, 1.0, {c_.input_width, c_.input_height}, {}, /*swapRB=*/true, false));
+    std::vector<cv::Mat> outs;
+    try {
+      net_.forward(outs, std::vector<cv::String>{heatmap_output, distances_output});
+    } catch (const cv::Exception& e) {
+      throw std::runtime_error("inference failed: " + e.msg);
+    }
+    timing.inference_ns = since(t0);
+    const auto t1 = Clock::now();
+    auto candidates = vision::decode_centernet(view_of(outs[0]), view_of(outs[1]), params_, mapping);
+    auto kept = vision::non_max_suppression(std::move(candidates), {c_.nms_iou, true, 100});
+    timing.post_ns = since(t1);
+    return kept;
+  }
+
+  const std::vector<std::string>& class_names() const override { return c_.class_names; }
+  std::string describe() const override { return "centernet (MobileNetV3, 512x512) " + c_.model; }
+
+ private:
+  DetectorConfig c_;
+  cv::dnn::Net net_;
+  vision::CenterNetParams params_;
+};
+
+}  // namespace
+
+std::unique_ptr<Detector> make_yolo_detector(const DetectorConfig& c) { return std::make_unique<YoloDetector>(c); }
+std::unique_ptr<Detector> make_centernet_detector(const DetectorConfig& c) {
+  return std::make_unique<CenterNetDetector>(c);
+}
+
+}  // namespace ildvs::perception

@@ -1,0 +1,49 @@
+// Where frames come from: a V4L2 camera (through OpenCV's VideoCapture), a video file or a directory of images,
+// behind one small interface so the loop and the tests do not care which.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include <opencv2/core.hpp>
+
+#include "perception_config.hpp"
+
+namespace ildvs::perception {
+
+struct Frame {
+  cv::Mat image;                  // BGR, 8 bits per channel
+  std::int64_t stamp_ns = 0;      // CLOCK_REALTIME at capture (the DDS source timestamp)
+  std::int64_t capture_mono_ns = 0;  // CLOCK_MONOTONIC at capture
+  std::uint64_t index = 0;        // 0-based count of frames the source delivered or failed on
+  std::string origin;             // file name or device, for logs and annotation
+};
+
+enum class ReadStatus {
+  frame,  // `frame` holds a new image
+  error,  // this frame could not be read (corrupt file, camera gone): `error` says why; the source goes on
+  end,    // a finite source is exhausted
+};
+
+struct ReadResult {
+  ReadStatus status = ReadStatus::end;
+  std::string error;
+};
+
+class FrameSource {
+ public:
+  virtual ~FrameSource() = default;
+  // Blocks until the next frame (or its failure). Never throws for per-frame problems.
+  virtual ReadResult read(Frame& frame) = 0;
+  virtual std::string describe() const = 0;
+};
+
+// Throws std::runtime_error when a file source cannot be opened at all (a missing directory, a file OpenCV
+// cannot decode as video). A camera that is absent is not an error here: read() reports it and retries.
+std::unique_ptr<FrameSource> make_frame_source(const SourceConfig& config);
+
+std::int64_t realtime_ns();
+std::int64_t monotonic_ns();
+
+}  // namespace ildvs::perception

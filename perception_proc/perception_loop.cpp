@@ -1,0 +1,99 @@
+#include "perception_loop.hpp"
+
+namespace ildvs::perception {
+namespace {
+
+vision::TrackerParams tracker_params(const PerceptionConfig& c) {
+  return {{c.target.class_id}, static_cast<float>(c.target.min_confidence), c.target.max_misses, c.target.min_iou};
+}
+
+}  // namespace
+
+PerceptionLoop::PerceptionLoop(const PerceptionConfig& c, FrameSource& source, Detector& detector, FeatureSink& sink,
+                               AnnotationWriter* annotation)
+    : config_(c),
+      source_(source),
+      detector_(detector),
+      sink_(sink),
+      annotation_(annotation),
+      tracker_(tracker_params(c)),
+      features_({static_cast<std::size_t>(c.filter_window),
+                 c.source.kind == SourceConfig::Kind::camera ? c.source.width : 640,
+                 c.source.kind == SourceConfig::Kind::camera ? c.source.height : 480}),
+      width_(c.source.kind == SourceConfig::Kind::camera ? c.source.width : 0),
+      height_(c.source.kind == SourceConfig::Kind::camera ? c.source.height : 0) {}
+
+PerceptionLoop::Step PerceptionLoop::step() {
+  last_error_.clear();
+  const std::int64_t t0 = monotonic_ns();
+  const ReadResult read = source_.read(frame_);
+  if (read.status == ReadStatus::end) return Step::end;
+  const std::int64_t t1 = monotonic_ns();
+
+  std::vector<vision::Detection> detections;
+  DetectorTiming timing;
+  if (read.status == ReadStatus::error) {
+    ++counters_.read_errors;
+    last_error_ = read.error;
+  } else {
+    ++counters_.frames;
+    if (frame_.image.cols != width_ || frame_.image.rows != height_) {
+      // A new image size (first frame, or a camera that delivers another mode): the NODE features normalise by
+      // it, so the filter restarts with it.
+      width_ = frame_.image.cols;
+      height_ = frame_.image.rows;
+      features_ = vision::FeaturePipeline({static_cast<std::size_t>(config_.filter_window), width_, height_});
+      tracker_.reset();
+    }
+    try {
+      detections = detector_.detect(frame_.image, timing);
+    } catch (const std::exception& e) {
+      ++counters_.detect_errors;
+      last_error_ = frame_.origin + ": detector: " + e.what();
+      detections.clear();
+    }
+  }
+  const std::int64_t t2 = monotonic_ns();
+
+  // A frame without a measurement (read or detector error) counts as a miss, like a frame without the target.
+  const vision::TrackUpdate track = tracker_.update(detections);
+  const vision::Features f = features_.update(track);
+  FrameInfo info{++seq_, frame_.stamp_ns, frame_.capture_mono_ns, static_cast<std::uint32_t>(config_.camera_id),
+                 width_, height_};
+  last_ = make_sample(info, f, detector_.class_names());
+  last_.error = last_error_;
+  const std::int64_t t3 = monotonic_ns();
+
+  try {
+    sink_.publish(last_);
+    ++counters_.published;
+  } catch (const std::exception& e) {
+    ++counters_.publish_errors;
+    last_error_ += (last_error_.empty() ? "" : "; ") + std::string("publish: ") + e.what();
+  }
+  const std::int64_t t4 = monotonic_ns();
+  counters_.valid += last_.valid ? 1 : 0;
+  counters_.lost += last_.state == vision::TrackState::lost ? 1 : 0;
+
+  if (read.status == ReadStatus::frame) {
+    latency_.add(vision::Stage::capture, t1 - t0);
+    latency_.add(vision::Stage::inference, timing.inference_ns);
+    latency_.add(vision::Stage::post, (t2 - t1 - timing.inference_ns) + (t3 - t2));
+    latency_.add(vision::Stage::publish, t4 - t3);
+    latency_.add(vision::Stage::total, t4 - t0);
+  }
+
+  // Annotation is a debugging aid: outside the timed stages, and its failure never stops publishing.
+  if (annotation_ && read.status == ReadStatus::frame && seq_ % config_.output.annotate_every == 0) {
+    try {
+      cv::Mat shown = frame_.image.clone();
+      draw_annotation(shown, detections, detector_.class_names(), last_, config_.output.desired_corners);
+      annotation_->write(shown, seq_);
+    } catch (const std::exception& e) {
+      last_error_ += (last_error_.empty() ? "" : "; ") + std::string("annotation: ") + e.what();
+    }
+  }
+  return Step::published;
+}
+
+}  // namespace ildvs::perception
