@@ -25,6 +25,5 @@ output:
   annotate: none        # none | images | video
 publish:
   kind: dds             # dds | none
-  domain_id: 0
-  dds_config: cyclonedds.xml
+  # dds_settings: dds.yaml  # domain, Cyclone XML, QoS (default: the DDS layer's lookup, config/dds.yaml)
 stats_period_s: 5

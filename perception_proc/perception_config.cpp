@@ -154,8 +154,7 @@ OutputConfig read_output(const Node& n, const std::string& base) {
 PublishConfig read_publish(const Node& n, const std::string& base) {
   PublishConfig p;
   p.kind = n.choice_or("kind", "dds", {"dds", "none"}) == "dds" ? PublishConfig::Kind::dds : PublishConfig::Kind::none;
-  p.domain_id = integer(n, "domain_id", p.domain_id, 0, 232);
-  if (n.has("dds_config")) p.dds_config = existing(n, "dds_config", base);
+  if (n.has("dds_settings")) p.dds_settings = existing(n, "dds_settings", base);
   return p;
 }
 
@@ -259,8 +258,7 @@ std::string describe(const PerceptionConfig& c) {
   s << "\n  desired_corners: " << (c.output.desired_corners ? "set" : "none")
     << "\n  features_log: " << (c.output.features_log.empty() ? "none" : c.output.features_log)
     << "\npublish:\n  kind: " << (c.publish.kind == PublishConfig::Kind::dds ? "dds" : "none")
-    << "\n  domain_id: " << c.publish.domain_id
-    << "\n  dds_config: " << (c.publish.dds_config.empty() ? "(environment)" : c.publish.dds_config)
+    << "\n  dds_settings: " << (c.publish.dds_settings.empty() ? "(default)" : c.publish.dds_settings)
     << "\nstats_period_s: " << c.stats_period_s << "\n";
   return s.str();
 }

@@ -68,8 +68,9 @@ struct OutputConfig {
 
 struct PublishConfig {
   enum class Kind { dds, none } kind = Kind::dds;
-  int domain_id = 0;
-  std::string dds_config;  // Cyclone DDS XML (CYCLONEDDS_URI) or empty for the environment's
+  // The DDS settings every ildvs process shares (domain, Cyclone XML, QoS timings: config/dds.yaml, read by
+  // shared/dds); empty: the DDS layer's default lookup.
+  std::string dds_settings;
 };
 
 struct PerceptionConfig {

@@ -1,0 +1,50 @@
+// Test helpers: a temporary directory removed at scope exit, and the locations of the sample photos and models.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <random>
+#include <string>
+
+namespace ildvs::perception {
+
+class TempDir {
+ public:
+  TempDir() {
+    std::random_device rd;
+    path_ = std::filesystem::temp_directory_path() / ("ildvs-perception-test-" + std::to_string(rd()));
+    std::filesystem::create_directories(path_);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+// Set by CMake: third_party_models (tools/fetch-models), opencv-doc's sample data, the repo's config/.
+inline std::filesystem::path models_dir() { return ILDVS_TEST_MODELS_DIR; }
+inline std::filesystem::path sample_data_dir() { return ILDVS_TEST_SAMPLE_DATA_DIR; }
+inline std::filesystem::path repo_config_dir() { return ILDVS_TEST_CONFIG_DIR; }
+inline std::filesystem::path centernet_model() { return models_dir() / "centernet" / "centernet.pb"; }
+
+// The CenterNet tests need tools/fetch-models and opencv-doc. On a developer machine without them they skip with
+// the command to run; under CI (CI=true) a missing file is a failure, so CI cannot pass by skipping.
+#define ILDVS_REQUIRE_FILE(path)                                                                            \
+  do {                                                                                                      \
+    if (!std::filesystem::exists(path)) {                                                                   \
+      const char* ci = std::getenv("CI");                                                                   \
+      if (ci && std::string(ci) == "true") FAIL() << (path) << " is missing (run tools/fetch-models and " \
+                                                                 "tools/install-deps)";                     \
+      GTEST_SKIP() << (path) << " is missing: run tools/install-deps and tools/fetch-models";               \
+    }                                                                                                       \
+  } while (0)
+
+}  // namespace ildvs::perception
