@@ -7,3 +7,10 @@ function(ildvs_benchmark name)
 endfunction()
 
 ildvs_benchmark(bench_core SOURCES bench_core.cpp DEPS ildvs_core)
+# Not Google Benchmark: whole frames through the perception loop, reported as a table (docs/benchmarks.md).
+ildvs_executable(bench_perception SOURCES bench_perception.cpp DEPS ildvs_perception ildvs_cli)
+target_compile_definitions(bench_perception PRIVATE
+  ILDVS_TEST_MODELS_DIR="${PROJECT_SOURCE_DIR}/third_party_models"
+  ILDVS_TEST_SAMPLE_DATA_DIR="/usr/share/doc/opencv-doc/examples/data"
+  ILDVS_TEST_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+target_link_libraries(bench_perception PRIVATE GTest::gtest)

@@ -4,13 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <vector>
 
 #include <opencv2/core.hpp>
 
+#include "darknet_files.hpp"
 #include "detector.hpp"
 #include "test_files.hpp"
 
@@ -19,17 +19,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Darknet .weights: major, minor, revision (int32), images seen (int64 for version >= 0.2), then per
-// convolutional layer without batch norm: biases[filters], weights[filters * channels * size * size].
 void write_weights(const fs::path& path, const std::vector<float>& biases, int channels) {
-  std::ofstream out(path, std::ios::binary);
-  const std::int32_t header[3] = {0, 2, 0};
-  const std::int64_t seen = 0;
-  out.write(reinterpret_cast<const char*>(header), sizeof header);
-  out.write(reinterpret_cast<const char*>(&seen), sizeof seen);
-  out.write(reinterpret_cast<const char*>(biases.data()), static_cast<std::streamsize>(biases.size() * 4));
-  const std::vector<float> weights(biases.size() * channels, 0.0f);
-  out.write(reinterpret_cast<const char*>(weights.data()), static_cast<std::streamsize>(weights.size() * 4));
+  write_darknet_weights(path, {{static_cast<int>(biases.size()), channels, 1, false, biases}});
 }
 
 constexpr const char* kNetHead =

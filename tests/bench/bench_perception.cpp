@@ -1,0 +1,249 @@
+// Frames per second and per-stage latency of the perception loop at 640 x 480 for each detector backend, in
+// process: frames from memory (opencv-doc's vtest.avi resized to 640 x 480, or a synthetic scene), the real
+// PerceptionLoop, the real detectors, a sink that only counts (or the real DDS publisher with --dds).
+//
+// YOLO runs the standard yolov2-tiny / yolov3-tiny / yolov4-tiny architectures (COCO heads) with random weights
+// the bench writes itself: no trained weights can be obtained here, and the cost of a forward pass does not
+// depend on the weights' values. CenterNet runs the real converted model (tools/fetch-models).
+//
+// usage: bench_perception [--frames N (default 60)] [--backends color,yolov2-tiny,...] [--dds]
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "../perception/darknet_files.hpp"
+#include "../perception/test_files.hpp"
+#include "cli/args.hpp"
+#include "detector.hpp"
+#include "perception_loop.hpp"
+#include "publisher.hpp"
+
+namespace ildvs::perception {
+namespace {
+
+namespace fs = std::filesystem;
+
+class MemorySource final : public FrameSource {
+ public:
+  explicit MemorySource(const std::vector<cv::Mat>& frames) : frames_(frames) {}
+  ReadResult read(Frame& f) override {
+    f.image = frames_[next_++ % frames_.size()];
+    f.index = next_;
+    f.stamp_ns = realtime_ns();
+    f.capture_mono_ns = monotonic_ns();
+    return {ReadStatus::frame, {}};
+  }
+  std::string describe() const override { return "memory"; }
+
+ private:
+  const std::vector<cv::Mat>& frames_;
+  std::size_t next_ = 0;
+};
+
+class CountingSink final : public FeatureSink {
+ public:
+  void publish(const FeatureSample& s) override { valid += s.valid ? 1 : 0; }
+  std::string describe() const override { return "counter"; }
+  std::uint64_t valid = 0;
+};
+
+std::vector<cv::Mat> load_frames(int count) {
+  std::vector<cv::Mat> frames;
+  cv::VideoCapture cap((sample_data_dir() / "vtest.avi").string());
+  cv::Mat f;
+  while (cap.isOpened() && static_cast<int>(frames.size()) < count && cap.read(f)) {
+    cv::Mat r;
+    cv::resize(f, r, {640, 480});
+    frames.push_back(r);
+  }
+  if (frames.empty()) {
+    std::fprintf(stderr, "bench_perception: vtest.avi not found (opencv-doc); using a synthetic scene\n");
+    for (int k = 0; k < count; ++k) {
+      cv::Mat img(480, 640, CV_8UC3, cv::Scalar(90, 90, 90));
+      cv::rectangle(img, cv::Rect(200 + 2 * k, 150, 120, 90), cv::Scalar(0, 0, 230), cv::FILLED);
+      frames.push_back(img);
+    }
+  }
+  return frames;
+}
+
+// The Darknet tiny architectures (the paper's yolov2-tiny, and v3/v4-tiny) with 80 COCO classes.
+struct TinyYolo {
+  std::string cfg;
+  std::vector<DarknetConv> convs;
+};
+
+TinyYolo yolov2_tiny() {
+  std::ostringstream cfg;
+  cfg << "[net]\nwidth=416\nheight=416\nchannels=3\n\n";
+  std::vector<DarknetConv> convs;
+  int c = 3;
+  const int widths[] = {16, 32, 64, 128, 256, 512};
+  for (int i = 0; i < 6; ++i) {
+    cfg << "[convolutional]\nbatch_normalize=1\nfilters=" << widths[i]
+        << "\nsize=3\nstride=1\npad=1\nactivation=leaky\n\n[maxpool]\nsize=2\nstride=" << (i < 5 ? 2 : 1) << "\n\n";
+    convs.push_back({widths[i], c, 3, true, {}});
+    c = widths[i];
+  }
+  for (int f : {1024, 512}) {
+    cfg << "[convolutional]\nbatch_normalize=1\nfilters=" << f << "\nsize=3\nstride=1\npad=1\nactivation=leaky\n\n";
+    convs.push_back({f, c, 3, true, {}});
+    c = f;
+  }
+  cfg << "[convolutional]\nsize=1\nstride=1\npad=1\nfilters=425\nactivation=linear\n\n"
+      << "[region]\nanchors=0.57273,0.677385,1.87446,2.06253,3.33843,5.47434,7.88282,3.52778,9.77052,9.16828\n"
+      << "bias_match=1\nclasses=80\ncoords=4\nnum=5\nsoftmax=1\nthresh=0.6\n";
+  convs.push_back({425, c, 1, false, {}});
+  return {cfg.str(), convs};
+}
+
+// yolov3-tiny: two YOLO heads (13 x 13 and 26 x 26), an upsample and a route.
+TinyYolo yolov3_tiny() {
+  std::ostringstream cfg;
+  cfg << "[net]\nwidth=416\nheight=416\nchannels=3\n\n";
+  std::vector<DarknetConv> convs;
+  const auto conv = [&](int filters, int channels, int size, bool bn, const char* act) {
+    cfg << "[convolutional]\n" << (bn ? "batch_normalize=1\n" : "") << "filters=" << filters << "\nsize=" << size
+        << "\nstride=1\npad=1\nactivation=" << act << "\n\n";
+    convs.push_back({filters, channels, size, bn, {}});
+  };
+  int c = 3;
+  const int widths[] = {16, 32, 64, 128, 256, 512};
+  for (int i = 0; i < 6; ++i) {
+    conv(widths[i], c, 3, true, "leaky");  // layers 0, 2, 4, 6, 8 (route source), 10
+    cfg << "[maxpool]\nsize=2\nstride=" << (i < 5 ? 2 : 1) << "\n\n";
+    c = widths[i];
+  }
+  conv(1024, 512, 3, true, "leaky");  // 12
+  conv(256, 1024, 1, true, "leaky");  // 13
+  conv(512, 256, 3, true, "leaky");   // 14
+  conv(255, 512, 1, false, "linear");  // 15
+  const char* anchors = "anchors=10,14,23,27,37,58,81,82,135,169,344,319\nclasses=80\nnum=6\n";
+  cfg << "[yolo]\nmask=3,4,5\n" << anchors << "\n";                        // 16
+  cfg << "[route]\nlayers=-4\n\n";                                          // 17 -> 13 (256)
+  conv(128, 256, 1, true, "leaky");                                        // 18
+  cfg << "[upsample]\nstride=2\n\n";                                        // 19
+  cfg << "[route]\nlayers=-1,8\n\n";                                        // 20: 128 + 256
+  conv(256, 384, 3, true, "leaky");                                        // 21
+  conv(255, 256, 1, false, "linear");                                      // 22
+  cfg << "[yolo]\nmask=0,1,2\n" << anchors;                                 // 23
+  return {cfg.str(), convs};
+}
+
+struct Result {
+  std::string backend;
+  double fps = 0;
+  vision::StageSummary capture, inference, post, publish, total;
+  std::uint64_t valid = 0;
+};
+
+Result measure(const std::string& name, const PerceptionConfig& config, const std::vector<cv::Mat>& frames,
+               int count, FeatureSink* publisher) {
+  auto detector = make_detector(config.detector);
+  MemorySource source(frames);
+  CountingSink counter;
+  FeatureSink& sink = publisher ? *publisher : counter;
+  PerceptionLoop loop(config, source, *detector, sink, nullptr);
+  for (int i = 0; i < 3; ++i) loop.step();  // warm-up: first inferences allocate
+  PerceptionLoop timed(config, source, *detector, sink, nullptr);
+  const std::int64_t t0 = monotonic_ns();
+  for (int i = 0; i < count; ++i) timed.step();
+  const double seconds = static_cast<double>(monotonic_ns() - t0) * 1e-9;
+  const auto& l = timed.latency();
+  return {name,
+          count / seconds,
+          l.summary(vision::Stage::capture),
+          l.summary(vision::Stage::inference),
+          l.summary(vision::Stage::post),
+          l.summary(vision::Stage::publish),
+          l.summary(vision::Stage::total),
+          timed.counters().valid};
+}
+
+}  // namespace
+}  // namespace ildvs::perception
+
+int main(int argc, char** argv) {
+  using namespace ildvs::perception;
+  int frames = 60;
+  std::string backends = "color,yolov2-tiny,yolov3-tiny,centernet";
+  bool dds = false;
+  ildvs::cli::ArgParser args("bench_perception", "FPS and per-stage latency of each detector backend at 640x480.");
+  args.option("--frames", frames, "timed frames per backend")
+      .option("--backends", backends, "comma-separated: color, yolov2-tiny, yolov3-tiny, centernet")
+      .flag("--dds", dds, "publish through the real DDS publisher instead of a counting sink");
+  if (auto code = args.parse(argc, argv)) return *code;
+  if (frames < 1) {
+    std::fprintf(stderr, "bench_perception: --frames must be >= 1\n");
+    return 2;
+  }
+
+  const auto images = load_frames(std::min(frames, 60));
+  TempDir dir;
+  std::vector<Result> results;
+  std::unique_ptr<FeatureSink> publisher;
+  if (dds) publisher = make_publisher(PublishConfig{});
+
+  std::stringstream list(backends);
+  for (std::string b; std::getline(list, b, ',');) {
+    PerceptionConfig c;
+    c.source.kind = SourceConfig::Kind::video;
+    c.filter_window = 50;
+    c.stats_period_s = 0;
+    c.detector.threads = 2;
+    c.detector.confidence = 0.3;
+    c.target.min_confidence = 0.4;
+    if (b == "color") {
+      c.detector.kind = DetectorConfig::Kind::color;
+      c.detector.class_names = {"marker"};
+      c.target.class_id = 0;
+    } else if (b == "yolov2-tiny" || b == "yolov3-tiny") {
+      const TinyYolo net = b == "yolov2-tiny" ? yolov2_tiny() : yolov3_tiny();
+      std::ofstream(dir.path() / (b + ".cfg")) << net.cfg;
+      write_darknet_weights(dir.path() / (b + ".weights"), net.convs, 0.01f);
+      c.detector.kind = DetectorConfig::Kind::yolo;
+      c.detector.layout = ildvs::vision::YoloLayout::darknet;
+      c.detector.darknet_cfg = (dir.path() / (b + ".cfg")).string();
+      c.detector.model = (dir.path() / (b + ".weights")).string();
+      c.detector.class_names = read_class_names((repo_config_dir() / "coco.names").string());
+      c.detector.input_width = c.detector.input_height = 416;
+      c.detector.confidence = 0.6;  // random weights: keep the candidate count (and NMS cost) realistic
+      c.target.min_confidence = 0.6;
+      c.target.class_id = 41;
+    } else if (b == "centernet") {
+      if (!fs::exists(centernet_model())) {
+        std::fprintf(stderr, "bench_perception: %s missing (tools/fetch-models): skipping centernet\n",
+                     centernet_model().c_str());
+        continue;
+      }
+      c.detector.kind = DetectorConfig::Kind::centernet;
+      c.detector.model = centernet_model().string();
+      c.detector.class_names = read_class_names((repo_config_dir() / "coco.names").string());
+      c.detector.input_width = c.detector.input_height = 512;
+      c.target.class_id = 0;  // vtest.avi shows pedestrians
+    } else {
+      std::fprintf(stderr, "bench_perception: unknown backend '%s'\n", b.c_str());
+      return 2;
+    }
+    std::fprintf(stderr, "bench_perception: %s, %d frames...\n", b.c_str(), frames);
+    results.push_back(measure(b, c, images, frames, publisher.get()));
+  }
+
+  std::printf("| backend | fps | capture | inference | post | publish | total (p99) | x 30 fps budget | valid |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|\n");
+  for (const Result& r : results) {
+    std::printf("| %s | %.1f | %.2f | %.1f | %.2f | %.3f | %.1f (%.1f) | %.2f | %llu/%d |\n", r.backend.c_str(), r.fps,
+                r.capture.median_ms, r.inference.median_ms, r.post.median_ms, r.publish.median_ms, r.total.median_ms,
+                r.total.p99_ms, r.total.median_ms / (1000.0 / 30.0), static_cast<unsigned long long>(r.valid),
+                frames);
+  }
+  std::printf("(stage latencies: median ms over the timed frames; 'x 30 fps budget' = median total / 33.3 ms)\n");
+  return 0;
+}
