@@ -3,3 +3,8 @@ ildvs_test(test_core
   SOURCES test_vs_law.cpp test_interaction.cpp test_so3.cpp test_frames.cpp test_box_features.cpp test_schemes.cpp
   DEPS ildvs_core LABELS unit)
 ildvs_test(test_sim SOURCES test_closed_loop.cpp DEPS ildvs_sim LABELS unit)
+ildvs_test(test_command SOURCES test_command.cpp DEPS ildvs_command LABELS unit)
+# In-process DDS on loopback (each test on a domain of its own): the RAII layer, topics, QoS.
+ildvs_test(test_dds_layer SOURCES test_dds_layer.cpp DEPS ildvs_dds LABELS "unit;dds")
+target_include_directories(test_dds_layer PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(test_dds_layer PRIVATE ILDVS_TEST_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")

@@ -1,0 +1,15 @@
+# DDS: the wire types (IDL compiled by idlc at build time), the topic table with QoS, a thin RAII layer over the
+# Cyclone C API, settings (config/dds.yaml) and JSON encoding of samples for the tools.
+find_package(CycloneDDS REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+# idlc emits C (DESIGN §4.1): ildvs_msgs.h/.c in this build folder.
+idlc_generate(TARGET ildvs_msgs_idl FILES ${CMAKE_CURRENT_SOURCE_DIR}/idl/ildvs_msgs.idl)
+
+ildvs_library(ildvs_dds
+  SOURCES error.cpp qos.cpp layout.cpp topics.cpp settings.cpp entity.cpp
+  DEPS CycloneDDS::ddsc ildvs_config ildvs_command)
+# The generated C is compiled once, here, with its own (C) flags; consumers get its header through ildvs_dds.
+target_link_libraries(ildvs_dds PRIVATE ildvs_msgs_idl)
+target_include_directories(ildvs_dds PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
+target_compile_definitions(ildvs_dds PRIVATE ILDVS_SOURCE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")

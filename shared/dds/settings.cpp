@@ -1,0 +1,47 @@
+#include "dds/settings.hpp"
+
+#include <cstdlib>
+#include <filesystem>
+
+namespace ildvs::dds {
+namespace {
+
+std::int64_t ms_to_ns(double ms) {
+  return static_cast<std::int64_t>(ms * 1e6);
+}
+
+}  // namespace
+
+Settings read_settings(const config::Node& root) {
+  Settings s;
+  s.domain_id = root.get<int>("domain_id");
+  // Cyclone maps domain d to UDP ports 7400 + 250 d (+ offsets): above 232 they leave the 16-bit range.
+  if (s.domain_id < 0 || s.domain_id > 232) root.fail("domain_id", "must be in [0, 232]");
+  const auto xml = root.get<std::string>("cyclone_config");
+  std::filesystem::path p(xml);
+  if (p.is_relative()) p = std::filesystem::path(root.file()).parent_path() / p;
+  if (!std::filesystem::is_regular_file(p)) root.fail("cyclone_config", "no such file '" + p.string() + "'");
+  s.cyclone_config = std::filesystem::absolute(p).lexically_normal().string();
+  if (auto qos = root.optional_child("qos")) {
+    s.qos.features_deadline_ns = ms_to_ns(qos->number_or("features_deadline_ms", 100, 1, 60'000));
+    s.qos.features_lease_ns = ms_to_ns(qos->number_or("features_lease_ms", 500, 1, 60'000));
+    s.qos.status_deadline_ns = ms_to_ns(qos->number_or("status_deadline_ms", 100, 1, 60'000));
+  }
+  root.reject_unknown_keys();
+  return s;
+}
+
+Settings load_settings(const std::string& yaml_path) {
+  return read_settings(config::Node::load_file(yaml_path));
+}
+
+std::string default_settings_path() {
+  if (const char* env = std::getenv("ILDVS_DDS_CONFIG"); env && *env) return env;
+#ifdef ILDVS_SOURCE_CONFIG_DIR
+  const std::filesystem::path in_tree = std::filesystem::path(ILDVS_SOURCE_CONFIG_DIR) / "dds.yaml";
+  if (std::filesystem::is_regular_file(in_tree)) return in_tree.string();
+#endif
+  return "/etc/ildvs/dds.yaml";
+}
+
+}  // namespace ildvs::dds

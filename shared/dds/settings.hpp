@@ -1,0 +1,32 @@
+// Where and how ildvs talks DDS: the domain id, the Cyclone DDS XML (loopback-only by default) and the QoS
+// timings, read from one YAML file (config/dds.yaml) that every process and tool uses, so they cannot
+// disagree.
+#pragma once
+
+#include <string>
+
+#include "config/yaml_config.hpp"
+#include "dds/qos.hpp"
+
+namespace ildvs::dds {
+
+struct Settings {
+  int domain_id = 0;
+  std::string cyclone_config;  // absolute path of the Cyclone DDS XML; empty: Cyclone's own defaults
+  QosTimings qos;
+};
+
+// The schema of config/dds.yaml:
+//   domain_id: 0                              # 0..232
+//   cyclone_config: cyclonedds-loopback.xml   # relative to the YAML file
+//   qos: {features_deadline_ms: 100, features_lease_ms: 500, status_deadline_ms: 100}
+// Unknown keys, a domain out of range, a missing XML file or non-positive timings are ConfigErrors naming the
+// key.
+Settings read_settings(const config::Node& root);
+Settings load_settings(const std::string& yaml_path);
+
+// The settings file a tool uses when none is given: $ILDVS_DDS_CONFIG, else the config/dds.yaml of this
+// checkout (compiled in), else an installed /etc/ildvs/dds.yaml.
+std::string default_settings_path();
+
+}  // namespace ildvs::dds
