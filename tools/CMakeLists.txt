@@ -1,4 +1,7 @@
-# The `ildvs` operator tool: one executable, one subcommand per file under ildvs/.
+# The `ildvs` operator tool: one executable, one subcommand per file under ildvs/ (`topic` is a family of
+# topic_<verb>.cpp files behind cmd_topic.cpp).
 ildvs_executable(ildvs
   SOURCES ildvs/main.cpp ildvs/subcommands.cpp ildvs/cmd_sim.cpp
-  DEPS ildvs_sim ildvs_cli ildvs_plot)
+          ildvs/cmd_topic.cpp ildvs/topic_common.cpp ildvs/topic_list.cpp ildvs/topic_echo.cpp ildvs/topic_hz.cpp
+          ildvs/topic_record.cpp ildvs/topic_pub.cpp
+  DEPS ildvs_sim ildvs_cli ildvs_plot ildvs_dds ildvs_command)

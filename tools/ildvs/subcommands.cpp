@@ -7,6 +7,7 @@ namespace ildvs::tools {
 std::span<const Subcommand> subcommands() {
   static constexpr std::array table{
       Subcommand{"sim", "closed-loop visual-servoing simulation (the built-in demo)", sim_main},
+      Subcommand{"topic", "inspect the DDS topics: list, echo, hz, record, replay, pub", topic_main},
   };
   return table;
 }

@@ -18,5 +18,6 @@ struct Subcommand {
 std::span<const Subcommand> subcommands();
 
 int sim_main(int argc, char** argv);
+int topic_main(int argc, char** argv);
 
 }  // namespace ildvs::tools

@@ -1,0 +1,124 @@
+#include "dds/record_file.hpp"
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "dds/sample_json.hpp"
+
+namespace ildvs::dds {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+constexpr int kVersion = 1;
+
+[[noreturn]] void fail(const std::string& source, std::size_t line, const std::string& problem) {
+  throw RecordError(source + ":" + std::to_string(line) + ": " + problem);
+}
+
+std::int64_t integer(const Json& j, const char* key, const std::string& source, std::size_t line) {
+  const auto it = j.find(key);
+  if (it == j.end()) fail(source, line, std::string(key) + ": missing");
+  if (!it->is_number_integer()) fail(source, line, std::string(key) + ": expects an integer");
+  if (it->is_number_unsigned() && it->get<std::uint64_t>() > static_cast<std::uint64_t>(INT64_MAX)) {
+    fail(source, line, std::string(key) + ": out of range");
+  }
+  return it->get<std::int64_t>();
+}
+
+}  // namespace
+
+std::string record_header_line(const std::vector<const TopicSpec*>& topics,
+                               std::int64_t started_realtime_ns) {
+  Json h;
+  h["format"] = "ildvs-record";
+  h["version"] = kVersion;
+  Json names = Json::array();
+  for (const auto* t : topics)
+    names.push_back(std::string(t->dds_name));
+  h["topics"] = names;
+  h["started_realtime_ns"] = started_realtime_ns;
+  return h.dump();
+}
+
+std::string record_entry_line(std::int64_t t_ns, const TopicSpec& topic, std::int64_t source_stamp_ns,
+                              const void* sample) {
+  Json e;
+  e["t_ns"] = t_ns;
+  e["topic"] = std::string(topic.dds_name);
+  e["source_stamp_ns"] = source_stamp_ns;
+  e["sample"] = sample_to_json(*topic.layout, sample);
+  return e.dump(-1, ' ', false, Json::error_handler_t::replace);
+}
+
+Recording parse_recording(const std::string& text, const std::string& source) {
+  Recording rec;
+  std::istringstream in(text);
+  std::string line;
+  std::size_t number = 0;
+  bool have_header = false;
+  std::int64_t last_t = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.empty()) continue;
+    Json j;
+    try {
+      j = Json::parse(line);
+    } catch (const nlohmann::json::parse_error& e) {
+      fail(source, number, std::string("not JSON: ") + e.what());
+    }
+    if (!j.is_object()) fail(source, number, "expects a JSON object");
+    if (!have_header) {
+      if (j.value("format", "") != "ildvs-record")
+        fail(source, number, "not an ildvs recording (no header line)");
+      if (integer(j, "version", source, number) != kVersion) {
+        fail(source, number,
+             "version " + j["version"].dump() + " is not supported (expected " + std::to_string(kVersion) +
+                 ")");
+      }
+      if (!j.contains("topics") || !j["topics"].is_array()) fail(source, number, "topics: expects an array");
+      for (const auto& t : j["topics"]) {
+        const TopicSpec* spec = t.is_string() ? find_topic(t.get<std::string>()) : nullptr;
+        if (!spec) fail(source, number, "topics: unknown topic " + t.dump());
+        rec.topics.push_back(spec);
+      }
+      rec.started_realtime_ns = integer(j, "started_realtime_ns", source, number);
+      have_header = true;
+      continue;
+    }
+    RecordEntry e;
+    e.t_ns = integer(j, "t_ns", source, number);
+    if (e.t_ns < last_t) {
+      fail(source, number,
+           "t_ns " + std::to_string(e.t_ns) + " goes back in time (previous " + std::to_string(last_t) + ")");
+    }
+    last_t = e.t_ns;
+    const auto topic = j.find("topic");
+    if (topic == j.end() || !topic->is_string()) fail(source, number, "topic: expects a topic name");
+    e.topic = find_topic(topic->get<std::string>());
+    if (!e.topic) fail(source, number, "topic: unknown topic '" + topic->get<std::string>() + "'");
+    e.source_stamp_ns = integer(j, "source_stamp_ns", source, number);
+    const auto sample = j.find("sample");
+    if (sample == j.end()) fail(source, number, "sample: missing");
+    e.sample.resize(e.topic->layout->size);
+    try {
+      sample_from_json(*e.topic->layout, *sample, e.sample.data(), "sample");
+    } catch (const SampleError& err) {
+      fail(source, number, err.what());
+    }
+    rec.entries.push_back(std::move(e));
+  }
+  if (!have_header) fail(source, number, "empty file: not an ildvs recording");
+  return rec;
+}
+
+Recording read_recording(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw RecordError(path + ": cannot open file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return parse_recording(text.str(), path);
+}
+
+}  // namespace ildvs::dds

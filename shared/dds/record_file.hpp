@@ -1,0 +1,45 @@
+// The recording format of `ildvs topic record` / `replay`: JSON Lines, one header line and then one line per
+// sample in arrival order, so a recording can be read, grepped, diffed and attached to a bug report:
+//   {"format":"ildvs-record","version":1,"topics":["rt/ildvs/features"],"started_realtime_ns":...}
+//   {"t_ns":0,"topic":"rt/ildvs/features","source_stamp_ns":...,"sample":{...}}
+// t_ns is the arrival time (CLOCK_MONOTONIC) relative to the first sample: replay reproduces these intervals.
+#pragma once
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "dds/topics.hpp"
+
+namespace ildvs::dds {
+
+// "<file>:<line>: <problem>"
+class RecordError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct RecordEntry {
+  std::int64_t t_ns = 0;
+  const TopicSpec* topic = nullptr;
+  std::int64_t source_stamp_ns = 0;
+  std::vector<unsigned char> sample;  // topic->layout->size bytes
+};
+
+struct Recording {
+  std::vector<const TopicSpec*> topics;
+  std::int64_t started_realtime_ns = 0;
+  std::vector<RecordEntry> entries;
+};
+
+std::string record_header_line(const std::vector<const TopicSpec*>& topics, std::int64_t started_realtime_ns);
+std::string record_entry_line(std::int64_t t_ns, const TopicSpec& topic, std::int64_t source_stamp_ns,
+                              const void* sample);
+
+// Reads and validates a whole recording before anything is published: header, known topics, times that never
+// go back, samples that decode. Errors name the file, the line and the field.
+Recording read_recording(const std::string& path);
+Recording parse_recording(const std::string& text, const std::string& source_name);
+
+}  // namespace ildvs::dds

@@ -1,0 +1,67 @@
+#include "topic_common.hpp"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+
+namespace ildvs::tools::topic {
+namespace {
+
+std::atomic<bool> g_stop{false};
+
+void on_signal(int) {
+  g_stop.store(true);
+}
+
+}  // namespace
+
+void add_dds_options(cli::ArgParser& args, DdsOptions& options) {
+  args.option("--dds-config", options.settings_path, "DDS settings file (domain, Cyclone XML, QoS timings)")
+      .option("--domain", options.domain, "DDS domain id, overriding the settings file (-1: keep it)");
+}
+
+dds::Settings load_settings(const DdsOptions& options) {
+  dds::Settings s = dds::load_settings(options.settings_path);
+  if (options.domain >= 0) {
+    if (options.domain > 232) throw std::invalid_argument("--domain must be in [0, 232]");
+    s.domain_id = options.domain;
+  }
+  return s;
+}
+
+const dds::TopicSpec* lookup_topic(const std::string& program, const std::string& name) {
+  const dds::TopicSpec* t = dds::find_topic(name);
+  if (!t) {
+    std::fprintf(stderr, "%s: unknown topic '%s' (expected %s, or their rt/ildvs/... names)\n",
+                 program.c_str(), name.c_str(), dds::topic_names().c_str());
+  }
+  return t;
+}
+
+void install_stop_handlers() {
+  struct sigaction sa {};
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
+
+bool stop_requested() {
+  return g_stop.load();
+}
+
+void print_line(const std::string& line) {
+  std::fwrite(line.data(), 1, line.size(), stdout);
+  std::fputc('\n', stdout);
+  std::fflush(stdout);
+}
+
+std::string participant_name(const std::string& verb) {
+  char host[256] = "?";
+  gethostname(host, sizeof host - 1);
+  return std::string("ildvs topic ") + verb + " (" + host + ", pid " + std::to_string(getpid()) + ")";
+}
+
+}  // namespace ildvs::tools::topic

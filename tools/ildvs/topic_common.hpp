@@ -1,0 +1,43 @@
+// What every `ildvs topic` subcommand shares: the DDS options (--dds-config, --domain), topic-name lookup
+// with a helpful error, and SIGINT/SIGTERM handling for the long-running ones (echo, hz, record, replay).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "cli/args.hpp"
+#include "dds/settings.hpp"
+#include "dds/topics.hpp"
+
+namespace ildvs::tools::topic {
+
+struct DdsOptions {
+  std::string settings_path = dds::default_settings_path();
+  int domain = -1;  // -1: the settings file's domain_id
+};
+
+void add_dds_options(cli::ArgParser& args, DdsOptions& options);
+// Loads the settings file and applies --domain. Throws config::ConfigError (exit 2 in the callers).
+dds::Settings load_settings(const DdsOptions& options);
+
+// nullptr after printing "<program>: unknown topic 'x' (expected features, command, status)" to stderr.
+const dds::TopicSpec* lookup_topic(const std::string& program, const std::string& name);
+
+// Installs SIGINT/SIGTERM handlers that only set a flag; the loops poll stop_requested().
+void install_stop_handlers();
+bool stop_requested();
+
+// stdout is a pipe for tests and tools like jq: write whole lines and flush them.
+void print_line(const std::string& line);
+
+// "<user>@<host> ildvs topic <verb>": the participant name shown by `ildvs topic list`.
+std::string participant_name(const std::string& verb);
+
+int list_main(int argc, char** argv);
+int echo_main(int argc, char** argv);
+int hz_main(int argc, char** argv);
+int record_main(int argc, char** argv);
+int replay_main(int argc, char** argv);
+int pub_main(int argc, char** argv);
+
+}  // namespace ildvs::tools::topic

@@ -1,0 +1,173 @@
+// `ildvs topic record TOPIC... -o FILE` and `ildvs topic replay FILE`: recordings for demonstrations and bug
+// reports, in the JSON Lines format of dds/record_file.hpp. Times come from the DDS source timestamps (the
+// writers' clocks, free of the recorder's wake-up latency); replay writes each sample at its recorded offset
+// on an absolute CLOCK_MONOTONIC schedule, so errors do not accumulate.
+#include <time.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <vector>
+
+#include "cli/progress.hpp"
+#include "dds/entity.hpp"
+#include "dds/record_file.hpp"
+#include "topic_common.hpp"
+
+namespace ildvs::tools::topic {
+
+int record_main(int argc, char** argv) {
+  cli::ArgParser args("ildvs topic record",
+                      "Record topics to a JSON Lines file until Ctrl-C, --duration or --count.");
+  std::vector<std::string> topic_names;
+  std::string out_path;
+  double duration = 0.0;
+  std::uint64_t count = 0;
+  DdsOptions dds_options;
+  args.rest("TOPIC", topic_names, "topics to record: features, command, status (or 'all')", 1)
+      .option("-o", out_path, "output file (required)")
+      .option("--duration", duration, "stop after this many seconds (0: until Ctrl-C)")
+      .option("--count", count, "stop after this many samples in total (0: no limit)");
+  add_dds_options(args, dds_options);
+  if (auto rc = args.parse(argc, argv)) return *rc;
+  if (out_path.empty()) throw std::invalid_argument("-o FILE is required");
+  if (duration < 0) throw std::invalid_argument("--duration must be >= 0");
+  std::vector<const dds::TopicSpec*> topics;
+  for (const auto& name : topic_names) {
+    if (name == "all") {
+      for (const auto& t : dds::all_topics())
+        topics.push_back(&t);
+      continue;
+    }
+    const dds::TopicSpec* t = lookup_topic("ildvs topic record", name);
+    if (!t) return 2;
+    if (std::find(topics.begin(), topics.end(), t) == topics.end()) topics.push_back(t);
+  }
+
+  std::ofstream out(out_path, std::ios::trunc);
+  if (!out) throw std::invalid_argument("cannot write '" + out_path + "'");
+  install_stop_handlers();
+  dds::Participant participant(load_settings(dds_options), participant_name("record"));
+  dds::WaitSet ws(participant);
+  std::vector<std::unique_ptr<dds::RawReader>> readers;
+  for (const auto* t : topics) {
+    readers.push_back(std::make_unique<dds::RawReader>(
+        participant, *t, dds::with_history_depth(dds::topic_qos(t->id, participant.qos_timings()), 4096)));
+    ws.attach(readers.back()->data_condition(), static_cast<dds_attach_t>(readers.size()));
+  }
+  out << dds::record_header_line(topics, dds::realtime_ns()) << '\n' << std::flush;
+  std::fprintf(stderr, "ildvs topic record: recording %zu topic(s) to %s\n", topics.size(), out_path.c_str());
+
+  struct Taken {
+    std::int64_t stamp;
+    const dds::TopicSpec* topic;
+    std::vector<unsigned char> sample;
+  };
+  std::vector<Taken> batch;
+  std::int64_t first_stamp = 0, last_t = 0;
+  std::uint64_t written = 0;
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(duration);
+  while (!stop_requested() && (count == 0 || written < count)) {
+    if (duration > 0 && std::chrono::steady_clock::now() >= end) break;
+    ws.wait(std::chrono::milliseconds(100));
+    batch.clear();
+    for (auto& r : readers) {
+      std::vector<unsigned char> sample(r->spec().layout->size);
+      dds::SampleInfo info;
+      while (r->take_raw(sample.data(), &info))
+        batch.push_back({info.source_stamp_ns, &r->spec(), sample});
+    }
+    // Interleave topics by the writers' timestamps.
+    std::stable_sort(batch.begin(), batch.end(),
+                     [](const Taken& a, const Taken& b) { return a.stamp < b.stamp; });
+    for (const auto& s : batch) {
+      if (count > 0 && written >= count) break;
+      if (written == 0) first_stamp = s.stamp;
+      // A sample from a slower path may carry an earlier stamp than one already written: keep time monotonic.
+      last_t = std::max(last_t, s.stamp - first_stamp);
+      out << dds::record_entry_line(last_t, *s.topic, s.stamp, s.sample.data()) << '\n';
+      ++written;
+    }
+    out.flush();
+    if (!out) throw std::runtime_error("writing '" + out_path + "' failed");
+  }
+  std::fprintf(stderr, "ildvs topic record: %llu samples over %.3f s written to %s\n",
+               static_cast<unsigned long long>(written), static_cast<double>(last_t) * 1e-9,
+               out_path.c_str());
+  return 0;
+}
+
+int replay_main(int argc, char** argv) {
+  cli::ArgParser args(
+      "ildvs topic replay",
+      "Publish a recording again, each sample at its recorded time offset (timing-faithful), with\n"
+      "the recorded content (sequence numbers included).");
+  std::string path;
+  double speed = 1.0, wait = 5.0;
+  DdsOptions dds_options;
+  args.positional("FILE", path, "a recording from `ildvs topic record`")
+      .option("--speed", speed, "time scale: 2 plays twice as fast")
+      .option("--wait", wait, "seconds to wait for a subscriber on every recorded topic before starting");
+  add_dds_options(args, dds_options);
+  if (auto rc = args.parse(argc, argv)) return *rc;
+  if (!(speed > 0) || wait < 0) throw std::invalid_argument("--speed must be > 0 and --wait >= 0");
+  dds::Recording rec;
+  try {
+    rec = dds::read_recording(path);  // everything is validated before the first sample goes out
+  } catch (const dds::RecordError& e) {
+    std::fprintf(stderr, "ildvs topic replay: %s\n", e.what());
+    return 2;
+  }
+
+  install_stop_handlers();
+  dds::Participant participant(load_settings(dds_options), participant_name("replay"));
+  std::vector<std::unique_ptr<dds::RawWriter>> writers(dds::all_topics().size());
+  for (const auto* t : rec.topics) {
+    auto& w = writers[static_cast<std::size_t>(t->id)];
+    w = std::make_unique<dds::RawWriter>(participant, *t);
+    if (!w->wait_for_readers(
+            1, std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(wait)))) {
+      std::fprintf(stderr,
+                   "ildvs topic replay: warning: nobody subscribes to %s (waited %g s); replaying anyway\n",
+                   std::string(t->dds_name).c_str(), wait);
+    }
+  }
+  for (const auto& e : rec.entries) {
+    if (!writers[static_cast<std::size_t>(e.topic->id)]) {
+      writers[static_cast<std::size_t>(e.topic->id)] =
+          std::make_unique<dds::RawWriter>(participant, *e.topic);
+    }
+  }
+
+  cli::ProgressBar progress("replay", rec.entries.size());
+  std::vector<double> lateness_us;
+  lateness_us.reserve(rec.entries.size());
+  const std::int64_t t0 = dds::monotonic_ns();
+  std::size_t done = 0;
+  for (const auto& e : rec.entries) {
+    if (stop_requested()) break;
+    const std::int64_t target = t0 + static_cast<std::int64_t>(static_cast<double>(e.t_ns) / speed);
+    const timespec ts{static_cast<time_t>(target / 1'000'000'000), static_cast<long>(target % 1'000'000'000)};
+    while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR && !stop_requested()) {
+    }
+    if (stop_requested()) break;
+    writers[static_cast<std::size_t>(e.topic->id)]->write_raw(e.sample.data());
+    lateness_us.push_back(static_cast<double>(dds::monotonic_ns() - target) * 1e-3);
+    progress.update(++done);
+  }
+  progress.finish();
+  std::sort(lateness_us.begin(), lateness_us.end());
+  if (!lateness_us.empty()) {
+    std::fprintf(stderr, "ildvs topic replay: %zu of %zu samples; write lateness p50 %.0f us, max %.0f us\n",
+                 done, rec.entries.size(), lateness_us[lateness_us.size() / 2], lateness_us.back());
+  }
+  // Give reliable readers the chance to acknowledge the last samples before the writers go away.
+  for (const auto& w : writers) {
+    if (w) dds_wait_for_acks(w->handle(), DDS_SECS(2));
+  }
+  return stop_requested() ? 130 : 0;
+}
+
+}  // namespace ildvs::tools::topic
