@@ -173,16 +173,6 @@ class ImageDirectorySource final : public FrameSource {
 
 }  // namespace
 
-std::int64_t realtime_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
-      .count();
-}
-
-std::int64_t monotonic_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
-}
-
 std::unique_ptr<FrameSource> make_frame_source(const SourceConfig& c) {
   switch (c.kind) {
     case SourceConfig::Kind::camera: return std::make_unique<CameraSource>(c);

@@ -8,6 +8,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "dds/entity.hpp"
 #include "perception_config.hpp"
 
 namespace ildvs::perception {
@@ -43,7 +44,9 @@ class FrameSource {
 // cannot decode as video). A camera that is absent is not an error here: read() reports it and retries.
 std::unique_ptr<FrameSource> make_frame_source(const SourceConfig& config);
 
-std::int64_t realtime_ns();
-std::int64_t monotonic_ns();
+// The clocks of the samples (CLOCK_REALTIME for stamp_ns, CLOCK_MONOTONIC for capture_mono_ns), shared with
+// the DDS layer so both sides of the wire read the same clocks.
+using dds::monotonic_ns;
+using dds::realtime_ns;
 
 }  // namespace ildvs::perception

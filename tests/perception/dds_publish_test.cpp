@@ -1,0 +1,134 @@
+// ildvs-perception publishing to a real DDS subscriber: the binary runs as a child process on loopback, on a
+// domain of this test's own, and this test reads rt/ildvs/features with the project's DDS layer, as the
+// controller does.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <fstream>
+#include <future>
+#include <vector>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "dds/entity.hpp"
+#include "dds_publisher.hpp"
+#include "support/dds_test_domain.hpp"
+#include "test_files.hpp"
+
+namespace ildvs::perception {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+
+TEST(FeaturesWire, CopiesEveryFieldAndRejectsALabelTooLongForTheWire) {
+  FeatureSample s;
+  s.seq = 7;
+  s.stamp_ns = 1'700'000'000'000'000'000;
+  s.capture_mono_ns = 123;
+  s.camera_id = 2;
+  s.image_width = 640;
+  s.image_height = 480;
+  s.valid = true;
+  s.class_label = "cup";
+  s.class_id = 41;
+  s.confidence = 0.75;
+  s.raw_box = {1, 2, 3, 4};
+  for (std::size_t i = 0; i < 8; ++i) {
+    s.squared_corners[i] = static_cast<double>(i);
+    s.filtered_corners[i] = 10.0 + static_cast<double>(i);
+  }
+  s.frames_in_filter = 50;
+  const msg::Features m = to_wire(s);
+  EXPECT_EQ(m.seq, 7u);
+  EXPECT_EQ(m.stamp_ns, s.stamp_ns);
+  EXPECT_EQ(m.capture_mono_ns, 123);
+  EXPECT_EQ(m.camera_id, 2u);
+  EXPECT_EQ(m.image_width, 640u);
+  EXPECT_TRUE(m.valid);
+  EXPECT_EQ(msg::text(m.class_label), "cup");
+  EXPECT_EQ(m.class_id, 41);
+  EXPECT_DOUBLE_EQ(m.confidence, 0.75);
+  EXPECT_DOUBLE_EQ(m.raw_box[3], 4.0);
+  EXPECT_DOUBLE_EQ(m.squared_corners[7], 7.0);
+  EXPECT_DOUBLE_EQ(m.filtered_corners[0], 10.0);
+  EXPECT_EQ(m.frames_in_filter, 50u);
+  s.class_label = std::string(64, 'x');
+  EXPECT_THROW(to_wire(s), std::runtime_error);
+}
+
+TEST(PerceptionOverDds, TheProcessPublishesFeaturesThatARealSubscriberReceives) {
+  TempDir dir;
+  const int domain = test::test_domain_id();
+  std::ofstream(dir.path() / "dds.yaml") << "domain_id: " << domain << "\ncyclone_config: "
+                                         << (repo_config_dir() / "cyclonedds-loopback.xml").string() << "\n";
+  fs::create_directories(dir.path() / "frames");
+  cv::Mat img(240, 320, CV_8UC3, cv::Scalar(90, 90, 90));
+  cv::rectangle(img, cv::Rect(100, 100, 60, 40), cv::Scalar(0, 0, 230), cv::FILLED);
+  cv::imwrite((dir.path() / "frames" / "a.png").string(), img);
+  std::ofstream(dir.path() / "p.yaml")
+      << "camera_id: 3\n"
+         "source: {kind: images, path: frames, loop: true, pace_fps: 30}\n"
+         "detector: {kind: color, confidence: 0.5, color: {hue_min: 170, hue_max: 10, class_name: marker}}\n"
+         "target: {class: marker}\n"
+         "filter_window: 10\n"
+         "publish: {kind: dds, dds_settings: dds.yaml}\n";
+
+  dds::Participant participant(test::test_dds_settings(domain), "test-perception-subscriber");
+  dds::Reader<msg::Features> reader(participant);
+  dds::WaitSet ws(participant);
+  ws.attach(reader.data_condition(), 1);
+
+  const std::string cmd = std::string(ILDVS_PERCEPTION_BIN) + " --config " + (dir.path() / "p.yaml").string() +
+                          " --frames 60 2>" + (dir.path() / "stderr.txt").string();
+  auto child = std::async(std::launch::async, [&] { return std::system(cmd.c_str()); });
+
+  ASSERT_TRUE(reader.wait_for_writers(1, 10s)) << "ildvs-perception never matched";
+  std::vector<msg::Features> got;
+  std::vector<dds::SampleInfo> infos;
+  const auto deadline = std::chrono::steady_clock::now() + 20s;
+  while (got.size() < 20 && std::chrono::steady_clock::now() < deadline) {
+    ws.wait(500ms);
+    msg::Features f{};
+    dds::SampleInfo info;
+    while (reader.take(f, &info)) {
+      got.push_back(f);
+      infos.push_back(info);
+    }
+  }
+  EXPECT_EQ(reader.liveliness().alive_writers, 1);
+  const int status = child.get();
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status;
+
+  ASSERT_GE(got.size(), 20u);
+  for (std::size_t i = 0; i < got.size(); ++i) {
+    const msg::Features& f = got[i];
+    if (i > 0) {
+      EXPECT_GT(f.seq, got[i - 1].seq) << "sequence numbers increase";
+    }
+    EXPECT_TRUE(f.valid) << "seq " << f.seq;
+    EXPECT_EQ(msg::text(f.class_label), "marker");
+    EXPECT_EQ(f.camera_id, 3u);
+    EXPECT_EQ(f.image_width, 320u);
+    EXPECT_EQ(f.image_height, 240u);
+    // 60 x 40 at (100, 100), squared: C1 (100, 90), C3 (160, 150).
+    EXPECT_DOUBLE_EQ(f.filtered_corners[0], 100.0);
+    EXPECT_DOUBLE_EQ(f.filtered_corners[1], 90.0);
+    EXPECT_DOUBLE_EQ(f.filtered_corners[4], 160.0);
+    EXPECT_DOUBLE_EQ(f.filtered_corners[5], 150.0);
+    EXPECT_EQ(infos[i].source_stamp_ns, f.stamp_ns) << "the DDS source timestamp is the capture time";
+  }
+  EXPECT_EQ(got.back().frames_in_filter, 10u);
+
+  // Once the process is gone, DDS itself tells the subscriber (liveliness lease, config/dds.yaml).
+  ws.attach(reader.handle(), 2);
+  const auto gone_by = std::chrono::steady_clock::now() + 5s;
+  while (reader.liveliness().alive_writers > 0 && std::chrono::steady_clock::now() < gone_by) ws.wait(200ms);
+  EXPECT_EQ(reader.liveliness().alive_writers, 0);
+}
+
+}  // namespace
+}  // namespace ildvs::perception
