@@ -6,7 +6,11 @@
 // the bench writes itself: no trained weights can be obtained here, and the cost of a forward pass does not
 // depend on the weights' values. CenterNet runs the real converted model (tools/fetch-models).
 //
-// usage: bench_perception [--frames N (default 60)] [--backends color,yolov2-tiny,...] [--dds]
+// Backends run interleaved, --repeat times; each row is the repetition with the median total latency. Ratios are
+// to yolov2-tiny (the paper's detector) measured in the same run, which the shared machine's load moves less than
+// absolute figures.
+//
+// usage: bench_perception [--frames N (default 60)] [--repeat R (default 3)] [--backends color,...] [--dds]
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -173,24 +177,26 @@ Result measure(const std::string& name, const PerceptionConfig& config, const st
 int main(int argc, char** argv) {
   using namespace ildvs::perception;
   int frames = 60;
+  int repeat = 3;
   std::string backends = "color,yolov2-tiny,yolov3-tiny,centernet";
   bool dds = false;
   ildvs::cli::ArgParser args("bench_perception", "FPS and per-stage latency of each detector backend at 640x480.");
   args.option("--frames", frames, "timed frames per backend")
+      .option("--repeat", repeat, "interleaved repetitions; the median one is reported")
       .option("--backends", backends, "comma-separated: color, yolov2-tiny, yolov3-tiny, centernet")
       .flag("--dds", dds, "publish through the real DDS publisher instead of a counting sink");
   if (auto code = args.parse(argc, argv)) return *code;
-  if (frames < 1) {
-    std::fprintf(stderr, "bench_perception: --frames must be >= 1\n");
+  if (frames < 1 || repeat < 1) {
+    std::fprintf(stderr, "bench_perception: --frames and --repeat must be >= 1\n");
     return 2;
   }
 
   const auto images = load_frames(std::min(frames, 60));
   TempDir dir;
-  std::vector<Result> results;
   std::unique_ptr<FeatureSink> publisher;
   if (dds) publisher = make_publisher(PublishConfig{});
 
+  std::vector<std::pair<std::string, PerceptionConfig>> configs;
   std::stringstream list(backends);
   for (std::string b; std::getline(list, b, ',');) {
     PerceptionConfig c;
@@ -232,18 +238,37 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "bench_perception: unknown backend '%s'\n", b.c_str());
       return 2;
     }
-    std::fprintf(stderr, "bench_perception: %s, %d frames...\n", b.c_str(), frames);
-    results.push_back(measure(b, c, images, frames, publisher.get()));
+    configs.emplace_back(b, c);
+  }
+  std::vector<std::vector<Result>> runs(configs.size());
+  for (int r = 0; r < repeat; ++r) {
+    for (std::size_t i = 0; i < configs.size(); ++i) {
+      std::fprintf(stderr, "bench_perception: %s, %d frames (run %d/%d)...\n", configs[i].first.c_str(), frames,
+                   r + 1, repeat);
+      runs[i].push_back(measure(configs[i].first, configs[i].second, images, frames, publisher.get()));
+    }
+  }
+  std::vector<Result> results;
+  for (auto& v : runs) {
+    std::sort(v.begin(), v.end(), [](const Result& a, const Result& b) { return a.total.median_ms < b.total.median_ms; });
+    results.push_back(v[v.size() / 2]);
+  }
+  double baseline = 0;
+  for (const Result& r : results) {
+    if (r.backend == "yolov2-tiny") baseline = r.total.median_ms;
   }
 
-  std::printf("| backend | fps | capture | inference | post | publish | total (p99) | x 30 fps budget | valid |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("| backend | fps | capture | inference | post | publish | total (p99) | x yolov2-tiny | x 30 fps budget "
+              "| valid |\n|---|---|---|---|---|---|---|---|---|---|\n");
   for (const Result& r : results) {
-    std::printf("| %s | %.1f | %.2f | %.1f | %.2f | %.3f | %.1f (%.1f) | %.2f | %llu/%d |\n", r.backend.c_str(), r.fps,
-                r.capture.median_ms, r.inference.median_ms, r.post.median_ms, r.publish.median_ms, r.total.median_ms,
-                r.total.p99_ms, r.total.median_ms / (1000.0 / 30.0), static_cast<unsigned long long>(r.valid),
-                frames);
+    char ratio[16] = "-";
+    if (baseline > 0) std::snprintf(ratio, sizeof ratio, "%.2f", r.total.median_ms / baseline);
+    std::printf("| %s | %.1f | %.2f | %.1f | %.2f | %.3f | %.1f (%.1f) | %s | %.2f | %llu/%d |\n", r.backend.c_str(),
+                r.fps, r.capture.median_ms, r.inference.median_ms, r.post.median_ms, r.publish.median_ms,
+                r.total.median_ms, r.total.p99_ms, ratio, r.total.median_ms / (1000.0 / 30.0),
+                static_cast<unsigned long long>(r.valid), frames);
   }
-  std::printf("(stage latencies: median ms over the timed frames; 'x 30 fps budget' = median total / 33.3 ms)\n");
+  std::printf("(stage latencies: median ms over the timed frames of the median run; 'x 30 fps budget' = median "
+              "total / 33.3 ms)\n");
   return 0;
 }
