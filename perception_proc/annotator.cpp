@@ -2,19 +2,21 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <stdexcept>
-
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
+#include <stdexcept>
 
 namespace ildvs::perception {
 namespace {
 
-cv::Point pt(double u, double v) { return {static_cast<int>(std::lround(u)), static_cast<int>(std::lround(v))}; }
+cv::Point pt(double u, double v) {
+  return {static_cast<int>(std::lround(u)), static_cast<int>(std::lround(v))};
+}
 
 void label(cv::Mat& img, const std::string& text, cv::Point at, const cv::Scalar& colour) {
-  cv::putText(img, text, at + cv::Point(1, 1), cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar::all(0), 2, cv::LINE_AA);
+  cv::putText(img, text, at + cv::Point(1, 1), cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar::all(0), 2,
+              cv::LINE_AA);
   cv::putText(img, text, at, cv::FONT_HERSHEY_SIMPLEX, 0.45, colour, 1, cv::LINE_AA);
 }
 
@@ -23,7 +25,8 @@ class ImageDirectoryWriter final : public AnnotationWriter {
   explicit ImageDirectoryWriter(std::string dir) : dir_(std::move(dir)) {
     std::error_code ec;
     std::filesystem::create_directories(dir_, ec);
-    if (ec) throw std::runtime_error(dir_ + ": cannot create the annotation directory (" + ec.message() + ")");
+    if (ec)
+      throw std::runtime_error(dir_ + ": cannot create the annotation directory (" + ec.message() + ")");
   }
   void write(const cv::Mat& img, std::uint64_t seq) override {
     char name[32];
@@ -59,8 +62,9 @@ class VideoFileWriter final : public AnnotationWriter {
 
 }  // namespace
 
-void draw_annotation(cv::Mat& img, const std::vector<vision::Detection>& dets, const std::vector<std::string>& names,
-                     const FeatureSample& s, const std::optional<std::array<double, 8>>& desired) {
+void draw_annotation(cv::Mat& img, const std::vector<vision::Detection>& dets,
+                     const std::vector<std::string>& names, const FeatureSample& s,
+                     const std::optional<std::array<double, 8>>& desired) {
   const cv::Scalar grey(180, 180, 180), yellow(0, 220, 255), green(60, 220, 60), red(40, 40, 240),
       blue(255, 140, 40), white(255, 255, 255);
   for (const auto& d : dets) {
@@ -83,7 +87,8 @@ void draw_annotation(cv::Mat& img, const std::vector<vision::Detection>& dets, c
     const cv::Point p = pt(c[2 * i], c[2 * i + 1]);
     cv::circle(img, p, 4, red, cv::FILLED, cv::LINE_AA);
     label(img, "C" + std::to_string(i + 1), p + cv::Point(5, -5), red);
-    if (desired) cv::arrowedLine(img, p, pt((*desired)[2 * i], (*desired)[2 * i + 1]), white, 1, cv::LINE_AA, 0, 0.05);
+    if (desired)
+      cv::arrowedLine(img, p, pt((*desired)[2 * i], (*desired)[2 * i + 1]), white, 1, cv::LINE_AA, 0, 0.05);
   }
   if (desired) {
     for (int i = 0; i < 4; ++i) {
@@ -104,9 +109,12 @@ void draw_annotation(cv::Mat& img, const std::vector<vision::Detection>& dets, c
 
 std::unique_ptr<AnnotationWriter> make_annotation_writer(const OutputConfig& o, double fps) {
   switch (o.annotate) {
-    case OutputConfig::Annotate::none: return nullptr;
-    case OutputConfig::Annotate::images: return std::make_unique<ImageDirectoryWriter>(o.annotate_path);
-    case OutputConfig::Annotate::video: return std::make_unique<VideoFileWriter>(o.annotate_path, fps);
+    case OutputConfig::Annotate::none:
+      return nullptr;
+    case OutputConfig::Annotate::images:
+      return std::make_unique<ImageDirectoryWriter>(o.annotate_path);
+    case OutputConfig::Annotate::video:
+      return std::make_unique<VideoFileWriter>(o.annotate_path, fps);
   }
   return nullptr;
 }

@@ -1,7 +1,6 @@
-// The classical backend: pixels inside an HSV range, cleaned by a morphological opening, grouped into external
-// contours; each large enough contour is a box. Needs no weights (markers, simulation, bring-up).
+// The classical backend: pixels inside an HSV range, cleaned by a morphological opening, grouped into
+// external contours; each large enough contour is a box. Needs no weights (markers, simulation, bring-up).
 #include <chrono>
-
 #include <opencv2/imgproc.hpp>
 
 #include "detectors.hpp"
@@ -15,17 +14,20 @@ class ColorDetector final : public Detector {
   explicit ColorDetector(const DetectorConfig& c) : c_(c) {}
 
   std::vector<vision::Detection> detect(const cv::Mat& bgr, DetectorTiming& timing) override {
-    if (bgr.empty() || bgr.type() != CV_8UC3) throw std::runtime_error("detector needs a non-empty 8-bit BGR image");
+    if (bgr.empty() || bgr.type() != CV_8UC3)
+      throw std::runtime_error("detector needs a non-empty 8-bit BGR image");
     const auto t0 = std::chrono::steady_clock::now();
     const ColorConfig& k = c_.color;
     cv::cvtColor(bgr, hsv_, cv::COLOR_BGR2HSV);
     if (k.hue_min <= k.hue_max) {
-      cv::inRange(hsv_, cv::Scalar(k.hue_min, k.sat_min, k.val_min), cv::Scalar(k.hue_max, k.sat_max, k.val_max),
-                  mask_);
+      cv::inRange(hsv_, cv::Scalar(k.hue_min, k.sat_min, k.val_min),
+                  cv::Scalar(k.hue_max, k.sat_max, k.val_max), mask_);
     } else {  // the range wraps through hue 0 (reds)
       cv::Mat upper;
-      cv::inRange(hsv_, cv::Scalar(k.hue_min, k.sat_min, k.val_min), cv::Scalar(179, k.sat_max, k.val_max), mask_);
-      cv::inRange(hsv_, cv::Scalar(0, k.sat_min, k.val_min), cv::Scalar(k.hue_max, k.sat_max, k.val_max), upper);
+      cv::inRange(hsv_, cv::Scalar(k.hue_min, k.sat_min, k.val_min), cv::Scalar(179, k.sat_max, k.val_max),
+                  mask_);
+      cv::inRange(hsv_, cv::Scalar(0, k.sat_min, k.val_min), cv::Scalar(k.hue_max, k.sat_max, k.val_max),
+                  upper);
       mask_ |= upper;
     }
     cv::morphologyEx(mask_, mask_, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, {3, 3}));
@@ -39,7 +41,8 @@ class ColorDetector final : public Detector {
       const cv::Rect r = cv::boundingRect(contour);
       // Confidence: how much of its box the blob fills (1 for a filled rectangle marker).
       const double fill = area / std::max(1.0, static_cast<double>(r.area()));
-      out.push_back({{double(r.x), double(r.y), double(r.x + r.width), double(r.y + r.height)}, 0,
+      out.push_back({{double(r.x), double(r.y), double(r.x + r.width), double(r.y + r.height)},
+                     0,
                      static_cast<float>(std::min(1.0, fill))});
     }
     out = vision::non_max_suppression(std::move(out), {0.5, true, 100});
@@ -65,6 +68,8 @@ class ColorDetector final : public Detector {
 
 }  // namespace
 
-std::unique_ptr<Detector> make_color_detector(const DetectorConfig& c) { return std::make_unique<ColorDetector>(c); }
+std::unique_ptr<Detector> make_color_detector(const DetectorConfig& c) {
+  return std::make_unique<ColorDetector>(c);
+}
 
 }  // namespace ildvs::perception

@@ -26,7 +26,8 @@ class DdsFeatureSink final : public FeatureSink {
   }
 
   std::string describe() const override {
-    return "DDS rt/ildvs/features (domain " + std::to_string(participant_.domain_id()) + ", settings " + path_ + ")";
+    return "DDS rt/ildvs/features (domain " + std::to_string(participant_.domain_id()) + ", settings " +
+           path_ + ")";
   }
 
  private:
@@ -53,7 +54,8 @@ msg::Features to_wire(const FeatureSample& s) {
   }
   m.class_id = s.class_id;
   m.confidence = s.confidence;
-  for (std::size_t i = 0; i < 4; ++i) m.raw_box[i] = s.raw_box[i];
+  for (std::size_t i = 0; i < 4; ++i)
+    m.raw_box[i] = s.raw_box[i];
   for (std::size_t i = 0; i < 8; ++i) {
     m.squared_corners[i] = s.squared_corners[i];
     m.filtered_corners[i] = s.filtered_corners[i];

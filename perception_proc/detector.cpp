@@ -8,9 +8,12 @@ namespace ildvs::perception {
 
 std::unique_ptr<Detector> make_detector(const DetectorConfig& c) {
   switch (c.kind) {
-    case DetectorConfig::Kind::yolo: return make_yolo_detector(c);
-    case DetectorConfig::Kind::centernet: return make_centernet_detector(c);
-    case DetectorConfig::Kind::color: return make_color_detector(c);
+    case DetectorConfig::Kind::yolo:
+      return make_yolo_detector(c);
+    case DetectorConfig::Kind::centernet:
+      return make_centernet_detector(c);
+    case DetectorConfig::Kind::color:
+      return make_color_detector(c);
   }
   throw std::logic_error("unknown detector kind");
 }

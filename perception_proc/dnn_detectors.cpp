@@ -1,10 +1,9 @@
 // The OpenCV DNN backends: YOLO (Darknet cfg + weights, ONNX YOLOv5/YOLOv8) and the converted CenterNet.
 #include <chrono>
 #include <functional>
-#include <stdexcept>
-
 #include <opencv2/dnn.hpp>
 #include <opencv2/imgproc.hpp>
+#include <stdexcept>
 
 #include "detector.hpp"
 #include "detectors.hpp"
@@ -22,16 +21,19 @@ std::int64_t since(Clock::time_point t) {
 }
 
 vision::TensorView view_of(const cv::Mat& m) {
-  if (m.type() != CV_32F || !m.isContinuous()) throw std::runtime_error("network output is not a dense float tensor");
+  if (m.type() != CV_32F || !m.isContinuous())
+    throw std::runtime_error("network output is not a dense float tensor");
   vision::TensorView t;
   t.data = {m.ptr<float>(), m.total()};
   t.dims = std::min(m.dims, 4);
-  for (int i = 0; i < t.dims; ++i) t.shape[static_cast<std::size_t>(i)] = m.size[i];
+  for (int i = 0; i < t.dims; ++i)
+    t.shape[static_cast<std::size_t>(i)] = m.size[i];
   return t;
 }
 
 void check_image(const cv::Mat& bgr) {
-  if (bgr.empty() || bgr.type() != CV_8UC3) throw std::runtime_error("detector needs a non-empty 8-bit BGR image");
+  if (bgr.empty() || bgr.type() != CV_8UC3)
+    throw std::runtime_error("detector needs a non-empty 8-bit BGR image");
 }
 
 // The image placed in the net input: resized by the mapping, padded with YOLO's customary grey (114).
@@ -40,7 +42,8 @@ cv::Mat fit(const cv::Mat& bgr, const vision::ImageMapping& m) {
   cv::resize(bgr, resized, {m.scaled_width(), m.scaled_height()}, 0, 0, cv::INTER_LINEAR);
   if (resized.cols == m.net_width && resized.rows == m.net_height) return resized;
   cv::Mat canvas(m.net_height, m.net_width, CV_8UC3, cv::Scalar(114, 114, 114));
-  resized.copyTo(canvas(cv::Rect(static_cast<int>(m.pad_x), static_cast<int>(m.pad_y), resized.cols, resized.rows)));
+  resized.copyTo(
+      canvas(cv::Rect(static_cast<int>(m.pad_x), static_cast<int>(m.pad_y), resized.cols, resized.rows)));
   return canvas;
 }
 
@@ -63,9 +66,13 @@ class YoloDetector final : public Detector {
   explicit YoloDetector(const DetectorConfig& c) : c_(c) {
     const bool darknet = c.layout == vision::YoloLayout::darknet;
     what_ = darknet ? c.darknet_cfg + " + " + c.model : c.model;
-    net_ = load(what_, [&] {
-      return darknet ? cv::dnn::readNetFromDarknet(c.darknet_cfg, c.model) : cv::dnn::readNetFromONNX(c.model);
-    }, c.threads);
+    net_ = load(
+        what_,
+        [&] {
+          return darknet ? cv::dnn::readNetFromDarknet(c.darknet_cfg, c.model)
+                         : cv::dnn::readNetFromONNX(c.model);
+        },
+        c.threads);
     outputs_ = net_.getUnconnectedOutLayersNames();
     params_ = {c.layout, static_cast<int>(c.class_names.size()), static_cast<float>(c.confidence)};
     // Warm-up on a blank frame: checks that every output has the configured layout and class count.
@@ -105,8 +112,8 @@ class YoloDetector final : public Detector {
 
   const std::vector<std::string>& class_names() const override { return c_.class_names; }
   std::string describe() const override {
-    return "yolo (" + std::string(vision::to_string(c_.layout)) + ", " + std::to_string(c_.input_width) + "x" +
-           std::to_string(c_.input_height) + (c_.letterbox ? " letterbox" : " stretch") + ") " + what_;
+    return "yolo (" + std::string(vision::to_string(c_.layout)) + ", " + std::to_string(c_.input_width) +
+           "x" + std::to_string(c_.input_height) + (c_.letterbox ? " letterbox" : " stretch") + ") " + what_;
   }
 
  private:
@@ -124,7 +131,8 @@ class CenterNetDetector final : public Detector {
   static constexpr const char* distances_output = "tower_0/wh";
 
   explicit CenterNetDetector(const DetectorConfig& c) : c_(c) {
-    net_ = load(c.model, [&] { return cv::dnn::readNetFromTensorflow(c.model); }, c.threads);
+    net_ = load(
+        c.model, [&] { return cv::dnn::readNetFromTensorflow(c.model); }, c.threads);
     for (const char* name : {heatmap_output, distances_output}) {
       if (net_.getLayerId(name) < 0) {
         throw std::runtime_error(c.model + ": no layer '" + name +
@@ -145,7 +153,8 @@ class CenterNetDetector final : public Detector {
     const auto t0 = Clock::now();
     const auto mapping = vision::stretch(bgr.cols, bgr.rows, c_.input_width, c_.input_height);
     // The model takes RGB in 0..255, stretched to 512 x 512 (as @vladmandic/human feeds it).
-    net_.setInput(cv::dnn::blobFromImage(bgr, 1.0, {c_.input_width, c_.input_height}, {}, /*swapRB=*/true, false));
+    net_.setInput(
+        cv::dnn::blobFromImage(bgr, 1.0, {c_.input_width, c_.input_height}, {}, /*swapRB=*/true, false));
     std::vector<cv::Mat> outs;
     try {
       net_.forward(outs, std::vector<cv::String>{heatmap_output, distances_output});
@@ -171,7 +180,9 @@ class CenterNetDetector final : public Detector {
 
 }  // namespace
 
-std::unique_ptr<Detector> make_yolo_detector(const DetectorConfig& c) { return std::make_unique<YoloDetector>(c); }
+std::unique_ptr<Detector> make_yolo_detector(const DetectorConfig& c) {
+  return std::make_unique<YoloDetector>(c);
+}
 std::unique_ptr<Detector> make_centernet_detector(const DetectorConfig& c) {
   return std::make_unique<CenterNetDetector>(c);
 }

@@ -34,11 +34,13 @@ class FanOutSink final : public FeatureSink {
  public:
   explicit FanOutSink(std::vector<std::unique_ptr<FeatureSink>> sinks) : sinks_(std::move(sinks)) {}
   void publish(const FeatureSample& s) override {
-    for (auto& sink : sinks_) sink->publish(s);
+    for (auto& sink : sinks_)
+      sink->publish(s);
   }
   std::string describe() const override {
     std::string d;
-    for (const auto& sink : sinks_) d += (d.empty() ? "" : ", ") + sink->describe();
+    for (const auto& sink : sinks_)
+      d += (d.empty() ? "" : ", ") + sink->describe();
     return d.empty() ? "nothing" : d;
   }
 
@@ -76,7 +78,8 @@ std::string json_array(const std::array<double, N>& a) {
 
 }  // namespace
 
-FeatureSample make_sample(const FrameInfo& f, const vision::Features& x, const std::vector<std::string>& names) {
+FeatureSample make_sample(const FrameInfo& f, const vision::Features& x,
+                          const std::vector<std::string>& names) {
   FeatureSample s;
   s.seq = f.seq;
   s.stamp_ns = f.stamp_ns;
@@ -88,7 +91,8 @@ FeatureSample make_sample(const FrameInfo& f, const vision::Features& x, const s
   s.valid = x.valid;
   if (!x.valid) return s;
   s.class_id = x.detection.class_id;
-  if (s.class_id >= 0 && static_cast<std::size_t>(s.class_id) < names.size()) s.class_label = names[s.class_id];
+  if (s.class_id >= 0 && static_cast<std::size_t>(s.class_id) < names.size())
+    s.class_label = names[s.class_id];
   s.confidence = x.detection.confidence;
   const Box& b = x.detection.box;
   s.raw_box = {b.u_min, b.v_min, b.u_max, b.v_max};
@@ -110,10 +114,11 @@ std::string to_json(const FeatureSample& s) {
                 static_cast<long long>(s.capture_mono_ns), s.camera_id, s.image_width, s.image_height,
                 s.valid ? "true" : "false", static_cast<int>(vision::to_string(s.state).size()),
                 vision::to_string(s.state).data(), s.class_id, s.confidence);
-  return std::string(head) + "\"class_label\":" + json_string(s.class_label) + ",\"raw_box\":" +
-         json_array(s.raw_box) + ",\"squared_corners\":" + json_array(s.squared_corners) +
+  return std::string(head) + "\"class_label\":" + json_string(s.class_label) +
+         ",\"raw_box\":" + json_array(s.raw_box) + ",\"squared_corners\":" + json_array(s.squared_corners) +
          ",\"filtered_corners\":" + json_array(s.filtered_corners) +
-         ",\"frames_in_filter\":" + std::to_string(s.frames_in_filter) + ",\"error\":" + json_string(s.error) + "}";
+         ",\"frames_in_filter\":" + std::to_string(s.frames_in_filter) +
+         ",\"error\":" + json_string(s.error) + "}";
 }
 
 std::unique_ptr<FeatureSink> make_json_lines_sink(const std::string& path) {

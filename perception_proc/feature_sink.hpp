@@ -14,22 +14,23 @@
 namespace ildvs::perception {
 
 struct FeatureSample {
-  std::uint64_t seq = 0;              // 1, 2, ... per process
-  std::int64_t stamp_ns = 0;          // CLOCK_REALTIME at capture
-  std::int64_t capture_mono_ns = 0;   // CLOCK_MONOTONIC at capture
+  std::uint64_t seq = 0;             // 1, 2, ... per process
+  std::int64_t stamp_ns = 0;         // CLOCK_REALTIME at capture
+  std::int64_t capture_mono_ns = 0;  // CLOCK_MONOTONIC at capture
   std::uint32_t camera_id = 0;
   std::uint32_t image_width = 0;
   std::uint32_t image_height = 0;
-  bool valid = false;                 // false: no measurement of the target in this frame
+  bool valid = false;  // false: no measurement of the target in this frame
   vision::TrackState state = vision::TrackState::searching;
-  std::string class_label;            // empty when not valid
+  std::string class_label;  // empty when not valid
   std::int32_t class_id = -1;
   double confidence = 0.0;
   std::array<double, 4> raw_box{};          // u_min, v_min, u_max, v_max [px]; zero when not valid
   std::array<double, 8> squared_corners{};  // C1..C4 of the squared box [px]; zero when not valid
-  std::array<double, 8> filtered_corners{}; // the moving average: the VS features s [px]; zero when not valid
+  std::array<double, 8>
+      filtered_corners{};  // the moving average: the VS features s [px]; zero when not valid
   std::uint32_t frames_in_filter = 0;
-  std::string error;                  // why the frame gave no measurement (source or detector error), if it did
+  std::string error;  // why the frame gave no measurement (source or detector error), if it did
 };
 
 struct FrameInfo {
@@ -54,8 +55,8 @@ class FeatureSink {
   virtual std::string describe() const = 0;
 };
 
-// One JSON object per line; the file is created (truncated) at construction. Throws std::runtime_error when it
-// cannot be opened.
+// One JSON object per line; the file is created (truncated) at construction. Throws std::runtime_error when
+// it cannot be opened.
 std::unique_ptr<FeatureSink> make_json_lines_sink(const std::string& path);
 // Publishes to several sinks in order.
 std::unique_ptr<FeatureSink> make_fan_out_sink(std::vector<std::unique_ptr<FeatureSink>> sinks);

@@ -3,19 +3,19 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
 #include <stdexcept>
 #include <thread>
 #include <vector>
-
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/videoio.hpp>
 
 namespace ildvs::perception {
 namespace {
 
 namespace fs = std::filesystem;
 
-// Holds back delivery to `fps` (0: no pacing) on an absolute schedule, so file sources can stand in for a camera.
+// Holds back delivery to `fps` (0: no pacing) on an absolute schedule, so file sources can stand in for a
+// camera.
 class Pacer {
  public:
   explicit Pacer(double fps) : period_ns_(fps > 0.0 ? static_cast<std::int64_t>(1e9 / fps) : 0) {}
@@ -45,7 +45,8 @@ class CameraSource final : public FrameSource {
     f.origin = c_.device;
     f.index = index_++;
     if (!cap_.isOpened()) {
-      // Retry on a fixed period rather than spinning; the loop publishes one explicit invalid sample per attempt.
+      // Retry on a fixed period rather than spinning; the loop publishes one explicit invalid sample per
+      // attempt.
       const std::int64_t now = monotonic_ns();
       const auto period = static_cast<std::int64_t>(c_.reopen_period_s * 1e9);
       if (last_attempt_ns_ != 0 && now - last_attempt_ns_ < period) {
@@ -131,7 +132,8 @@ class VideoFileSource final : public FrameSource {
 class ImageDirectorySource final : public FrameSource {
  public:
   explicit ImageDirectorySource(SourceConfig c) : c_(std::move(c)), pacer_(c_.pace_fps) {
-    static const std::vector<std::string> exts{".jpg", ".jpeg", ".png", ".bmp", ".ppm", ".pgm", ".tif", ".tiff"};
+    static const std::vector<std::string> exts{".jpg", ".jpeg", ".png", ".bmp",
+                                               ".ppm", ".pgm",  ".tif", ".tiff"};
     std::error_code ec;
     for (const auto& e : fs::directory_iterator(c_.path, ec)) {
       std::string ext = e.path().extension().string();
@@ -175,9 +177,12 @@ class ImageDirectorySource final : public FrameSource {
 
 std::unique_ptr<FrameSource> make_frame_source(const SourceConfig& c) {
   switch (c.kind) {
-    case SourceConfig::Kind::camera: return std::make_unique<CameraSource>(c);
-    case SourceConfig::Kind::video: return std::make_unique<VideoFileSource>(c);
-    case SourceConfig::Kind::images: return std::make_unique<ImageDirectorySource>(c);
+    case SourceConfig::Kind::camera:
+      return std::make_unique<CameraSource>(c);
+    case SourceConfig::Kind::video:
+      return std::make_unique<VideoFileSource>(c);
+    case SourceConfig::Kind::images:
+      return std::make_unique<ImageDirectorySource>(c);
   }
   throw std::logic_error("unknown source kind");
 }

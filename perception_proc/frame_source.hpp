@@ -1,12 +1,11 @@
-// Where frames come from: a V4L2 camera (through OpenCV's VideoCapture), a video file or a directory of images,
-// behind one small interface so the loop and the tests do not care which.
+// Where frames come from: a V4L2 camera (through OpenCV's VideoCapture), a video file or a directory of
+// images, behind one small interface so the loop and the tests do not care which.
 #pragma once
 
 #include <cstdint>
 #include <memory>
-#include <string>
-
 #include <opencv2/core.hpp>
+#include <string>
 
 #include "dds/entity.hpp"
 #include "perception_config.hpp"
@@ -14,11 +13,11 @@
 namespace ildvs::perception {
 
 struct Frame {
-  cv::Mat image;                  // BGR, 8 bits per channel
-  std::int64_t stamp_ns = 0;      // CLOCK_REALTIME at capture (the DDS source timestamp)
+  cv::Mat image;                     // BGR, 8 bits per channel
+  std::int64_t stamp_ns = 0;         // CLOCK_REALTIME at capture (the DDS source timestamp)
   std::int64_t capture_mono_ns = 0;  // CLOCK_MONOTONIC at capture
-  std::uint64_t index = 0;        // 0-based count of frames the source delivered or failed on
-  std::string origin;             // file name or device, for logs and annotation
+  std::uint64_t index = 0;           // 0-based count of frames the source delivered or failed on
+  std::string origin;                // file name or device, for logs and annotation
 };
 
 enum class ReadStatus {

@@ -1,6 +1,6 @@
-// ildvs-perception: camera frames in, robust box features out (DESIGN §1, §3.1). Thin shell: reads the config,
-// builds source, detector and sinks, and runs PerceptionLoop until the source ends, a frame limit is reached or
-// SIGINT/SIGTERM arrives.
+// ildvs-perception: camera frames in, robust box features out (DESIGN §1, §3.1). Thin shell: reads the
+// config, builds source, detector and sinks, and runs PerceptionLoop until the source ends, a frame limit is
+// reached or SIGINT/SIGTERM arrives.
 #include <atomic>
 #include <csignal>
 #include <cstdio>
@@ -18,16 +18,20 @@
 namespace {
 
 std::atomic<bool> stop_requested{false};
-extern "C" void on_signal(int) { stop_requested.store(true); }
+extern "C" void on_signal(int) {
+  stop_requested.store(true);
+}
 
 void log_stats(const ildvs::perception::PerceptionLoop& loop, double seconds) {
   const auto& c = loop.counters();
   std::fprintf(stderr,
                "ildvs-perception: %llu frames in %.1f s (%.1f fps), %llu valid, %llu lost, %llu read errors, "
                "%llu detector errors, %llu publish errors\n  latency %s\n",
-               static_cast<unsigned long long>(c.frames), seconds, seconds > 0 ? static_cast<double>(c.frames) / seconds : 0.0,
+               static_cast<unsigned long long>(c.frames), seconds,
+               seconds > 0 ? static_cast<double>(c.frames) / seconds : 0.0,
                static_cast<unsigned long long>(c.valid), static_cast<unsigned long long>(c.lost),
-               static_cast<unsigned long long>(c.read_errors), static_cast<unsigned long long>(c.detect_errors),
+               static_cast<unsigned long long>(c.read_errors),
+               static_cast<unsigned long long>(c.detect_errors),
                static_cast<unsigned long long>(c.publish_errors), loop.latency().report().c_str());
 }
 
@@ -42,7 +46,8 @@ int main(int argc, char** argv) {
   ildvs::cli::ArgParser args("ildvs-perception",
                              "Capture, detect, track and publish the target's box features over DDS.");
   args.option("--config", config_path, "perception YAML config (required)")
-      .option("--frames", max_frames, "stop after this many frames (0: run until the source ends or a signal)")
+      .option("--frames", max_frames,
+              "stop after this many frames (0: run until the source ends or a signal)")
       .flag("--check", check_only, "validate the config and load the model, then exit")
       .flag("--print-config", print_config, "print the effective configuration (defaults included) and exit")
       .epilog("Exit codes: 0 done, 1 runtime failure, 2 bad arguments, config or model.");
@@ -77,7 +82,8 @@ int main(int argc, char** argv) {
   try {
     std::vector<std::unique_ptr<FeatureSink>> sinks;
     if (auto publisher = make_publisher(config.publish)) sinks.push_back(std::move(publisher));
-    if (!config.output.features_log.empty()) sinks.push_back(make_json_lines_sink(config.output.features_log));
+    if (!config.output.features_log.empty())
+      sinks.push_back(make_json_lines_sink(config.output.features_log));
     sink = make_fan_out_sink(std::move(sinks));
     const double fps = config.source.kind == SourceConfig::Kind::camera ? config.source.fps
                        : config.source.pace_fps > 0                     ? config.source.pace_fps
@@ -95,7 +101,8 @@ int main(int argc, char** argv) {
   const std::int64_t start = monotonic_ns();
   std::int64_t last_stats = start;
   std::string last_logged_error;
-  while (!stop_requested.load() && (max_frames == 0 || loop.counters().frames + loop.counters().read_errors < max_frames)) {
+  while (!stop_requested.load() &&
+         (max_frames == 0 || loop.counters().frames + loop.counters().read_errors < max_frames)) {
     if (loop.step() == PerceptionLoop::Step::end) break;
     // Log each new kind of error once rather than once a frame (a dead camera would flood the journal).
     if (!loop.last_error().empty() && loop.last_error() != last_logged_error) {
@@ -107,7 +114,8 @@ int main(int argc, char** argv) {
                    static_cast<unsigned long long>(loop.last_sample().seq));
     }
     const std::int64_t now = monotonic_ns();
-    if (config.stats_period_s > 0 && now - last_stats > static_cast<std::int64_t>(config.stats_period_s * 1e9)) {
+    if (config.stats_period_s > 0 &&
+        now - last_stats > static_cast<std::int64_t>(config.stats_period_s * 1e9)) {
       log_stats(loop, static_cast<double>(now - start) * 1e-9);
       last_stats = now;
     }

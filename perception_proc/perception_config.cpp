@@ -19,25 +19,29 @@ std::string resolve(const std::string& base_dir, const std::string& p) {
 int integer(const Node& n, std::string_view key, int fallback, int lo, int hi) {
   const int v = n.get_or<int>(key, fallback);
   if (v < lo || v > hi) {
-    n.fail(key, std::to_string(v) + " is out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    n.fail(key,
+           std::to_string(v) + " is out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
   }
   return v;
 }
 
 // A path that must name an existing regular file (models, names) or directory.
-std::string existing(const Node& n, std::string_view key, const std::string& base_dir, bool directory = false) {
+std::string existing(const Node& n, std::string_view key, const std::string& base_dir,
+                     bool directory = false) {
   const std::string p = resolve(base_dir, n.get<std::string>(key));
   std::error_code ec;
   const bool ok = directory ? fs::is_directory(p, ec) : fs::is_regular_file(p, ec);
-  if (!ok) n.fail(key, "'" + p + "' " + (directory ? "is not a directory" : "does not exist or is not a file"));
+  if (!ok)
+    n.fail(key, "'" + p + "' " + (directory ? "is not a directory" : "does not exist or is not a file"));
   return p;
 }
 
 SourceConfig read_source(const Node& n, const std::string& base) {
   SourceConfig s;
   const std::string kind = n.choice("kind", {"camera", "video", "images"});
-  s.kind = kind == "camera" ? SourceConfig::Kind::camera
-                            : kind == "video" ? SourceConfig::Kind::video : SourceConfig::Kind::images;
+  s.kind = kind == "camera"  ? SourceConfig::Kind::camera
+           : kind == "video" ? SourceConfig::Kind::video
+                             : SourceConfig::Kind::images;
   if (s.kind == SourceConfig::Kind::camera) {
     // The device is checked when opened, not here: a camera may be plugged in after start-up.
     s.device = n.get_or<std::string>("device", s.device);
@@ -73,7 +77,8 @@ DetectorConfig read_detector(const Node& n, const std::string& base) {
   DetectorConfig d;
   const std::string kind = n.choice("kind", {"centernet", "yolo", "color"});
   d.kind = kind == "centernet" ? DetectorConfig::Kind::centernet
-                               : kind == "yolo" ? DetectorConfig::Kind::yolo : DetectorConfig::Kind::color;
+           : kind == "yolo"    ? DetectorConfig::Kind::yolo
+                               : DetectorConfig::Kind::color;
   d.confidence = n.number_or("confidence", d.confidence, 0.0, 1.0);
   if (d.kind == DetectorConfig::Kind::color) {
     d.color = n.has("color") ? read_color(n.child("color")) : ColorConfig{};
@@ -102,7 +107,8 @@ DetectorConfig read_detector(const Node& n, const std::string& base) {
     const int default_size = d.layout == vision::YoloLayout::darknet ? 416 : 640;
     d.input_width = integer(n, "input_width", default_size, 32, 4096);
     d.input_height = integer(n, "input_height", default_size, 32, 4096);
-    if (d.input_width % 32 || d.input_height % 32) n.fail("input_width", "YOLO input sizes must be multiples of 32");
+    if (d.input_width % 32 || d.input_height % 32)
+      n.fail("input_width", "YOLO input sizes must be multiples of 32");
     d.letterbox = n.choice_or("resize", d.layout == vision::YoloLayout::darknet ? "stretch" : "letterbox",
                               {"letterbox", "stretch"}) == "letterbox";
   } else {
@@ -116,7 +122,8 @@ DetectorConfig read_detector(const Node& n, const std::string& base) {
   return d;
 }
 
-TargetConfig read_target(const Node& n, const std::vector<std::string>& names, const std::string& names_file) {
+TargetConfig read_target(const Node& n, const std::vector<std::string>& names,
+                         const std::string& names_file) {
   TargetConfig t;
   t.class_name = n.get<std::string>("class");
   const auto it = std::find(names.begin(), names.end(), t.class_name);
@@ -135,8 +142,9 @@ TargetConfig read_target(const Node& n, const std::vector<std::string>& names, c
 OutputConfig read_output(const Node& n, const std::string& base) {
   OutputConfig o;
   const std::string a = n.choice_or("annotate", "none", {"none", "images", "video"});
-  o.annotate = a == "none" ? OutputConfig::Annotate::none
-                           : a == "images" ? OutputConfig::Annotate::images : OutputConfig::Annotate::video;
+  o.annotate = a == "none"     ? OutputConfig::Annotate::none
+               : a == "images" ? OutputConfig::Annotate::images
+                               : OutputConfig::Annotate::video;
   if (o.annotate != OutputConfig::Annotate::none) {
     o.annotate_path = resolve(base, n.get<std::string>("annotate_path"));
     o.annotate_every = integer(n, "annotate_every", o.annotate_every, 1, 1000000);
@@ -153,7 +161,8 @@ OutputConfig read_output(const Node& n, const std::string& base) {
 
 PublishConfig read_publish(const Node& n, const std::string& base) {
   PublishConfig p;
-  p.kind = n.choice_or("kind", "dds", {"dds", "none"}) == "dds" ? PublishConfig::Kind::dds : PublishConfig::Kind::none;
+  p.kind = n.choice_or("kind", "dds", {"dds", "none"}) == "dds" ? PublishConfig::Kind::dds
+                                                                : PublishConfig::Kind::none;
   if (n.has("dds_settings")) p.dds_settings = existing(n, "dds_settings", base);
   return p;
 }
@@ -220,18 +229,22 @@ std::string describe(const PerceptionConfig& c) {
   s << "camera_id: " << c.camera_id << "\nsource:\n";
   switch (src.kind) {
     case SourceConfig::Kind::camera:
-      s << "  kind: camera\n  device: " << src.device << "\n  width: " << src.width << "\n  height: " << src.height
-        << "\n  fps: " << src.fps << "\n  reopen_period_s: " << src.reopen_period_s << "\n";
+      s << "  kind: camera\n  device: " << src.device << "\n  width: " << src.width
+        << "\n  height: " << src.height << "\n  fps: " << src.fps
+        << "\n  reopen_period_s: " << src.reopen_period_s << "\n";
       break;
     case SourceConfig::Kind::video:
     case SourceConfig::Kind::images:
-      s << "  kind: " << (src.kind == SourceConfig::Kind::video ? "video" : "images") << "\n  path: " << src.path
-        << "\n  loop: " << (src.loop ? "true" : "false") << "\n  pace_fps: " << src.pace_fps << "\n";
+      s << "  kind: " << (src.kind == SourceConfig::Kind::video ? "video" : "images")
+        << "\n  path: " << src.path << "\n  loop: " << (src.loop ? "true" : "false")
+        << "\n  pace_fps: " << src.pace_fps << "\n";
       break;
   }
   const auto& d = c.detector;
   s << "detector:\n  kind: "
-    << (d.kind == DetectorConfig::Kind::centernet ? "centernet" : d.kind == DetectorConfig::Kind::yolo ? "yolo" : "color")
+    << (d.kind == DetectorConfig::Kind::centernet ? "centernet"
+        : d.kind == DetectorConfig::Kind::yolo    ? "yolo"
+                                                  : "color")
     << "\n  confidence: " << d.confidence << "\n";
   if (d.kind == DetectorConfig::Kind::color) {
     const auto& k = d.color;
@@ -250,7 +263,8 @@ std::string describe(const PerceptionConfig& c) {
   }
   s << "target:\n  class: " << c.target.class_name << " (id " << c.target.class_id
     << ")\n  min_confidence: " << c.target.min_confidence << "\n  max_misses: " << c.target.max_misses
-    << "\n  min_iou: " << c.target.min_iou << "\nfilter_window: " << c.filter_window << "\noutput:\n  annotate: "
+    << "\n  min_iou: " << c.target.min_iou << "\nfilter_window: " << c.filter_window
+    << "\noutput:\n  annotate: "
     << (c.output.annotate == OutputConfig::Annotate::none     ? "none"
         : c.output.annotate == OutputConfig::Annotate::images ? "images"
                                                               : "video");

@@ -20,9 +20,9 @@ struct SourceConfig {
   int width = 640;                     // camera: requested size and rate
   int height = 480;
   double fps = 30.0;
-  bool loop = false;               // video/images: start again at the end instead of stopping
-  double pace_fps = 0.0;           // video/images: deliver at most this many frames a second (0: as fast as possible)
-  double reopen_period_s = 1.0;    // camera: how often to retry a camera that failed
+  bool loop = false;      // video/images: start again at the end instead of stopping
+  double pace_fps = 0.0;  // video/images: deliver at most this many frames a second (0: as fast as possible)
+  double reopen_period_s = 1.0;  // camera: how often to retry a camera that failed
 };
 
 struct ColorConfig {
@@ -36,17 +36,17 @@ struct ColorConfig {
 
 struct DetectorConfig {
   enum class Kind { centernet, yolo, color } kind = Kind::centernet;
-  std::string model;         // centernet: frozen .pb; yolo: .weights (darknet) or .onnx
-  std::string darknet_cfg;   // yolo darknet: the .cfg
-  std::string names;         // class-names file, one per line (centernet, yolo)
+  std::string model;                     // centernet: frozen .pb; yolo: .weights (darknet) or .onnx
+  std::string darknet_cfg;               // yolo darknet: the .cfg
+  std::string names;                     // class-names file, one per line (centernet, yolo)
   std::vector<std::string> class_names;  // read from `names` (or the color class) during validation
   vision::YoloLayout layout = vision::YoloLayout::darknet;
-  int input_width = 512;     // net input; defaults per kind (centernet 512, yolo 416)
+  int input_width = 512;  // net input; defaults per kind (centernet 512, yolo 416)
   int input_height = 512;
-  bool letterbox = false;    // yolo: letterbox (v5/v8 default) or stretch (darknet default)
-  double confidence = 0.3;   // candidates scoring below are dropped before NMS
+  bool letterbox = false;   // yolo: letterbox (v5/v8 default) or stretch (darknet default)
+  double confidence = 0.3;  // candidates scoring below are dropped before NMS
   double nms_iou = 0.45;
-  int threads = 2;           // OpenCV worker threads (the machines here have 2 cores)
+  int threads = 2;  // OpenCV worker threads (the machines here have 2 cores)
   ColorConfig color;
 };
 
@@ -60,10 +60,10 @@ struct TargetConfig {
 
 struct OutputConfig {
   enum class Annotate { none, images, video } annotate = Annotate::none;
-  std::string annotate_path;  // images: a directory; video: an .avi file (MJPG)
-  int annotate_every = 1;     // write every n-th frame
+  std::string annotate_path;                             // images: a directory; video: an .avi file (MJPG)
+  int annotate_every = 1;                                // write every n-th frame
   std::optional<std::array<double, 8>> desired_corners;  // G1..G4 drawn on annotated frames
-  std::string features_log;   // optional JSON-lines log of every published sample
+  std::string features_log;                              // optional JSON-lines log of every published sample
 };
 
 struct PublishConfig {

@@ -4,13 +4,16 @@ namespace ildvs::perception {
 namespace {
 
 vision::TrackerParams tracker_params(const PerceptionConfig& c) {
-  return {{c.target.class_id}, static_cast<float>(c.target.min_confidence), c.target.max_misses, c.target.min_iou};
+  return {{c.target.class_id},
+          static_cast<float>(c.target.min_confidence),
+          c.target.max_misses,
+          c.target.min_iou};
 }
 
 }  // namespace
 
-PerceptionLoop::PerceptionLoop(const PerceptionConfig& c, FrameSource& source, Detector& detector, FeatureSink& sink,
-                               AnnotationWriter* annotation)
+PerceptionLoop::PerceptionLoop(const PerceptionConfig& c, FrameSource& source, Detector& detector,
+                               FeatureSink& sink, AnnotationWriter* annotation)
     : config_(c),
       source_(source),
       detector_(detector),
@@ -38,8 +41,8 @@ PerceptionLoop::Step PerceptionLoop::step() {
   } else {
     ++counters_.frames;
     if (frame_.image.cols != width_ || frame_.image.rows != height_) {
-      // A new image size (first frame, or a camera that delivers another mode): the NODE features normalise by
-      // it, so the filter restarts with it.
+      // A new image size (first frame, or a camera that delivers another mode): the NODE features normalise
+      // by it, so the filter restarts with it.
       width_ = frame_.image.cols;
       height_ = frame_.image.rows;
       features_ = vision::FeaturePipeline({static_cast<std::size_t>(config_.filter_window), width_, height_});
@@ -58,8 +61,9 @@ PerceptionLoop::Step PerceptionLoop::step() {
   // A frame without a measurement (read or detector error) counts as a miss, like a frame without the target.
   const vision::TrackUpdate track = tracker_.update(detections);
   const vision::Features f = features_.update(track);
-  FrameInfo info{++seq_, frame_.stamp_ns, frame_.capture_mono_ns, static_cast<std::uint32_t>(config_.camera_id),
-                 width_, height_};
+  FrameInfo info{
+      ++seq_, frame_.stamp_ns, frame_.capture_mono_ns, static_cast<std::uint32_t>(config_.camera_id),
+      width_, height_};
   last_ = make_sample(info, f, detector_.class_names());
   last_.error = last_error_;
   const std::int64_t t3 = monotonic_ns();

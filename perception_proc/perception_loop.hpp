@@ -1,6 +1,6 @@
-// One pass per frame: capture -> detect -> track -> features -> publish (-> annotate), timing each stage. A frame
-// that cannot be read or processed still produces a sample (invalid, with the reason), so the consumer sees a
-// live process and the tracker counts the miss towards an explicit `lost`.
+// One pass per frame: capture -> detect -> track -> features -> publish (-> annotate), timing each stage. A
+// frame that cannot be read or processed still produces a sample (invalid, with the reason), so the consumer
+// sees a live process and the tracker counts the miss towards an explicit `lost`.
 #pragma once
 
 #include <cstdint>
@@ -22,8 +22,8 @@ struct LoopCounters {
   std::uint64_t read_errors = 0;    // frames the source failed on
   std::uint64_t detect_errors = 0;  // frames the detector failed on
   std::uint64_t publish_errors = 0;
-  std::uint64_t valid = 0;          // samples with a measurement
-  std::uint64_t lost = 0;           // explicit target-lost samples
+  std::uint64_t valid = 0;  // samples with a measurement
+  std::uint64_t lost = 0;   // explicit target-lost samples
   std::uint64_t published = 0;
 };
 

@@ -13,11 +13,12 @@ void check_centernet_shapes(const TensorView& hm, const TensorView& dist, const 
     throw std::invalid_argument("centernet heads must be 1x" + std::to_string(p.num_classes) +
                                 "xHxW and 1x4xHxW, got " + hm.shape_text() + " and " + dist.shape_text());
   }
-  if (p.stride < 1 || p.max_candidates < 1) throw std::invalid_argument("centernet: stride and top-k must be >= 1");
+  if (p.stride < 1 || p.max_candidates < 1)
+    throw std::invalid_argument("centernet: stride and top-k must be >= 1");
 }
 
-std::vector<Detection> decode_centernet(const TensorView& hm, const TensorView& dist, const CenterNetParams& p,
-                                        const ImageMapping& m) {
+std::vector<Detection> decode_centernet(const TensorView& hm, const TensorView& dist,
+                                        const CenterNetParams& p, const ImageMapping& m) {
   check_centernet_shapes(hm, dist, p);
   const int h = hm.size(2), w = hm.size(3);
   const std::size_t plane = static_cast<std::size_t>(h) * w;
@@ -45,7 +46,8 @@ std::vector<Detection> decode_centernet(const TensorView& hm, const TensorView& 
         if (!peak) continue;
         const std::size_t cell = static_cast<std::size_t>(y) * w + x;
         const double cx = static_cast<double>(x) * p.stride, cy = static_cast<double>(y) * p.stride;
-        const Box net_box{cx - d[cell], cy - d[plane + cell], cx + d[2 * plane + cell], cy + d[3 * plane + cell]};
+        const Box net_box{cx - d[cell], cy - d[plane + cell], cx + d[2 * plane + cell],
+                          cy + d[3 * plane + cell]};
         const Box box = to_source(m, net_box);
         if (is_valid(box)) out.push_back({box, c, s});
       }
@@ -53,7 +55,8 @@ std::vector<Detection> decode_centernet(const TensorView& hm, const TensorView& 
   }
   std::stable_sort(out.begin(), out.end(),
                    [](const Detection& a, const Detection& b) { return a.confidence > b.confidence; });
-  if (out.size() > static_cast<std::size_t>(p.max_candidates)) out.resize(static_cast<std::size_t>(p.max_candidates));
+  if (out.size() > static_cast<std::size_t>(p.max_candidates))
+    out.resize(static_cast<std::size_t>(p.max_candidates));
   return out;
 }
 

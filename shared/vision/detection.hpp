@@ -6,9 +6,9 @@
 namespace ildvs::vision {
 
 struct Detection {
-  Box box;                // pixels of the source image
-  int class_id = -1;      // index into the detector's class names
-  float confidence = 0;   // [0, 1]
+  Box box;               // pixels of the source image
+  int class_id = -1;     // index into the detector's class names
+  float confidence = 0;  // [0, 1]
 };
 
 // Intersection over union of two boxes; 0 when either is degenerate.

@@ -1,6 +1,7 @@
 // The paper's feature processing (DESIGN §3.1) over the tracker's output: square the target box, average the
-// squared corners over the last N detections, and derive the VS corners C1..C4 and the NODE features. The filter
-// restarts when the target is lost or a new one is acquired, so corners of two objects are never averaged.
+// squared corners over the last N detections, and derive the VS corners C1..C4 and the NODE features. The
+// filter restarts when the target is lost or a new one is acquired, so corners of two objects are never
+// averaged.
 #pragma once
 
 #include <cstddef>
@@ -18,11 +19,12 @@ struct FeatureParams {
 
 struct Features {
   TrackState state = TrackState::searching;
-  bool valid = false;            // true when this frame measured the target (acquired or tracking)
-  Detection detection;           // the raw detector box of the target (zero when not valid)
-  Box squared;                   // its squared box
-  CornerFeatures corners = CornerFeatures::Zero();  // filtered squared corners C1..C4 (the last ones when missed)
-  NodeFeatures node = NodeFeatures::Zero();         // NODE features of the filtered box
+  bool valid = false;   // true when this frame measured the target (acquired or tracking)
+  Detection detection;  // the raw detector box of the target (zero when not valid)
+  Box squared;          // its squared box
+  CornerFeatures corners =
+      CornerFeatures::Zero();                // filtered squared corners C1..C4 (the last ones when missed)
+  NodeFeatures node = NodeFeatures::Zero();  // NODE features of the filtered box
   std::size_t frames_in_filter = 0;
   std::uint32_t track_id = 0;
 };

@@ -11,14 +11,19 @@ namespace {
 void check_sizes(int sw, int sh, int nw, int nh) {
   if (sw <= 0 || sh <= 0 || nw <= 0 || nh <= 0) {
     throw std::invalid_argument("image mapping needs positive sizes, got source " + std::to_string(sw) + "x" +
-                                std::to_string(sh) + ", net " + std::to_string(nw) + "x" + std::to_string(nh));
+                                std::to_string(sh) + ", net " + std::to_string(nw) + "x" +
+                                std::to_string(nh));
   }
 }
 
 }  // namespace
 
-int ImageMapping::scaled_width() const { return static_cast<int>(std::lround(source_width * scale_x)); }
-int ImageMapping::scaled_height() const { return static_cast<int>(std::lround(source_height * scale_y)); }
+int ImageMapping::scaled_width() const {
+  return static_cast<int>(std::lround(source_width * scale_x));
+}
+int ImageMapping::scaled_height() const {
+  return static_cast<int>(std::lround(source_height * scale_y));
+}
 
 ImageMapping letterbox(int sw, int sh, int nw, int nh) {
   check_sizes(sw, sh, nw, nh);
@@ -41,7 +46,9 @@ ImageMapping stretch(int sw, int sh, int nw, int nh) {
 
 Box to_source(const ImageMapping& m, const Box& b) {
   const auto u = [&](double x) { return std::clamp((x - m.pad_x) / m.scale_x, 0.0, double(m.source_width)); };
-  const auto v = [&](double y) { return std::clamp((y - m.pad_y) / m.scale_y, 0.0, double(m.source_height)); };
+  const auto v = [&](double y) {
+    return std::clamp((y - m.pad_y) / m.scale_y, 0.0, double(m.source_height));
+  };
   return {u(b.u_min), v(b.v_min), u(b.u_max), v(b.v_max)};
 }
 

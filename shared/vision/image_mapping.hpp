@@ -1,6 +1,6 @@
-// How a source image was fitted into a detector's fixed input, and the inverse map for the boxes that come back.
-// Two fits: `letterbox` (uniform scale, centred, padded: what YOLOv5/v8 exports are trained with) and `stretch`
-// (independent x and y scale: Darknet's and the CenterNet model's resize).
+// How a source image was fitted into a detector's fixed input, and the inverse map for the boxes that come
+// back. Two fits: `letterbox` (uniform scale, centred, padded: what YOLOv5/v8 exports are trained with) and
+// `stretch` (independent x and y scale: Darknet's and the CenterNet model's resize).
 #pragma once
 
 #include "core/box_features.hpp"

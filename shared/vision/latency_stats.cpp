@@ -8,18 +8,24 @@ namespace ildvs::vision {
 
 std::string_view to_string(Stage s) {
   switch (s) {
-    case Stage::capture: return "capture";
-    case Stage::inference: return "inference";
-    case Stage::post: return "post";
-    case Stage::publish: return "publish";
-    case Stage::total: return "total";
+    case Stage::capture:
+      return "capture";
+    case Stage::inference:
+      return "inference";
+    case Stage::post:
+      return "post";
+    case Stage::publish:
+      return "publish";
+    case Stage::total:
+      return "total";
   }
   return "unknown";
 }
 
 LatencyStats::LatencyStats(std::size_t capacity) : capacity_(capacity) {
   if (capacity == 0) throw std::invalid_argument("latency stats: capacity must be >= 1");
-  for (auto& r : rings_) r.samples.reserve(capacity);
+  for (auto& r : rings_)
+    r.samples.reserve(capacity);
 }
 
 void LatencyStats::add(Stage stage, std::int64_t ns) {
@@ -44,7 +50,8 @@ StageSummary LatencyStats::summary(Stage stage) const {
     return static_cast<double>(v[std::min(rank, v.size()) - 1]) * 1e-6;
   };
   const std::size_t mid = v.size() / 2;
-  s.median_ms = v.size() % 2 ? static_cast<double>(v[mid]) * 1e-6 : 0.5e-6 * static_cast<double>(v[mid - 1] + v[mid]);
+  s.median_ms =
+      v.size() % 2 ? static_cast<double>(v[mid]) * 1e-6 : 0.5e-6 * static_cast<double>(v[mid - 1] + v[mid]);
   s.p99_ms = at(0.99);
   s.max_ms = static_cast<double>(v.back()) * 1e-6;
   return s;
@@ -56,8 +63,8 @@ std::string LatencyStats::report() const {
     const StageSummary s = summary(static_cast<Stage>(i));
     char buf[96];
     std::snprintf(buf, sizeof buf, "%s%.*s %.2f/%.2f/%.2f ms", out.empty() ? "" : ", ",
-                  static_cast<int>(to_string(static_cast<Stage>(i)).size()), to_string(static_cast<Stage>(i)).data(),
-                  s.median_ms, s.p99_ms, s.max_ms);
+                  static_cast<int>(to_string(static_cast<Stage>(i)).size()),
+                  to_string(static_cast<Stage>(i)).data(), s.median_ms, s.p99_ms, s.max_ms);
     out += buf;
   }
   return out + " (median/p99/max)";

@@ -1,5 +1,5 @@
-// Per-stage latency accounting of the perception loop (capture, inference, post-processing, publish): the last
-// `capacity` samples of each stage, summarised as median, 99th percentile and maximum.
+// Per-stage latency accounting of the perception loop (capture, inference, post-processing, publish): the
+// last `capacity` samples of each stage, summarised as median, 99th percentile and maximum.
 #pragma once
 
 #include <array>

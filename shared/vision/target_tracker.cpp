@@ -7,11 +7,16 @@ namespace ildvs::vision {
 
 std::string_view to_string(TrackState s) {
   switch (s) {
-    case TrackState::searching: return "searching";
-    case TrackState::acquired: return "acquired";
-    case TrackState::tracking: return "tracking";
-    case TrackState::missed: return "missed";
-    case TrackState::lost: return "lost";
+    case TrackState::searching:
+      return "searching";
+    case TrackState::acquired:
+      return "acquired";
+    case TrackState::tracking:
+      return "tracking";
+    case TrackState::missed:
+      return "missed";
+    case TrackState::lost:
+      return "lost";
   }
   return "unknown";
 }
@@ -47,12 +52,14 @@ TrackUpdate TargetTracker::update(std::span<const Detection> detections) {
     return {TrackState::acquired, *best, 0, ++track_id_};
   }
 
-  // Association by overlap, not confidence: the target is whichever acceptable box overlaps its last box most.
+  // Association by overlap, not confidence: the target is whichever acceptable box overlaps its last box
+  // most.
   double best_iou = 0.0;
   for (const Detection& d : detections) {
     if (!accepted(d)) continue;
     const double o = iou(*last_box_, d.box);
-    if (o >= params_.min_iou && (!best || o > best_iou || (o == best_iou && d.confidence > best->confidence))) {
+    if (o >= params_.min_iou &&
+        (!best || o > best_iou || (o == best_iou && d.confidence > best->confidence))) {
       best = &d;
       best_iou = o;
     }

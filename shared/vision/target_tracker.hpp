@@ -1,7 +1,7 @@
-// Target selection kept across frames. The tracker locks onto the most confident detection of an accepted class
-// and then follows it by overlap with its last box, so a second object of the same class (a second cup) never
-// takes over while the first is still seen. After `max_misses` consecutive frames without it, it reports one
-// explicit `lost` update and searches again.
+// Target selection kept across frames. The tracker locks onto the most confident detection of an accepted
+// class and then follows it by overlap with its last box, so a second object of the same class (a second cup)
+// never takes over while the first is still seen. After `max_misses` consecutive frames without it, it
+// reports one explicit `lost` update and searches again.
 #pragma once
 
 #include <cstdint>

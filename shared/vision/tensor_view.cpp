@@ -6,13 +6,15 @@ namespace ildvs::vision {
 
 std::size_t TensorView::count() const {
   std::size_t n = dims > 0 ? 1 : 0;
-  for (int i = 0; i < dims; ++i) n *= static_cast<std::size_t>(size(i));
+  for (int i = 0; i < dims; ++i)
+    n *= static_cast<std::size_t>(size(i));
   return n;
 }
 
 std::string TensorView::shape_text() const {
   std::string s;
-  for (int i = 0; i < dims; ++i) s += (i ? "x" : "") + std::to_string(size(i));
+  for (int i = 0; i < dims; ++i)
+    s += (i ? "x" : "") + std::to_string(size(i));
   return s.empty() ? "scalar" : s;
 }
 
@@ -27,8 +29,9 @@ TensorView make_tensor_view(std::span<const float> data, std::initializer_list<i
     t.shape[i++] = d;
   }
   if (t.count() != data.size()) {
-    throw std::invalid_argument("tensor view: shape " + t.shape_text() + " holds " + std::to_string(t.count()) +
-                                " values, data has " + std::to_string(data.size()));
+    throw std::invalid_argument("tensor view: shape " + t.shape_text() + " holds " +
+                                std::to_string(t.count()) + " values, data has " +
+                                std::to_string(data.size()));
   }
   return t;
 }

@@ -1,5 +1,5 @@
-// A read-only view of a dense float tensor (row-major, up to 4 dimensions): what a DNN backend hands the decoders,
-// without tying the decoders to that backend's matrix type.
+// A read-only view of a dense float tensor (row-major, up to 4 dimensions): what a DNN backend hands the
+// decoders, without tying the decoders to that backend's matrix type.
 #pragma once
 
 #include <array>
@@ -20,7 +20,8 @@ struct TensorView {
   std::string shape_text() const;
 };
 
-// Throws std::invalid_argument when the shape's element count differs from data.size() or a dimension is negative.
+// Throws std::invalid_argument when the shape's element count differs from data.size() or a dimension is
+// negative.
 TensorView make_tensor_view(std::span<const float> data, std::initializer_list<int> shape);
 
 }  // namespace ildvs::vision

@@ -7,8 +7,8 @@ namespace ildvs::vision {
 namespace {
 
 struct Layout {
-  int candidates;  // N
-  int fields;      // 4 + (objectness) + C
+  int candidates;   // N
+  int fields;       // 4 + (objectness) + C
   bool transposed;  // fields along the slow axis (yolov8)
 };
 
@@ -16,7 +16,7 @@ Layout layout_of(const TensorView& t, const YoloDecodeParams& p) {
   const int fields = (p.layout == YoloLayout::yolov8 ? 4 : 5) + p.num_classes;
   const auto mismatch = [&](const std::string& expected) {
     return std::invalid_argument(std::string(to_string(p.layout)) + " output must be " + expected + " for " +
-                                std::to_string(p.num_classes) + " classes, got " + t.shape_text());
+                                 std::to_string(p.num_classes) + " classes, got " + t.shape_text());
   };
   switch (p.layout) {
     case YoloLayout::darknet:
@@ -38,9 +38,12 @@ Layout layout_of(const TensorView& t, const YoloDecodeParams& p) {
 
 std::string_view to_string(YoloLayout l) {
   switch (l) {
-    case YoloLayout::darknet: return "darknet";
-    case YoloLayout::yolov5: return "yolov5";
-    case YoloLayout::yolov8: return "yolov8";
+    case YoloLayout::darknet:
+      return "darknet";
+    case YoloLayout::yolov5:
+      return "yolov5";
+    case YoloLayout::yolov8:
+      return "yolov8";
   }
   return "unknown";
 }

@@ -2,25 +2,24 @@
 // process: frames from memory (opencv-doc's vtest.avi resized to 640 x 480, or a synthetic scene), the real
 // PerceptionLoop, the real detectors, a sink that only counts (or the real DDS publisher with --dds).
 //
-// YOLO runs the standard yolov2-tiny / yolov3-tiny / yolov4-tiny architectures (COCO heads) with random weights
-// the bench writes itself: no trained weights can be obtained here, and the cost of a forward pass does not
-// depend on the weights' values. CenterNet runs the real converted model (tools/fetch-models).
+// YOLO runs the standard yolov2-tiny / yolov3-tiny / yolov4-tiny architectures (COCO heads) with random
+// weights the bench writes itself: no trained weights can be obtained here, and the cost of a forward pass
+// does not depend on the weights' values. CenterNet runs the real converted model (tools/fetch-models).
 //
-// Backends run interleaved, --repeat times; each row is the repetition with the median total latency. Ratios are
-// to yolov2-tiny (the paper's detector) measured in the same run, which the shared machine's load moves less than
-// absolute figures.
+// Backends run interleaved, --repeat times; each row is the repetition with the median total latency. Ratios
+// are to yolov2-tiny (the paper's detector) measured in the same run, which the shared machine's load moves
+// less than absolute figures.
 //
 // usage: bench_perception [--frames N (default 60)] [--repeat R (default 3)] [--backends color,...] [--dds]
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
 
 #include "../perception/darknet_files.hpp"
 #include "../perception/test_files.hpp"
@@ -92,17 +91,20 @@ TinyYolo yolov2_tiny() {
   const int widths[] = {16, 32, 64, 128, 256, 512};
   for (int i = 0; i < 6; ++i) {
     cfg << "[convolutional]\nbatch_normalize=1\nfilters=" << widths[i]
-        << "\nsize=3\nstride=1\npad=1\nactivation=leaky\n\n[maxpool]\nsize=2\nstride=" << (i < 5 ? 2 : 1) << "\n\n";
+        << "\nsize=3\nstride=1\npad=1\nactivation=leaky\n\n[maxpool]\nsize=2\nstride=" << (i < 5 ? 2 : 1)
+        << "\n\n";
     convs.push_back({widths[i], c, 3, true, {}});
     c = widths[i];
   }
   for (int f : {1024, 512}) {
-    cfg << "[convolutional]\nbatch_normalize=1\nfilters=" << f << "\nsize=3\nstride=1\npad=1\nactivation=leaky\n\n";
+    cfg << "[convolutional]\nbatch_normalize=1\nfilters=" << f
+        << "\nsize=3\nstride=1\npad=1\nactivation=leaky\n\n";
     convs.push_back({f, c, 3, true, {}});
     c = f;
   }
   cfg << "[convolutional]\nsize=1\nstride=1\npad=1\nfilters=425\nactivation=linear\n\n"
-      << "[region]\nanchors=0.57273,0.677385,1.87446,2.06253,3.33843,5.47434,7.88282,3.52778,9.77052,9.16828\n"
+      << "[region]\nanchors=0.57273,0.677385,1.87446,2.06253,3.33843,5.47434,7.88282,3.52778,9.77052,9."
+         "16828\n"
       << "bias_match=1\nclasses=80\ncoords=4\nnum=5\nsoftmax=1\nthresh=0.6\n";
   convs.push_back({425, c, 1, false, {}});
   return {cfg.str(), convs};
@@ -114,7 +116,8 @@ TinyYolo yolov3_tiny() {
   cfg << "[net]\nwidth=416\nheight=416\nchannels=3\n\n";
   std::vector<DarknetConv> convs;
   const auto conv = [&](int filters, int channels, int size, bool bn, const char* act) {
-    cfg << "[convolutional]\n" << (bn ? "batch_normalize=1\n" : "") << "filters=" << filters << "\nsize=" << size
+    cfg << "[convolutional]\n"
+        << (bn ? "batch_normalize=1\n" : "") << "filters=" << filters << "\nsize=" << size
         << "\nstride=1\npad=1\nactivation=" << act << "\n\n";
     convs.push_back({filters, channels, size, bn, {}});
   };
@@ -125,19 +128,19 @@ TinyYolo yolov3_tiny() {
     cfg << "[maxpool]\nsize=2\nstride=" << (i < 5 ? 2 : 1) << "\n\n";
     c = widths[i];
   }
-  conv(1024, 512, 3, true, "leaky");  // 12
-  conv(256, 1024, 1, true, "leaky");  // 13
-  conv(512, 256, 3, true, "leaky");   // 14
+  conv(1024, 512, 3, true, "leaky");   // 12
+  conv(256, 1024, 1, true, "leaky");   // 13
+  conv(512, 256, 3, true, "leaky");    // 14
   conv(255, 512, 1, false, "linear");  // 15
   const char* anchors = "anchors=10,14,23,27,37,58,81,82,135,169,344,319\nclasses=80\nnum=6\n";
-  cfg << "[yolo]\nmask=3,4,5\n" << anchors << "\n";                        // 16
-  cfg << "[route]\nlayers=-4\n\n";                                          // 17 -> 13 (256)
-  conv(128, 256, 1, true, "leaky");                                        // 18
-  cfg << "[upsample]\nstride=2\n\n";                                        // 19
-  cfg << "[route]\nlayers=-1,8\n\n";                                        // 20: 128 + 256
-  conv(256, 384, 3, true, "leaky");                                        // 21
-  conv(255, 256, 1, false, "linear");                                      // 22
-  cfg << "[yolo]\nmask=0,1,2\n" << anchors;                                 // 23
+  cfg << "[yolo]\nmask=3,4,5\n" << anchors << "\n";  // 16
+  cfg << "[route]\nlayers=-4\n\n";                   // 17 -> 13 (256)
+  conv(128, 256, 1, true, "leaky");                  // 18
+  cfg << "[upsample]\nstride=2\n\n";                 // 19
+  cfg << "[route]\nlayers=-1,8\n\n";                 // 20: 128 + 256
+  conv(256, 384, 3, true, "leaky");                  // 21
+  conv(255, 256, 1, false, "linear");                // 22
+  cfg << "[yolo]\nmask=0,1,2\n" << anchors;          // 23
   return {cfg.str(), convs};
 }
 
@@ -155,10 +158,12 @@ Result measure(const std::string& name, const PerceptionConfig& config, const st
   CountingSink counter;
   FeatureSink& sink = publisher ? *publisher : counter;
   PerceptionLoop loop(config, source, *detector, sink, nullptr);
-  for (int i = 0; i < 3; ++i) loop.step();  // warm-up: first inferences allocate
+  for (int i = 0; i < 3; ++i)
+    loop.step();  // warm-up: first inferences allocate
   PerceptionLoop timed(config, source, *detector, sink, nullptr);
   const std::int64_t t0 = monotonic_ns();
-  for (int i = 0; i < count; ++i) timed.step();
+  for (int i = 0; i < count; ++i)
+    timed.step();
   const double seconds = static_cast<double>(monotonic_ns() - t0) * 1e-9;
   const auto& l = timed.latency();
   return {name,
@@ -180,7 +185,8 @@ int main(int argc, char** argv) {
   int repeat = 3;
   std::string backends = "color,yolov2-tiny,yolov3-tiny,centernet";
   bool dds = false;
-  ildvs::cli::ArgParser args("bench_perception", "FPS and per-stage latency of each detector backend at 640x480.");
+  ildvs::cli::ArgParser args("bench_perception",
+                             "FPS and per-stage latency of each detector backend at 640x480.");
   args.option("--frames", frames, "timed frames per backend")
       .option("--repeat", repeat, "interleaved repetitions; the median one is reported")
       .option("--backends", backends, "comma-separated: color, yolov2-tiny, yolov3-tiny, centernet")
@@ -243,14 +249,15 @@ int main(int argc, char** argv) {
   std::vector<std::vector<Result>> runs(configs.size());
   for (int r = 0; r < repeat; ++r) {
     for (std::size_t i = 0; i < configs.size(); ++i) {
-      std::fprintf(stderr, "bench_perception: %s, %d frames (run %d/%d)...\n", configs[i].first.c_str(), frames,
-                   r + 1, repeat);
+      std::fprintf(stderr, "bench_perception: %s, %d frames (run %d/%d)...\n", configs[i].first.c_str(),
+                   frames, r + 1, repeat);
       runs[i].push_back(measure(configs[i].first, configs[i].second, images, frames, publisher.get()));
     }
   }
   std::vector<Result> results;
   for (auto& v : runs) {
-    std::sort(v.begin(), v.end(), [](const Result& a, const Result& b) { return a.total.median_ms < b.total.median_ms; });
+    std::sort(v.begin(), v.end(),
+              [](const Result& a, const Result& b) { return a.total.median_ms < b.total.median_ms; });
     results.push_back(v[v.size() / 2]);
   }
   double baseline = 0;
@@ -258,17 +265,20 @@ int main(int argc, char** argv) {
     if (r.backend == "yolov2-tiny") baseline = r.total.median_ms;
   }
 
-  std::printf("| backend | fps | capture | inference | post | publish | total (p99) | x yolov2-tiny | x 30 fps budget "
-              "| valid |\n|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf(
+      "| backend | fps | capture | inference | post | publish | total (p99) | x yolov2-tiny | x 30 fps "
+      "budget "
+      "| valid |\n|---|---|---|---|---|---|---|---|---|---|\n");
   for (const Result& r : results) {
     char ratio[16] = "-";
     if (baseline > 0) std::snprintf(ratio, sizeof ratio, "%.2f", r.total.median_ms / baseline);
-    std::printf("| %s | %.1f | %.2f | %.1f | %.2f | %.3f | %.1f (%.1f) | %s | %.2f | %llu/%d |\n", r.backend.c_str(),
-                r.fps, r.capture.median_ms, r.inference.median_ms, r.post.median_ms, r.publish.median_ms,
-                r.total.median_ms, r.total.p99_ms, ratio, r.total.median_ms / (1000.0 / 30.0),
-                static_cast<unsigned long long>(r.valid), frames);
+    std::printf("| %s | %.1f | %.2f | %.1f | %.2f | %.3f | %.1f (%.1f) | %s | %.2f | %llu/%d |\n",
+                r.backend.c_str(), r.fps, r.capture.median_ms, r.inference.median_ms, r.post.median_ms,
+                r.publish.median_ms, r.total.median_ms, r.total.p99_ms, ratio,
+                r.total.median_ms / (1000.0 / 30.0), static_cast<unsigned long long>(r.valid), frames);
   }
-  std::printf("(stage latencies: median ms over the timed frames of the median run; 'x 30 fps budget' = median "
-              "total / 33.3 ms)\n");
+  std::printf(
+      "(stage latencies: median ms over the timed frames of the median run; 'x 30 fps budget' = median "
+      "total / 33.3 ms)\n");
   return 0;
 }

@@ -1,11 +1,10 @@
-// The real CenterNet (MobileNetV3, COCO) converted by tools/centernet, on real photos from opencv-doc. Expected
-// boxes were drawn by hand around the objects in the photos; the detector must find each class with an IoU of at
-// least 0.6 against them. A handful of frames only (~150 ms each on 2 cores).
+// The real CenterNet (MobileNetV3, COCO) converted by tools/centernet, on real photos from opencv-doc.
+// Expected boxes were drawn by hand around the objects in the photos; the detector must find each class with
+// an IoU of at least 0.6 against them. A handful of frames only (~150 ms each on 2 cores).
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cstdio>
-
 #include <opencv2/imgcodecs.hpp>
 
 #include "detector.hpp"
@@ -33,10 +32,12 @@ int class_id(const std::vector<std::string>& names, const std::string& name) {
 }
 
 // The best IoU of any detection of `cls` with `expected`, and that detection's confidence.
-std::pair<double, float> best_match(const std::vector<vision::Detection>& dets, int cls, const Box& expected) {
+std::pair<double, float> best_match(const std::vector<vision::Detection>& dets, int cls,
+                                    const Box& expected) {
   std::pair<double, float> best{0.0, 0.0f};
   for (const auto& d : dets) {
-    if (d.class_id == cls && vision::iou(d.box, expected) > best.first) best = {vision::iou(d.box, expected), d.confidence};
+    if (d.class_id == cls && vision::iou(d.box, expected) > best.first)
+      best = {vision::iou(d.box, expected), d.confidence};
   }
   return best;
 }
@@ -45,8 +46,8 @@ std::string dump(const std::vector<vision::Detection>& dets, const std::vector<s
   std::string s;
   for (const auto& d : dets) {
     char line[160];
-    std::snprintf(line, sizeof line, "  %s %.2f (%.0f, %.0f, %.0f, %.0f)\n", names[d.class_id].c_str(), d.confidence,
-                  d.box.u_min, d.box.v_min, d.box.u_max, d.box.v_max);
+    std::snprintf(line, sizeof line, "  %s %.2f (%.0f, %.0f, %.0f, %.0f)\n", names[d.class_id].c_str(),
+                  d.confidence, d.box.u_min, d.box.v_min, d.box.u_max, d.box.v_max);
     s += line;
   }
   return s;

@@ -48,7 +48,7 @@ TEST_F(PerceptionConfigTest, ReadsAYoloConfigWithDefaultsAndResolvesPathsAgainst
   EXPECT_EQ(c.detector.model, (dir_.path() / "model.weights").string());
   EXPECT_EQ(c.detector.class_names, (std::vector<std::string>{"cup", "mouse"}));
   EXPECT_EQ(c.detector.input_width, 416);  // darknet default
-  EXPECT_FALSE(c.detector.letterbox);     // darknet resizes by stretching
+  EXPECT_FALSE(c.detector.letterbox);      // darknet resizes by stretching
   EXPECT_EQ(c.target.class_id, 1);
   EXPECT_EQ(c.filter_window, 50);
   EXPECT_EQ(c.publish.kind, PublishConfig::Kind::dds);
@@ -58,7 +58,8 @@ TEST_F(PerceptionConfigTest, ReadsAYoloConfigWithDefaultsAndResolvesPathsAgainst
 TEST_F(PerceptionConfigTest, ErrorsNameFileLineAndKey) {
   EXPECT_EQ(error_of(std::string(kYolo) + "filter_window: 0\n"),
             "perception.yaml:9: filter_window: 0 is out of range [1, 512]");
-  EXPECT_EQ(error_of(std::string(kYolo) + "fliter_window: 10\n"), "perception.yaml:9: fliter_window: unknown key");
+  EXPECT_EQ(error_of(std::string(kYolo) + "fliter_window: 10\n"),
+            "perception.yaml:9: fliter_window: unknown key");
   std::string bad_class = kYolo;
   bad_class.replace(bad_class.find("class: mouse"), 12, "class: cat");
   EXPECT_EQ(error_of(bad_class),
@@ -66,7 +67,8 @@ TEST_F(PerceptionConfigTest, ErrorsNameFileLineAndKey) {
                 (dir_.path() / "classes.names").string() + ")");
   std::string missing_model = kYolo;
   missing_model.replace(missing_model.find("model.weights"), 13, "gone.weights");
-  EXPECT_EQ(error_of(missing_model), "perception.yaml:5: detector.model: '" + (dir_.path() / "gone.weights").string() +
+  EXPECT_EQ(error_of(missing_model), "perception.yaml:5: detector.model: '" +
+                                         (dir_.path() / "gone.weights").string() +
                                          "' does not exist or is not a file");
 }
 
@@ -74,14 +76,16 @@ TEST_F(PerceptionConfigTest, InconsistentCombinationsAreRejected) {
   std::ofstream(dir_.path() / "model.onnx") << "x";
   std::string onnx_darknet = kYolo;
   onnx_darknet.replace(onnx_darknet.find("model.weights"), 13, "model.onnx");
-  EXPECT_NE(error_of(onnx_darknet).find("detector.model: layout darknet needs Darknet .weights"), std::string::npos);
+  EXPECT_NE(error_of(onnx_darknet).find("detector.model: layout darknet needs Darknet .weights"),
+            std::string::npos);
   std::string v8_weights = kYolo;
   v8_weights.replace(v8_weights.find("layout: darknet"), 15, "layout: yolov8");
   EXPECT_NE(error_of(v8_weights).find("layout yolov8 needs an ONNX export"), std::string::npos);
   EXPECT_NE(error_of(std::string(kYolo) + "detector_typo: 1\n").find("unknown key"), std::string::npos);
   const std::string low_target = std::string(kYolo).replace(std::string(kYolo).find("{class: mouse}"), 14,
-                                                              "{class: mouse, min_confidence: 0.1}");
-  EXPECT_NE(error_of(low_target).find("target.min_confidence: is below detector.confidence"), std::string::npos);
+                                                            "{class: mouse, min_confidence: 0.1}");
+  EXPECT_NE(error_of(low_target).find("target.min_confidence: is below detector.confidence"),
+            std::string::npos);
 }
 
 TEST_F(PerceptionConfigTest, ClassNamesWithABlankLineInsideAreRejected) {
@@ -100,9 +104,11 @@ TEST_F(PerceptionConfigTest, ColorDetectorNeedsNoModelAndWrapsHue) {
   EXPECT_EQ(c.source.device, "/dev/video7");
   EXPECT_EQ(c.detector.color.hue_min, 170);
   EXPECT_EQ(c.target.class_id, 0);
-  EXPECT_NE(error_of("source: {kind: camera}\ndetector: {kind: color, color: {sat_min: 300}}\ntarget: {class: marker}\n")
-                .find("detector.color.sat_min: 300 is out of range [0, 255]"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of(
+          "source: {kind: camera}\ndetector: {kind: color, color: {sat_min: 300}}\ntarget: {class: marker}\n")
+          .find("detector.color.sat_min: 300 is out of range [0, 255]"),
+      std::string::npos);
 }
 
 TEST_F(PerceptionConfigTest, TheShippedDefaultConfigIsValidOnceTheModelIsFetched) {

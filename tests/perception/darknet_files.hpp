@@ -1,6 +1,6 @@
-// Writes Darknet .weights files for tests and benchmarks: major, minor, revision (int32), images seen (int64 for
-// version >= 0.2), then per convolutional layer: biases[filters], and with batch norm scales, rolling means and
-// variances [filters] each, then weights[filters * channels * size * size].
+// Writes Darknet .weights files for tests and benchmarks: major, minor, revision (int32), images seen (int64
+// for version >= 0.2), then per convolutional layer: biases[filters], and with batch norm scales, rolling
+// means and variances [filters] each, then weights[filters * channels * size * size].
 #pragma once
 
 #include <cstdint>
@@ -26,7 +26,8 @@ inline void write_darknet_weights(const std::filesystem::path& path, const std::
   std::ofstream out(path, std::ios::binary);
   if (!out) throw std::runtime_error(path.string() + ": cannot write");
   const auto put = [&](const std::vector<float>& v) {
-    out.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(v.size() * sizeof(float)));
+    out.write(reinterpret_cast<const char*>(v.data()),
+              static_cast<std::streamsize>(v.size() * sizeof(float)));
   };
   const std::int32_t header[3] = {0, 2, 0};
   const std::int64_t seen = 0;
@@ -44,7 +45,8 @@ inline void write_darknet_weights(const std::filesystem::path& path, const std::
     }
     std::vector<float> w(n * static_cast<std::size_t>(l.channels * l.size * l.size), 0.0f);
     if (weight_scale > 0.0f) {
-      for (float& x : w) x = normal(rng);
+      for (float& x : w)
+        x = normal(rng);
     }
     put(w);
   }

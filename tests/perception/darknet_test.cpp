@@ -1,14 +1,13 @@
-// Loading and decoding of Darknet models through OpenCV DNN, with tiny cfg + weights files the test writes itself:
-// a 1x1 convolution whose weights are zero and whose biases are chosen, after a max-pool that shrinks the grid to
-// one cell, so the raw head values (and therefore the decoded box and scores) are known exactly.
+// Loading and decoding of Darknet models through OpenCV DNN, with tiny cfg + weights files the test writes
+// itself: a 1x1 convolution whose weights are zero and whose biases are chosen, after a max-pool that shrinks
+// the grid to one cell, so the raw head values (and therefore the decoded box and scores) are known exactly.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <vector>
-
 #include <opencv2/core.hpp>
+#include <vector>
 
 #include "darknet_files.hpp"
 #include "detector.hpp"
@@ -46,7 +45,8 @@ TEST(DarknetDetector, Yolov2RegionLayerDecodesToTheBoxTheBiasesEncode) {
   // [region] (yolov2-tiny): x = (col + σ(tx)) / grid, w = anchor · exp(tw) / grid, objectness σ(to), class
   // probabilities softmax(tc) times objectness.
   std::ofstream(dir.path() / "tiny.cfg")
-      << kNetHead << "[region]\nanchors=1,1\nbias_match=1\nclasses=2\ncoords=4\nnum=1\nsoftmax=1\nthresh=0.1\n";
+      << kNetHead
+      << "[region]\nanchors=1,1\nbias_match=1\nclasses=2\ncoords=4\nnum=1\nsoftmax=1\nthresh=0.1\n";
   const float tw = std::log(0.5f), to = 2.0f, tc1 = std::log(3.0f);
   write_weights(dir.path() / "tiny.weights", {0.0f, 0.0f, tw, tw, to, 0.0f, tc1}, 3);
   auto det = make_detector(darknet_config(dir.path()));
@@ -68,8 +68,7 @@ TEST(DarknetDetector, Yolov2RegionLayerDecodesToTheBoxTheBiasesEncode) {
 TEST(DarknetDetector, Yolov3YoloLayerUsesPixelAnchorsAndSigmoidClasses) {
   TempDir dir;
   // [yolo] (yolov3/v4-tiny): w = anchor_px · exp(tw) / net width; class score σ(tc) · objectness.
-  std::ofstream(dir.path() / "tiny.cfg")
-      << kNetHead << "[yolo]\nmask=0\nanchors=32,16\nclasses=2\nnum=1\n";
+  std::ofstream(dir.path() / "tiny.cfg") << kNetHead << "[yolo]\nmask=0\nanchors=32,16\nclasses=2\nnum=1\n";
   const float tc0 = 1.0f, tc1 = -1.0f, to = 3.0f;
   write_weights(dir.path() / "tiny.weights", {0.0f, 0.0f, 0.0f, 0.0f, to, tc0, tc1}, 3);
   auto det = make_detector(darknet_config(dir.path()));
@@ -89,7 +88,8 @@ TEST(DarknetDetector, Yolov3YoloLayerUsesPixelAnchorsAndSigmoidClasses) {
 TEST(DarknetDetector, ClassCountMismatchFailsAtLoadNamingTheFiles) {
   TempDir dir;
   std::ofstream(dir.path() / "tiny.cfg")
-      << kNetHead << "[region]\nanchors=1,1\nbias_match=1\nclasses=2\ncoords=4\nnum=1\nsoftmax=1\nthresh=0.1\n";
+      << kNetHead
+      << "[region]\nanchors=1,1\nbias_match=1\nclasses=2\ncoords=4\nnum=1\nsoftmax=1\nthresh=0.1\n";
   write_weights(dir.path() / "tiny.weights", {0, 0, 0, 0, 0, 0, 0}, 3);
   DetectorConfig c = darknet_config(dir.path());
   c.class_names = {"a", "b", "c"};  // the names file says 3, the net has 2
@@ -106,7 +106,8 @@ TEST(DarknetDetector, ClassCountMismatchFailsAtLoadNamingTheFiles) {
 TEST(DarknetDetector, TruncatedWeightsAreALoadErrorNotACrash) {
   TempDir dir;
   std::ofstream(dir.path() / "tiny.cfg")
-      << kNetHead << "[region]\nanchors=1,1\nbias_match=1\nclasses=2\ncoords=4\nnum=1\nsoftmax=1\nthresh=0.1\n";
+      << kNetHead
+      << "[region]\nanchors=1,1\nbias_match=1\nclasses=2\ncoords=4\nnum=1\nsoftmax=1\nthresh=0.1\n";
   std::ofstream(dir.path() / "tiny.weights", std::ios::binary) << "short";
   EXPECT_THROW(make_detector(darknet_config(dir.path())), std::runtime_error);
 }

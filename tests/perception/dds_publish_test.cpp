@@ -8,10 +8,9 @@
 #include <cstdlib>
 #include <fstream>
 #include <future>
-#include <vector>
-
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <vector>
 
 #include "dds/entity.hpp"
 #include "dds_publisher.hpp"
@@ -63,8 +62,9 @@ TEST(FeaturesWire, CopiesEveryFieldAndRejectsALabelTooLongForTheWire) {
 TEST(PerceptionOverDds, TheProcessPublishesFeaturesThatARealSubscriberReceives) {
   TempDir dir;
   const int domain = test::test_domain_id();
-  std::ofstream(dir.path() / "dds.yaml") << "domain_id: " << domain << "\ncyclone_config: "
-                                         << (repo_config_dir() / "cyclonedds-loopback.xml").string() << "\n";
+  std::ofstream(dir.path() / "dds.yaml")
+      << "domain_id: " << domain
+      << "\ncyclone_config: " << (repo_config_dir() / "cyclonedds-loopback.xml").string() << "\n";
   fs::create_directories(dir.path() / "frames");
   cv::Mat img(240, 320, CV_8UC3, cv::Scalar(90, 90, 90));
   cv::rectangle(img, cv::Rect(100, 100, 60, 40), cv::Scalar(0, 0, 230), cv::FILLED);
@@ -82,8 +82,9 @@ TEST(PerceptionOverDds, TheProcessPublishesFeaturesThatARealSubscriberReceives) 
   dds::WaitSet ws(participant);
   ws.attach(reader.data_condition(), 1);
 
-  const std::string cmd = std::string(ILDVS_PERCEPTION_BIN) + " --config " + (dir.path() / "p.yaml").string() +
-                          " --frames 60 2>" + (dir.path() / "stderr.txt").string();
+  const std::string cmd = std::string(ILDVS_PERCEPTION_BIN) + " --config " +
+                          (dir.path() / "p.yaml").string() + " --frames 60 2>" +
+                          (dir.path() / "stderr.txt").string();
   auto child = std::async(std::launch::async, [&] { return std::system(cmd.c_str()); });
 
   ASSERT_TRUE(reader.wait_for_writers(1, 10s)) << "ildvs-perception never matched";
@@ -126,7 +127,8 @@ TEST(PerceptionOverDds, TheProcessPublishesFeaturesThatARealSubscriberReceives) 
   // Once the process is gone, DDS itself tells the subscriber (liveliness lease, config/dds.yaml).
   ws.attach(reader.handle(), 2);
   const auto gone_by = std::chrono::steady_clock::now() + 5s;
-  while (reader.liveliness().alive_writers > 0 && std::chrono::steady_clock::now() < gone_by) ws.wait(200ms);
+  while (reader.liveliness().alive_writers > 0 && std::chrono::steady_clock::now() < gone_by)
+    ws.wait(200ms);
   EXPECT_EQ(reader.liveliness().alive_writers, 0);
 }
 

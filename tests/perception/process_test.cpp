@@ -1,18 +1,17 @@
 // The ildvs-perception binary as an operator runs it: real YAML files, real image/video files written by the
-// test, the features log read back. Bad input must give a clear error (exit 2) or explicit invalid samples while
-// the process stays up.
+// test, the features log read back. Bad input must give a clear error (exit 2) or explicit invalid samples
+// while the process stays up.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
 #include <cstdlib>
 #include <fstream>
-#include <sstream>
-#include <string>
-#include <vector>
-
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "test_files.hpp"
 
@@ -44,11 +43,14 @@ ProcessRun run(const fs::path& dir, const std::string& yaml, const std::string& 
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   r.err = slurp(err);
   std::ifstream log(dir / "features.jsonl");
-  for (std::string line; std::getline(log, line);) r.samples.push_back(line);
+  for (std::string line; std::getline(log, line);)
+    r.samples.push_back(line);
   return r;
 }
 
-bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+bool has(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
 
 // A grey 320 x 240 frame with a red rectangle (the colour detector's target) at (x, y), 60 x 40.
 cv::Mat frame_with_marker(int x, int y) {
@@ -66,7 +68,8 @@ const char* kColorDetector =
 TEST(PerceptionProcess, HelpExitsZeroAndBadArgumentsExitTwo) {
   TempDir dir;
   EXPECT_EQ(WEXITSTATUS(std::system((std::string(ILDVS_PERCEPTION_BIN) + " --help >/dev/null").c_str())), 0);
-  EXPECT_EQ(WEXITSTATUS(std::system((std::string(ILDVS_PERCEPTION_BIN) + " --frobnicate 2>/dev/null").c_str())), 2);
+  EXPECT_EQ(
+      WEXITSTATUS(std::system((std::string(ILDVS_PERCEPTION_BIN) + " --frobnicate 2>/dev/null").c_str())), 2);
   EXPECT_EQ(WEXITSTATUS(std::system((std::string(ILDVS_PERCEPTION_BIN) + " 2>/dev/null").c_str())), 2);
 }
 
@@ -74,12 +77,14 @@ TEST(PerceptionProcess, MissingModelFileIsAStartupErrorNamingKeyAndPath) {
   TempDir dir;
   fs::create_directories(dir.path() / "frames");
   const ProcessRun r = run(dir.path(),
-                    "source: {kind: images, path: frames}\n"
-                    "detector:\n"
-                    "  kind: centernet\n"
-                    "  model: models/centernet.pb\n"
-                    "  names: " + (repo_config_dir() / "coco.names").string() + "\n"
-                    "target: {class: cup}\n");
+                           "source: {kind: images, path: frames}\n"
+                           "detector:\n"
+                           "  kind: centernet\n"
+                           "  model: models/centernet.pb\n"
+                           "  names: " +
+                               (repo_config_dir() / "coco.names").string() +
+                               "\n"
+                               "target: {class: cup}\n");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_TRUE(has(r.err, "p.yaml:4: detector.model: '" + (dir.path() / "models/centernet.pb").string() +
                              "' does not exist or is not a file"))
@@ -91,20 +96,23 @@ TEST(PerceptionProcess, AModelFileThatIsNotAModelIsAStartupError) {
   fs::create_directories(dir.path() / "frames");
   std::ofstream(dir.path() / "centernet.pb") << "not a protobuf";
   const ProcessRun r = run(dir.path(),
-                    "source: {kind: images, path: frames}\n"
-                    "detector: {kind: centernet, model: centernet.pb, names: " +
-                        (repo_config_dir() / "coco.names").string() + "}\n"
-                    "target: {class: cup}\n");
+                           "source: {kind: images, path: frames}\n"
+                           "detector: {kind: centernet, model: centernet.pb, names: " +
+                               (repo_config_dir() / "coco.names").string() +
+                               "}\n"
+                               "target: {class: cup}\n");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_TRUE(has(r.err, (dir.path() / "centernet.pb").string() + ": cannot be loaded by OpenCV DNN")) << r.err;
+  EXPECT_TRUE(has(r.err, (dir.path() / "centernet.pb").string() + ": cannot be loaded by OpenCV DNN"))
+      << r.err;
 }
 
 TEST(PerceptionProcess, AbsentCameraGivesInvalidSamplesWithTheReasonAndTheProcessStaysUp) {
   TempDir dir;
-  const ProcessRun r = run(dir.path(),
-                    std::string("source: {kind: camera, device: /dev/video-ildvs-absent, reopen_period_s: 0.05}\n") +
-                        kColorDetector + "output: {features_log: features.jsonl}\n",
-                    "--frames 4");
+  const ProcessRun r =
+      run(dir.path(),
+          std::string("source: {kind: camera, device: /dev/video-ildvs-absent, reopen_period_s: 0.05}\n") +
+              kColorDetector + "output: {features_log: features.jsonl}\n",
+          "--frames 4");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   ASSERT_EQ(r.samples.size(), 4u) << r.err;
   for (std::size_t i = 0; i < r.samples.size(); ++i) {
@@ -115,7 +123,8 @@ TEST(PerceptionProcess, AbsentCameraGivesInvalidSamplesWithTheReasonAndTheProces
   }
   // Logged once, not once per attempt.
   std::size_t count = 0;
-  for (std::size_t p = r.err.find("no such device"); p != std::string::npos; p = r.err.find("no such device", p + 1)) {
+  for (std::size_t p = r.err.find("no such device"); p != std::string::npos;
+       p = r.err.find("no such device", p + 1)) {
     ++count;
   }
   EXPECT_EQ(count, 1u) << r.err;
@@ -130,13 +139,15 @@ TEST(PerceptionProcess, CorruptFramesAreInvalidSamplesThenAnExplicitLostThenReac
   std::ofstream(frames / "02.png") << "\x89PNG truncated garbage";
   std::ofstream(frames / "03.jpg") << "not a jpeg";
   cv::imwrite((frames / "04.png").string(), frame_with_marker(200, 150));
-  const ProcessRun r = run(dir.path(), "source: {kind: images, path: frames}\n" + std::string(kColorDetector) +
-                                    "output: {features_log: features.jsonl}\n");
+  const ProcessRun r =
+      run(dir.path(), "source: {kind: images, path: frames}\n" + std::string(kColorDetector) +
+                          "output: {features_log: features.jsonl}\n");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   ASSERT_EQ(r.samples.size(), 5u) << r.err;
   EXPECT_TRUE(has(r.samples[0], "\"valid\":true,\"state\":\"acquired\"")) << r.samples[0];
   // 60 x 40 at (100, 100) squares to 60 x 60 centred on v = 120: C1 = (100, 90).
-  EXPECT_TRUE(has(r.samples[0], "\"squared_corners\":[100.000,90.000,100.000,150.000,160.000,150.000,160.000,90.000]"))
+  EXPECT_TRUE(has(r.samples[0],
+                  "\"squared_corners\":[100.000,90.000,100.000,150.000,160.000,150.000,160.000,90.000]"))
       << r.samples[0];
   EXPECT_TRUE(has(r.samples[1], "\"state\":\"tracking\"")) << r.samples[1];
   // The filter averages the two detections: u_min (100 + 104) / 2.
@@ -157,19 +168,23 @@ TEST(PerceptionProcess, VideoSourceWithAnnotatedVideoOutput) {
   {
     cv::VideoWriter w(video.string(), cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 30, {320, 240});
     ASSERT_TRUE(w.isOpened());
-    for (int k = 0; k < 8; ++k) w.write(frame_with_marker(60 + 10 * k, 80));
+    for (int k = 0; k < 8; ++k)
+      w.write(frame_with_marker(60 + 10 * k, 80));
   }
-  const ProcessRun r = run(dir.path(), "source: {kind: video, path: moving.avi}\n" + std::string(kColorDetector) +
-                                    "filter_window: 4\n"
-                                    "output:\n"
-                                    "  features_log: features.jsonl\n"
-                                    "  annotate: video\n"
-                                    "  annotate_path: annotated.avi\n"
-                                    "  desired_corners: [130, 60, 130, 140, 210, 140, 210, 60]\n");
+  const ProcessRun r =
+      run(dir.path(), "source: {kind: video, path: moving.avi}\n" + std::string(kColorDetector) +
+                          "filter_window: 4\n"
+                          "output:\n"
+                          "  features_log: features.jsonl\n"
+                          "  annotate: video\n"
+                          "  annotate_path: annotated.avi\n"
+                          "  desired_corners: [130, 60, 130, 140, 210, 140, 210, 60]\n");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   ASSERT_EQ(r.samples.size(), 8u) << r.err;
-  for (const auto& s : r.samples) EXPECT_TRUE(has(s, "\"valid\":true")) << s;
-  // Frame 8 (k = 7): the window of 4 holds u_min 100, 110, 120, 130 (JPEG edges move a box by a pixel at most).
+  for (const auto& s : r.samples)
+    EXPECT_TRUE(has(s, "\"valid\":true")) << s;
+  // Frame 8 (k = 7): the window of 4 holds u_min 100, 110, 120, 130 (JPEG edges move a box by a pixel at
+  // most).
   const std::string& last = r.samples.back();
   const auto at = last.find("\"filtered_corners\":[");
   ASSERT_NE(at, std::string::npos);
@@ -185,14 +200,15 @@ TEST(PerceptionProcess, CenterNetOnTheVtestVideoTracksAPedestrian) {
   ILDVS_REQUIRE_FILE(centernet_model());
   ILDVS_REQUIRE_FILE(sample_data_dir() / "vtest.avi");
   TempDir dir;
-  const ProcessRun r = run(dir.path(),
-                    "source: {kind: video, path: " + (sample_data_dir() / "vtest.avi").string() + "}\n" +
-                        "detector: {kind: centernet, model: " + centernet_model().string() +
-                        ", names: " + (repo_config_dir() / "coco.names").string() + "}\n" +
-                        "target: {class: person, min_confidence: 0.4}\n"
-                        "publish: {kind: none}\n"
-                        "output: {features_log: features.jsonl, annotate: images, annotate_path: annotated}\n",
-                    "--frames 3");
+  const ProcessRun r =
+      run(dir.path(),
+          "source: {kind: video, path: " + (sample_data_dir() / "vtest.avi").string() + "}\n" +
+              "detector: {kind: centernet, model: " + centernet_model().string() +
+              ", names: " + (repo_config_dir() / "coco.names").string() + "}\n" +
+              "target: {class: person, min_confidence: 0.4}\n"
+              "publish: {kind: none}\n"
+              "output: {features_log: features.jsonl, annotate: images, annotate_path: annotated}\n",
+          "--frames 3");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   ASSERT_EQ(r.samples.size(), 3u) << r.err;
   EXPECT_TRUE(has(r.samples[0], "\"state\":\"acquired\",\"class_id\":0")) << r.samples[0];

@@ -12,7 +12,11 @@ struct Heads {
   int c, h, w;
   std::vector<float> heat, dist;
   Heads(int classes, int height, int width)
-      : c(classes), h(height), w(width), heat(classes * height * width, 0.0f), dist(4 * height * width, 0.0f) {}
+      : c(classes),
+        h(height),
+        w(width),
+        heat(classes * height * width, 0.0f),
+        dist(4 * height * width, 0.0f) {}
   void score(int cls, int y, int x, float s) { heat[(cls * h + y) * w + x] = s; }
   void edges(int y, int x, float l, float t, float r, float b) {
     const int p = h * w;
@@ -27,8 +31,8 @@ struct Heads {
 
 TEST(CenterNetDecode, PeakBecomesBoxFromEdgeDistancesAtStride) {
   Heads heads(2, 8, 8);
-  heads.score(1, 3, 5, 0.8f);   // peak of class 1 at cell (x 5, y 3) -> centre (20, 12) in a 32x32 input
-  heads.score(1, 3, 4, 0.6f);   // its neighbour: not a peak
+  heads.score(1, 3, 5, 0.8f);  // peak of class 1 at cell (x 5, y 3) -> centre (20, 12) in a 32x32 input
+  heads.score(1, 3, 4, 0.6f);  // its neighbour: not a peak
   heads.edges(3, 5, 4.0f, 2.0f, 6.0f, 8.0f);
   CenterNetParams p{2, 4, 0.3f, 100};
   const auto dets = decode_centernet(heads.heatmap(), heads.distances(), p, stretch(64, 32, 32, 32));
@@ -45,7 +49,8 @@ TEST(CenterNetDecode, PeakBecomesBoxFromEdgeDistancesAtStride) {
 TEST(CenterNetDecode, PeaksArePerClassThresholdedSortedAndCapped) {
   Heads heads(2, 6, 6);
   for (int y = 0; y < 6; ++y) {
-    for (int x = 0; x < 6; ++x) heads.edges(y, x, 1, 1, 1, 1);
+    for (int x = 0; x < 6; ++x)
+      heads.edges(y, x, 1, 1, 1, 1);
   }
   heads.score(0, 1, 1, 0.5f);
   heads.score(1, 1, 1, 0.9f);  // same cell, other class: both are peaks of their own class
@@ -65,8 +70,10 @@ TEST(CenterNetDecode, PlateauOfEqualScoresKeepsEveryCellLikeTheModelsMaxPool) {
   Heads heads(1, 4, 4);
   heads.score(0, 1, 1, 0.5f);
   heads.score(0, 1, 2, 0.5f);
-  for (int x = 1; x <= 2; ++x) heads.edges(1, x, 2, 2, 2, 2);
-  const auto dets = decode_centernet(heads.heatmap(), heads.distances(), {1, 4, 0.3f, 100}, stretch(16, 16, 16, 16));
+  for (int x = 1; x <= 2; ++x)
+    heads.edges(1, x, 2, 2, 2, 2);
+  const auto dets =
+      decode_centernet(heads.heatmap(), heads.distances(), {1, 4, 0.3f, 100}, stretch(16, 16, 16, 16));
   EXPECT_EQ(dets.size(), 2u);  // NMS downstream merges them
 }
 
@@ -76,7 +83,8 @@ TEST(CenterNetDecode, RejectsMismatchedHeads) {
   EXPECT_THROW(decode_centernet(heads.heatmap(), make_tensor_view(wrong, {1, 4, 4, 5}), {2, 4, 0.3f, 100},
                                 stretch(16, 16, 16, 16)),
                std::invalid_argument);
-  EXPECT_THROW(check_centernet_shapes(heads.heatmap(), heads.distances(), {80, 4, 0.3f, 100}), std::invalid_argument);
+  EXPECT_THROW(check_centernet_shapes(heads.heatmap(), heads.distances(), {80, 4, 0.3f, 100}),
+               std::invalid_argument);
 }
 
 }  // namespace

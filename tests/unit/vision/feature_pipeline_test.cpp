@@ -7,7 +7,9 @@
 namespace ildvs::vision {
 namespace {
 
-TrackUpdate seen(TrackState s, Box b) { return {s, Detection{b, 41, 0.9f}, 0, 1}; }
+TrackUpdate seen(TrackState s, Box b) {
+  return {s, Detection{b, 41, 0.9f}, 0, 1};
+}
 
 TEST(FeaturePipeline, SquaresTheBoxAndGivesCornersInC1toC4Order) {
   FeaturePipeline p({50, 640, 480});

@@ -7,7 +7,8 @@ namespace {
 
 TEST(LatencyStats, MedianP99AndMaxOfHeldSamples) {
   LatencyStats s(1000);
-  for (int i = 1; i <= 100; ++i) s.add(Stage::inference, i * 1'000'000LL);  // 1..100 ms
+  for (int i = 1; i <= 100; ++i)
+    s.add(Stage::inference, i * 1'000'000LL);  // 1..100 ms
   const StageSummary r = s.summary(Stage::inference);
   EXPECT_EQ(r.count, 100u);
   EXPECT_DOUBLE_EQ(r.median_ms, 50.5);
@@ -18,7 +19,8 @@ TEST(LatencyStats, MedianP99AndMaxOfHeldSamples) {
 
 TEST(LatencyStats, KeepsOnlyTheLatestCapacitySamples) {
   LatencyStats s(3);
-  for (int ms : {100, 100, 1, 2, 3}) s.add(Stage::post, ms * 1'000'000LL);
+  for (int ms : {100, 100, 1, 2, 3})
+    s.add(Stage::post, ms * 1'000'000LL);
   const StageSummary r = s.summary(Stage::post);
   EXPECT_EQ(r.count, 3u);
   EXPECT_DOUBLE_EQ(r.max_ms, 3.0);

@@ -14,7 +14,7 @@ TEST(Iou, OfHalfOverlappingUnitSquaresIsOneThird) {
 
 TEST(Nms, KeepsTheMostConfidentOfAnOverlappingClusterAndDistantBoxes) {
   std::vector<Detection> d{
-      {{0, 0, 10, 10}, 0, 0.6f},    // overlaps the 0.9 box by IoU 0.81
+      {{0, 0, 10, 10}, 0, 0.6f},  // overlaps the 0.9 box by IoU 0.81
       {{1, 1, 11, 11}, 0, 0.9f},
       {{50, 50, 60, 60}, 0, 0.5f},  // far away
       {{0, 0, 10, 10}, 1, 0.4f},    // same place, other class

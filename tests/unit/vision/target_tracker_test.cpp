@@ -11,14 +11,18 @@ namespace {
 constexpr int kCup = 41;
 constexpr int kPerson = 0;
 
-Detection cup(double u, double v, float confidence) { return {{u, v, u + 60, v + 80}, kCup, confidence}; }
+Detection cup(double u, double v, float confidence) {
+  return {{u, v, u + 60, v + 80}, kCup, confidence};
+}
 
-TrackerParams cups(int max_misses = 3) { return {{kCup}, 0.5f, max_misses, 0.2}; }
+TrackerParams cups(int max_misses = 3) {
+  return {{kCup}, 0.5f, max_misses, 0.2};
+}
 
 TEST(TargetTracker, AcquiresTheMostConfidentAcceptedDetection) {
   TargetTracker t(cups());
-  const std::vector<Detection> d{{{0, 0, 300, 400}, kPerson, 0.99f}, cup(100, 100, 0.6f), cup(400, 100, 0.8f),
-                                 cup(250, 250, 0.3f)};
+  const std::vector<Detection> d{
+      {{0, 0, 300, 400}, kPerson, 0.99f}, cup(100, 100, 0.6f), cup(400, 100, 0.8f), cup(250, 250, 0.3f)};
   const TrackUpdate u = t.update(d);
   EXPECT_EQ(u.state, TrackState::acquired);
   ASSERT_TRUE(u.target);

@@ -36,10 +36,10 @@ TEST(YoloDecode, Yolov5MultipliesObjectnessAndUndoesTheLetterbox) {
   // 1 x 2 x (5 + 3), pixels of a 640x640 input that letterboxes a 640x480 image (80 px bands).
   std::vector<float> t = {
       320.0f, 320.0f, 100.0f, 50.0f, 0.8f, 0.1f, 0.2f, 0.9f,  // class 2: 0.8 * 0.9 = 0.72
-      100.0f, 100.0f, 20.0f, 20.0f, 0.3f, 0.9f, 0.0f, 0.0f,   // 0.27: below 0.3
+      100.0f, 100.0f, 20.0f,  20.0f, 0.3f, 0.9f, 0.0f, 0.0f,  // 0.27: below 0.3
   };
-  const auto dets =
-      decode_yolo(make_tensor_view(t, {1, 2, 8}), {YoloLayout::yolov5, kClasses, 0.3f}, letterbox(640, 480, 640, 640));
+  const auto dets = decode_yolo(make_tensor_view(t, {1, 2, 8}), {YoloLayout::yolov5, kClasses, 0.3f},
+                                letterbox(640, 480, 640, 640));
   ASSERT_EQ(dets.size(), 1u);
   EXPECT_EQ(dets[0].class_id, 2);
   EXPECT_NEAR(dets[0].confidence, 0.72f, 1e-6);
@@ -60,8 +60,8 @@ TEST(YoloDecode, Yolov8IsTransposedAndHasNoObjectness) {
   set(3, 2, 60.0f);
   set(4, 2, 0.66f);
   set(6, 3, 0.1f);  // candidate 3: class 2 at 0.1, below threshold
-  const auto dets =
-      decode_yolo(make_tensor_view(t, {1, 7, n}), {YoloLayout::yolov8, kClasses, 0.25f}, letterbox(640, 640, 640, 640));
+  const auto dets = decode_yolo(make_tensor_view(t, {1, 7, n}), {YoloLayout::yolov8, kClasses, 0.25f},
+                                letterbox(640, 640, 640, 640));
   ASSERT_EQ(dets.size(), 1u);
   EXPECT_EQ(dets[0].class_id, 0);
   EXPECT_FLOAT_EQ(dets[0].confidence, 0.66f);
