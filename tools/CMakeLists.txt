@@ -4,10 +4,13 @@ target_include_directories(ildvs_tool_bus PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ildvs_tool_bus PUBLIC ildvs_bus_io ildvs_cli)
 ildvs_defaults(ildvs_tool_bus)
 
-# The `ildvs` operator tool: one executable, one subcommand per file under ildvs/.
+# The `ildvs` operator tool: one executable, one subcommand per file under ildvs/ (`topic` is a family of
+# topic_<verb>.cpp files behind cmd_topic.cpp).
 ildvs_executable(ildvs
   SOURCES ildvs/main.cpp ildvs/subcommands.cpp ildvs/cmd_sim.cpp ildvs/cmd_bus_check.cpp
-  DEPS ildvs_sim ildvs_cli ildvs_plot ildvs_tool_bus)
+          ildvs/cmd_topic.cpp ildvs/topic_common.cpp ildvs/topic_list.cpp ildvs/topic_echo.cpp ildvs/topic_hz.cpp
+          ildvs/topic_record.cpp ildvs/topic_pub.cpp
+  DEPS ildvs_sim ildvs_cli ildvs_plot ildvs_dds ildvs_command ildvs_tool_bus)
 
 # ildvs-simrobot: a simulated arm on the robot bus (both backends, both protocols, fault injection).
 ildvs_executable(ildvs-simrobot SOURCES simrobot/main.cpp DEPS ildvs_tool_bus ildvs_robot_sim)

@@ -18,6 +18,7 @@ struct Subcommand {
 std::span<const Subcommand> subcommands();
 
 int sim_main(int argc, char** argv);
+int topic_main(int argc, char** argv);
 int bus_check_main(int argc, char** argv);
 
 }  // namespace ildvs::tools
