@@ -18,9 +18,18 @@ failures=0
 # Seconds since the guest booted, and the time each step took (the guest is slow when the host is loaded).
 uptime_s() { cut -d' ' -f1 /proc/uptime; }
 step_start=$(uptime_s)
-took() { awk -v a="$step_start" -v b="$(uptime_s)" 'BEGIN { printf "%.1f s", b - a }'; step_start=$(uptime_s); }
-pass() { echo "PASS $1 ($(took))"; }
-fail() { echo "FAIL $1: $2 ($(took))"; failures=$((failures + 1)); }
+elapsed() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.1f s", b - a }'; }
+pass() {
+  now=$(uptime_s)
+  echo "PASS $1 ($(elapsed "$step_start" "$now"))"
+  step_start=$now
+}
+fail() {
+  now=$(uptime_s)
+  echo "FAIL $1: $2 ($(elapsed "$step_start" "$now"))"
+  step_start=$now
+  failures=$((failures + 1))
+}
 
 # Waits (polling, with a deadline) until FILE contains PATTERN.
 wait_for() {
