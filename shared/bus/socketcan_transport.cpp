@@ -28,7 +28,7 @@ SocketCanTransport::SocketCanTransport(const SocketCanOptions& o) : fd_(o.fd) {
   }
   fd_socket_ = socket(PF_CAN, SOCK_RAW | SOCK_NONBLOCK | SOCK_CLOEXEC, CAN_RAW);
   if (fd_socket_ < 0) {
-    fail(o.interface, "cannot open a CAN_RAW socket (no SocketCAN in this kernel? use transport udp)", errno);
+    fail(o.interface, "cannot open a CAN_RAW socket (no SocketCAN in this kernel? use backend: udp)", errno);
   }
   try {
     ifreq ifr{};
