@@ -1,5 +1,11 @@
 #include "bus/dbc.hpp"
 
+// GCC 12 reports -Wmaybe-uninitialized inside <regex>'s std::function members when building with
+// -fsanitize=address,undefined (a false positive in the library's inlined code, not in this file).
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+
 #include <fstream>
 #include <regex>
 #include <sstream>
