@@ -20,6 +20,7 @@ include(IldvsDefaults)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(yaml-cpp REQUIRED)
+find_package(Threads REQUIRED)
 
 add_subdirectory(shared)
 add_subdirectory(tools)
