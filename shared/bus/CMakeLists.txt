@@ -1,2 +1,2 @@
-# The robot-bus interface (header only here; backends add their sources).
-ildvs_library(ildvs_bus DEPS ildvs_core)
+# The robot-bus interface and the in-process loopback robot backend.
+ildvs_library(ildvs_bus SOURCES loopback_robot.cpp DEPS ildvs_core)

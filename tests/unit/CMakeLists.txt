@@ -5,3 +5,4 @@ ildvs_test(test_core
 ildvs_test(test_sim SOURCES test_closed_loop.cpp DEPS ildvs_sim LABELS unit)
 ildvs_test(test_ipc SOURCES test_triple_buffer.cpp test_spsc_ring.cpp DEPS ildvs_ipc Threads::Threads LABELS unit)
 ildvs_test(test_safety SOURCES test_safety_gate.cpp DEPS ildvs_safety LABELS unit)
+ildvs_test(test_control SOURCES test_feature_screen.cpp test_controller.cpp DEPS ildvs_control ildvs_sim LABELS unit)

@@ -1,0 +1,334 @@
+#include "control/controller.hpp"
+
+#include <cmath>
+
+#include "core/box_features.hpp"
+
+namespace ildvs::control {
+namespace {
+
+bool pose_finite(const Pose& p) {
+  return p.position.allFinite() && p.orientation.coeffs().allFinite();
+}
+
+double seconds(std::int64_t ns) {
+  return static_cast<double>(ns) * 1e-9;
+}
+
+bool needs_sigma(Scheme s) {
+  return s != Scheme::dvs;
+}
+
+}  // namespace
+
+Controller::Controller(const ControllerConfig& config, SigmaSource* sigma)
+    : config_(config), sigma_(sigma), gate_(config.gate, config.period_s()) {
+  status_.scheme = config.scheme.scheme;
+  status_.split = config.scheme.split;
+  status_.transition = {State::idle, State::idle, Reason::startup, {}, 0, 0};
+}
+
+bool Controller::at_rest() const {
+  return (status_.state == State::idle || status_.state == State::fault) && gate_.at_rest() &&
+         !robot_enabled_;
+}
+
+void Controller::transition(State to, Reason reason, std::string_view detail) {
+  Transition& t = status_.transition;
+  t.from = status_.state;
+  t.to = to;
+  t.reason = reason;
+  t.detail.clear();
+  t.detail.append(detail);
+  t.stamp_ns = now_ns_;
+  ++t.count;
+  status_.state = to;
+  converged_for_s_ = 0.0;
+}
+
+void Controller::latch_fault(Reason reason, std::string_view detail) {
+  status_.fault_bits |= fault_bit_for(reason);
+  if (status_.fault_reason.empty()) {
+    status_.fault_reason.append(to_string(reason));
+    if (!detail.empty()) status_.fault_reason.append(": ").append(detail);
+  }
+  if (status_.state != State::fault) transition(State::fault, reason, detail);
+}
+
+bool Controller::features_fresh() const {
+  return features_present_ && features_.valid &&
+         seconds(now_ns_ - features_.capture_ns) <= config_.feature_timeout_s;
+}
+
+Ack Controller::refuse(std::string_view why) const {
+  Ack a;
+  a.accepted = false;
+  a.text.append(why);
+  return a;
+}
+
+Ack Controller::accept(std::string_view what) const {
+  Ack a;
+  a.accepted = true;
+  a.text.append(what);
+  return a;
+}
+
+// --- commands ---
+
+Ack Controller::arm() {
+  if (status_.state != State::idle) {
+    return refuse(status_.state == State::fault ? "in fault: reset first" : "not idle");
+  }
+  if (!gate_.at_rest()) return refuse("still decelerating");
+  if (!have_feedback_ || seconds(now_ns_ - feedback_.stamp_ns) > config_.feedback_timeout_s) {
+    return refuse("no fresh robot feedback");
+  }
+  if (bus_faults_ != bus::bus_fault_none) return refuse("robot bus reports a fault: reset first");
+  if (!config_.gate.workspace.contains(feedback_.measured.position))
+    return refuse("robot outside the workspace box");
+  gate_.reset(feedback_.measured);
+  transition(State::armed, Reason::arm_command);
+  return accept("armed");
+}
+
+bool Controller::restart_sigma() {
+  if (!needs_sigma(status_.scheme)) return true;
+  if (sigma_ == nullptr) return false;
+  const Box box = box_from_corners(features_.corners);
+  const NodeFeatures f0 = node_features(box, static_cast<double>(config_.scheme.camera.width),
+                                        static_cast<double>(config_.scheme.camera.height));
+  return sigma_->reset(f0, feedback_.measured);
+}
+
+Ack Controller::start() {
+  const State s = status_.state;
+  if (s == State::servoing) return refuse("already servoing");
+  if (s != State::armed && s != State::hold && s != State::converged) {
+    return refuse(s == State::fault ? "in fault: reset first" : "not armed: arm first");
+  }
+  if (!features_fresh())
+    return refuse(features_present_ && !features_.valid ? "target lost" : "no fresh features");
+  if (needs_sigma(status_.scheme) && sigma_ == nullptr)
+    return refuse("scheme needs a NODE model and none is loaded");
+  if (!restart_sigma()) return refuse("NODE integrator refused the measured start state");
+  transition(State::servoing, Reason::start_command);
+  return accept("servoing");
+}
+
+Ack Controller::stop() {
+  const State s = status_.state;
+  if (s == State::idle) return refuse("already idle");
+  if (s == State::fault) return refuse("in fault: reset first");
+  transition(State::idle, Reason::stop_command);
+  return accept("stopping: decelerating to idle");
+}
+
+Ack Controller::reset() {
+  const State s = status_.state;
+  if (s != State::fault && s != State::idle) return refuse("reset only in fault or idle: stop first");
+  status_.fault_bits = fault_none;
+  status_.fault_reason.clear();
+  bus_reset_pending_ = true;
+  if (s == State::fault) {
+    transition(State::idle, Reason::reset_command);
+    return accept("fault cleared");
+  }
+  return accept("bus faults cleared");
+}
+
+Ack Controller::set_scheme(Scheme scheme, std::optional<SigmaSplit> split) {
+  if (status_.state == State::servoing) return refuse("not while servoing: stop first");
+  if (needs_sigma(scheme) && sigma_ == nullptr) return refuse("scheme needs a NODE model and none is loaded");
+  status_.scheme = scheme;
+  if (split) status_.split = *split;
+  return accept("scheme set");
+}
+
+Ack Controller::set_desired(const CornerFeatures& desired) {
+  if (status_.state == State::servoing) return refuse("not while servoing: stop first");
+  if (!desired.allFinite()) return refuse("desired features not finite");
+  config_.desired = desired;
+  return accept("desired features set");
+}
+
+void Controller::shutdown() {
+  const State s = status_.state;
+  if (s != State::idle && s != State::fault) transition(State::idle, Reason::shutdown);
+}
+
+// --- the cycle ---
+
+void Controller::watchdogs(const CycleInput& in) {
+  const State s = status_.state;
+  const bool active = s == State::armed || s == State::servoing || s == State::converged || s == State::hold;
+  if (!active) return;
+  ReasonText detail;
+  if (in.feedback_new && !pose_finite(in.feedback.measured)) {
+    latch_fault(Reason::non_finite, "robot feedback pose");
+    return;
+  }
+  const double feedback_age = have_feedback_ ? seconds(now_ns_ - feedback_.stamp_ns) : INFINITY;
+  if (feedback_age > config_.feedback_timeout_s) {
+    detail.append("feedback age ")
+        .append(feedback_age, 3)
+        .append(" s > ")
+        .append(config_.feedback_timeout_s, 3)
+        .append(" s");
+    latch_fault(Reason::feedback_timeout, detail.view());
+    return;
+  }
+  if (in.bus.faults != bus::bus_fault_none) {
+    detail.append("bus fault bits ").append_int(in.bus.faults);
+    latch_fault(Reason::bus_fault, detail.view());
+    return;
+  }
+  if (in.overrun_streak >= config_.overrun_fault_streak) {
+    detail.append_int(in.overrun_streak).append(" consecutive overruns");
+    latch_fault(Reason::overrun_streak, detail.view());
+    return;
+  }
+  if (s == State::servoing && !in.perception_alive) {
+    latch_fault(Reason::liveliness_lost, "features writer not alive");
+    return;
+  }
+  const double tracking = (gate_.target().position - feedback_.measured.position).norm();
+  if (tracking > config_.max_tracking_error_m) {
+    detail.append("commanded vs measured ")
+        .append(tracking, 4)
+        .append(" m > ")
+        .append(config_.max_tracking_error_m, 4)
+        .append(" m");
+    latch_fault(Reason::tracking_error, detail.view());
+  }
+}
+
+Twist Controller::servo() {
+  SchemeParams params = config_.scheme;
+  params.scheme = status_.scheme;
+  params.split = status_.split;
+  SchemeInput si;
+  si.features = features_.corners;
+  si.desired = config_.desired;
+  si.base_R_ee = feedback_.measured.orientation;
+  status_.belief_valid = false;
+  if (needs_sigma(status_.scheme)) {
+    const SigmaSample sigma = sigma_->step(config_.period_s());
+    if (!sigma.ok || !sigma.sigma_base.allFinite()) {
+      latch_fault(Reason::sigma_failed, {});
+      return Twist::Zero();
+    }
+    si.sigma_base = sigma.sigma_base;
+    status_.sigma_base = sigma.sigma_base;
+    status_.belief = sigma.belief;
+    status_.belief_valid = true;
+  } else {
+    status_.sigma_base.setZero();
+  }
+  const SchemeOutput out = compute_scheme(si, params);
+  status_.eta_px = out.law.eta;
+  status_.alpha = out.law.alpha;
+  status_.branch = out.law.branch;
+  status_.error = out.error;
+  if (out.status != Status::ok) {
+    latch_fault(out.status == Status::non_finite_input || out.status == Status::non_finite_output
+                    ? Reason::non_finite
+                    : Reason::law_failed,
+                to_string(out.status));
+    return Twist::Zero();
+  }
+  if (out.law.eta < config_.converge_eta_px) {
+    converged_for_s_ += config_.period_s();
+    if (converged_for_s_ >= config_.converge_dwell_s) {
+      ReasonText detail;
+      detail.append("eta ")
+          .append(out.law.eta, 3)
+          .append(" px < ")
+          .append(config_.converge_eta_px, 3)
+          .append(" px");
+      transition(State::converged, Reason::converged, detail.view());
+      return Twist::Zero();
+    }
+  } else {
+    converged_for_s_ = 0.0;
+  }
+  return out.velocity_base;
+}
+
+CycleOutput Controller::step(const CycleInput& in) {
+  now_ns_ = in.now_ns;
+  ++status_.cycle;
+  status_.stamp_ns = in.now_ns;
+  if (in.feedback_new && pose_finite(in.feedback.measured)) {
+    feedback_ = in.feedback;
+    have_feedback_ = true;
+  }
+  features_present_ = in.features_present;
+  if (in.features_present) features_ = in.features;
+  status_.perception_alive = in.perception_alive;
+  bus_faults_ = in.bus.faults;
+
+  watchdogs(in);
+
+  // Feature-driven transitions of the servoing states.
+  const bool fresh = features_fresh();
+  if (status_.state == State::servoing && !fresh) {
+    ReasonText detail;
+    if (features_present_ && !features_.valid) {
+      transition(State::hold, Reason::target_lost);
+    } else {
+      detail.append("feature age ")
+          .append(features_present_ ? seconds(now_ns_ - features_.capture_ns) : INFINITY, 3)
+          .append(" s > ")
+          .append(config_.feature_timeout_s, 3)
+          .append(" s");
+      transition(State::hold, Reason::features_stale, detail.view());
+    }
+  } else if (status_.state == State::hold && fresh && config_.auto_resume) {
+    if (restart_sigma()) {
+      transition(State::servoing, Reason::features_resumed);
+    } else {
+      latch_fault(Reason::sigma_failed, "refused the measured start state on resume");
+    }
+  }
+
+  Twist request = Twist::Zero();
+  if (status_.state == State::servoing) request = servo();
+  status_.twist_requested = request;
+
+  CycleOutput out;
+  const State s = status_.state;
+  if ((s == State::idle || s == State::fault) && gate_.at_rest()) {
+    // At rest and not driving: the robot is disabled and the gate's target follows the measured pose, so the
+    // next arm starts from where the robot really is.
+    if (have_feedback_) gate_.reset(feedback_.measured);
+    robot_enabled_ = false;
+    status_.gate_flags = 0;
+    status_.gate_scale = 1.0;
+  } else {
+    const safety::GateOutput g = gate_.step(request);
+    status_.gate_flags = g.flags;
+    status_.gate_scale = g.scale;
+    robot_enabled_ = true;
+    if (g.fault()) latch_fault(Reason::non_finite, "requested twist");
+  }
+
+  out.command.sequence = ++command_sequence_;
+  out.command.stamp_ns = in.now_ns;
+  out.command.target = gate_.target();
+  out.command.velocity_base = robot_enabled_ ? gate_.velocity() : Twist::Zero();
+  out.command.enabled = robot_enabled_;
+  out.bus_reset = bus_reset_pending_;
+  bus_reset_pending_ = false;
+
+  status_.twist_cmd = out.command.velocity_base;
+  status_.commanded = gate_.target();
+  status_.measured = feedback_.measured;
+  status_.feature_age_s = features_present_ ? seconds(now_ns_ - features_.capture_ns) : -1.0;
+  status_.feedback_age_s = have_feedback_ ? seconds(now_ns_ - feedback_.stamp_ns) : -1.0;
+  status_.last_feature_seq = features_present_ ? features_.sequence : 0;
+  ++status_.robot_commands_sent;
+  return out;
+}
+
+}  // namespace ildvs::control

@@ -1,0 +1,159 @@
+// The per-cycle controller of ildvs-controld as a pure object: inputs of one cycle (clock, latest features,
+// robot feedback, bus health, overrun streak) in, the robot command and the status of the cycle out. It holds
+// the state machine (DESIGN §5) and the one safety gate; the daemon shell only moves data between threads and
+// the bus.
+//
+//   idle ──arm──> armed ──start──> servoing ──η < threshold for dwell──> converged
+//                   ^                 │ features stale / target lost          │
+//                   │                 v                                       │
+//                   └──start──────  hold ──(auto_resume and fresh)──> servoing │
+//   any active state ──watchdog──> fault (latched) ──reset──> idle;  stop: any active state ──> idle
+//
+// Every state that does not servo commands a zero twist through the gate, so stopping always respects the
+// acceleration and jerk limits; idle and fault disable the robot only once the gate is at rest.
+//
+// RT-safe: step() and the command methods allocate nothing, lock nothing and do no I/O.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+
+#include "bus/robot_bus.hpp"
+#include "control/feature_screen.hpp"
+#include "control/fixed_text.hpp"
+#include "control/sigma_source.hpp"
+#include "control/state.hpp"
+#include "core/schemes.hpp"
+#include "safety/safety_gate.hpp"
+
+namespace ildvs::control {
+
+struct ControllerConfig {
+  double rate_hz = 1000.0;
+  SchemeParams scheme;                              // scheme, split, law, camera, depth, hand-eye
+  CornerFeatures desired = CornerFeatures::Zero();  // s*, pixels
+  double feature_timeout_s = 0.1;                   // older features: hold
+  double converge_eta_px = 2.0;                     // η below this ...
+  double converge_dwell_s = 0.5;                    // ... for this long: converged
+  bool auto_resume = false;                         // hold → servoing when features are fresh again
+  double hold_decel_s = 0.5;                // the gate must stop within this (checked against its limits)
+  double feedback_timeout_s = 0.02;         // robot feedback older than this: fault
+  std::uint32_t overrun_fault_streak = 20;  // this many consecutive overruns: fault
+  double max_tracking_error_m = 0.05;       // commanded vs measured position: fault beyond this
+  safety::GateLimits gate;
+
+  double period_s() const { return 1.0 / rate_hz; }
+};
+
+// One cycle's inputs, gathered by the shell.
+struct CycleInput {
+  std::int64_t now_ns = 0;        // CLOCK_MONOTONIC at the start of the cycle
+  bool features_present = false;  // false until the first accepted sample
+  FeatureSample features;         // the newest accepted sample (possibly old: its age is checked here)
+  bool perception_alive = false;  // DDS liveliness of the features writer
+  bool feedback_new = false;      // the bus delivered feedback this cycle
+  bus::RobotFeedback feedback;
+  bus::BusHealth bus;
+  std::uint32_t overrun_streak = 0;  // consecutive cycles that started more than one period late
+};
+
+struct Transition {
+  State from = State::idle;
+  State to = State::idle;
+  Reason reason = Reason::startup;
+  ReasonText detail;  // numbers behind the reason, e.g. "feature age 0.104 s > 0.100 s"
+  std::int64_t stamp_ns = 0;
+  std::uint64_t count = 0;  // transitions since start
+};
+
+struct ControlStatus {
+  std::uint64_t cycle = 0;
+  std::int64_t stamp_ns = 0;
+  State state = State::idle;
+  Scheme scheme = Scheme::dvs;
+  SigmaSplit split = SigmaSplit::paper;
+  Transition transition;  // the last transition
+  std::uint32_t fault_bits = fault_none;
+  ReasonText fault_reason;  // the first latched fault
+  double eta_px = 0.0;
+  double alpha = 0.0;
+  LawBranch branch = LawBranch::none;
+  CornerFeatures error = CornerFeatures::Zero();
+  Twist twist_requested = Twist::Zero();  // what the law asked for (before the gate)
+  Twist twist_cmd = Twist::Zero();        // what the gate let through
+  Twist sigma_base = Twist::Zero();
+  Pose measured;
+  Pose commanded;
+  Pose belief;
+  bool belief_valid = false;
+  std::uint32_t gate_flags = 0;
+  double gate_scale = 1.0;
+  double feature_age_s = -1.0;   // -1: no features yet
+  double feedback_age_s = -1.0;  // -1: no feedback yet
+  bool perception_alive = false;
+  std::uint64_t last_feature_seq = 0;
+  std::uint64_t robot_commands_sent = 0;
+};
+
+struct CycleOutput {
+  bus::RobotCommand command;
+  bool bus_reset = false;  // the shell calls bus.reset() (after an accepted reset command)
+};
+
+// The answer to an operator command.
+struct Ack {
+  bool accepted = false;
+  ReasonText text;
+};
+
+class Controller {
+ public:
+  // sigma: the NODE integrator, or nullptr when no model is loaded (then only DVS can run). The config must
+  // have passed the schema's checks (valid gate limits, hold_decel_s ≥ the gate's stop time).
+  Controller(const ControllerConfig& config, SigmaSource* sigma);
+
+  // Operator commands, applied between cycles against the latest state.
+  Ack arm();
+  Ack start();
+  Ack stop();
+  Ack reset();
+  Ack set_scheme(Scheme scheme, std::optional<SigmaSplit> split);
+  Ack set_desired(const CornerFeatures& desired);
+  // SIGTERM/SIGINT: decelerate to zero and go idle; the shell exits once at_rest().
+  void shutdown();
+
+  CycleOutput step(const CycleInput& in);
+
+  State state() const { return status_.state; }
+  // Idle or fault with the gate at rest and the robot disabled: safe to exit.
+  bool at_rest() const;
+  const ControlStatus& status() const { return status_; }
+  const ControllerConfig& config() const { return config_; }
+
+ private:
+  void transition(State to, Reason reason, std::string_view detail = {});
+  void latch_fault(Reason reason, std::string_view detail);
+  bool features_fresh() const;
+  Ack refuse(std::string_view why) const;
+  Ack accept(std::string_view what) const;
+  void watchdogs(const CycleInput& in);
+  Twist servo();
+  bool restart_sigma();
+
+  ControllerConfig config_;
+  SigmaSource* sigma_;
+  safety::SafetyGate gate_;
+  ControlStatus status_;
+  std::int64_t now_ns_ = 0;
+  bool have_feedback_ = false;
+  bus::RobotFeedback feedback_;
+  bool features_present_ = false;
+  FeatureSample features_;
+  double converged_for_s_ = 0.0;
+  bool robot_enabled_ = false;
+  std::uint64_t command_sequence_ = 0;
+  bool bus_reset_pending_ = false;
+  std::uint32_t bus_faults_ = bus::bus_fault_none;
+};
+
+}  // namespace ildvs::control

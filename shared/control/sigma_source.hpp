@@ -1,0 +1,27 @@
+// The secondary task σ as the controller sees it: something that is reset from the measured state when
+// servoing starts and then advances one control period at a time. The NODE integrator (shared/node) is the
+// real one; the DVS scheme uses none. Called from the RT thread: implementations must not allocate, lock or
+// block.
+#pragma once
+
+#include "core/types.hpp"
+
+namespace ildvs::control {
+
+struct SigmaSample {
+  Twist sigma_base = Twist::Zero();  // end-effector base twist, m/s and rad/s
+  Pose belief;                       // where the source believes the end effector is
+  bool ok = false;
+};
+
+class SigmaSource {
+ public:
+  virtual ~SigmaSource() = default;
+  // From the measured features f₀ (NODE units: 100·(u_min/W, v_min/H, u_max/W, v_max/H)) and pose; false when
+  // the source cannot start from there.
+  virtual bool reset(const NodeFeatures& f0, const Pose& base_T_ee) noexcept = 0;
+  // Advances by dt seconds and returns σ for this period.
+  virtual SigmaSample step(double dt) noexcept = 0;
+};
+
+}  // namespace ildvs::control
