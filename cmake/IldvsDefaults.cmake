@@ -14,11 +14,12 @@ endif()
 
 # ildvs_defaults(<target>): C++20 and -Wall -Wextra -Werror on project code.
 function(ildvs_defaults target)
-  target_compile_features(${target} PUBLIC cxx_std_20)
   get_target_property(_type ${target} TYPE)
   if(_type STREQUAL "INTERFACE_LIBRARY")
+    target_compile_features(${target} INTERFACE cxx_std_20)
     return()
   endif()
+  target_compile_features(${target} PUBLIC cxx_std_20)
   target_compile_options(${target} PRIVATE
     $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra -Wpedantic -Werror -Wshadow -Wnon-virtual-dtor -Wconversion
                               -Wno-sign-conversion>)
