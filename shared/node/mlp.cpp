@@ -1,0 +1,24 @@
+#include "node/mlp.hpp"
+
+namespace ildvs::node {
+
+std::string describe_sizes(const std::vector<int>& sizes) {
+  std::string s;
+  for (std::size_t i = 0; i < sizes.size(); ++i)
+    s += (i ? "-" : "") + std::to_string(sizes[i]);
+  return s;
+}
+
+MlpEvaluator::MlpEvaluator(const MlpParams<float>& params) : params_(params) {
+  for (int l = 0; l < params_.layer_count(); ++l)
+    activations_.emplace_back(Eigen::VectorXf::Zero(params_.sizes()[l + 1]));
+}
+
+const Eigen::VectorXf& MlpEvaluator::operator()(const Eigen::VectorXf& x) noexcept {
+  mlp_layer_forward(params_, 0, x, activations_[0]);
+  for (int l = 1; l < params_.layer_count(); ++l)
+    mlp_layer_forward(params_, l, activations_[l - 1], activations_[l]);
+  return activations_.back();
+}
+
+}  // namespace ildvs::node
