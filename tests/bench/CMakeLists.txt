@@ -7,3 +7,5 @@ function(ildvs_benchmark name)
 endfunction()
 
 ildvs_benchmark(bench_core SOURCES bench_core.cpp DEPS ildvs_core)
+# NODE inference: forward pass, Euler and RK4 steps.
+ildvs_benchmark(bench_node SOURCES bench_node.cpp DEPS ildvs_node)

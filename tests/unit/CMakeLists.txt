@@ -14,3 +14,6 @@ target_compile_definitions(test_dds_layer PRIVATE ILDVS_TEST_CONFIG_DIR="${PROJE
 ildvs_test(test_dds_schema SOURCES test_dds_schema.cpp DEPS ildvs_dds LABELS unit)
 target_compile_definitions(test_dds_schema PRIVATE ILDVS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 ildvs_test(test_dds_json SOURCES test_dds_json.cpp DEPS ildvs_dds LABELS unit)
+# NODE inference: model file, state map and integrator; the allocation test has its own binary (it interposes malloc).
+ildvs_test(test_node SOURCES test_node_model.cpp test_node_integrator.cpp DEPS ildvs_node LABELS unit)
+ildvs_test(test_node_alloc SOURCES test_node_alloc.cpp alloc_counter.cpp DEPS ildvs_node LABELS unit)
