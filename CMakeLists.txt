@@ -23,6 +23,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(Threads REQUIRED)
 
 add_subdirectory(shared)
+add_subdirectory(daemon)
 add_subdirectory(tools)
 
 if(ILDVS_BUILD_TESTS)

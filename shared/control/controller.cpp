@@ -221,6 +221,8 @@ Twist Controller::servo() {
     si.sigma_base = sigma.sigma_base;
     status_.sigma_base = sigma.sigma_base;
     status_.belief = sigma.belief;
+    status_.belief_state = sigma.belief_state;
+    status_.belief_phase = sigma.phase;
     status_.belief_valid = true;
   } else {
     status_.sigma_base.setZero();

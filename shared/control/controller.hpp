@@ -85,6 +85,8 @@ struct ControlStatus {
   Pose measured;
   Pose commanded;
   Pose belief;
+  Eigen::Matrix<double, 10, 1> belief_state = Eigen::Matrix<double, 10, 1>::Zero();
+  double belief_phase = 0.0;
   bool belief_valid = false;
   std::uint32_t gate_flags = 0;
   double gate_scale = 1.0;

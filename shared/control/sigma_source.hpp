@@ -11,6 +11,9 @@ namespace ildvs::control {
 struct SigmaSample {
   Twist sigma_base = Twist::Zero();  // end-effector base twist, m/s and rad/s
   Pose belief;                       // where the source believes the end effector is
+  Eigen::Matrix<double, 10, 1> belief_state =
+      Eigen::Matrix<double, 10, 1>::Zero();  // NODE state x (DESIGN §3.5)
+  double phase = 0.0;                        // normalised time τ of the belief
   bool ok = false;
 };
 

@@ -14,8 +14,9 @@ namespace ildvs::ipc {
 template <typename T, std::size_t Capacity>
 class SpscRing {
   static_assert(Capacity >= 2 && (Capacity & (Capacity - 1)) == 0, "capacity must be a power of two");
-  static_assert(std::is_nothrow_copy_assignable_v<T>,
-                "elements are copied in the RT thread: copying must not throw");
+  static_assert(std::is_copy_assignable_v<T>, "elements are copied");
+  // Copies happen in the RT thread: T must copy without allocating or throwing (fixed-size values; Eigen's
+  // fixed-size types qualify but do not declare it noexcept, so it cannot be asserted here).
 
  public:
   static constexpr std::size_t capacity = Capacity;

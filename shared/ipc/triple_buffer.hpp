@@ -18,8 +18,9 @@ namespace ildvs::ipc {
 
 template <typename T>
 class TripleBuffer {
-  static_assert(std::is_nothrow_copy_assignable_v<T>,
-                "slots are copied in the RT thread: copying must not throw");
+  static_assert(std::is_copy_assignable_v<T>, "slots are copied");
+  // Copies happen in the RT thread: T must copy without allocating or throwing (fixed-size values; Eigen's
+  // fixed-size types qualify but do not declare it noexcept, so it cannot be asserted here).
 
  public:
   TripleBuffer() = default;

@@ -1,0 +1,14 @@
+# ildvs-controld: the thin shell around shared/control (threads, RT set-up, DDS, supervisor, main). The shell's
+# pieces are a library too, so tests drive the real loop body and the real config schema.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
+
+add_library(ildvs_controld_shell STATIC
+  controld_config.cpp bus_factory.cpp rt_setup.cpp periodic_wakeup.cpp control_loop.cpp supervisor.cpp wire.cpp
+  dds_io.cpp timing_report.cpp)
+target_include_directories(ildvs_controld_shell PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ildvs_controld_shell PUBLIC
+  ildvs_control ildvs_ipc ildvs_bus ildvs_config ildvs_command ildvs_dds ildvs_node Threads::Threads)
+ildvs_defaults(ildvs_controld_shell)
+
+ildvs_executable(ildvs-controld SOURCES main.cpp DEPS ildvs_controld_shell ildvs_cli PkgConfig::SYSTEMD)

@@ -1,0 +1,144 @@
+#include "control_loop.hpp"
+
+#include <variant>
+
+namespace ildvs::controld {
+namespace {
+
+template <class... Ts>
+struct overloaded : Ts... {
+  using Ts::operator()...;
+};
+template <class... Ts>
+overloaded(Ts...) -> overloaded<Ts...>;
+
+constexpr std::int64_t window_ns = 1'000'000'000;
+constexpr int max_commands_per_cycle = 4;
+
+}  // namespace
+
+ControlLoop::ControlLoop(const control::ControllerConfig& config, control::SigmaSource* sigma,
+                         bus::RobotBus& bus, Channels& channels, std::uint32_t status_every)
+    : controller_(config, sigma),
+      bus_(bus),
+      channels_(channels),
+      status_every_(status_every == 0 ? 1 : status_every) {}
+
+void ControlLoop::apply(const CommandSlot& c) noexcept {
+  ack_.request_id = c.request_id;
+  ack_.command_seq = c.seq;
+  ack_.verb = c.verb_text;
+  ++ack_.count;
+  if (!c.valid) {
+    ack_.result = 2;
+    ack_.reason = c.error;
+    channels_.counters.commands_rejected.fetch_add(1, std::memory_order_relaxed);
+    return;
+  }
+  const control::Ack a =
+      std::visit(overloaded{
+                     [&](const command::Arm&) { return controller_.arm(); },
+                     [&](const command::Start&) { return controller_.start(); },
+                     [&](const command::Stop&) { return controller_.stop(); },
+                     [&](const command::Reset&) { return controller_.reset(); },
+                     [&](const command::SetScheme& s) { return controller_.set_scheme(s.scheme, s.split); },
+                     [&](const command::SetDesired& s) { return controller_.set_desired(s.corners); },
+                     [&](const command::SetTarget&) {
+                       // The tracked class is chosen by the detector; the controller servos on whatever box
+                       // it is sent.
+                       control::Ack ack;
+                       ack.accepted = true;
+                       ack.text.append("noted: the target class is selected by ildvs-perception");
+                       return ack;
+                     },
+                 },
+                 c.command);
+  ack_.result = a.accepted ? 1 : 2;
+  ack_.reason = a.text;
+  if (!a.accepted) channels_.counters.commands_rejected.fetch_add(1, std::memory_order_relaxed);
+}
+
+void ControlLoop::push_status() noexcept {
+  StatusSlot s;
+  s.control = controller_.status();
+  s.ack = ack_;
+  s.period = stats_.period.last_window();
+  s.compute = stats_.step.last_window();
+  s.overruns = overruns_;
+  s.bus = bus_.health();
+  s.status_drops = status_drops_;
+  s.shutting_down = shutdown_started_;
+  if (!channels_.status.try_push(s)) ++status_drops_;
+  last_transition_ = s.control.transition.count;
+  last_ack_ = ack_.count;
+}
+
+bool ControlLoop::cycle(const Tick& tick) noexcept {
+  const std::int64_t t0 = tick.now_ns;
+  stats_.latency.record(tick.late_ns);
+  if (last_start_ns_ != 0) stats_.period.record(t0 - last_start_ns_);
+  last_start_ns_ = t0;
+  if (window_start_ns_ == 0) window_start_ns_ = t0;
+  if (tick.overrun) {
+    ++overruns_;
+    ++streak_;
+  } else {
+    streak_ = 0;
+  }
+
+  if (!shutdown_started_ && channels_.shutdown_requested.load(std::memory_order_relaxed)) {
+    controller_.shutdown();
+    shutdown_started_ = true;
+  }
+  CommandSlot command;
+  for (int i = 0; i < max_commands_per_cycle && channels_.commands.try_pop(command); ++i)
+    apply(command);
+  if (channels_.features.update()) features_ = channels_.features.front();
+
+  control::CycleInput in;
+  in.now_ns = t0;
+  in.features_present = features_.present;
+  in.features = features_.sample;
+  in.perception_alive = channels_.perception_alive.load(std::memory_order_relaxed);
+  in.feedback_new = bus_.poll(in.feedback);
+  in.bus = bus_.health();
+  in.overrun_streak = streak_;
+
+  const std::int64_t s0 = monotonic_now_ns();
+  const control::CycleOutput out = controller_.step(in);
+  stats_.step.record(monotonic_now_ns() - s0);
+  bus_.send(out.command);
+  if (out.bus_reset) bus_.reset();
+
+  if (t0 - window_start_ns_ >= window_ns) {
+    stats_.latency.roll();
+    stats_.period.roll();
+    stats_.step.roll();
+    stats_.cycle.roll();
+    window_start_ns_ = t0;
+  }
+  ++cycles_;
+  channels_.heartbeat.store(cycles_, std::memory_order_release);
+  const auto& st = controller_.status();
+  if (cycles_ % status_every_ == 0 || st.transition.count != last_transition_ || ack_.count != last_ack_) {
+    push_status();
+  }
+  stats_.cycle.record(monotonic_now_ns() - t0);
+  return !(shutdown_started_ && controller_.at_rest());
+}
+
+void ControlLoop::run(PeriodicWakeup& wakeup, double max_shutdown_s) noexcept {
+  std::int64_t give_up_ns = 0;
+  for (;;) {
+    const Tick t = wakeup.wait();
+    if (!cycle(t)) break;
+    if (shutdown_started_) {
+      if (give_up_ns == 0) give_up_ns = t.now_ns + static_cast<std::int64_t>(max_shutdown_s * 1e9);
+      if (t.now_ns > give_up_ns) break;
+    }
+  }
+  push_status();  // the final state, at rest
+  channels_.rt_finished.store(true, std::memory_order_release);
+}
+
+}  // namespace ildvs::controld

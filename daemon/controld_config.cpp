@@ -1,0 +1,338 @@
+#include "controld_config.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "config/yaml_config.hpp"
+#include "core/box_features.hpp"
+#include "node/model.hpp"
+#include "safety/safety_gate.hpp"
+
+namespace ildvs::controld {
+namespace {
+
+namespace fs = std::filesystem;
+using config::Node;
+
+// libfranka's Cartesian limits of the Panda (DESIGN §5): nothing above them is ever a sensible configuration.
+constexpr double max_linear_velocity = 1.7, max_linear_acceleration = 13.0, max_linear_jerk = 6500.0;
+constexpr double max_angular_velocity = 2.5, max_angular_acceleration = 25.0, max_angular_jerk = 12500.0;
+
+int integer(const Node& n, std::string_view key, int fallback, int lo, int hi) {
+  const int v = n.get_or<int>(key, fallback);
+  if (v < lo || v > hi) {
+    n.fail(key,
+           std::to_string(v) + " is out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  }
+  return v;
+}
+
+Eigen::Vector3d vector3(const Node& n, std::string_view key) {
+  const auto v = n.numbers(key, 3);
+  return {v[0], v[1], v[2]};
+}
+
+std::string resolve(const Node& n, const std::string& path) {
+  fs::path p(path);
+  if (p.is_relative()) p = fs::path(n.file()).parent_path() / p;
+  return fs::absolute(p).lexically_normal().string();
+}
+
+std::string number_text(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+safety::MotionLimits motion_limits(const Node& n, std::string_view unit, std::string_view accel_unit,
+                                   std::string_view jerk_unit, double vmax, double amax, double jmax) {
+  const std::string v_key = "velocity_" + std::string(unit);
+  const std::string axis_key = "velocity_axis_" + std::string(unit);
+  const std::string a_key = "acceleration_" + std::string(accel_unit);
+  const std::string j_key = "jerk_" + std::string(jerk_unit);
+  safety::MotionLimits m;
+  m.velocity_norm = n.number(v_key, 1e-6, vmax);
+  m.velocity_axis = vector3(n, axis_key);
+  for (int i = 0; i < 3; ++i) {
+    if (!(m.velocity_axis[i] > 0.0)) n.fail(axis_key, "element " + std::to_string(i) + " must be positive");
+    if (m.velocity_axis[i] > m.velocity_norm) {
+      n.fail(axis_key, "element " + std::to_string(i) + " (" + number_text(m.velocity_axis[i]) +
+                           ") exceeds " + v_key + " (" + number_text(m.velocity_norm) +
+                           "): inconsistent limits, the axis limit would never apply");
+    }
+  }
+  m.acceleration = n.number(a_key, 1e-6, amax);
+  m.jerk = n.number(j_key, 1e-6, jmax);
+  return m;
+}
+
+void read_camera(const Node& root, ControldConfig& c) {
+  const Node cam = root.child("camera");
+  auto& k = c.control.scheme.camera;
+  k.fx = cam.number("fx", 1e-3, 1e6);
+  k.fy = cam.number("fy", 1e-3, 1e6);
+  k.cx = cam.number("cx", -1e6, 1e6);
+  k.cy = cam.number("cy", -1e6, 1e6);
+  k.width = integer(cam, "width", 0, 1, 100000);
+  k.height = integer(cam, "height", 0, 1, 100000);
+  const Node depth = cam.child("depth");
+  const std::string mode = depth.choice("mode", {"constant", "object_size"});
+  c.control.scheme.depth.kind =
+      mode == "constant" ? DepthPolicy::Kind::constant : DepthPolicy::Kind::object_size;
+  c.control.scheme.depth.value = depth.number("value_m", 1e-4, 100.0);
+  c.control.scheme.depth.min_depth_m = depth.number_or("min_depth_m", 0.01, 1e-4, 10.0);
+  const Node hand_eye = cam.child("ee_T_cam");
+  c.control.scheme.ee_T_cam.position = vector3(hand_eye, "position_m");
+  const auto q = hand_eye.numbers("quaternion_wxyz", 4);
+  const Eigen::Quaterniond quat(q[0], q[1], q[2], q[3]);
+  if (std::abs(quat.norm() - 1.0) > 1e-6) hand_eye.fail("quaternion_wxyz", "must have unit norm");
+  c.control.scheme.ee_T_cam.orientation = quat.normalized();
+  c.features.image_width = k.width;
+  c.features.image_height = k.height;
+}
+
+void read_node(const Node& root, ControldConfig& c, std::shared_ptr<const node::NodeModel>& model) {
+  const auto n = root.optional_child("node");
+  if (!n) return;
+  const std::string file = n->get_or<std::string>("model_file", "");
+  if (file.empty()) return;
+  c.model_file = resolve(*n, file);
+  if (!fs::is_regular_file(c.model_file)) n->fail("model_file", "no such file '" + c.model_file + "'");
+  try {
+    model = std::make_shared<const node::NodeModel>(node::load_model(c.model_file));
+  } catch (const node::ModelFormatError& e) {
+    n->fail("model_file", e.what());
+  }
+  const auto& cam = c.control.scheme.camera;
+  if (model->image_width != cam.width || model->image_height != cam.height) {
+    n->fail("model_file", "model was trained for " + number_text(model->image_width) + "x" +
+                              number_text(model->image_height) + " images, camera is " +
+                              std::to_string(cam.width) + "x" + std::to_string(cam.height));
+  }
+}
+
+void read_control(const Node& root, ControldConfig& c, const node::NodeModel* model) {
+  const Node n = root.child("control");
+  auto& s = c.control.scheme;
+  const std::string scheme = n.choice("scheme", {"dvs", "iil", "ildvs"});
+  s.scheme = scheme == "dvs" ? Scheme::dvs : scheme == "iil" ? Scheme::iil : Scheme::ildvs;
+  s.split = n.choice_or("sigma_split", "paper", {"paper", "full"}) == "paper" ? SigmaSplit::paper
+                                                                              : SigmaSplit::full;
+  if (s.scheme != Scheme::dvs && model == nullptr)
+    n.fail("scheme", "scheme " + scheme + " needs node.model_file");
+  s.law.lambda = n.number_or("lambda", 0.5, 1e-6, 100.0);
+  s.law.e0_px = n.number_or("e0_px", 25.0, 0.0, 1e4);
+  s.law.e1_px = n.number_or("e1_px", 50.0, 0.0, 1e4);
+  if (!(s.law.e1_px > s.law.e0_px))
+    n.fail("e1_px", "must be greater than e0_px (" + number_text(s.law.e0_px) + ")");
+  s.law.primary = n.choice_or("primary_law", "switched", {"switched", "classic"}) == "switched"
+                      ? PrimaryLaw::switched
+                      : PrimaryLaw::classic;
+  c.control.converge_eta_px = n.number_or("converge_eta_px", 2.0, 1e-6, 1e4);
+  c.control.converge_dwell_s = n.number_or("converge_dwell_s", 0.5, 0.0, 60.0);
+  c.desired_source = n.choice("desired_from", {"config", "model"});
+  Box desired;
+  if (c.desired_source == "model") {
+    if (model == nullptr) n.fail("desired_from", "'model' needs node.model_file");
+    desired = model->desired_box_px;
+  } else {
+    const auto b = n.numbers("desired_box_px", 4);
+    desired = {b[0], b[1], b[2], b[3]};
+  }
+  const auto& cam = s.camera;
+  if (!is_valid(desired) || desired.u_min < 0 || desired.v_min < 0 || desired.u_max > cam.width ||
+      desired.v_max > cam.height) {
+    n.fail(c.desired_source == "model" ? "desired_from" : "desired_box_px",
+           "desired box must have positive size and lie inside the " + std::to_string(cam.width) + "x" +
+               std::to_string(cam.height) + " image");
+  }
+  c.control.desired = corner_features(desired);
+}
+
+void read_limits(const Node& root, ControldConfig& c) {
+  const Node n = root.child("limits");
+  auto& g = c.control.gate;
+  g.linear = motion_limits(n.child("linear"), "m_s", "m_s2", "m_s3", max_linear_velocity,
+                           max_linear_acceleration, max_linear_jerk);
+  g.angular = motion_limits(n.child("angular"), "rad_s", "rad_s2", "rad_s3", max_angular_velocity,
+                            max_angular_acceleration, max_angular_jerk);
+  const Node ws = n.child("workspace");
+  g.workspace.min = vector3(ws, "min_m");
+  g.workspace.max = vector3(ws, "max_m");
+  for (int i = 0; i < 3; ++i) {
+    if (!(g.workspace.max[i] > g.workspace.min[i])) {
+      ws.fail("max_m", "element " + std::to_string(i) + " must be greater than min_m's: inconsistent limits");
+    }
+  }
+  g.wall_brake_fraction = n.number_or("wall_brake_fraction", 0.5, 0.01, 1.0);
+  c.control.hold_decel_s = n.number("hold_decel_s", 1e-3, 60.0);
+  const double dt = c.control.period_s();
+  for (const auto& [name, m] : {std::pair{"linear", g.linear}, std::pair{"angular", g.angular}}) {
+    const double needed = safety::stop_time_bound(m, dt);
+    if (c.control.hold_decel_s < needed) {
+      n.fail("hold_decel_s",
+             number_text(c.control.hold_decel_s) + " s is shorter than the worst-case stop time " +
+                 number_text(needed) + " s of limits." + name +
+                 " (v/a + 3a/j + 2 periods): inconsistent limits; raise it or the acceleration/jerk");
+    }
+  }
+}
+
+void read_dds(const Node& root, ControldConfig& c) {
+  std::string file = "dds.yaml";
+  if (const auto n = root.optional_child("dds")) {
+    file = n->get_or<std::string>("settings", file);
+    c.dds_settings_file = resolve(*n, file);
+    if (!fs::is_regular_file(c.dds_settings_file))
+      n->fail("settings", "no such file '" + c.dds_settings_file + "'");
+  } else {
+    c.dds_settings_file = resolve(root, file);
+    if (!fs::is_regular_file(c.dds_settings_file))
+      root.fail("dds", "no dds.settings and no '" + c.dds_settings_file + "'");
+  }
+  c.dds = dds::load_settings(c.dds_settings_file);  // its own errors name its own file and key
+}
+
+}  // namespace
+
+ControldConfig load_config(const std::string& path) {
+  const Node root = Node::load_file(path);
+  ControldConfig c;
+  c.source_file = fs::absolute(path).lexically_normal().string();
+
+  const Node loop = root.child("loop");
+  c.control.rate_hz = loop.number("rate_hz", 1.0, 10000.0);
+  c.control.overrun_fault_streak =
+      static_cast<std::uint32_t>(integer(loop, "overrun_fault_streak", 20, 1, 1000000));
+
+  if (const auto rt = root.optional_child("rt")) {
+    c.rt.priority = integer(*rt, "priority", c.rt.priority, 1, 99);
+    c.rt.cpu = integer(*rt, "cpu", c.rt.cpu, -1, 1023);
+    c.rt.lock_memory = rt->get_or<bool>("lock_memory", c.rt.lock_memory);
+    c.rt.prefault_stack_kib = integer(*rt, "prefault_stack_kib", c.rt.prefault_stack_kib, 0, 65536);
+  }
+
+  read_camera(root, c);
+  std::shared_ptr<const node::NodeModel> model;
+  read_node(root, c, model);
+  read_control(root, c, model.get());
+  c.model = model;
+
+  const Node f = root.child("features");
+  c.control.feature_timeout_s = f.number("timeout_s", 1e-3, 10.0);
+  c.features.max_age_s = f.number_or("max_age_s", 0.2, 1e-3, 10.0);
+  c.features.max_future_s = f.number_or("max_future_s", 0.005, 0.0, 1.0);
+  c.features.margin_px = f.number_or("margin_px", 2.0, 0.0, 1000.0);
+  c.control.auto_resume = f.get_or<bool>("auto_resume", false);
+
+  const Node robot = root.child("robot");
+  c.control.feedback_timeout_s = robot.number("feedback_timeout_s", 1e-4, 10.0);
+  c.control.max_tracking_error_m = robot.number_or("max_tracking_error_m", 0.05, 1e-4, 10.0);
+  if (c.control.feedback_timeout_s < c.control.period_s()) {
+    robot.fail("feedback_timeout_s",
+               "shorter than one control period (" + number_text(c.control.period_s()) + " s)");
+  }
+
+  read_limits(root, c);
+
+  if (const auto st = root.optional_child("status")) {
+    c.status_rate_hz = st->number_or("rate_hz", c.status_rate_hz, 50.0, 10000.0);
+    if (c.status_rate_hz > c.control.rate_hz) {
+      st->fail("rate_hz", "above loop.rate_hz (" + number_text(c.control.rate_hz) + ")");
+    }
+  }
+
+  c.bus = read_bus_config(root.child("bus"));
+  if (c.bus.backend == "loopback" && !c.control.gate.workspace.contains(c.bus.loopback.initial.position)) {
+    root.child("bus").child("loopback").fail("initial_position_m", "outside limits.workspace");
+  }
+  read_dds(root, c);
+
+  root.reject_unknown_keys();
+  return c;
+}
+
+std::string effective_config_yaml(const ControldConfig& c) {
+  const auto vec = [](const Eigen::Vector3d& v) { return std::vector<double>{v.x(), v.y(), v.z()}; };
+  const auto& k = c.control.scheme.camera;
+  const auto& s = c.control.scheme;
+  YAML::Emitter out;
+  out.SetDoublePrecision(15);  // shortest faithful text for config values (0.1, not 0.10000000000000001)
+  out << YAML::Comment("effective configuration of ildvs-controld, from " + c.source_file);
+  out << YAML::BeginMap;
+  out << YAML::Key << "loop" << YAML::Value << YAML::BeginMap << YAML::Key << "rate_hz" << YAML::Value
+      << c.control.rate_hz << YAML::Key << "overrun_fault_streak" << YAML::Value
+      << c.control.overrun_fault_streak << YAML::EndMap;
+  out << YAML::Key << "rt" << YAML::Value << YAML::BeginMap << YAML::Key << "priority" << YAML::Value
+      << c.rt.priority << YAML::Key << "cpu" << YAML::Value << c.rt.cpu << YAML::Key << "lock_memory"
+      << YAML::Value << c.rt.lock_memory << YAML::Key << "prefault_stack_kib" << YAML::Value
+      << c.rt.prefault_stack_kib << YAML::EndMap;
+  out << YAML::Key << "camera" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "fx" << YAML::Value << k.fx << YAML::Key << "fy" << YAML::Value << k.fy << YAML::Key
+      << "cx" << YAML::Value << k.cx << YAML::Key << "cy" << YAML::Value << k.cy << YAML::Key << "width"
+      << YAML::Value << k.width << YAML::Key << "height" << YAML::Value << k.height;
+  out << YAML::Key << "depth" << YAML::Value << YAML::BeginMap << YAML::Key << "mode" << YAML::Value
+      << (s.depth.kind == DepthPolicy::Kind::constant ? "constant" : "object_size") << YAML::Key << "value_m"
+      << YAML::Value << s.depth.value << YAML::Key << "min_depth_m" << YAML::Value << s.depth.min_depth_m
+      << YAML::EndMap;
+  const auto& q = s.ee_T_cam.orientation;
+  out << YAML::Key << "ee_T_cam" << YAML::Value << YAML::BeginMap << YAML::Key << "position_m" << YAML::Value
+      << YAML::Flow << vec(s.ee_T_cam.position) << YAML::Key << "quaternion_wxyz" << YAML::Value << YAML::Flow
+      << std::vector<double>{q.w(), q.x(), q.y(), q.z()} << YAML::EndMap;
+  out << YAML::EndMap;
+  if (!c.model_file.empty()) {
+    out << YAML::Key << "node" << YAML::Value << YAML::BeginMap << YAML::Key << "model_file" << YAML::Value
+        << c.model_file << YAML::EndMap;
+  }
+  const Box d = box_from_corners(c.control.desired);
+  out << YAML::Key << "control" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "scheme" << YAML::Value << std::string(to_string(s.scheme)) << YAML::Key
+      << "sigma_split" << YAML::Value << std::string(to_string(s.split)) << YAML::Key << "primary_law"
+      << YAML::Value << (s.law.primary == PrimaryLaw::switched ? "switched" : "classic") << YAML::Key
+      << "lambda" << YAML::Value << s.law.lambda << YAML::Key << "e0_px" << YAML::Value << s.law.e0_px
+      << YAML::Key << "e1_px" << YAML::Value << s.law.e1_px << YAML::Key << "converge_eta_px" << YAML::Value
+      << c.control.converge_eta_px << YAML::Key << "converge_dwell_s" << YAML::Value
+      << c.control.converge_dwell_s;
+  out << YAML::Key << "desired_from" << YAML::Value << "config";
+  out << YAML::Key << "desired_box_px" << YAML::Value << YAML::Flow
+      << std::vector<double>{d.u_min, d.v_min, d.u_max, d.v_max};
+  if (c.desired_source == "model") out << YAML::Comment("taken from the model file");
+  out << YAML::EndMap;
+  out << YAML::Key << "features" << YAML::Value << YAML::BeginMap << YAML::Key << "timeout_s" << YAML::Value
+      << c.control.feature_timeout_s << YAML::Key << "max_age_s" << YAML::Value << c.features.max_age_s
+      << YAML::Key << "max_future_s" << YAML::Value << c.features.max_future_s << YAML::Key << "margin_px"
+      << YAML::Value << c.features.margin_px << YAML::Key << "auto_resume" << YAML::Value
+      << c.control.auto_resume << YAML::EndMap;
+  out << YAML::Key << "robot" << YAML::Value << YAML::BeginMap << YAML::Key << "feedback_timeout_s"
+      << YAML::Value << c.control.feedback_timeout_s << YAML::Key << "max_tracking_error_m" << YAML::Value
+      << c.control.max_tracking_error_m << YAML::EndMap;
+  const auto& g = c.control.gate;
+  const auto emit_motion = [&](const char* name, const safety::MotionLimits& m, const char* u, const char* au,
+                               const char* ju) {
+    out << YAML::Key << name << YAML::Value << YAML::BeginMap << YAML::Key << (std::string("velocity_") + u)
+        << YAML::Value << m.velocity_norm << YAML::Key << (std::string("velocity_axis_") + u) << YAML::Value
+        << YAML::Flow << vec(m.velocity_axis) << YAML::Key << (std::string("acceleration_") + au)
+        << YAML::Value << m.acceleration << YAML::Key << (std::string("jerk_") + ju) << YAML::Value << m.jerk
+        << YAML::EndMap;
+  };
+  out << YAML::Key << "limits" << YAML::Value << YAML::BeginMap;
+  emit_motion("linear", g.linear, "m_s", "m_s2", "m_s3");
+  emit_motion("angular", g.angular, "rad_s", "rad_s2", "rad_s3");
+  out << YAML::Key << "workspace" << YAML::Value << YAML::BeginMap << YAML::Key << "min_m" << YAML::Value
+      << YAML::Flow << vec(g.workspace.min) << YAML::Key << "max_m" << YAML::Value << YAML::Flow
+      << vec(g.workspace.max) << YAML::EndMap;
+  out << YAML::Key << "wall_brake_fraction" << YAML::Value << g.wall_brake_fraction << YAML::Key
+      << "hold_decel_s" << YAML::Value << c.control.hold_decel_s << YAML::EndMap;
+  out << YAML::Key << "status" << YAML::Value << YAML::BeginMap << YAML::Key << "rate_hz" << YAML::Value
+      << c.status_rate_hz << YAML::EndMap;
+  emit_bus_config(out, c.bus);
+  out << YAML::Key << "dds" << YAML::Value << YAML::BeginMap << YAML::Key << "settings" << YAML::Value
+      << c.dds_settings_file << YAML::EndMap;
+  out << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+}  // namespace ildvs::controld

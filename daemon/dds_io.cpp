@@ -1,0 +1,144 @@
+#include "dds_io.hpp"
+
+#include <chrono>
+#include <cstdio>
+
+#include "wire.hpp"
+
+namespace ildvs::controld {
+
+using namespace std::chrono_literals;
+
+DdsInput::DdsInput(const dds::Participant& participant, Channels& channels,
+                   const control::FeatureLimits& limits, const command::ValidationLimits& command_limits)
+    : channels_(channels),
+      limits_(limits),
+      command_limits_(command_limits),
+      features_(participant),
+      commands_(participant),
+      waitset_(participant) {
+  waitset_.attach(features_.data_condition(), 1);
+  waitset_.attach(commands_.data_condition(), 2);
+  waitset_.attach(features_.handle(), 3);  // liveliness and deadline statuses
+}
+
+DdsInput::~DdsInput() {
+  stop();
+}
+
+void DdsInput::start() {
+  thread_ = std::thread([this] { run(); });
+}
+
+void DdsInput::stop() {
+  stop_.store(true);
+  waitset_.wake();
+  if (thread_.joinable()) thread_.join();
+}
+
+void DdsInput::take_features() {
+  msg::Features wire{};
+  dds::SampleInfo info;
+  while (features_.take(wire, &info)) {
+    channels_.counters.features_received.fetch_add(1, std::memory_order_relaxed);
+    const control::FeatureSample s = features_from_wire(wire, info.received_mono_ns);
+    const control::Verdict v =
+        control::screen_features(s, info.received_mono_ns, last_accepted_seq_, limits_);
+    channels_.counters.features_by_verdict[static_cast<std::size_t>(v)].fetch_add(1,
+                                                                                  std::memory_order_relaxed);
+    if (control::is_rejection(v)) {
+      channels_.counters.features_rejected.fetch_add(1, std::memory_order_relaxed);
+      continue;
+    }
+    last_accepted_seq_ = s.sequence;
+    FeatureSlot& slot = channels_.features.back();
+    slot.present = true;
+    slot.sample = s;
+    channels_.features.publish();
+  }
+}
+
+void DdsInput::take_commands() {
+  msg::Command wire{};
+  while (commands_.take(wire)) {
+    channels_.counters.commands_received.fetch_add(1, std::memory_order_relaxed);
+    const CommandSlot slot = command_from_wire(wire, dds::realtime_ns(), command_limits_);
+    if (!channels_.commands.try_push(slot)) channels_.counters.command_ring_drops.fetch_add(1);
+  }
+}
+
+void DdsInput::run() {
+  while (!stop_.load()) {
+    waitset_.wait(20ms);
+    take_features();
+    take_commands();
+    // Liveliness from DDS itself (lease expiry of the perception writer), and the deadline misses.
+    const dds::LivelinessState l = features_.liveliness();
+    alive_ = l.alive_writers > 0;
+    channels_.perception_alive.store(alive_, std::memory_order_relaxed);
+    channels_.counters.feature_deadline_misses.store(features_.deadline_misses(), std::memory_order_relaxed);
+  }
+}
+
+StatusPublisher::StatusPublisher(const dds::Participant& participant, Channels& channels,
+                                 std::function<void(const std::string&)> log)
+    : channels_(channels),
+      log_(std::move(log)),
+      writer_(participant),
+      wire_(std::make_unique<msg::Status>()) {}
+
+StatusPublisher::~StatusPublisher() {
+  stop();
+}
+
+void StatusPublisher::start() {
+  thread_ = std::thread([this] { run(); });
+}
+
+void StatusPublisher::stop() {
+  stop_.store(true);
+  if (thread_.joinable()) thread_.join();
+}
+
+std::string StatusPublisher::summary() const {
+  std::lock_guard lock(summary_mutex_);
+  return summary_;
+}
+
+void StatusPublisher::publish(const StatusSlot& s) {
+  status_to_wire(s, channels_.counters, ++seq_, dds::realtime_ns(), *wire_);
+  writer_.write(*wire_);
+  const auto& c = s.control;
+  if (c.transition.count != last_transition_) {
+    last_transition_ = c.transition.count;
+    log_(std::string("state ") + wire_->state_reason);
+  }
+  if (s.ack.count != last_ack_) {
+    last_ack_ = s.ack.count;
+    log_("command " + std::string(s.ack.verb.view()) + " (request " + std::to_string(s.ack.request_id) +
+         "): " + (s.ack.result == 1 ? "accepted: " : "rejected: ") + std::string(s.ack.reason.view()));
+  }
+  char line[160];
+  std::snprintf(line, sizeof line, "%s, eta %.1f px, overruns %llu%s",
+                std::string(control::to_string(c.state)).c_str(), c.eta_px,
+                static_cast<unsigned long long>(s.overruns), c.fault_bits ? ", FAULT" : "");
+  std::lock_guard lock(summary_mutex_);
+  summary_ = line;
+}
+
+void StatusPublisher::run() {
+  StatusSlot slot;
+  for (;;) {
+    bool any = false;
+    while (channels_.status.try_pop(slot)) {
+      publish(slot);
+      any = true;
+    }
+    if (stop_.load() && !any) break;
+    // The RT thread cannot wake anyone without a system call, so this non-RT thread polls: at 2 ms the added
+    // status latency is far below the 10 ms status period.
+    std::this_thread::sleep_for(2ms);
+  }
+}
+
+}  // namespace ildvs::controld

@@ -1,0 +1,74 @@
+// The DDS edge of ildvs-controld: one thread takes features and commands (screening features and validating
+// commands before they reach the RT thread) and tracks the perception writer's liveliness; another publishes
+// the status records the RT thread queues and logs every state transition and acknowledgement.
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+
+#include "channels.hpp"
+#include "command/command.hpp"
+#include "control/feature_screen.hpp"
+#include "dds/entity.hpp"
+
+namespace ildvs::controld {
+
+class DdsInput {
+ public:
+  DdsInput(const dds::Participant& participant, Channels& channels, const control::FeatureLimits& limits,
+           const command::ValidationLimits& command_limits);
+  ~DdsInput();
+  void start();
+  void stop();
+
+ private:
+  void run();
+  void take_features();
+  void take_commands();
+
+  Channels& channels_;
+  control::FeatureLimits limits_;
+  command::ValidationLimits command_limits_;
+  dds::Reader<msg::Features> features_;
+  dds::Reader<msg::Command> commands_;
+  dds::WaitSet waitset_;
+  std::atomic<bool> stop_{false};
+  std::thread thread_;
+  std::uint64_t last_accepted_seq_ = 0;
+  bool alive_ = false;
+};
+
+class StatusPublisher {
+ public:
+  // log: one line per transition or acknowledgement (stderr in the daemon).
+  StatusPublisher(const dds::Participant& participant, Channels& channels,
+                  std::function<void(const std::string&)> log);
+  ~StatusPublisher();
+  void start();
+  // Publishes what is left in the ring, then stops.
+  void stop();
+  // "servoing, eta 12.3 px, ..." for systemd's STATUS=.
+  std::string summary() const;
+
+ private:
+  void run();
+  void publish(const StatusSlot& s);
+
+  Channels& channels_;
+  std::function<void(const std::string&)> log_;
+  dds::Writer<msg::Status> writer_;
+  std::atomic<bool> stop_{false};
+  std::thread thread_;
+  std::uint64_t seq_ = 0;
+  std::uint64_t last_transition_ = 0;
+  std::uint64_t last_ack_ = 0;
+  mutable std::mutex summary_mutex_;
+  std::string summary_;
+  std::unique_ptr<msg::Status> wire_;
+};
+
+}  // namespace ildvs::controld

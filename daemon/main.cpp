@@ -1,0 +1,158 @@
+// ildvs-controld: the 1 kHz real-time control process (DESIGN §3, §5, §6). This file only wires the pieces:
+// config → RT set-up → robot bus → DDS threads → RT thread → supervisor, then waits for SIGTERM/SIGINT, lets
+// the RT thread decelerate to rest and exits 0.
+#include <pthread.h>
+#include <signal.h>
+#include <systemd/sd-daemon.h>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <thread>
+
+#include "bus_factory.hpp"
+#include "cli/args.hpp"
+#include "config/yaml_config.hpp"
+#include "control/node_sigma.hpp"
+#include "control_loop.hpp"
+#include "controld_config.hpp"
+#include "dds/error.hpp"
+#include "dds_io.hpp"
+#include "rt_setup.hpp"
+#include "supervisor.hpp"
+#include "timing_report.hpp"
+
+namespace {
+
+using namespace ildvs;
+using namespace ildvs::controld;
+using namespace std::chrono_literals;
+
+void log(const std::string& line) {
+  std::fprintf(stderr, "ildvs-controld: %s\n", line.c_str());
+}
+
+int run(const ControldConfig& cfg, double run_for_s, const std::string& timing_report) {
+  RtReport rt;
+  lock_memory(cfg.rt, rt);
+
+  std::unique_ptr<bus::RobotBus> robot = make_robot_bus(cfg.bus);
+  std::unique_ptr<control::NodeSigma> sigma;
+  if (cfg.model) sigma = std::make_unique<control::NodeSigma>(*cfg.model);
+
+  auto channels = std::make_unique<Channels>();
+  const auto status_every =
+      static_cast<std::uint32_t>(std::max(1.0, cfg.control.rate_hz / cfg.status_rate_hz));
+  auto loop = std::make_unique<ControlLoop>(cfg.control, sigma.get(), *robot, *channels, status_every);
+
+  dds::Participant participant(cfg.dds, "ildvs-controld");
+  command::ValidationLimits command_limits;
+  command_limits.image_width = cfg.control.scheme.camera.width;
+  command_limits.image_height = cfg.control.scheme.camera.height;
+  DdsInput input(participant, *channels, cfg.features, command_limits);
+  StatusPublisher status(participant, *channels, log);
+
+  // SIGTERM/SIGINT are taken synchronously by this thread only; every thread started below inherits the mask.
+  sigset_t signals;
+  sigemptyset(&signals);
+  sigaddset(&signals, SIGTERM);
+  sigaddset(&signals, SIGINT);
+  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+
+  status.start();
+  input.start();
+  const auto period_ns = static_cast<std::int64_t>(1e9 / cfg.control.rate_hz);
+  std::thread rt_thread([&] {
+    pthread_setname_np(pthread_self(), "ildvs-rt");
+    configure_rt_thread(cfg.rt, rt);
+    PeriodicWakeup wakeup(period_ns, monotonic_now_ns() + period_ns);
+    loop->run(wakeup, cfg.control.hold_decel_s + 1.0);
+  });
+
+  // READY once the loop runs (a few cycles) and DDS is up.
+  const auto ready_deadline = std::chrono::steady_clock::now() + 5s;
+  while (channels->heartbeat.load() < 10 && std::chrono::steady_clock::now() < ready_deadline) {
+    std::this_thread::sleep_for(1ms);
+  }
+  char rate[32];
+  std::snprintf(rate, sizeof rate, "%g", cfg.control.rate_hz);
+  log(std::string("running at ") + rate + " Hz, scheme " + std::string(to_string(cfg.control.scheme.scheme)) +
+      ", bus " + cfg.bus.backend + ", DDS domain " + std::to_string(cfg.dds.domain_id) + "; " + rt.text);
+  Supervisor supervisor([](const std::string& m) { sd_notify(0, m.c_str()); });
+  supervisor.ready(status.summary());
+  std::uint64_t watchdog_usec = 0;
+  const bool watchdog = sd_watchdog_enabled(0, &watchdog_usec) > 0;
+  const auto tick =
+      watchdog ? std::chrono::microseconds(watchdog_usec / 2) : std::chrono::microseconds(500'000);
+
+  // Wait for a signal (or the --run-for-s time), feeding the watchdog every tick.
+  const auto end = run_for_s > 0 ? std::chrono::steady_clock::now() + std::chrono::duration<double>(run_for_s)
+                                 : std::chrono::steady_clock::time_point::max();
+  bool rt_died = false;
+  for (;;) {
+    const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
+        std::min<std::chrono::microseconds>(tick, 100ms));
+    timespec wait{static_cast<time_t>(ns.count() / 1'000'000'000),
+                  static_cast<long>(ns.count() % 1'000'000'000)};
+    const int sig = sigtimedwait(&signals, nullptr, &wait);
+    if (sig == SIGTERM || sig == SIGINT) {
+      log(std::string("received ") + (sig == SIGTERM ? "SIGTERM" : "SIGINT") + ": decelerating to rest");
+      break;
+    }
+    if (std::chrono::steady_clock::now() >= end) {
+      log("--run-for-s elapsed: decelerating to rest");
+      break;
+    }
+    if (channels->rt_finished.load()) {
+      rt_died = true;
+      break;
+    }
+    supervisor.check(channels->heartbeat.load(), status.summary());
+  }
+  supervisor.stopping();
+  channels->shutdown_requested.store(true);
+  rt_thread.join();
+  input.stop();
+  status.stop();
+  const bool at_rest = loop->controller().at_rest();
+  log(at_rest ? "at rest, robot disabled; exiting" : "shutdown timed out before the robot was at rest");
+  if (!timing_report.empty()) write_timing_report(timing_report, *loop, rt);
+  return (at_rest && !rt_died) ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string config_path = "/etc/ildvs/controld.yaml";
+  std::string check_config;
+  double run_for_s = 0.0;
+  std::string timing_report;
+  cli::ArgParser args("ildvs-controld",
+                      "The 1 kHz real-time IL-DVS control process: features and commands in over DDS, "
+                      "bounded commands out to the robot bus, status out over DDS.");
+  args.option("--config", config_path, "configuration file (schema: config/controld.yaml)");
+  args.option("--check-config", check_config, "validate FILE, print the effective configuration and exit");
+  args.option("--run-for-s", run_for_s,
+              "stop by itself after this many seconds (0: run until SIGTERM/SIGINT)");
+  args.option("--timing-report", timing_report, "write loop timing (JSON) to this file at exit");
+  args.epilog("Exit codes: 0 clean shutdown at rest, 1 runtime failure, 2 bad arguments or configuration.");
+  if (auto code = args.parse(argc, argv)) return *code;
+
+  try {
+    if (!check_config.empty()) {
+      const ControldConfig cfg = load_config(check_config);
+      std::cout << effective_config_yaml(cfg);
+      return 0;
+    }
+    const ControldConfig cfg = load_config(config_path);
+    return run(cfg, run_for_s, timing_report);
+  } catch (const config::ConfigError& e) {
+    std::fprintf(stderr, "ildvs-controld: configuration error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ildvs-controld: %s\n", e.what());
+    return 1;
+  }
+}

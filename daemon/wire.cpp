@@ -1,0 +1,158 @@
+#include "wire.hpp"
+
+#include <algorithm>
+
+namespace ildvs::controld {
+namespace {
+
+void pose_to(const Pose& p, double (&out)[7]) {
+  out[0] = p.position.x();
+  out[1] = p.position.y();
+  out[2] = p.position.z();
+  out[3] = p.orientation.w();
+  out[4] = p.orientation.x();
+  out[5] = p.orientation.y();
+  out[6] = p.orientation.z();
+}
+
+template <int N>
+void vector_to(const Eigen::Matrix<double, N, 1>& v, double (&out)[N]) {
+  for (int i = 0; i < N; ++i)
+    out[i] = v[i];
+}
+
+void timing_to(const Percentiles& p, msg::TimingStats& out) {
+  out.p50_us = p.p50_us;
+  out.p99_us = p.p99_us;
+  out.max_us = p.max_us;
+}
+
+std::uint8_t wire_state(control::State s) {
+  switch (s) {
+    case control::State::idle:
+      return ildvs_msgs_msg_Status_Constants_STATE_IDLE;
+    case control::State::armed:
+      return ildvs_msgs_msg_Status_Constants_STATE_ARMED;
+    case control::State::servoing:
+      return ildvs_msgs_msg_Status_Constants_STATE_SERVOING;
+    case control::State::converged:
+      return ildvs_msgs_msg_Status_Constants_STATE_CONVERGED;
+    case control::State::hold:
+      return ildvs_msgs_msg_Status_Constants_STATE_HOLD;
+    case control::State::fault:
+      return ildvs_msgs_msg_Status_Constants_STATE_FAULT;
+  }
+  return ildvs_msgs_msg_Status_Constants_STATE_FAULT;
+}
+
+std::uint8_t wire_scheme(Scheme s) {
+  switch (s) {
+    case Scheme::dvs:
+      return ildvs_msgs_msg_Status_Constants_SCHEME_DVS;
+    case Scheme::iil:
+      return ildvs_msgs_msg_Status_Constants_SCHEME_IIL;
+    case Scheme::ildvs:
+      return ildvs_msgs_msg_Status_Constants_SCHEME_ILDVS;
+  }
+  return ildvs_msgs_msg_Status_Constants_SCHEME_DVS;
+}
+
+// The fault bits are defined once, on the wire; the controller's enum mirrors them.
+static_assert(control::fault_non_finite == ildvs_msgs_msg_Status_Constants_FAULT_NON_FINITE);
+static_assert(control::fault_feedback_timeout ==
+              ildvs_msgs_msg_Status_Constants_FAULT_ROBOT_FEEDBACK_TIMEOUT);
+static_assert(control::fault_overrun_streak == ildvs_msgs_msg_Status_Constants_FAULT_OVERRUN_STREAK);
+static_assert(control::fault_bus == ildvs_msgs_msg_Status_Constants_FAULT_BUS_ERROR);
+static_assert(control::fault_liveliness_lost ==
+              ildvs_msgs_msg_Status_Constants_FAULT_PERCEPTION_LIVELINESS_LOST);
+static_assert(control::fault_workspace == ildvs_msgs_msg_Status_Constants_FAULT_WORKSPACE);
+static_assert(control::fault_internal == ildvs_msgs_msg_Status_Constants_FAULT_INTERNAL);
+
+}  // namespace
+
+control::FeatureSample features_from_wire(const msg::Features& w, std::int64_t received_mono_ns) {
+  control::FeatureSample s;
+  s.sequence = w.seq;
+  s.capture_ns = w.capture_mono_ns;
+  s.received_ns = received_mono_ns;
+  s.valid = w.valid;
+  for (int i = 0; i < 8; ++i)
+    s.corners[i] = w.filtered_corners[i];
+  s.image_width = w.image_width;
+  s.image_height = w.image_height;
+  return s;
+}
+
+CommandSlot command_from_wire(const msg::Command& w, std::int64_t realtime_now_ns,
+                              const command::ValidationLimits& limits) {
+  CommandSlot slot;
+  slot.request_id = w.request_id;
+  slot.seq = w.seq;
+  slot.verb_text.append(msg::text(w.verb));
+  command::CommandText text;
+  text.request_id = w.request_id;
+  text.seq = w.seq;
+  text.stamp_ns = w.stamp_ns;
+  text.verb = msg::text(w.verb);
+  text.args = msg::text(w.args);
+  const command::ValidationResult r = command::validate_command(text, realtime_now_ns, limits);
+  if (r.ok()) {
+    slot.valid = true;
+    slot.verb = r.command->verb;
+    slot.command = r.command->command;
+  } else {
+    slot.error.append(r.error);
+  }
+  return slot;
+}
+
+void status_to_wire(const StatusSlot& slot, const InputCounters& counters, std::uint64_t seq,
+                    std::int64_t realtime_now_ns, msg::Status& out) {
+  const control::ControlStatus& c = slot.control;
+  out = msg::Status{};
+  out.seq = seq;
+  out.stamp_ns = realtime_now_ns;
+  out.state = wire_state(c.state);
+  control::ReasonText reason;
+  reason.append(control::to_string(c.transition.from))
+      .append(" -> ")
+      .append(control::to_string(c.transition.to));
+  reason.append(": ").append(control::to_string(c.transition.reason));
+  if (!c.transition.detail.empty()) reason.append(" (").append(c.transition.detail.view()).append(")");
+  msg::set_text_truncated(out.state_reason, reason.view());
+  out.scheme = wire_scheme(c.scheme);
+  out.sigma_split = c.split == SigmaSplit::paper ? ildvs_msgs_msg_Status_Constants_SPLIT_PAPER
+                                                 : ildvs_msgs_msg_Status_Constants_SPLIT_FULL;
+  out.fault_bits = c.fault_bits;
+  msg::set_text_truncated(out.fault_reason, c.fault_reason.view());
+  out.eta_px = c.eta_px;
+  out.alpha = c.alpha;
+  vector_to<8>(c.error, out.error_px);
+  vector_to<6>(c.twist_cmd, out.twist_cmd);
+  vector_to<6>(c.sigma_base, out.sigma);
+  pose_to(c.measured, out.pose_measured);
+  pose_to(c.commanded, out.pose_commanded);
+  vector_to<10>(c.belief_state, out.node_belief);
+  out.node_tau = c.belief_phase;
+  timing_to(slot.period, out.period);
+  timing_to(slot.compute, out.compute);
+  out.overruns = slot.overruns;
+  out.feature_age_s = c.feature_age_s;
+  out.robot_feedback_age_s = c.feedback_age_s;
+  out.perception_alive = c.perception_alive;
+  out.feature_deadline_misses = counters.feature_deadline_misses.load(std::memory_order_relaxed);
+  out.features_received = counters.features_received.load(std::memory_order_relaxed);
+  out.features_rejected = counters.features_rejected.load(std::memory_order_relaxed);
+  out.commands_received = counters.commands_received.load(std::memory_order_relaxed);
+  out.commands_rejected = counters.commands_rejected.load(std::memory_order_relaxed);
+  out.robot_commands_sent = c.robot_commands_sent;
+  out.bus_errors = slot.bus.errors;
+  out.last_feature_seq = c.last_feature_seq;
+  out.last_command_seq = slot.ack.command_seq;
+  out.ack_request_id = slot.ack.request_id;
+  out.ack_result = slot.ack.result;
+  msg::set_text_truncated(out.ack_verb, slot.ack.verb.view());
+  msg::set_text_truncated(out.ack_reason, slot.ack.reason.view());
+}
+
+}  // namespace ildvs::controld
