@@ -137,6 +137,8 @@ void read_control(const Node& root, ControldConfig& c, const node::NodeModel* mo
   Box desired;
   if (c.desired_source == "model") {
     if (model == nullptr) n.fail("desired_from", "'model' needs node.model_file");
+    if (n.has("desired_box_px"))
+      n.fail("desired_box_px", "not used with desired_from: model (remove one of them)");
     desired = model->desired_box_px;
   } else {
     const auto b = n.numbers("desired_box_px", 4);

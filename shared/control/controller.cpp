@@ -188,7 +188,8 @@ void Controller::watchdogs(const CycleInput& in) {
     latch_fault(Reason::overrun_streak, detail.view());
     return;
   }
-  if (s == State::servoing && !in.perception_alive) {
+  // In hold too: a dead perception process ends the servoing session (it cannot resume by itself).
+  if ((s == State::servoing || s == State::hold) && !in.perception_alive) {
     latch_fault(Reason::liveliness_lost, "features writer not alive");
     return;
   }

@@ -20,7 +20,7 @@ enum class Reason : std::uint8_t {
   features_stale,    // no accepted features for feature_timeout_s
   target_lost,       // perception reports the target lost
   features_resumed,  // fresh features again and auto_resume is on
-  liveliness_lost,   // the perception writer's DDS liveliness was lost while servoing
+  liveliness_lost,   // the perception writer's DDS liveliness was lost while servoing or holding
   non_finite,        // NaN/Inf reached the gate or came from the robot
   feedback_timeout,  // no robot feedback for feedback_timeout_s
   overrun_streak,    // too many consecutive deadline overruns

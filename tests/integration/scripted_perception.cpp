@@ -1,0 +1,168 @@
+// scripted_perception: a stand-in for ildvs-perception in the integration tests. It publishes real Features_
+// samples over DDS at a camera rate, computed from a point scene (a square object) seen from the robot's pose
+// as the controller reports it in Status_: a real closed loop through DDS, with the boxes a detector would
+// give. It can stop publishing while staying alive (the hold test) and inject bad samples (the rejection
+// test).
+#include <signal.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <limits>
+#include <sstream>
+#include <thread>
+#include <vector>
+
+#include "cli/args.hpp"
+#include "controld_config.hpp"
+#include "core/box_features.hpp"
+#include "core/frames.hpp"
+#include "dds/entity.hpp"
+#include "sim/box_camera.hpp"
+
+namespace {
+
+using namespace ildvs;
+using namespace std::chrono_literals;
+
+std::vector<double> parse_list(const std::string& text, std::size_t count, const char* what) {
+  std::vector<double> v;
+  std::stringstream s(text);
+  std::string item;
+  while (std::getline(s, item, ','))
+    v.push_back(std::stod(item));
+  if (v.size() != count)
+    throw std::invalid_argument(std::string(what) + ": expected " + std::to_string(count) +
+                                " comma-separated numbers");
+  return v;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string config_path;
+  std::string target_text = "0.5,0.0,0.1";
+  double side = 0.10;
+  double rate_hz = 30.0;
+  double publish_for_s = 0.0;
+  std::string inject;
+  double inject_after_s = 1.0;
+  int inject_count = 3;
+  cli::ArgParser args("scripted_perception",
+                      "Scripted features publisher for the ildvs-controld integration tests.");
+  args.option("--config", config_path, "the controller's config (camera, hand-eye, DDS settings)");
+  args.option("--target", target_text,
+              "centre of the square object in the robot base frame, x,y,z in metres");
+  args.option("--side", side, "side of the square object in metres");
+  args.option("--rate-hz", rate_hz, "camera rate");
+  args.option("--publish-for-s", publish_for_s,
+              "stop publishing after this long but stay alive (0: never stop)");
+  args.choice("--inject", inject, {"", "nan", "out_of_range", "old", "future", "all"},
+              "bad samples to send among the good ones");
+  args.option("--inject-after-s", inject_after_s, "when to send them");
+  args.option("--inject-count", inject_count, "how many of each kind");
+  if (auto code = args.parse(argc, argv)) return *code;
+
+  try {
+    const controld::ControldConfig cfg = controld::load_config(config_path);
+    const auto t = parse_list(target_text, 3, "--target");
+    sim::PointScene scene = sim::square_target(side);
+    for (auto& p : scene.points_world)
+      p += Eigen::Vector3d(t[0], t[1], t[2]);
+    const auto& camera = cfg.control.scheme.camera;
+
+    dds::Participant participant(cfg.dds, "scripted_perception");
+    dds::Writer<msg::Features> writer(participant);
+    dds::Reader<msg::Status> status(participant);
+    if (!writer.wait_for_readers(1, 10s))
+      throw std::runtime_error("no features reader (is ildvs-controld running?)");
+    std::printf("publishing\n");
+    std::fflush(stdout);
+
+    std::vector<std::string> kinds;
+    if (inject == "all") {
+      kinds = {"nan", "out_of_range", "old", "future"};
+    } else if (!inject.empty()) {
+      kinds = {inject};
+    }
+
+    const auto start = std::chrono::steady_clock::now();
+    const auto period = std::chrono::duration<double>(1.0 / rate_hz);
+    auto next = start;
+    bool have_pose = false;
+    Pose measured;
+    std::uint64_t seq = 0;
+    bool injected = false;
+    msg::Status st{};
+    for (;;) {
+      while (status.take(st)) {
+        measured.position = Eigen::Vector3d(st.pose_measured[0], st.pose_measured[1], st.pose_measured[2]);
+        measured.orientation = Eigen::Quaterniond(st.pose_measured[3], st.pose_measured[4],
+                                                  st.pose_measured[5], st.pose_measured[6]);
+        have_pose = measured.orientation.norm() > 0.5;
+      }
+      next += std::chrono::duration_cast<std::chrono::steady_clock::duration>(period);
+      std::this_thread::sleep_until(next);
+      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      if (publish_for_s > 0.0 && elapsed > publish_for_s) continue;  // silent, but alive
+      if (!have_pose) continue;
+
+      msg::Features f{};
+      f.camera_id = 0;
+      f.image_width = static_cast<std::uint32_t>(camera.width);
+      f.image_height = static_cast<std::uint32_t>(camera.height);
+      (void)msg::set_text(f.class_label, "cup");
+      f.class_id = 41;
+      f.confidence = 0.9;
+      f.frames_in_filter = 1;
+      const auto corners = sim::observe_box(scene, camera, compose(measured, cfg.control.scheme.ee_T_cam));
+      f.valid = corners.has_value();
+      if (corners) {
+        const Box b = box_from_corners(*corners);
+        f.raw_box[0] = b.u_min;
+        f.raw_box[1] = b.v_min;
+        f.raw_box[2] = b.u_max;
+        f.raw_box[3] = b.v_max;
+        for (int i = 0; i < 8; ++i)
+          f.squared_corners[i] = f.filtered_corners[i] = (*corners)[i];
+      }
+      const auto publish = [&](msg::Features& s) {
+        s.seq = ++seq;
+        s.stamp_ns = dds::realtime_ns();
+        s.capture_mono_ns = dds::monotonic_ns();
+        writer.write(s);
+      };
+      if (!injected && !kinds.empty() && elapsed >= inject_after_s) {
+        injected = true;
+        for (const auto& kind : kinds) {
+          for (int i = 0; i < inject_count; ++i) {
+            msg::Features bad = f;
+            bad.seq = ++seq;
+            bad.stamp_ns = dds::realtime_ns();
+            bad.capture_mono_ns = dds::monotonic_ns();
+            bad.valid = true;
+            if (kind == "nan") bad.filtered_corners[2] = std::numeric_limits<double>::quiet_NaN();
+            if (kind == "out_of_range") {
+              for (int k = 0; k < 8; k += 2)
+                bad.filtered_corners[k] += 5000.0;
+            }
+            if (kind == "old") bad.capture_mono_ns -= 2'000'000'000;
+            if (kind == "future") bad.capture_mono_ns += 2'000'000'000;
+            writer.write(bad);
+            std::this_thread::sleep_for(2ms);  // keep-last-1 best effort: give the reader each sample
+            publish(f);                        // and a good one between them, so servoing stays fresh
+            std::this_thread::sleep_for(2ms);
+          }
+        }
+        std::printf("injected %zu\n", kinds.size() * static_cast<std::size_t>(inject_count));
+        std::fflush(stdout);
+        continue;
+      }
+      publish(f);
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "scripted_perception: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,126 @@
+// ildvs-controld as a real process on bad configuration: every case exits 2 and names the key (and line).
+#include <gtest/gtest.h>
+
+#include "controld_harness.hpp"
+
+namespace ildvs::test {
+namespace {
+
+struct Outcome {
+  int exit_code = -1;
+  std::string stderr_text;
+  std::string stdout_text;
+};
+
+Outcome check_config(const std::string& name, const std::function<void(ConfigFiles&)>& edit,
+                     const std::function<void(const std::string&)>& corrupt_text = {}) {
+  TempDir dir("config-" + name);
+  ConfigFiles files(dir, 1);
+  edit(files);
+  const std::string path = files.write();
+  if (corrupt_text) corrupt_text(path);
+  Process p({ILDVS_CONTROLD, "--check-config", path}, dir.file("controld"));
+  const auto code = p.wait_for_exit(30s);
+  return {code.value_or(-1), p.stderr_text(), p.stdout_text()};
+}
+
+TEST(ControldConfig, ShippedConfigIsValidAndItsEffectiveConfigReadsBackTheSame) {
+  TempDir dir("config-roundtrip");
+  ConfigFiles files(dir, 1);
+  const std::string path = files.write();
+  Process first({ILDVS_CONTROLD, "--check-config", path}, dir.file("first"));
+  ASSERT_EQ(first.wait_for_exit(30s), 0) << first.stderr_text();
+  const std::string effective = first.stdout_text();
+  EXPECT_NE(effective.find("rate_hz: 1000"), std::string::npos);
+  EXPECT_NE(effective.find("hold_decel_s: 0.5"), std::string::npos);
+  EXPECT_NE(effective.find("auto_resume: false"), std::string::npos);  // defaults are printed, not hidden
+  std::ofstream(dir.file("effective.yaml")) << effective;
+  Process second({ILDVS_CONTROLD, "--check-config", dir.file("effective.yaml")}, dir.file("second"));
+  ASSERT_EQ(second.wait_for_exit(30s), 0) << second.stderr_text();
+  // The comment line names the source file; everything else must match.
+  const auto body = [](const std::string& s) { return s.substr(s.find('\n')); };
+  EXPECT_EQ(body(second.stdout_text()), body(effective));
+}
+
+TEST(ControldConfig, UnknownKeyExits2NamingIt) {
+  const auto r = check_config("unknown", [](ConfigFiles& f) { f.set("features.timeout_ms", "100"); });
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.stderr_text.find("features.timeout_ms: unknown key"), std::string::npos) << r.stderr_text;
+  EXPECT_NE(r.stderr_text.find("controld.yaml:"), std::string::npos) << r.stderr_text;  // file:line
+}
+
+TEST(ControldConfig, WrongTypeExits2NamingTheKey) {
+  const auto r = check_config("type", [](ConfigFiles& f) { f.set("limits.linear.velocity_m_s", "fast"); });
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.stderr_text.find("limits.linear.velocity_m_s: expected a number, got 'fast'"),
+            std::string::npos)
+      << r.stderr_text;
+}
+
+TEST(ControldConfig, NegativeRateExits2NamingTheKey) {
+  const auto r = check_config("rate", [](ConfigFiles& f) { f.set("loop.rate_hz", "-1000"); });
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.stderr_text.find("loop.rate_hz: -1000 is out of range"), std::string::npos) << r.stderr_text;
+}
+
+TEST(ControldConfig, InconsistentLimitsExit2NamingTheKey) {
+  const auto stop = check_config("stop", [](ConfigFiles& f) { f.set("limits.hold_decel_s", "0.1"); });
+  EXPECT_EQ(stop.exit_code, 2);
+  EXPECT_NE(stop.stderr_text.find("limits.hold_decel_s: 0.1 s is shorter than the worst-case stop time"),
+            std::string::npos)
+      << stop.stderr_text;
+  const auto box =
+      check_config("box", [](ConfigFiles& f) { f.set("limits.workspace.max_m", "[0.1, 0.5, 0.8]"); });
+  EXPECT_EQ(box.exit_code, 2);
+  EXPECT_NE(box.stderr_text.find("limits.workspace.max_m: element 0 must be greater than min_m"),
+            std::string::npos)
+      << box.stderr_text;
+  const auto axis = check_config(
+      "axis", [](ConfigFiles& f) { f.set("limits.angular.velocity_axis_rad_s", "[0.5, 0.9, 0.5]"); });
+  EXPECT_EQ(axis.exit_code, 2);
+  EXPECT_NE(
+      axis.stderr_text.find("limits.angular.velocity_axis_rad_s: element 1 (0.9) exceeds velocity_rad_s"),
+      std::string::npos)
+      << axis.stderr_text;
+  const auto law = check_config("law", [](ConfigFiles& f) { f.set("control.e1_px", "10"); });
+  EXPECT_EQ(law.exit_code, 2);
+  EXPECT_NE(law.stderr_text.find("control.e1_px: must be greater than e0_px"), std::string::npos)
+      << law.stderr_text;
+}
+
+TEST(ControldConfig, MissingModelFileExits2NamingTheKey) {
+  const auto missing = check_config("model", [](ConfigFiles& f) {
+    f.set("node.model_file", "no-such-model.node");
+    f.set("control.scheme", "ildvs");
+  });
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.stderr_text.find("node.model_file: no such file"), std::string::npos)
+      << missing.stderr_text;
+  const auto none = check_config("model-none", [](ConfigFiles& f) { f.set("control.scheme", "ildvs"); });
+  EXPECT_EQ(none.exit_code, 2);
+  EXPECT_NE(none.stderr_text.find("control.scheme: scheme ildvs needs node.model_file"), std::string::npos)
+      << none.stderr_text;
+}
+
+TEST(ControldConfig, CorruptModelFileExits2WithTheLoadersReason) {
+  const auto r = check_config(
+      "model-corrupt", [](ConfigFiles& f) { f.set("node.model_file", "corrupt.node"); },
+      [](const std::string& config_path) {
+        std::ofstream(std::filesystem::path(config_path).parent_path() / "corrupt.node") << "not a model";
+      });
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.stderr_text.find("node.model_file:"), std::string::npos) << r.stderr_text;
+  EXPECT_NE(r.stderr_text.find("magic"), std::string::npos) << r.stderr_text;
+}
+
+TEST(ControldConfig, BadArgumentsExit2) {
+  TempDir dir("config-args");
+  Process p({ILDVS_CONTROLD, "--no-such-option"}, dir.file("args"));
+  EXPECT_EQ(p.wait_for_exit(30s), 2);
+  Process missing({ILDVS_CONTROLD, "--config", dir.file("absent.yaml")}, dir.file("absent"));
+  EXPECT_EQ(missing.wait_for_exit(30s), 2);
+  EXPECT_NE(missing.stderr_text().find("cannot open file"), std::string::npos) << missing.stderr_text();
+}
+
+}  // namespace
+}  // namespace ildvs::test

@@ -1,0 +1,278 @@
+// ildvs-controld end to end: the real daemon (loopback robot backend), the scripted perception publisher and
+// this test as the operator, all over real Cyclone DDS on a domain of the test's own.
+#include <gtest/gtest.h>
+#include <sys/socket.h>
+#include <sys/un.h>
+
+#include <cmath>
+#include <numbers>
+#include <regex>
+
+#include "attractor_model.hpp"
+#include "controld_harness.hpp"
+#include "core/so3.hpp"
+#include "node/model.hpp"
+
+namespace ildvs::test {
+namespace {
+
+constexpr std::uint8_t IDLE = ildvs_msgs_msg_Status_Constants_STATE_IDLE;
+constexpr std::uint8_t ARMED = ildvs_msgs_msg_Status_Constants_STATE_ARMED;
+constexpr std::uint8_t SERVOING = ildvs_msgs_msg_Status_Constants_STATE_SERVOING;
+constexpr std::uint8_t CONVERGED = ildvs_msgs_msg_Status_Constants_STATE_CONVERGED;
+constexpr std::uint8_t HOLD = ildvs_msgs_msg_Status_Constants_STATE_HOLD;
+constexpr std::uint8_t FAULT = ildvs_msgs_msg_Status_Constants_STATE_FAULT;
+constexpr std::uint8_t ACCEPTED = ildvs_msgs_msg_Status_Constants_ACK_ACCEPTED;
+constexpr std::uint8_t REJECTED = ildvs_msgs_msg_Status_Constants_ACK_REJECTED;
+
+// The camera looks straight down (180° about x) at a 10 cm square centred at (0.5, 0, 0.1): from 0.3 m above
+// it the box is the configured s* = [220, 140, 420, 340]. The robot starts 5 cm / 4 cm off, 6 cm higher,
+// turned 0.2 rad.
+const Eigen::Quaterniond looking_down(0.0, 1.0, 0.0, 0.0);
+Pose goal_pose() {
+  return {Eigen::Vector3d(0.5, 0.0, 0.4), looking_down};
+}
+Pose start_pose() {
+  return {Eigen::Vector3d(0.55, 0.04, 0.46), from_rotation_vector(Eigen::Vector3d(0, 0, 0.2)) * looking_down};
+}
+
+std::string list(const Eigen::Vector3d& v) {
+  return "[" + std::to_string(v.x()) + ", " + std::to_string(v.y()) + ", " + std::to_string(v.z()) + "]";
+}
+std::string list(const Eigen::Quaterniond& q) {
+  return "[" + std::to_string(q.w()) + ", " + std::to_string(q.x()) + ", " + std::to_string(q.y()) + ", " +
+         std::to_string(q.z()) + "]";
+}
+
+double twist_norm(const msg::Status& s) {
+  double n = 0;
+  for (double v : s.twist_cmd)
+    n += v * v;
+  return std::sqrt(n);
+}
+
+Eigen::Quaterniond measured_orientation(const msg::Status& s) {
+  return {s.pose_measured[3], s.pose_measured[4], s.pose_measured[5], s.pose_measured[6]};
+}
+
+// The daemon and the operator on a fresh domain, with the test's config.
+class ControldRig {
+ public:
+  explicit ControldRig(const std::string& name, const std::function<void(ConfigFiles&)>& edit = {})
+      : dir_(name), files_(dir_, test_domain_id()) {
+    files_.set("control.lambda", "1.0")
+        .set("control.converge_dwell_s", "0.3")
+        .set("loop.overrun_fault_streak", "200")  // shared CI machines: do not fault on scheduling noise
+        .set("rt.lock_memory", "false")           // sanitizer builds map terabytes of shadow memory
+        .set("bus.loopback.initial_position_m", list(start_pose().position))
+        .set("bus.loopback.initial_quaternion_wxyz", list(start_pose().orientation));
+    if (edit) edit(files_);
+    config_ = files_.write();
+  }
+
+  void start_daemon(const std::vector<std::string>& env = {}) {
+    daemon_ = std::make_unique<Process>(controld_argv(config_), dir_.file("controld"), env);
+    op_ = std::make_unique<Operator>(files_.dds_settings());
+    ASSERT_TRUE(op_->wait_connected(20s)) << daemon_->stderr_text();
+    ASSERT_TRUE(op_->wait_for([](const msg::Status&) { return true; }, 20s)) << daemon_->stderr_text();
+  }
+  void start_perception(const std::vector<std::string>& extra = {}) {
+    perception_ = std::make_unique<Process>(perception_argv(config_, extra), dir_.file("perception"));
+    ASSERT_TRUE(perception_->wait_for_stdout("publishing", 20s)) << perception_->stderr_text();
+  }
+  void arm_and_start() {
+    const auto arm = op_->command("arm");
+    ASSERT_TRUE(arm) << daemon_->stderr_text();
+    ASSERT_EQ(arm->ack_result, ACCEPTED) << arm->ack_reason;
+    // Features flow once the publisher sees the robot's pose in status.
+    ASSERT_TRUE(op_->wait_for(
+        [](const msg::Status& s) { return s.feature_age_s >= 0 && s.feature_age_s < 0.1; }, 10s));
+    const auto start = op_->command("start");
+    ASSERT_TRUE(start);
+    ASSERT_EQ(start->ack_result, ACCEPTED) << start->ack_reason;
+  }
+
+  Operator& op() { return *op_; }
+  Process& daemon() { return *daemon_; }
+  Process& perception() { return *perception_; }
+  const TempDir& dir() const { return dir_; }
+
+ private:
+  TempDir dir_;
+  ConfigFiles files_;
+  std::string config_;
+  std::unique_ptr<Process> daemon_;
+  std::unique_ptr<Operator> op_;
+  std::unique_ptr<Process> perception_;
+};
+
+TEST(ControldProcess, StartBeforeArmIsRefusedAndUnknownVerbsAreRejected) {
+  ControldRig rig("verbs");
+  rig.start_daemon();
+  auto s = rig.op().command("start");
+  ASSERT_TRUE(s);
+  EXPECT_EQ(s->ack_result, REJECTED);
+  EXPECT_STREQ(s->ack_reason, "not armed: arm first");
+  EXPECT_EQ(s->state, IDLE);
+  s = rig.op().command("fly", "to the moon");
+  ASSERT_TRUE(s);
+  EXPECT_EQ(s->ack_result, REJECTED);
+  EXPECT_STREQ(s->ack_verb, "fly");
+  EXPECT_NE(std::string(s->ack_reason).find("fly"), std::string::npos) << s->ack_reason;
+  s = rig.op().command("set_scheme", "ildvs");  // no model loaded
+  ASSERT_TRUE(s);
+  EXPECT_EQ(s->ack_result, REJECTED);
+  s = rig.op().command("arm");
+  ASSERT_TRUE(s);
+  EXPECT_EQ(s->ack_result, ACCEPTED);
+  ASSERT_TRUE(rig.op().wait_state(ARMED, 2s));
+  s = rig.op().command("start");  // armed, but no perception running
+  ASSERT_TRUE(s);
+  EXPECT_EQ(s->ack_result, REJECTED);
+  EXPECT_STREQ(s->ack_reason, "no fresh features");
+  EXPECT_GE(s->commands_rejected, 4u);
+}
+
+TEST(ControldProcess, HoldsWithinTimeoutPlusOnePeriodAndStopsWithinHoldDecelWhenThePublisherStops) {
+  ControldRig rig("hold");
+  rig.start_daemon();
+  rig.start_perception({"--publish-for-s", "1.5"});  // then silent but alive: staleness, not liveliness
+  rig.arm_and_start();
+  ASSERT_TRUE(rig.op().wait_for(
+      [](const msg::Status& s) { return s.state == SERVOING && twist_norm(s) > 0.01; }, 5s));
+  const auto hold = rig.op().wait_state(HOLD, 10s);
+  ASSERT_TRUE(hold) << rig.daemon().stderr_text();
+  // "servoing -> hold: features stale (feature age 0.101 s > 0.100 s)": the age at the transition.
+  std::cmatch m;
+  ASSERT_TRUE(std::regex_search(hold->state_reason, m, std::regex("feature age ([0-9.]+) s > ([0-9.]+) s")))
+      << hold->state_reason;
+  const double age = std::stod(m[1].str());
+  const double timeout = std::stod(m[2].str());
+  std::printf("hold after a feature age of %.3f s (timeout %.3f s)\n", age, timeout);
+  EXPECT_GT(age, timeout);
+  // One 1 ms period, plus what the kernel may add to one wake-up on this non-PREEMPT_RT machine.
+  EXPECT_LE(age, timeout + 0.001 + 0.004);
+  const auto stopped =
+      rig.op().wait_for([](const msg::Status& s) { return s.state == HOLD && twist_norm(s) == 0.0; }, 2s);
+  ASSERT_TRUE(stopped);
+  const double decel_s = static_cast<double>(stopped->stamp_ns - hold->stamp_ns) * 1e-9;
+  std::printf("zero twist %.3f s after hold\n", decel_s);
+  EXPECT_LE(decel_s, 0.5);  // limits.hold_decel_s
+}
+
+TEST(ControldProcess, IlDvsWithANodeModelConvergesAndReachesTheGoalOrientation) {
+  TempDir model_dir("model");
+  const std::string model_path = model_dir.file("attractor.node");
+  node::save_model(attractor_model({220, 140, 420, 340}, goal_pose(), 6.0), model_path);
+  ControldRig rig("ildvs", [&](ConfigFiles& f) {
+    f.set("node.model_file", model_path).set("control.scheme", "ildvs").set("control.desired_from", "model");
+    f.erase("control.desired_box_px");
+  });
+  rig.start_daemon();
+  rig.start_perception();
+  rig.arm_and_start();
+  const auto converged = rig.op().wait_state(CONVERGED, 15s);
+  ASSERT_TRUE(converged) << rig.daemon().stderr_text();
+  EXPECT_LT(converged->eta_px, 2.0);
+  const double angle_deg = angle_between_deg(measured_orientation(*converged), goal_pose().orientation);
+  std::printf("IL-DVS converged: eta %.2f px, %.2f deg from the goal orientation (start: 11.5 deg)\n",
+              converged->eta_px, angle_deg);
+  EXPECT_LT(angle_deg, 2.0);
+  EXPECT_GT(converged->node_tau, 0.0);  // the NODE ran
+}
+
+TEST(ControldProcess, SigkillOfThePublisherReportsLivelinessLostAndResetClearsTheFault) {
+  ControldRig rig("liveliness");
+  rig.start_daemon();
+  rig.start_perception();
+  rig.arm_and_start();
+  ASSERT_TRUE(rig.op().wait_for([](const msg::Status& s) { return s.perception_alive; }, 5s));
+  rig.perception().signal(SIGKILL);
+  const auto fault = rig.op().wait_state(FAULT, 5s);
+  ASSERT_TRUE(fault) << rig.daemon().stderr_text();
+  EXPECT_FALSE(fault->perception_alive);
+  EXPECT_EQ(fault->fault_bits, ildvs_msgs_msg_Status_Constants_FAULT_PERCEPTION_LIVELINESS_LOST);
+  EXPECT_NE(std::string(fault->state_reason).find("perception liveliness lost"), std::string::npos)
+      << fault->state_reason;
+  // Latched: arm is refused until reset.
+  auto s = rig.op().command("arm");
+  ASSERT_TRUE(s);
+  EXPECT_EQ(s->ack_result, REJECTED);
+  s = rig.op().command("reset");
+  ASSERT_TRUE(s);
+  EXPECT_EQ(s->ack_result, ACCEPTED);
+  const auto idle =
+      rig.op().wait_for([](const msg::Status& st) { return st.state == IDLE && st.fault_bits == 0; }, 2s);
+  ASSERT_TRUE(idle);
+  EXPECT_NE(std::string(idle->state_reason).find("reset command"), std::string::npos) << idle->state_reason;
+}
+
+TEST(ControldProcess, NanOutOfRangeOldAndFutureFeaturesAreRejectedAndCounted) {
+  ControldRig rig("reject");
+  rig.start_daemon();
+  rig.start_perception({"--inject", "all", "--inject-count", "3", "--inject-after-s", "1.0"});
+  ASSERT_TRUE(rig.op().command("arm"));
+  ASSERT_TRUE(rig.perception().wait_for_stdout("injected 12", 10s)) << rig.perception().stderr_text();
+  const auto counted = rig.op().wait_for([](const msg::Status& s) { return s.features_rejected >= 12; }, 3s);
+  ASSERT_TRUE(counted);
+  rig.op().mark();
+  const auto later = rig.op().wait_for(
+      [&](const msg::Status& s) { return s.stamp_ns > counted->stamp_ns + 300'000'000; }, 3s);
+  ASSERT_TRUE(later);
+  EXPECT_EQ(later->features_rejected, 12u);  // exactly the injected ones, and the good ones were taken
+  EXPECT_GT(later->features_received, 12u + 30u);
+  EXPECT_LT(later->feature_age_s, 0.1);
+}
+
+TEST(ControldProcess, SigtermWhileServoingDeceleratesAndExitsZero) {
+  ControldRig rig("sigterm");
+  rig.start_daemon();
+  rig.start_perception();
+  rig.arm_and_start();
+  ASSERT_TRUE(rig.op().wait_for(
+      [](const msg::Status& s) { return s.state == SERVOING && twist_norm(s) > 0.01; }, 5s));
+  rig.daemon().signal(SIGTERM);
+  EXPECT_EQ(rig.daemon().wait_for_exit(5s), 0) << rig.daemon().stderr_text();
+  const std::string log = rig.daemon().stderr_text();
+  EXPECT_NE(log.find("received SIGTERM"), std::string::npos) << log;
+  EXPECT_NE(log.find("servoing -> idle: shutdown"), std::string::npos) << log;
+  EXPECT_NE(log.find("at rest, robot disabled"), std::string::npos) << log;
+  const auto& h = rig.op().history();
+  ASSERT_FALSE(h.empty());
+  EXPECT_EQ(h.back().state, IDLE);
+  EXPECT_EQ(twist_norm(h.back()), 0.0);
+}
+
+TEST(ControldProcess, TellsSystemdReadyAndFeedsTheWatchdogWhileTheLoopRuns) {
+  TempDir sock_dir("notify");
+  const std::string sock_path = sock_dir.file("notify.sock");
+  const int fd = socket(AF_UNIX, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+  ASSERT_GE(fd, 0);
+  sockaddr_un addr{};
+  addr.sun_family = AF_UNIX;
+  std::snprintf(addr.sun_path, sizeof addr.sun_path, "%s", sock_path.c_str());
+  ASSERT_EQ(bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr), 0);
+  timeval tv{0, 200'000};
+  setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
+  ControldRig rig("notify");
+  rig.start_daemon({"NOTIFY_SOCKET=" + sock_path, "WATCHDOG_USEC=200000"});
+  std::string received;
+  const auto end = std::chrono::steady_clock::now() + 10s;
+  int watchdogs = 0;
+  while (std::chrono::steady_clock::now() < end && watchdogs < 3) {
+    char buf[512];
+    const ssize_t n = recv(fd, buf, sizeof buf - 1, 0);
+    if (n <= 0) continue;
+    buf[n] = '\0';
+    received += std::string(buf) + "\n";
+    watchdogs += std::string(buf).find("WATCHDOG=1") != std::string::npos ? 1 : 0;
+  }
+  close(fd);
+  EXPECT_NE(received.find("READY=1"), std::string::npos) << received;
+  EXPECT_GE(watchdogs, 3) << received;
+  rig.daemon().signal(SIGINT);
+  EXPECT_EQ(rig.daemon().wait_for_exit(5s), 0);
+}
+
+}  // namespace
+}  // namespace ildvs::test
