@@ -17,3 +17,4 @@ ildvs_test(test_dds_json SOURCES test_dds_json.cpp DEPS ildvs_dds LABELS unit)
 # NODE inference: model file, state map and integrator; the allocation test has its own binary (it interposes malloc).
 ildvs_test(test_node SOURCES test_node_model.cpp test_node_integrator.cpp DEPS ildvs_node LABELS unit)
 ildvs_test(test_node_alloc SOURCES test_node_alloc.cpp alloc_counter.cpp DEPS ildvs_node LABELS unit)
+ildvs_test(test_controld_shell SOURCES test_controld_rt.cpp alloc_counter.cpp DEPS ildvs_controld_shell ildvs_sim LABELS unit)

@@ -1,0 +1,222 @@
+// The RT thread's cycle (daemon/control_loop) allocates nothing: 10⁵ cycles through every state, with
+// features and commands arriving through the real triple buffer and ring, status leaving through the real
+// ring, the NODE running, and reason texts being formatted. Also the shell's small pure pieces: overrun
+// accounting, the timing histogram, the supervisor's watchdog rule and the wire conversions.
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "alloc_counter.hpp"
+#include "control/node_sigma.hpp"
+#include "control_loop.hpp"
+#include "control_rig.hpp"
+#include "loop_stats.hpp"
+#include "node_test_model.hpp"
+#include "periodic_wakeup.hpp"
+#include "supervisor.hpp"
+#include "wire.hpp"
+
+namespace ildvs::controld {
+namespace {
+
+CommandSlot command(command::Command c, command::Verb verb, std::uint64_t id) {
+  CommandSlot s;
+  s.request_id = id;
+  s.valid = true;
+  s.verb = verb;
+  s.command = c;
+  s.verb_text.append(command::to_string(verb));
+  return s;
+}
+
+TEST(ControlLoopAllocation, HundredThousandCyclesThroughEveryStateAllocateNothing) {
+  // Everything that allocates is built first: channels, robot, NODE, loop.
+  auto channels = std::make_unique<Channels>();
+  bus::LoopbackRobotConfig robot_config;
+  robot_config.initial = test::start_pose();
+  bus::LoopbackRobot robot(robot_config, &test::sim_clock);
+  node::NodeModel model = node::testing::make_test_model(3, 64, 0.2);
+  control::NodeSigma sigma(model);
+  control::ControllerConfig config = test::rig_config();
+  config.scheme.scheme = Scheme::ildvs;
+  auto loop = std::make_unique<ControlLoop>(config, &sigma, robot, *channels, 10);
+  const sim::PointScene scene = sim::square_target(0.10);
+  const std::int64_t period = 1'000'000;
+  std::int64_t scheduled = test::g_sim_now_ns;
+  StatusSlot status;
+  std::uint64_t statuses = 0;
+  std::uint64_t seq = 0;
+  std::uint64_t request = 0;
+  unsigned states_seen = 0;  // bit per control::State
+
+  const std::uint64_t before = testing::allocation_count();
+  constexpr int cycles = 100000;
+  for (int k = 0; k < cycles; ++k) {
+    scheduled += period;
+    test::g_sim_now_ns = scheduled + (k % 997 == 0 ? 3 * period : 20'000);  // now and then a late wake-up
+    const int phase = k % 10000;
+    // A 10 s script, ten times: arm, start, lose the features (hold), resume, perception dies (fault), reset,
+    // and a few commands that are refused.
+    if (phase == 10) channels->commands.try_push(command(command::Arm{}, command::Verb::arm, ++request));
+    if (phase == 50) channels->commands.try_push(command(command::Start{}, command::Verb::start, ++request));
+    if (phase == 60) channels->commands.try_push(command(command::Arm{}, command::Verb::arm, ++request));
+    if (phase == 3000)
+      channels->commands.try_push(command(command::Start{}, command::Verb::start, ++request));
+    if (phase == 6000)
+      channels->commands.try_push(command(command::Reset{}, command::Verb::reset, ++request));
+    if (phase == 6100) {
+      CommandSlot bad;
+      bad.request_id = ++request;
+      bad.verb_text.append("fly");
+      bad.error.append("unknown verb 'fly'");
+      channels->commands.try_push(bad);
+    }
+    if (phase == 9000) channels->commands.try_push(command(command::Stop{}, command::Verb::stop, ++request));
+    const bool camera = phase < 2000 || (phase >= 2500 && phase < 9500);
+    channels->perception_alive.store(phase < 5000 || phase >= 5500);
+    if (camera && phase % 33 == 0) {
+      FeatureSlot& f = channels->features.back();
+      f.present = true;
+      f.sample.sequence = ++seq;
+      f.sample.capture_ns = test::g_sim_now_ns;
+      f.sample.received_ns = test::g_sim_now_ns;
+      f.sample.image_width = 640;
+      f.sample.image_height = 480;
+      const auto corners = sim::observe_box(scene, config.scheme.camera, robot.measured());
+      f.sample.valid = corners.has_value();
+      if (corners) f.sample.corners = *corners;
+      channels->features.publish();
+    }
+    const Tick tick{scheduled, test::g_sim_now_ns, test::g_sim_now_ns - scheduled,
+                    test::g_sim_now_ns - scheduled > period};
+    loop->cycle(tick);
+    while (channels->status.try_pop(status)) {
+      ++statuses;
+      states_seen |= 1u << static_cast<unsigned>(status.control.state);
+    }
+  }
+  const std::uint64_t after = testing::allocation_count();
+  EXPECT_EQ(after - before, 0u) << (testing::counts_malloc() ? "malloc and new counted"
+                                                             : "operator new counted");
+  // The script really went through the states (this is not a loop that idled for 10⁵ cycles).
+  EXPECT_GT(statuses, static_cast<std::uint64_t>(cycles / 10));
+  EXPECT_GE(loop->controller().status().transition.count, 40u);
+  for (const auto st : {control::State::idle, control::State::armed, control::State::servoing,
+                        control::State::hold, control::State::fault}) {
+    EXPECT_TRUE(states_seen & (1u << static_cast<unsigned>(st))) << control::to_string(st);
+  }
+  EXPECT_GT(loop->overruns(), 50u);
+  EXPECT_GT(loop->stats().step.total().count(), static_cast<std::uint64_t>(cycles - 1));
+}
+
+TEST(PeriodicWakeup, LateWakeUpsAreOverrunsAndMissedDeadlinesAreSkipped) {
+  PeriodicWakeup w(1'000'000, 10'000'000);
+  Tick t = w.account(10'000'050);  // 50 ns late
+  EXPECT_FALSE(t.overrun);
+  EXPECT_EQ(t.late_ns, 50);
+  t = w.account(11'000'000);
+  EXPECT_FALSE(t.overrun);
+  t = w.account(15'500'000);  // meant for 12 ms: 3.5 periods late
+  EXPECT_TRUE(t.overrun);
+  EXPECT_EQ(t.late_ns, 3'500'000);
+  EXPECT_EQ(w.skipped_periods(), 3u);
+  EXPECT_EQ(w.streak(), 1u);
+  t = w.account(16'000'100);  // the next deadline is 16 ms, not 13 ms
+  EXPECT_EQ(t.scheduled_ns, 16'000'000);
+  EXPECT_FALSE(t.overrun);
+  EXPECT_EQ(w.streak(), 0u);
+  EXPECT_EQ(w.overruns(), 1u);
+}
+
+TEST(LogHistogram, QuantilesWithinOnePointSixPercent) {
+  LogHistogram h;
+  for (int i = 1; i <= 10000; ++i)
+    h.record(i * 1000);  // 1 µs .. 10 ms, uniform
+  EXPECT_EQ(h.count(), 10000u);
+  EXPECT_EQ(h.max(), 10'000'000);
+  for (const double q : {0.5, 0.9, 0.99, 0.999}) {
+    const double exact = q * 1e7;
+    EXPECT_NEAR(static_cast<double>(h.quantile(q)), exact, 0.016 * exact) << q;
+  }
+  h.record(-5);  // clamped to 0, never a crash
+  EXPECT_EQ(h.quantile(0.0), 0);
+}
+
+TEST(Supervisor, FeedsTheWatchdogOnlyWhileTheHeartbeatAdvances) {
+  std::vector<std::string> sent;
+  Supervisor s([&](const std::string& m) { sent.push_back(m); });
+  s.ready("idle");
+  EXPECT_EQ(sent.back(), "READY=1\nSTATUS=idle");
+  EXPECT_FALSE(s.check(0, "idle"));  // the loop has not run yet
+  EXPECT_TRUE(s.check(10, "idle"));
+  EXPECT_EQ(sent.back(), "WATCHDOG=1\nSTATUS=idle");
+  EXPECT_TRUE(s.check(510, "servoing"));
+  EXPECT_FALSE(s.check(510, "servoing"));  // stuck: no WATCHDOG=1, systemd will restart the service
+  EXPECT_TRUE(s.stalled());
+  EXPECT_EQ(sent.back().find("WATCHDOG"), std::string::npos);
+  EXPECT_NE(sent.back().find("stalled"), std::string::npos);
+  EXPECT_TRUE(s.check(511, "servoing"));
+  EXPECT_FALSE(s.stalled());
+}
+
+TEST(Wire, FeaturesAndStatusCarryWhatTheControllerUses) {
+  msg::Features f{};
+  f.seq = 7;
+  f.capture_mono_ns = 123;
+  f.valid = true;
+  f.image_width = 640;
+  f.image_height = 480;
+  for (int i = 0; i < 8; ++i)
+    f.filtered_corners[i] = 10.0 * i;
+  const control::FeatureSample s = features_from_wire(f, 456);
+  EXPECT_EQ(s.sequence, 7u);
+  EXPECT_EQ(s.capture_ns, 123);
+  EXPECT_EQ(s.received_ns, 456);
+  EXPECT_EQ(s.corners[7], 70.0);
+
+  StatusSlot slot;
+  slot.control.state = control::State::hold;
+  slot.control.transition.from = control::State::servoing;
+  slot.control.transition.to = control::State::hold;
+  slot.control.transition.reason = control::Reason::features_stale;
+  slot.control.transition.detail.append("feature age 0.101 s > 0.100 s");
+  slot.control.fault_bits = control::fault_bus;
+  slot.control.measured.position = Eigen::Vector3d(0.1, 0.2, 0.3);
+  slot.ack.request_id = 99;
+  slot.ack.result = 2;
+  slot.ack.verb.append("fly");
+  slot.ack.reason.append("unknown verb 'fly'");
+  InputCounters counters;
+  counters.features_rejected = 12;
+  msg::Status out{};
+  status_to_wire(slot, counters, 5, 1000, out);
+  EXPECT_EQ(out.seq, 5u);
+  EXPECT_EQ(out.state, ildvs_msgs_msg_Status_Constants_STATE_HOLD);
+  EXPECT_STREQ(out.state_reason, "servoing -> hold: features stale (feature age 0.101 s > 0.100 s)");
+  EXPECT_EQ(out.fault_bits, ildvs_msgs_msg_Status_Constants_FAULT_BUS_ERROR);
+  EXPECT_EQ(out.pose_measured[2], 0.3);
+  EXPECT_EQ(out.features_rejected, 12u);
+  EXPECT_EQ(out.ack_request_id, 99u);
+  EXPECT_STREQ(out.ack_verb, "fly");
+}
+
+TEST(Wire, InvalidCommandsBecomeRejectedSlotsWithTheValidatorsReason) {
+  msg::Command c{};
+  c.seq = 1;
+  c.request_id = 5;
+  c.stamp_ns = 1'000'000'000;
+  (void)msg::set_text(c.verb, "fly");
+  const CommandSlot s = command_from_wire(c, 1'000'000'000, {});
+  EXPECT_FALSE(s.valid);
+  EXPECT_EQ(s.verb_text.view(), "fly");
+  EXPECT_NE(s.error.view().find("fly"), std::string_view::npos);
+  (void)msg::set_text(c.verb, "arm");
+  const CommandSlot ok = command_from_wire(c, 1'000'000'000, {});
+  EXPECT_TRUE(ok.valid);
+  EXPECT_EQ(ok.verb, command::Verb::arm);
+}
+
+}  // namespace
+}  // namespace ildvs::controld
