@@ -10,6 +10,7 @@ function(ildvs_test name)
 endfunction()
 
 add_subdirectory(unit)
+add_subdirectory(integration)
 if(ILDVS_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

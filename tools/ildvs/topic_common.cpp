@@ -58,6 +58,22 @@ void print_line(const std::string& line) {
   std::fflush(stdout);
 }
 
+void MatchReporter::check(const dds::RawReader& reader) {
+  std::size_t i = 0;
+  while (i < readers_.size() && readers_[i] != &reader)
+    ++i;
+  if (i == readers_.size()) {
+    readers_.push_back(&reader);
+    counts_.push_back(0);
+  }
+  const std::uint32_t n = reader.matched_writers();
+  if (n == counts_[i]) return;
+  counts_[i] = n;
+  std::fprintf(stderr, "%s: %s: %u writer(s) matched\n", program_.c_str(),
+               std::string(reader.spec().dds_name).c_str(), n);
+  std::fflush(stderr);
+}
+
 std::string participant_name(const std::string& verb) {
   char host[256] = "?";
   gethostname(host, sizeof host - 1);

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "cli/args.hpp"
+#include "dds/entity.hpp"
 #include "dds/settings.hpp"
 #include "dds/topics.hpp"
 
@@ -29,6 +30,19 @@ bool stop_requested();
 
 // stdout is a pipe for tests and tools like jq: write whole lines and flush them.
 void print_line(const std::string& line);
+
+// Tells the operator (on stderr) whenever the number of writers matched by a tool's reader changes:
+// "ildvs topic echo: rt/ildvs/features: 1 writer(s) matched". Also how tests know a tool is ready to receive.
+class MatchReporter {
+ public:
+  explicit MatchReporter(std::string program) : program_(std::move(program)) {}
+  void check(const dds::RawReader& reader);
+
+ private:
+  std::string program_;
+  std::vector<std::uint32_t> counts_;
+  std::vector<const dds::RawReader*> readers_;
+};
 
 // "<user>@<host> ildvs topic <verb>": the participant name shown by `ildvs topic list`.
 std::string participant_name(const std::string& verb);

@@ -62,9 +62,11 @@ int echo_main(int argc, char** argv) {
   std::vector<unsigned char> sample(spec->layout->size);
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(duration);
   std::uint64_t printed = 0;
+  MatchReporter matches("ildvs topic echo");
   while (!stop_requested() && (count == 0 || printed < count)) {
+    matches.check(reader);
     if (duration > 0 && std::chrono::steady_clock::now() >= end) break;
-    ws.wait(std::chrono::milliseconds(100));
+    ws.wait(std::chrono::milliseconds(20));
     while ((count == 0 || printed < count) && reader.take_raw(sample.data())) {
       if (json) {
         print_line(dds::sample_to_json_line(*spec->layout, sample.data()));

@@ -71,7 +71,9 @@ int hz_main(int argc, char** argv) {
     const auto r = monitor.report();
     print_line(json ? report_json(r) : std::string(spec->dds_name) + ": " + dds::format_report(r));
   };
+  MatchReporter matches("ildvs topic hz");
   while (!stop_requested()) {
+    matches.check(reader);
     const auto now = std::chrono::steady_clock::now();
     if (duration > 0 && now - start >= std::chrono::duration<double>(duration)) break;
     if (count > 0 && monitor.report().total_samples >= count) break;
@@ -79,7 +81,7 @@ int hz_main(int argc, char** argv) {
       if (monitor.report().total_samples > 0) report();
       next_report += std::chrono::duration<double>(interval);
     }
-    ws.wait(std::chrono::milliseconds(50));
+    ws.wait(std::chrono::milliseconds(20));
     dds::SampleInfo info;
     while (reader.take_raw(sample.data(), &info)) {
       std::uint64_t seq = 0;

@@ -46,6 +46,7 @@ int pub_main(int argc, char** argv) {
       .epilog(
           "verbs:\n" + command::verb_usage() +
           "\nexit status: 0 accepted, 1 no controller or no acknowledgement, 2 bad arguments, 3 rejected");
+  add_dds_options(args, dds_options);
   if (auto rc = args.parse(argc, argv)) return *rc;
   const dds::TopicSpec* spec = lookup_topic("ildvs topic pub", topic_name);
   if (!spec) return 2;
@@ -66,6 +67,7 @@ int pub_main(int argc, char** argv) {
   if (!msg::set_text(cmd.args, arg_text)) throw std::invalid_argument("arguments longer than 255 characters");
   const std::string sender = participant_name("pub");
   msg::set_text_truncated(cmd.sender, sender);
+  cmd.stamp_ns = dds::realtime_ns();
   if (!no_check) {
     const auto checked = command::validate_command(dds::command_text(cmd), dds::realtime_ns());
     if (!checked.ok()) {
@@ -89,7 +91,7 @@ int pub_main(int argc, char** argv) {
                  timeout);
     return kExitNoAck;
   }
-  cmd.stamp_ns = dds::realtime_ns();
+  cmd.stamp_ns = dds::realtime_ns();  // again: matching took time, and the controller rejects stale commands
   writer.write(cmd);
   std::printf("sent %s%s%s (request %llu)\n", verb.c_str(), arg_text.empty() ? "" : " ", arg_text.c_str(),
               static_cast<unsigned long long>(cmd.request_id));

@@ -2,11 +2,15 @@
 // reports, in the JSON Lines format of dds/record_file.hpp. Times come from the DDS source timestamps (the
 // writers' clocks, free of the recorder's wake-up latency); replay writes each sample at its recorded offset
 // on an absolute CLOCK_MONOTONIC schedule, so errors do not accumulate.
+#include <sched.h>
+#include <sys/prctl.h>
 #include <time.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <memory>
 #include <vector>
@@ -69,9 +73,12 @@ int record_main(int argc, char** argv) {
   std::int64_t first_stamp = 0, last_t = 0;
   std::uint64_t written = 0;
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(duration);
+  MatchReporter matches("ildvs topic record");
   while (!stop_requested() && (count == 0 || written < count)) {
+    for (const auto& r : readers)
+      matches.check(*r);
     if (duration > 0 && std::chrono::steady_clock::now() >= end) break;
-    ws.wait(std::chrono::milliseconds(100));
+    ws.wait(std::chrono::milliseconds(20));
     batch.clear();
     for (auto& r : readers) {
       std::vector<unsigned char> sample(r->spec().layout->size);
@@ -106,13 +113,19 @@ int replay_main(int argc, char** argv) {
       "the recorded content (sequence numbers included).");
   std::string path;
   double speed = 1.0, wait = 5.0;
+  int rt_priority = 0;
   DdsOptions dds_options;
   args.positional("FILE", path, "a recording from `ildvs topic record`")
       .option("--speed", speed, "time scale: 2 plays twice as fast")
-      .option("--wait", wait, "seconds to wait for a subscriber on every recorded topic before starting");
+      .option("--wait", wait, "seconds to wait for a subscriber on every recorded topic before starting")
+      .option(
+          "--rt-priority", rt_priority,
+          "SCHED_FIFO priority for the replay (1..99; 0: normal scheduling). Keeps other load from delaying "
+          "samples; needs CAP_SYS_NICE or an RLIMIT_RTPRIO, else a warning and normal scheduling");
   add_dds_options(args, dds_options);
   if (auto rc = args.parse(argc, argv)) return *rc;
   if (!(speed > 0) || wait < 0) throw std::invalid_argument("--speed must be > 0 and --wait >= 0");
+  if (rt_priority < 0 || rt_priority > 99) throw std::invalid_argument("--rt-priority must be in [0, 99]");
   dds::Recording rec;
   try {
     rec = dds::read_recording(path);  // everything is validated before the first sample goes out
@@ -141,10 +154,24 @@ int replay_main(int argc, char** argv) {
     }
   }
 
+  // Wake-ups as exact as the kernel allows: no timer slack (50 us by default), optionally real-time priority.
+  prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL);
+  if (rt_priority > 0) {
+    sched_param sp{};
+    sp.sched_priority = rt_priority;
+    if (sched_setscheduler(0, SCHED_FIFO, &sp) != 0) {
+      std::fprintf(
+          stderr,
+          "ildvs topic replay: warning: SCHED_FIFO %d refused (%s); replaying with normal scheduling\n",
+          rt_priority, std::strerror(errno));
+    }
+  }
   cli::ProgressBar progress("replay", rec.entries.size());
   std::vector<double> lateness_us;
   lateness_us.reserve(rec.entries.size());
-  const std::int64_t t0 = dds::monotonic_ns();
+  // Start a little ahead so that the first sample waits like every other one (no bias from a first write that
+  // did not sleep).
+  const std::int64_t t0 = dds::monotonic_ns() + 5'000'000;
   std::size_t done = 0;
   for (const auto& e : rec.entries) {
     if (stop_requested()) break;
