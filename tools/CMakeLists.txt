@@ -5,3 +5,6 @@ ildvs_executable(ildvs
           ildvs/cmd_topic.cpp ildvs/topic_common.cpp ildvs/topic_list.cpp ildvs/topic_echo.cpp ildvs/topic_hz.cpp
           ildvs/topic_record.cpp ildvs/topic_pub.cpp
   DEPS ildvs_sim ildvs_cli ildvs_plot ildvs_dds ildvs_command)
+
+# One-way features latency between two processes, for tools/bench-dds-latency.
+ildvs_executable(ildvs-dds-latency SOURCES bench/dds_latency.cpp DEPS ildvs_dds ildvs_cli)

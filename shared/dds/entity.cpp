@@ -173,13 +173,17 @@ std::uint64_t RawReader::deadline_misses() const {
 }
 
 void RawReader::on_data_available(std::function<void(RawReader&)> callback) {
-  auto holder = std::make_unique<std::function<void(RawReader&)>>(std::move(callback));
+  // Detach the old listener first: dds_set_listener waits for a running callback to return, so the function object
+  // is never replaced under a running callback.
+  check(dds_set_listener(reader_.handle(), nullptr), "dds_set_listener", spec_->dds_name);
+  callback_.reset();
+  if (!callback) return;
+  callback_ = std::make_unique<std::function<void(RawReader&)>>(std::move(callback));
   dds_listener_t* listener = dds_create_listener(this);
   dds_lset_data_available(listener, [](dds_entity_t, void* arg) {
     auto* self = static_cast<RawReader*>(arg);
-    if (self->callback_) (*self->callback_)(*self);
+    (*self->callback_)(*self);
   });
-  callback_ = std::move(holder);
   const dds_return_t rc = dds_set_listener(reader_.handle(), listener);
   dds_delete_listener(listener);
   check(rc, "dds_set_listener", spec_->dds_name);
