@@ -6,7 +6,7 @@ target_include_directories(ildvs_test_support PUBLIC ${PROJECT_SOURCE_DIR}/tests
 # A test fake of the controller's command/status side, for `ildvs topic pub` until ildvs-controld exists.
 ildvs_executable(ildvs_test_fake_controller SOURCES fake_controller.cpp DEPS ildvs_dds ildvs_command)
 
-ildvs_test(test_topic_tools SOURCES test_topic_tools.cpp DEPS ildvs_dds ildvs_test_support LABELS "integration;dds")
+ildvs_test(test_topic_tools SOURCES test_topic_tools.cpp DEPS ildvs_dds ildvs_test_support LABELS integration)
 add_dependencies(test_topic_tools ildvs ildvs_test_fake_controller)
 target_compile_definitions(test_topic_tools PRIVATE
   ILDVS_TOOL="$<TARGET_FILE:ildvs>"

@@ -5,7 +5,7 @@ ildvs_test(test_core
 ildvs_test(test_sim SOURCES test_closed_loop.cpp DEPS ildvs_sim LABELS unit)
 ildvs_test(test_command SOURCES test_command.cpp DEPS ildvs_command LABELS unit)
 # In-process DDS on loopback (each test on a domain of its own): the RAII layer, topics, QoS.
-ildvs_test(test_dds_layer SOURCES test_dds_layer.cpp DEPS ildvs_dds LABELS "unit;dds")
+ildvs_test(test_dds_layer SOURCES test_dds_layer.cpp DEPS ildvs_dds LABELS unit)
 target_include_directories(test_dds_layer PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(test_dds_layer PRIVATE ILDVS_TEST_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 ildvs_test(test_dds_schema SOURCES test_dds_schema.cpp DEPS ildvs_dds LABELS unit)
