@@ -173,8 +173,8 @@ std::uint64_t RawReader::deadline_misses() const {
 }
 
 void RawReader::on_data_available(std::function<void(RawReader&)> callback) {
-  // Detach the old listener first: dds_set_listener waits for a running callback to return, so the function object
-  // is never replaced under a running callback.
+  // Detach the old listener first: dds_set_listener waits for a running callback to return, so the function
+  // object is never replaced under a running callback.
   check(dds_set_listener(reader_.handle(), nullptr), "dds_set_listener", spec_->dds_name);
   callback_.reset();
   if (!callback) return;

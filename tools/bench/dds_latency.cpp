@@ -1,9 +1,9 @@
-// ildvs-dds-latency: one-way latency of rt/ildvs/features between two processes, from the publisher's write to the
-// subscriber's data-available listener, with the topic's real type and QoS. Both processes read CLOCK_MONOTONIC,
-// which is system-wide, so the difference is the one-way latency. Run by tools/bench-dds-latency, which also runs
-// ddsperf at the same rate for the ratio.
-//   ildvs-dds-latency sub --count N [--warmup W] [--timeout S] [--domain D]   prints one JSON line with the stats
-//   ildvs-dds-latency pub --rate HZ --count N [--warmup W] [--domain D]
+// ildvs-dds-latency: one-way latency of rt/ildvs/features between two processes, from the publisher's write
+// to the subscriber's data-available listener, with the topic's real type and QoS. Both processes read
+// CLOCK_MONOTONIC, which is system-wide, so the difference is the one-way latency. Run by
+// tools/bench-dds-latency, which also runs ddsperf at the same rate for the ratio.
+//   ildvs-dds-latency sub --count N [--warmup W] [--timeout S] [--domain D]   prints one JSON line with the
+//   stats ildvs-dds-latency pub --rate HZ --count N [--warmup W] [--domain D]
 #include <time.h>
 
 #include <algorithm>
@@ -74,12 +74,14 @@ int run_sub(const Options& o) {
   std::fflush(stdout);
   dds::WaitSet ws(p);
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(o.timeout);
-  while (!done && std::chrono::steady_clock::now() < end) ws.wait(std::chrono::milliseconds(50));
+  while (!done && std::chrono::steady_clock::now() < end)
+    ws.wait(std::chrono::milliseconds(50));
   reader.on_data_available(nullptr);
   std::vector<double> v = latency_us;
-  const double p50 = percentile(v, 0.50), p99 = percentile(v, 0.99), mx = v.empty() ? 0 : *std::max_element(v.begin(), v.end());
-  std::printf("{\"received\":%zu,\"expected\":%llu,\"p50_us\":%.2f,\"p99_us\":%.2f,\"max_us\":%.2f}\n", v.size(),
-              static_cast<unsigned long long>(o.count), p50, p99, mx);
+  const double p50 = percentile(v, 0.50), p99 = percentile(v, 0.99),
+               mx = v.empty() ? 0 : *std::max_element(v.begin(), v.end());
+  std::printf("{\"received\":%zu,\"expected\":%llu,\"p50_us\":%.2f,\"p99_us\":%.2f,\"max_us\":%.2f}\n",
+              v.size(), static_cast<unsigned long long>(o.count), p50, p99, mx);
   return done ? 0 : 1;
 }
 
@@ -113,7 +115,8 @@ int run_pub(const Options& o) {
 
 int main(int argc, char** argv) {
   Options o;
-  cli::ArgParser args("ildvs-dds-latency", "One-way rt/ildvs/features latency between two processes (listener).");
+  cli::ArgParser args("ildvs-dds-latency",
+                      "One-way rt/ildvs/features latency between two processes (listener).");
   args.positional("MODE", o.mode, "pub or sub")
       .option("--rate", o.rate, "pub: samples per second")
       .option("--count", o.count, "samples measured (after the warm-up)")
@@ -122,7 +125,8 @@ int main(int argc, char** argv) {
       .option("--domain", o.domain, "DDS domain id (-1: the settings file's)")
       .option("--dds-config", o.settings, "DDS settings file")
       .choice("--qos", o.qos, {"features", "plain", "reliable"},
-              "features: the topic's profile; plain: without deadline and liveliness; reliable: reliable delivery");
+              "features: the topic's profile; plain: without deadline and liveliness; reliable: reliable "
+              "delivery");
   if (auto rc = args.parse(argc, argv)) return *rc;
   try {
     if (o.mode == "sub") return run_sub(o);
