@@ -33,7 +33,8 @@ std::string prop(const dds_qos_t* qos, const char* key) {
   return s;
 }
 
-// Reads every sample of a built-in topic through loans (built-in samples own pointers).
+// Takes every sample of a built-in topic through loans (built-in samples own pointers). `each(sample,
+// alive)`: alive is false when the participant or endpoint has left (only the key fields are then valid).
 template <typename Sample, typename F>
 void read_builtin(dds_entity_t reader, F&& each) {
   constexpr int kBatch = 64;
@@ -43,8 +44,8 @@ void read_builtin(dds_entity_t reader, F&& each) {
     const dds_return_t n =
         dds::check(dds_take(reader, samples, infos, kBatch, kBatch), "dds_take", "built-in topic");
     for (dds_return_t i = 0; i < n; ++i) {
-      if (infos[i].valid_data && infos[i].instance_state == DDS_IST_ALIVE)
-        each(*static_cast<Sample*>(samples[i]));
+      each(*static_cast<Sample*>(samples[i]),
+           infos[i].valid_data && infos[i].instance_state == DDS_IST_ALIVE);
     }
     if (n > 0) dds_return_loan(reader, samples, n);
     if (n < kBatch) return;
@@ -102,9 +103,13 @@ int list_main(int argc, char** argv) {
   ws.attach(c2.handle(), 2);
   ws.attach(c3.handle(), 3);
   while (!stop_requested()) {
-    read_builtin<dds_builtintopic_participant_t>(participants.handle(), [&](const auto& p) {
+    read_builtin<dds_builtintopic_participant_t>(participants.handle(), [&](const auto& p, bool alive) {
       const std::string guid = dds::to_string(p.key);
       if (guid == own) return;
+      if (!alive) {
+        parts.erase(guid);
+        return;
+      }
       char* name = nullptr;
       ParticipantInfo info;
       if (dds_qget_entity_name(p.qos, &name) && name) {
@@ -118,7 +123,11 @@ int list_main(int argc, char** argv) {
     });
     for (const auto* reader : {&publications, &subscriptions}) {
       const bool writer = reader == &publications;
-      read_builtin<dds_builtintopic_endpoint_t>(reader->handle(), [&](const auto& e) {
+      read_builtin<dds_builtintopic_endpoint_t>(reader->handle(), [&](const auto& e, bool alive) {
+        if (!alive) {
+          endpoints.erase(dds::to_string(e.key));
+          return;
+        }
         endpoints[dds::to_string(e.key)] = {
             dds::to_string(e.key), dds::to_string(e.participant_key), e.topic_name,
             e.type_name,           dds::profile_from(e.qos),          writer};
