@@ -12,3 +12,5 @@ ildvs_test(test_dds_schema SOURCES test_dds_schema.cpp DEPS ildvs_dds LABELS uni
 target_compile_definitions(test_dds_schema PRIVATE ILDVS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 ildvs_test(test_dds_json SOURCES test_dds_json.cpp DEPS ildvs_dds LABELS unit)
 target_include_directories(test_dds_json PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+ildvs_test(test_dds_files SOURCES test_dds_files.cpp DEPS ildvs_dds LABELS unit)
+target_compile_definitions(test_dds_files PRIVATE ILDVS_TEST_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")

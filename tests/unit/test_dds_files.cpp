@@ -1,0 +1,177 @@
+// The pure parts behind `ildvs topic`: rate statistics with sequence gaps, the recording format, and the DDS
+// settings schema, each with the errors an operator would see.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include "dds/rate_stats.hpp"
+#include "dds/record_file.hpp"
+#include "dds/settings.hpp"
+
+namespace ildvs::dds {
+namespace {
+
+TEST(RateMonitor, RateJitterAndGapsFromArrivalsAndSequenceNumbers) {
+  RateMonitor m(100);
+  // Periods alternate 9 ms and 11 ms: mean 10 ms (100 Hz), standard deviation 1 ms.
+  std::int64_t t = 0;
+  std::uint64_t seq = 1;
+  for (int i = 0; i < 21; ++i) {
+    m.add(t, seq);
+    t += i % 2 ? 11'000'000 : 9'000'000;
+    seq += (i == 5) ? 4 : (i == 12) ? 2 : 1;  // skips 3 numbers, then 1
+  }
+  const RateReport r = m.report();
+  EXPECT_EQ(r.samples, 21u);
+  EXPECT_EQ(r.total_samples, 21u);
+  EXPECT_NEAR(r.mean_period_ms, 10.0, 1e-9);
+  EXPECT_NEAR(r.rate_hz, 100.0, 1e-9);
+  EXPECT_NEAR(r.jitter_ms, 1.0, 1e-9);
+  EXPECT_NEAR(r.min_period_ms, 9.0, 1e-9);
+  EXPECT_NEAR(r.max_period_ms, 11.0, 1e-9);
+  EXPECT_EQ(r.gaps, 2u);
+  EXPECT_EQ(r.missing, 4u);
+  EXPECT_EQ(r.out_of_order, 0u);
+}
+
+TEST(RateMonitor, WindowForgetsOldPeriodsButNotGaps) {
+  RateMonitor m(10);
+  std::int64_t t = 0;
+  for (std::uint64_t s = 1; s <= 5; ++s)
+    m.add(t += 100'000'000, s);  // 10 Hz
+  m.add(t += 100'000'000, 8);    // gap: 6, 7
+  for (std::uint64_t s = 9; s <= 30; ++s)
+    m.add(t += 10'000'000, s);  // then 100 Hz
+  const RateReport r = m.report();
+  EXPECT_EQ(r.samples, 11u);  // window + 1 arrivals
+  EXPECT_NEAR(r.rate_hz, 100.0, 1e-6);
+  EXPECT_EQ(r.gaps, 1u);
+  EXPECT_EQ(r.missing, 2u);
+}
+
+TEST(RateMonitor, RepeatedAndRestartedSequencesAreOutOfOrder) {
+  RateMonitor m;
+  m.add(0, 5);
+  m.add(1, 5);
+  m.add(2, 1);
+  m.add(3, 2);
+  const RateReport r = m.report();
+  EXPECT_EQ(r.out_of_order, 2u);
+  EXPECT_EQ(r.gaps, 0u);
+  EXPECT_EQ(RateMonitor().report().rate_hz, 0.0);  // no samples: zero, not NaN
+  EXPECT_NE(format_report(r).find("out of order 2"), std::string::npos) << format_report(r);
+}
+
+std::string header() {
+  return record_header_line({&topic_spec(TopicId::features), &topic_spec(TopicId::status)}, 7);
+}
+
+std::string entry(std::int64_t t, TopicId id, std::uint64_t seq) {
+  std::vector<unsigned char> sample(topic_spec(id).layout->size, 0);
+  std::memcpy(sample.data(), &seq, sizeof seq);  // seq is the first member of every type
+  return record_entry_line(t, topic_spec(id), 100 + t, sample.data());
+}
+
+TEST(RecordFile, RoundTripsEntriesInOrder) {
+  const std::string text = header() + "\n" + entry(0, TopicId::features, 1) + "\n" +
+                           entry(5'000'000, TopicId::status, 9) + "\n\n" +
+                           entry(5'000'000, TopicId::features, 2) + "\n";
+  const Recording r = parse_recording(text, "rec.jsonl");
+  ASSERT_EQ(r.topics.size(), 2u);
+  EXPECT_EQ(r.topics[1]->id, TopicId::status);
+  EXPECT_EQ(r.started_realtime_ns, 7);
+  ASSERT_EQ(r.entries.size(), 3u);
+  EXPECT_EQ(r.entries[1].topic->id, TopicId::status);
+  EXPECT_EQ(r.entries[1].t_ns, 5'000'000);
+  EXPECT_EQ(r.entries[1].source_stamp_ns, 5'000'100);
+  std::uint64_t seq = 0;
+  std::memcpy(&seq, r.entries[2].sample.data(), sizeof seq);
+  EXPECT_EQ(seq, 2u);
+}
+
+std::string parse_error(const std::string& text) {
+  try {
+    parse_recording(text, "rec.jsonl");
+  } catch (const RecordError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(RecordFile, ErrorsNameTheLineAndTheProblem) {
+  EXPECT_EQ(parse_error(""), "rec.jsonl:0: empty file: not an ildvs recording");
+  EXPECT_EQ(parse_error(entry(0, TopicId::features, 1)),
+            "rec.jsonl:1: not an ildvs recording (no header line)");
+  EXPECT_EQ(parse_error(R"({"format":"ildvs-record","version":2,"topics":[],"started_realtime_ns":0})"),
+            "rec.jsonl:1: version 2 is not supported (expected 1)");
+  EXPECT_EQ(
+      parse_error(
+          R"({"format":"ildvs-record","version":1,"topics":["rt/ildvs/pose"],"started_realtime_ns":0})"),
+      "rec.jsonl:1: topics: unknown topic \"rt/ildvs/pose\"");
+  EXPECT_EQ(
+      parse_error(header() + "\n" + entry(10, TopicId::features, 1) + "\n" + entry(9, TopicId::features, 2)),
+      "rec.jsonl:3: t_ns 9 goes back in time (previous 10)");
+  EXPECT_EQ(parse_error(header() + "\n{\"t_ns\":0,\"topic\":\"rt/ildvs/features\",\"source_stamp_ns\":0}"),
+            "rec.jsonl:2: sample: missing");
+  std::string bad = entry(0, TopicId::status, 1);
+  bad.replace(bad.find("\"alpha\":0.0"), 11, "\"alpha\":[]");
+  EXPECT_EQ(parse_error(header() + "\n" + bad),
+            "rec.jsonl:2: sample.alpha: expects a number (or \"nan\", \"inf\", \"-inf\"), got array");
+  EXPECT_EQ(parse_error(header() + "\n{\"t_ns\":").rfind("rec.jsonl:2: not JSON:", 0), 0u);
+}
+
+class SettingsFile : public ::testing::Test {
+ protected:
+  std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("ildvs-settings-" + std::to_string(getpid()));
+  void SetUp() override {
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir / "cyclone.xml") << "<CycloneDDS/>\n";
+  }
+  void TearDown() override { std::filesystem::remove_all(dir); }
+  std::string write(const std::string& yaml) {
+    std::ofstream(dir / "dds.yaml") << yaml;
+    return (dir / "dds.yaml").string();
+  }
+  std::string error(const std::string& yaml) {
+    try {
+      load_settings(write(yaml));
+    } catch (const config::ConfigError& e) {
+      return e.what();
+    }
+    return "(no error)";
+  }
+};
+
+TEST_F(SettingsFile, ReadsDomainXmlRelativeToTheFileAndQos) {
+  const Settings s =
+      load_settings(write("domain_id: 7\ncyclone_config: cyclone.xml\nqos:\n  features_deadline_ms: 50\n"));
+  EXPECT_EQ(s.domain_id, 7);
+  EXPECT_EQ(s.cyclone_config, (dir / "cyclone.xml").string());
+  EXPECT_EQ(s.qos.features_deadline_ns, 50'000'000);
+  EXPECT_EQ(s.qos.features_lease_ns, 500'000'000);
+}
+
+TEST_F(SettingsFile, ErrorsNameFileLineAndKey) {
+  const std::string file = (dir / "dds.yaml").string();
+  EXPECT_EQ(error("domain_id: 233\ncyclone_config: cyclone.xml\n"),
+            file + ":1: domain_id: must be in [0, 232]");
+  EXPECT_EQ(error("domain_id: 1\ncyclone_config: missing.xml\n"),
+            file + ":2: cyclone_config: no such file '" + (dir / "missing.xml").string() + "'");
+  EXPECT_EQ(error("domain_id: 1\ncyclone_config: cyclone.xml\nqos:\n  features_deadline_ms: 0\n")
+                .find(file + ":4: qos.features_deadline_ms:"),
+            0u);
+  EXPECT_EQ(error("domain_id: 1\ncyclone_config: cyclone.xml\ndomain: 2\n").find(file + ":3: domain:"), 0u);
+}
+
+TEST(Settings, RepositoryDefaultIsLoopbackOnDomainZero) {
+  const Settings s = load_settings(std::string(ILDVS_TEST_CONFIG_DIR) + "/dds.yaml");
+  EXPECT_EQ(s.domain_id, 0);
+  EXPECT_EQ(std::filesystem::path(s.cyclone_config).filename(), "cyclonedds-loopback.xml");
+  EXPECT_EQ(s.qos, QosTimings{});
+}
+
+}  // namespace
+}  // namespace ildvs::dds
