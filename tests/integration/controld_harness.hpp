@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "dds/entity.hpp"
-#include "process.hpp"
+#include "support/child_process.hpp"
 #include "support/dds_test_domain.hpp"
 
 namespace ildvs::test {

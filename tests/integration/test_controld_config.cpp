@@ -19,27 +19,26 @@ Outcome check_config(const std::string& name, const std::function<void(ConfigFil
   edit(files);
   const std::string path = files.write();
   if (corrupt_text) corrupt_text(path);
-  Process p({ILDVS_CONTROLD, "--check-config", path}, dir.file("controld"));
-  const auto code = p.wait_for_exit(30s);
-  return {code.value_or(-1), p.stderr_text(), p.stdout_text()};
+  const RunResult r = run({ILDVS_CONTROLD, "--check-config", path}, 30s);
+  return {r.exit_code, r.err, r.out};
 }
 
 TEST(ControldConfig, ShippedConfigIsValidAndItsEffectiveConfigReadsBackTheSame) {
   TempDir dir("config-roundtrip");
   ConfigFiles files(dir, 1);
   const std::string path = files.write();
-  Process first({ILDVS_CONTROLD, "--check-config", path}, dir.file("first"));
-  ASSERT_EQ(first.wait_for_exit(30s), 0) << first.stderr_text();
-  const std::string effective = first.stdout_text();
+  const RunResult first = run({ILDVS_CONTROLD, "--check-config", path}, 30s);
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  const std::string effective = first.out;
   EXPECT_NE(effective.find("rate_hz: 1000"), std::string::npos);
   EXPECT_NE(effective.find("hold_decel_s: 0.5"), std::string::npos);
   EXPECT_NE(effective.find("auto_resume: false"), std::string::npos);  // defaults are printed, not hidden
   std::ofstream(dir.file("effective.yaml")) << effective;
-  Process second({ILDVS_CONTROLD, "--check-config", dir.file("effective.yaml")}, dir.file("second"));
-  ASSERT_EQ(second.wait_for_exit(30s), 0) << second.stderr_text();
+  const RunResult second = run({ILDVS_CONTROLD, "--check-config", dir.file("effective.yaml")}, 30s);
+  ASSERT_EQ(second.exit_code, 0) << second.err;
   // The comment line names the source file; everything else must match.
   const auto body = [](const std::string& s) { return s.substr(s.find('\n')); };
-  EXPECT_EQ(body(second.stdout_text()), body(effective));
+  EXPECT_EQ(body(second.out), body(effective));
 }
 
 TEST(ControldConfig, UnknownKeyExits2NamingIt) {
@@ -115,11 +114,10 @@ TEST(ControldConfig, CorruptModelFileExits2WithTheLoadersReason) {
 
 TEST(ControldConfig, BadArgumentsExit2) {
   TempDir dir("config-args");
-  Process p({ILDVS_CONTROLD, "--no-such-option"}, dir.file("args"));
-  EXPECT_EQ(p.wait_for_exit(30s), 2);
-  Process missing({ILDVS_CONTROLD, "--config", dir.file("absent.yaml")}, dir.file("absent"));
-  EXPECT_EQ(missing.wait_for_exit(30s), 2);
-  EXPECT_NE(missing.stderr_text().find("cannot open file"), std::string::npos) << missing.stderr_text();
+  EXPECT_EQ(run({ILDVS_CONTROLD, "--no-such-option"}, 30s).exit_code, 2);
+  const RunResult missing = run({ILDVS_CONTROLD, "--config", dir.file("absent.yaml")}, 30s);
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find("cannot open file"), std::string::npos) << missing.err;
 }
 
 }  // namespace

@@ -70,19 +70,19 @@ class ControldRig {
     config_ = files_.write();
   }
 
-  void start_daemon(const std::vector<std::string>& env = {}) {
-    daemon_ = std::make_unique<Process>(controld_argv(config_), dir_.file("controld"), env);
+  void start_daemon() {
+    daemon_ = std::make_unique<ChildProcess>(controld_argv(config_));
     op_ = std::make_unique<Operator>(files_.dds_settings());
-    ASSERT_TRUE(op_->wait_connected(20s)) << daemon_->stderr_text();
-    ASSERT_TRUE(op_->wait_for([](const msg::Status&) { return true; }, 20s)) << daemon_->stderr_text();
+    ASSERT_TRUE(op_->wait_connected(20s)) << daemon_log();
+    ASSERT_TRUE(op_->wait_for([](const msg::Status&) { return true; }, 20s)) << daemon_log();
   }
   void start_perception(const std::vector<std::string>& extra = {}) {
-    perception_ = std::make_unique<Process>(perception_argv(config_, extra), dir_.file("perception"));
-    ASSERT_TRUE(perception_->wait_for_stdout("publishing", 20s)) << perception_->stderr_text();
+    perception_ = std::make_unique<ChildProcess>(perception_argv(config_, extra));
+    ASSERT_TRUE(perception_->wait_for_line("publishing", 20s)) << perception_->stderr_text();
   }
   void arm_and_start() {
     const auto arm = op_->command("arm");
-    ASSERT_TRUE(arm) << daemon_->stderr_text();
+    ASSERT_TRUE(arm) << daemon_log();
     ASSERT_EQ(arm->ack_result, ACCEPTED) << arm->ack_reason;
     // Features flow once the publisher sees the robot's pose in status.
     ASSERT_TRUE(op_->wait_for(
@@ -93,17 +93,22 @@ class ControldRig {
   }
 
   Operator& op() { return *op_; }
-  Process& daemon() { return *daemon_; }
-  Process& perception() { return *perception_; }
+  ChildProcess& daemon() { return *daemon_; }
+  ChildProcess& perception() { return *perception_; }
+  // The daemon's log so far (for failure messages).
+  std::string daemon_log() {
+    daemon_->wait_for_stderr("\x01", 100ms);  // pumps what is there
+    return daemon_->stderr_text();
+  }
   const TempDir& dir() const { return dir_; }
 
  private:
   TempDir dir_;
   ConfigFiles files_;
   std::string config_;
-  std::unique_ptr<Process> daemon_;
+  std::unique_ptr<ChildProcess> daemon_;
   std::unique_ptr<Operator> op_;
-  std::unique_ptr<Process> perception_;
+  std::unique_ptr<ChildProcess> perception_;
 };
 
 TEST(ControldProcess, StartBeforeArmIsRefusedAndUnknownVerbsAreRejected) {
@@ -141,7 +146,7 @@ TEST(ControldProcess, HoldsWithinTimeoutPlusOnePeriodAndStopsWithinHoldDecelWhen
   ASSERT_TRUE(rig.op().wait_for(
       [](const msg::Status& s) { return s.state == SERVOING && twist_norm(s) > 0.01; }, 5s));
   const auto hold = rig.op().wait_state(HOLD, 10s);
-  ASSERT_TRUE(hold) << rig.daemon().stderr_text();
+  ASSERT_TRUE(hold) << rig.daemon_log();
   // "servoing -> hold: features stale (feature age 0.101 s > 0.100 s)": the age at the transition.
   std::cmatch m;
   ASSERT_TRUE(std::regex_search(hold->state_reason, m, std::regex("feature age ([0-9.]+) s > ([0-9.]+) s")))
@@ -172,7 +177,7 @@ TEST(ControldProcess, IlDvsWithANodeModelConvergesAndReachesTheGoalOrientation) 
   rig.start_perception();
   rig.arm_and_start();
   const auto converged = rig.op().wait_state(CONVERGED, 15s);
-  ASSERT_TRUE(converged) << rig.daemon().stderr_text();
+  ASSERT_TRUE(converged) << rig.daemon_log();
   EXPECT_LT(converged->eta_px, 2.0);
   const double angle_deg = angle_between_deg(measured_orientation(*converged), goal_pose().orientation);
   std::printf("IL-DVS converged: eta %.2f px, %.2f deg from the goal orientation (start: 11.5 deg)\n",
@@ -189,7 +194,7 @@ TEST(ControldProcess, SigkillOfThePublisherReportsLivelinessLostAndResetClearsTh
   ASSERT_TRUE(rig.op().wait_for([](const msg::Status& s) { return s.perception_alive; }, 5s));
   rig.perception().signal(SIGKILL);
   const auto fault = rig.op().wait_state(FAULT, 5s);
-  ASSERT_TRUE(fault) << rig.daemon().stderr_text();
+  ASSERT_TRUE(fault) << rig.daemon_log();
   EXPECT_FALSE(fault->perception_alive);
   EXPECT_EQ(fault->fault_bits, ildvs_msgs_msg_Status_Constants_FAULT_PERCEPTION_LIVELINESS_LOST);
   EXPECT_NE(std::string(fault->state_reason).find("perception liveliness lost"), std::string::npos)
@@ -212,7 +217,7 @@ TEST(ControldProcess, NanOutOfRangeOldAndFutureFeaturesAreRejectedAndCounted) {
   rig.start_daemon();
   rig.start_perception({"--inject", "all", "--inject-count", "3", "--inject-after-s", "1.0"});
   ASSERT_TRUE(rig.op().command("arm"));
-  ASSERT_TRUE(rig.perception().wait_for_stdout("injected 12", 10s)) << rig.perception().stderr_text();
+  ASSERT_TRUE(rig.perception().wait_for_line("injected 12", 10s)) << rig.perception().stderr_text();
   const auto counted = rig.op().wait_for([](const msg::Status& s) { return s.features_rejected >= 12; }, 3s);
   ASSERT_TRUE(counted);
   rig.op().mark();
@@ -232,7 +237,7 @@ TEST(ControldProcess, SigtermWhileServoingDeceleratesAndExitsZero) {
   ASSERT_TRUE(rig.op().wait_for(
       [](const msg::Status& s) { return s.state == SERVOING && twist_norm(s) > 0.01; }, 5s));
   rig.daemon().signal(SIGTERM);
-  EXPECT_EQ(rig.daemon().wait_for_exit(5s), 0) << rig.daemon().stderr_text();
+  EXPECT_EQ(rig.daemon().wait(5s), 0) << rig.daemon().stderr_text();
   const std::string log = rig.daemon().stderr_text();
   EXPECT_NE(log.find("received SIGTERM"), std::string::npos) << log;
   EXPECT_NE(log.find("servoing -> idle: shutdown"), std::string::npos) << log;
@@ -255,7 +260,12 @@ TEST(ControldProcess, TellsSystemdReadyAndFeedsTheWatchdogWhileTheLoopRuns) {
   timeval tv{0, 200'000};
   setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
   ControldRig rig("notify");
-  rig.start_daemon({"NOTIFY_SOCKET=" + sock_path, "WATCHDOG_USEC=200000"});
+  // The child inherits the environment: systemd's variables for it alone.
+  setenv("NOTIFY_SOCKET", sock_path.c_str(), 1);
+  setenv("WATCHDOG_USEC", "200000", 1);
+  rig.start_daemon();
+  unsetenv("NOTIFY_SOCKET");
+  unsetenv("WATCHDOG_USEC");
   std::string received;
   const auto end = std::chrono::steady_clock::now() + 10s;
   int watchdogs = 0;
@@ -271,7 +281,7 @@ TEST(ControldProcess, TellsSystemdReadyAndFeedsTheWatchdogWhileTheLoopRuns) {
   EXPECT_NE(received.find("READY=1"), std::string::npos) << received;
   EXPECT_GE(watchdogs, 3) << received;
   rig.daemon().signal(SIGINT);
-  EXPECT_EQ(rig.daemon().wait_for_exit(5s), 0);
+  EXPECT_EQ(rig.daemon().wait(5s), 0);
 }
 
 }  // namespace
