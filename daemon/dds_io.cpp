@@ -14,7 +14,9 @@ DdsInput::DdsInput(const dds::Participant& participant, Channels& channels,
     : channels_(channels),
       limits_(limits),
       command_limits_(command_limits),
-      features_(participant),
+      // A reader history deeper than the topic's keep-last-1: when this thread is late, it still screens (and
+      // counts) every sample that arrived; only the newest accepted one goes on to the RT thread.
+      features_(participant, dds::with_history_depth(dds::features_qos(participant.qos_timings()), 16)),
       commands_(participant),
       waitset_(participant) {
   waitset_.attach(features_.data_condition(), 1);
