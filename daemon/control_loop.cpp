@@ -106,7 +106,9 @@ bool ControlLoop::cycle(const Tick& tick) noexcept {
 
   const std::int64_t s0 = monotonic_now_ns();
   const control::CycleOutput out = controller_.step(in);
-  stats_.step.record(monotonic_now_ns() - s0);
+  const std::int64_t step_ns = monotonic_now_ns() - s0;
+  stats_.step.record(step_ns);
+  if (controller_.state() == control::State::servoing) stats_.servo_step.record(step_ns);
   bus_.send(out.command);
   if (out.bus_reset) bus_.reset();
 
@@ -114,6 +116,7 @@ bool ControlLoop::cycle(const Tick& tick) noexcept {
     stats_.latency.roll();
     stats_.period.roll();
     stats_.step.roll();
+    stats_.servo_step.roll();
     stats_.cycle.roll();
     window_start_ns_ = t0;
   }

@@ -30,14 +30,15 @@ class LogHistogram {
   }
   std::uint64_t count() const { return total_; }
   std::int64_t max() const { return static_cast<std::int64_t>(max_); }
-  // The smallest bucket value with at least q of the samples at or below it (upper edge of that bucket).
+  // The q-quantile: the middle of the bucket holding it (at most 0.8 % off), never above the maximum seen.
   std::int64_t quantile(double q) const noexcept {
     if (total_ == 0) return 0;
     const auto target = static_cast<std::uint64_t>(q * static_cast<double>(total_ - 1)) + 1;
     std::uint64_t seen = 0;
     for (int i = 0; i < buckets; ++i) {
       seen += counts_[i];
-      if (seen >= target) return std::min<std::int64_t>(upper(i), static_cast<std::int64_t>(max_));
+      if (seen >= target)
+        return std::min<std::int64_t>((lower(i) + upper(i)) / 2, static_cast<std::int64_t>(max_));
     }
     return static_cast<std::int64_t>(max_);
   }
@@ -49,6 +50,12 @@ class LogHistogram {
     const int shift = e - sub_bits;
     const int i = sub + shift * sub + static_cast<int>((v >> shift) - sub);
     return std::min(i, buckets - 1);
+  }
+  static std::int64_t lower(int i) noexcept {
+    if (i < sub) return i;
+    const int shift = (i - sub) / sub;
+    const std::int64_t mantissa = sub + (i - sub) % sub;
+    return mantissa << shift;
   }
   static std::int64_t upper(int i) noexcept {
     if (i < sub) return i;
@@ -95,10 +102,11 @@ class TimingSeries {
 };
 
 struct LoopStats {
-  TimingSeries latency;  // wake-up latency
-  TimingSeries period;   // time between cycle starts
-  TimingSeries step;     // the controller step: law + NODE + gate
-  TimingSeries cycle;    // the whole cycle body: inputs, bus, step, status
+  TimingSeries latency;     // wake-up latency
+  TimingSeries period;      // time between cycle starts
+  TimingSeries step;        // the controller step: law + NODE + gate
+  TimingSeries servo_step;  // the same, only the cycles that servoed (the full law + NODE + gate path)
+  TimingSeries cycle;       // the whole cycle body: inputs, bus, step, status
 };
 
 }  // namespace ildvs::controld

@@ -35,6 +35,7 @@ void write_timing_report(const std::string& path, const ControlLoop& loop, const
   series(out, "wakeup_latency", s.latency.total(), false);
   series(out, "period", s.period.total(), false);
   series(out, "step", s.step.total(), false);
+  series(out, "servo_step", s.servo_step.total(), false);
   series(out, "cycle", s.cycle.total(), true);
   out << "}\n";
 }

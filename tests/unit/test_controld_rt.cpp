@@ -130,7 +130,7 @@ TEST(PeriodicWakeup, LateWakeUpsAreOverrunsAndMissedDeadlinesAreSkipped) {
   EXPECT_EQ(w.overruns(), 1u);
 }
 
-TEST(LogHistogram, QuantilesWithinOnePointSixPercent) {
+TEST(LogHistogram, QuantilesWithinOnePercent) {
   LogHistogram h;
   for (int i = 1; i <= 10000; ++i)
     h.record(i * 1000);  // 1 µs .. 10 ms, uniform
@@ -138,7 +138,7 @@ TEST(LogHistogram, QuantilesWithinOnePointSixPercent) {
   EXPECT_EQ(h.max(), 10'000'000);
   for (const double q : {0.5, 0.9, 0.99, 0.999}) {
     const double exact = q * 1e7;
-    EXPECT_NEAR(static_cast<double>(h.quantile(q)), exact, 0.016 * exact) << q;
+    EXPECT_NEAR(static_cast<double>(h.quantile(q)), exact, 0.01 * exact) << q;
   }
   h.record(-5);  // clamped to 0, never a crash
   EXPECT_EQ(h.quantile(0.0), 0);
