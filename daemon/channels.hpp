@@ -75,6 +75,7 @@ struct Channels {
   std::atomic<std::uint64_t> heartbeat{0};      // RT cycles completed: the supervisor watches it advance
   std::atomic<bool> shutdown_requested{false};  // SIGTERM/SIGINT
   std::atomic<bool> rt_finished{false};
+  std::atomic<bool> io_failed{false};  // a DDS thread hit an error it cannot recover from: shut down, exit 1
 };
 
 }  // namespace ildvs::controld

@@ -70,6 +70,19 @@ void DdsInput::take_commands() {
 }
 
 void DdsInput::run() {
+  try {
+    loop();
+  } catch (const std::exception& e) {
+    // Without inputs the loop must not keep servoing: perception counts as dead (a fault while servoing) and
+    // the daemon shuts down through the gate.
+    std::fprintf(stderr, "ildvs-controld: DDS input thread failed: %s\n", e.what());
+    channels_.perception_alive.store(false);
+    channels_.io_failed.store(true);
+    channels_.shutdown_requested.store(true);
+  }
+}
+
+void DdsInput::loop() {
   while (!stop_.load()) {
     waitset_.wait(20ms);
     take_features();
@@ -129,6 +142,16 @@ void StatusPublisher::publish(const StatusSlot& s) {
 }
 
 void StatusPublisher::run() {
+  try {
+    loop();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ildvs-controld: status thread failed: %s\n", e.what());
+    channels_.io_failed.store(true);
+    channels_.shutdown_requested.store(true);
+  }
+}
+
+void StatusPublisher::loop() {
   StatusSlot slot;
   for (;;) {
     bool any = false;

@@ -27,6 +27,7 @@ class DdsInput {
 
  private:
   void run();
+  void loop();
   void take_features();
   void take_commands();
 
@@ -56,6 +57,7 @@ class StatusPublisher {
 
  private:
   void run();
+  void loop();
   void publish(const StatusSlot& s);
 
   Channels& channels_;

@@ -90,7 +90,7 @@ int run(const ControldConfig& cfg, double run_for_s, const std::string& timing_r
   // Wait for a signal (or the --run-for-s time), feeding the watchdog every tick.
   const auto end = run_for_s > 0 ? std::chrono::steady_clock::now() + std::chrono::duration<double>(run_for_s)
                                  : std::chrono::steady_clock::time_point::max();
-  bool rt_died = false;
+  bool failed = false;
   for (;;) {
     const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
         std::min<std::chrono::microseconds>(tick, 100ms));
@@ -105,8 +105,9 @@ int run(const ControldConfig& cfg, double run_for_s, const std::string& timing_r
       log("--run-for-s elapsed: decelerating to rest");
       break;
     }
-    if (channels->rt_finished.load()) {
-      rt_died = true;
+    if (channels->rt_finished.load() || channels->io_failed.load()) {
+      log("a thread failed: decelerating to rest");
+      failed = true;
       break;
     }
     supervisor.check(channels->heartbeat.load(), status.summary());
@@ -119,7 +120,7 @@ int run(const ControldConfig& cfg, double run_for_s, const std::string& timing_r
   const bool at_rest = loop->controller().at_rest();
   log(at_rest ? "at rest, robot disabled; exiting" : "shutdown timed out before the robot was at rest");
   if (!timing_report.empty()) write_timing_report(timing_report, *loop, rt);
-  return (at_rest && !rt_died) ? 0 : 1;
+  return (at_rest && !failed && !channels->io_failed.load()) ? 0 : 1;
 }
 
 }  // namespace

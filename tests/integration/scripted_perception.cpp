@@ -49,6 +49,8 @@ int main(int argc, char** argv) {
   std::string inject;
   double inject_after_s = 1.0;
   int inject_count = 3;
+  double wobble_m = 0.0;
+  double wobble_period_s = 4.0;
   cli::ArgParser args("scripted_perception",
                       "Scripted features publisher for the ildvs-controld integration tests.");
   args.option("--config", config_path, "the controller's config (camera, hand-eye, DDS settings)");
@@ -62,14 +64,16 @@ int main(int argc, char** argv) {
               "bad samples to send among the good ones");
   args.option("--inject-after-s", inject_after_s, "when to send them");
   args.option("--inject-count", inject_count, "how many of each kind");
+  args.option("--wobble-m", wobble_m,
+              "move the object sinusoidally along base x by this amplitude (a moving target)");
+  args.option("--wobble-period-s", wobble_period_s, "period of that motion");
   if (auto code = args.parse(argc, argv)) return *code;
 
   try {
     const controld::ControldConfig cfg = controld::load_config(config_path);
     const auto t = parse_list(target_text, 3, "--target");
-    sim::PointScene scene = sim::square_target(side);
-    for (auto& p : scene.points_world)
-      p += Eigen::Vector3d(t[0], t[1], t[2]);
+    const sim::PointScene object = sim::square_target(side);  // around the origin; placed at --target below
+    sim::PointScene scene = object;
     const auto& camera = cfg.control.scheme.camera;
 
     dds::Participant participant(cfg.dds, "scripted_perception");
@@ -107,6 +111,9 @@ int main(int argc, char** argv) {
       const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       if (publish_for_s > 0.0 && elapsed > publish_for_s) continue;  // silent, but alive
       if (!have_pose) continue;
+      const double wobble = wobble_m * std::sin(2.0 * 3.141592653589793 * elapsed / wobble_period_s);
+      for (int i = 0; i < 4; ++i)
+        scene.points_world[i] = object.points_world[i] + Eigen::Vector3d(t[0] + wobble, t[1], t[2]);
 
       msg::Features f{};
       f.camera_id = 0;
