@@ -281,7 +281,7 @@ CycleOutput Controller::step(const CycleInput& in) {
       transition(State::hold, Reason::target_lost);
     } else {
       detail.append("feature age ")
-          .append(features_present_ ? seconds(now_ns_ - features_.capture_ns) : INFINITY, 3)
+          .append(features_present_ ? seconds(now_ns_ - features_.capture_ns) : INFINITY, 4)
           .append(" s > ")
           .append(config_.feature_timeout_s, 3)
           .append(" s");

@@ -5,8 +5,9 @@
 #include <sys/un.h>
 
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <numbers>
-#include <regex>
 
 #include "attractor_model.hpp"
 #include "controld_harness.hpp"
@@ -147,14 +148,14 @@ TEST(ControldProcess, HoldsWithinTimeoutPlusOnePeriodAndStopsWithinHoldDecelWhen
       [](const msg::Status& s) { return s.state == SERVOING && twist_norm(s) > 0.01; }, 5s));
   const auto hold = rig.op().wait_state(HOLD, 10s);
   ASSERT_TRUE(hold) << rig.daemon_log();
-  // "servoing -> hold: features stale (feature age 0.101 s > 0.100 s)": the age at the transition.
-  std::cmatch m;
-  ASSERT_TRUE(std::regex_search(hold->state_reason, m, std::regex("feature age ([0-9.]+) s > ([0-9.]+) s")))
-      << hold->state_reason;
-  const double age = std::stod(m[1].str());
-  const double timeout = std::stod(m[2].str());
-  std::printf("hold after a feature age of %.3f s (timeout %.3f s)\n", age, timeout);
-  EXPECT_GT(age, timeout);
+  // "servoing -> hold: features stale (feature age 0.1006 s > 0.100 s)": the age at the transition.
+  double age = 0.0;
+  double timeout = 0.0;
+  const char* detail = std::strstr(hold->state_reason, "feature age ");
+  ASSERT_NE(detail, nullptr) << hold->state_reason;
+  ASSERT_EQ(std::sscanf(detail, "feature age %lf s > %lf s", &age, &timeout), 2) << hold->state_reason;
+  std::printf("hold after a feature age of %.4f s (timeout %.3f s)\n", age, timeout);
+  EXPECT_GE(age, timeout);  // strictly greater in the controller; the text is rounded to 0.1 ms
   // One 1 ms period, plus what the kernel may add to one wake-up on this non-PREEMPT_RT machine.
   EXPECT_LE(age, timeout + 0.001 + 0.004);
   const auto stopped =
