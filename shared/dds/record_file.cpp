@@ -1,5 +1,6 @@
 #include "dds/record_file.hpp"
 
+#include <cstring>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -111,6 +112,34 @@ Recording parse_recording(const std::string& text, const std::string& source) {
   }
   if (!have_header) fail(source, number, "empty file: not an ildvs recording");
   return rec;
+}
+
+void restamp(Recording& rec, std::int64_t realtime_start_ns, std::int64_t monotonic_start_ns) {
+  auto field = [](const RecordEntry& e, const char* name) -> const FieldLayout* {
+    return e.topic->layout->find(name);
+  };
+  auto load = [](const RecordEntry& e, const FieldLayout* f) {
+    std::int64_t v = 0;
+    std::memcpy(&v, e.sample.data() + f->offset, sizeof v);
+    return v;
+  };
+  bool have_stamp = false, have_capture = false;
+  std::int64_t stamp_shift = 0, capture_shift = 0;
+  for (auto& e : rec.entries) {
+    if (e.topic->id == TopicId::command) continue;
+    if (const FieldLayout* f = field(e, "stamp_ns")) {
+      if (!have_stamp) stamp_shift = realtime_start_ns - load(e, f);
+      have_stamp = true;
+      const std::int64_t v = load(e, f) + stamp_shift;
+      std::memcpy(e.sample.data() + f->offset, &v, sizeof v);
+    }
+    if (const FieldLayout* f = field(e, "capture_mono_ns")) {
+      if (!have_capture) capture_shift = monotonic_start_ns - load(e, f);
+      have_capture = true;
+      const std::int64_t v = load(e, f) + capture_shift;
+      std::memcpy(e.sample.data() + f->offset, &v, sizeof v);
+    }
+  }
 }
 
 Recording read_recording(const std::string& path) {

@@ -42,4 +42,11 @@ std::string record_entry_line(std::int64_t t_ns, const TopicSpec& topic, std::in
 Recording read_recording(const std::string& path);
 Recording parse_recording(const std::string& text, const std::string& source_name);
 
+// Moves the timestamps inside recorded features and status samples (stamp_ns, and capture_mono_ns of
+// features) so the first sample is stamped `realtime_start_ns` / `monotonic_start_ns` and all intervals stay
+// as recorded. A controller rejects old features, so a replay to a live controller needs fresh stamps.
+// Commands are never restamped: their original stamps make a controller reject them as stale, so replaying a
+// recording cannot drive its state machine (arm, start) by accident.
+void restamp(Recording& recording, std::int64_t realtime_start_ns, std::int64_t monotonic_start_ns);
+
 }  // namespace ildvs::dds

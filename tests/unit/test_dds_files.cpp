@@ -122,6 +122,37 @@ TEST(RecordFile, ErrorsNameTheLineAndTheProblem) {
   EXPECT_EQ(parse_error(header() + "\n{\"t_ns\":").rfind("rec.jsonl:2: not JSON:", 0), 0u);
 }
 
+TEST(RecordFile, RestampMovesFeatureAndStatusStampsButNotCommands) {
+  Recording r;
+  auto add = [&](TopicId id, std::int64_t stamp, std::int64_t capture) {
+    RecordEntry e;
+    e.topic = &topic_spec(id);
+    e.sample.assign(e.topic->layout->size, 0);
+    const FieldLayout* s = e.topic->layout->find("stamp_ns");
+    std::memcpy(e.sample.data() + s->offset, &stamp, sizeof stamp);
+    if (const FieldLayout* c = e.topic->layout->find("capture_mono_ns")) {
+      std::memcpy(e.sample.data() + c->offset, &capture, sizeof capture);
+    }
+    r.entries.push_back(e);
+  };
+  add(TopicId::features, 1'000, 500);
+  add(TopicId::command, 1'100, 0);
+  add(TopicId::status, 1'200, 0);
+  add(TopicId::features, 1'300, 800);
+  restamp(r, 9'000'000, 70'000);
+  auto value = [&](std::size_t i, const char* name) {
+    std::int64_t v = 0;
+    std::memcpy(&v, r.entries[i].sample.data() + r.entries[i].topic->layout->find(name)->offset, sizeof v);
+    return v;
+  };
+  EXPECT_EQ(value(0, "stamp_ns"), 9'000'000);
+  EXPECT_EQ(value(0, "capture_mono_ns"), 70'000);
+  EXPECT_EQ(value(1, "stamp_ns"), 1'100);  // the command keeps its (stale) stamp
+  EXPECT_EQ(value(2, "stamp_ns"), 9'000'200);
+  EXPECT_EQ(value(3, "stamp_ns"), 9'000'300);
+  EXPECT_EQ(value(3, "capture_mono_ns"), 70'300);
+}
+
 class SettingsFile : public ::testing::Test {
  protected:
   std::filesystem::path dir =

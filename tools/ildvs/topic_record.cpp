@@ -114,6 +114,7 @@ int replay_main(int argc, char** argv) {
   std::string path;
   double speed = 1.0, wait = 5.0;
   int rt_priority = 0;
+  bool restamp = false;
   DdsOptions dds_options;
   args.positional("FILE", path, "a recording from `ildvs topic record`")
       .option("--speed", speed, "time scale: 2 plays twice as fast")
@@ -172,6 +173,7 @@ int replay_main(int argc, char** argv) {
   // Start a little ahead so that the first sample waits like every other one (no bias from a first write that
   // did not sleep).
   const std::int64_t t0 = dds::monotonic_ns() + 5'000'000;
+  if (restamp) dds::restamp(rec, dds::realtime_ns() + 5'000'000, t0);
   std::size_t done = 0;
   for (const auto& e : rec.entries) {
     if (stop_requested()) break;
