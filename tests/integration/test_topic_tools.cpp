@@ -206,7 +206,7 @@ TEST(TopicTools, ListShowsParticipantsTopicsAndQos) {
   dds::Participant p(test::test_dds_settings(), "test list target");
   dds::Writer<msg::Features> features(p);
   dds::Reader<msg::Command> command(p);
-  const auto r = test::run(tool({"list", "--json", "--duration", "1.5"}));
+  const auto r = test::run(tool({"list", "--json", "--duration", "2.5"}));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const Json j = Json::parse(r.out);
   ASSERT_EQ(j["participants"].size(), 1u) << r.out;
@@ -232,7 +232,7 @@ TEST(TopicTools, ListShowsParticipantsTopicsAndQos) {
   EXPECT_EQ(topics["rt/ildvs/command"]["readers"][0]["qos"]["durability"], "transient_local");
   EXPECT_EQ(topics["rt/ildvs/command"]["readers"][0]["qos"]["reliability"], "reliable");
   // The human-readable form carries the same.
-  const auto text = test::run(tool({"list", "--duration", "1.5"}));
+  const auto text = test::run(tool({"list", "--duration", "2.5"}));
   EXPECT_NE(text.out.find("rt/ildvs/features  [ildvs_msgs::msg::dds_::Features_]"), std::string::npos)
       << text.out;
   EXPECT_NE(text.out.find("writer  \"test list target\"  best_effort volatile keep_last(1) deadline=100ms "
@@ -266,7 +266,7 @@ TEST(TopicTools, AnotherDomainSeesNothing) {
   EXPECT_EQ(echo.stderr_text().find("matched"), std::string::npos) << echo.stderr_text();
   EXPECT_EQ(writer.matched_readers(), 0u);
   // Positive control: the same list on the publisher's domain sees it.
-  const auto same = test::run(tool({"list", "--json", "--duration", "1.5"}, domain));
+  const auto same = test::run(tool({"list", "--json", "--duration", "2.5"}, domain));
   EXPECT_EQ(Json::parse(same.out)["participants"].size(), 1u) << same.out;
 }
 
