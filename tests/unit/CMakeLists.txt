@@ -5,10 +5,15 @@ ildvs_test(test_core
 ildvs_test(test_sim SOURCES test_closed_loop.cpp DEPS ildvs_sim LABELS unit)
 ildvs_test(test_command SOURCES test_command.cpp DEPS ildvs_command LABELS unit)
 # In-process DDS on loopback (each test on a domain of its own): the RAII layer, topics, QoS.
-ildvs_test(test_dds_layer SOURCES test_dds_layer.cpp DEPS ildvs_dds LABELS "unit;dds")
+ildvs_test(test_dds_layer SOURCES test_dds_layer.cpp DEPS ildvs_dds LABELS unit)
 target_include_directories(test_dds_layer PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(test_dds_layer PRIVATE ILDVS_TEST_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 ildvs_test(test_dds_schema SOURCES test_dds_schema.cpp DEPS ildvs_dds LABELS unit)
 target_compile_definitions(test_dds_schema PRIVATE ILDVS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# GCC 12 reports a false -Wmaybe-uninitialized inside <regex> (std::function in _NFA) under -fsanitize=address.
+target_compile_options(test_dds_schema PRIVATE -Wno-maybe-uninitialized)
 ildvs_test(test_dds_json SOURCES test_dds_json.cpp DEPS ildvs_dds LABELS unit)
+target_include_directories(test_dds_json PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+ildvs_test(test_dds_files SOURCES test_dds_files.cpp DEPS ildvs_dds LABELS unit)
+target_compile_definitions(test_dds_files PRIVATE ILDVS_TEST_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 add_subdirectory(vision)
