@@ -20,8 +20,10 @@ include(IldvsDefaults)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio dnn)
 find_package(yaml-cpp REQUIRED)
+find_package(Threads REQUIRED)
 
 add_subdirectory(shared)
+add_subdirectory(daemon)
 add_subdirectory(perception_proc)
 add_subdirectory(tools)
 

@@ -3,6 +3,9 @@ ildvs_test(test_core
   SOURCES test_vs_law.cpp test_interaction.cpp test_so3.cpp test_frames.cpp test_box_features.cpp test_schemes.cpp
   DEPS ildvs_core LABELS unit)
 ildvs_test(test_sim SOURCES test_closed_loop.cpp DEPS ildvs_sim LABELS unit)
+ildvs_test(test_ipc SOURCES test_triple_buffer.cpp test_spsc_ring.cpp DEPS ildvs_ipc Threads::Threads LABELS unit)
+ildvs_test(test_safety SOURCES test_safety_gate.cpp DEPS ildvs_safety LABELS unit)
+ildvs_test(test_control SOURCES test_feature_screen.cpp test_controller.cpp DEPS ildvs_control ildvs_sim LABELS unit)
 ildvs_test(test_command SOURCES test_command.cpp DEPS ildvs_command LABELS unit)
 # In-process DDS on loopback (each test on a domain of its own): the RAII layer, topics, QoS.
 ildvs_test(test_dds_layer SOURCES test_dds_layer.cpp DEPS ildvs_dds LABELS unit)
@@ -16,4 +19,8 @@ ildvs_test(test_dds_json SOURCES test_dds_json.cpp DEPS ildvs_dds LABELS unit)
 target_include_directories(test_dds_json PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 ildvs_test(test_dds_files SOURCES test_dds_files.cpp DEPS ildvs_dds LABELS unit)
 target_compile_definitions(test_dds_files PRIVATE ILDVS_TEST_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+# NODE inference: model file, state map and integrator; the allocation test has its own binary (it interposes malloc).
+ildvs_test(test_node SOURCES test_node_model.cpp test_node_integrator.cpp DEPS ildvs_node LABELS unit)
+ildvs_test(test_node_alloc SOURCES test_node_alloc.cpp alloc_counter.cpp DEPS ildvs_node LABELS unit)
+ildvs_test(test_controld_shell SOURCES test_controld_rt.cpp alloc_counter.cpp DEPS ildvs_controld_shell ildvs_sim LABELS unit)
 add_subdirectory(vision)
