@@ -1,19 +1,19 @@
-// The one safety gate (DESIGN §5): the last stage before the robot bus, through which every command passes.
+// The one safety gate (DESIGN §5): the last stage before the robot bus, through which every command
+// passes.
 //
 //  1. NaN/Inf in the requested twist → the gate reports a fault and brings the robot to a controlled stop.
-//  2. Direction-preserving scaling: one factor s ∈ [0, 1] on the whole 6-D twist so that every per-axis and
-//  norm
-//     velocity limit holds and the end effector slows down before a workspace wall. The motion keeps its
-//     direction.
-//  3. Rate limiting per group (linear, angular) like libfranka's limiter: the jerk is clamped first, then the
-//     acceleration is clamped against the remaining velocity headroom. The headroom test here is exact rather
-//     than libfranka's linearised one: an acceleration is accepted only if braking from it at the jerk limit
-//     still stays inside the velocity limits, so velocity, acceleration and jerk limits hold together at
-//     every cycle.
+//  2. Direction-preserving scaling: one factor s ∈ [0, 1] on the whole 6-D twist so that every per-axis
+//     and norm velocity limit holds and the end effector slows down before a workspace wall. The motion
+//     keeps its direction.
+//  3. Rate limiting per group (linear, angular) like libfranka's limiter: the jerk is clamped first, then
+//     the acceleration is clamped against the remaining velocity headroom. The headroom test here is exact
+//     rather than libfranka's linearised one: an acceleration is accepted only if braking from it at the
+//     jerk limit still stays inside the velocity limits, so velocity, acceleration and jerk limits hold
+//     together at every cycle.
 //  4. The twist is integrated into the pose target, whose position is clamped into the workspace box.
 //
-// Pure code: no I/O, no allocation, no exceptions; the state is the last commanded twist, acceleration and
-// target.
+// Pure code: no I/O, no allocation, no exceptions; the state is the last commanded twist, acceleration
+// and target.
 #pragma once
 
 #include <cstdint>
