@@ -12,5 +12,8 @@ ildvs_executable(ildvs
           ildvs/topic_record.cpp ildvs/topic_pub.cpp
   DEPS ildvs_sim ildvs_cli ildvs_plot ildvs_dds ildvs_command ildvs_tool_bus)
 
+# One-way features latency between two processes, for tools/bench-dds-latency.
+ildvs_executable(ildvs-dds-latency SOURCES bench/dds_latency.cpp DEPS ildvs_dds ildvs_cli)
+
 # ildvs-simrobot: a simulated arm on the robot bus (both backends, both protocols, fault injection).
 ildvs_executable(ildvs-simrobot SOURCES simrobot/main.cpp DEPS ildvs_tool_bus ildvs_robot_sim)
