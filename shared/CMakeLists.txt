@@ -1,6 +1,7 @@
 # The libraries both processes and the tools link. Pure code first: core/ and sim/ do no I/O.
 add_subdirectory(core)
 add_subdirectory(sim)
+add_subdirectory(kinematics)
 add_subdirectory(cli)
 add_subdirectory(plot)
 add_subdirectory(config)
@@ -12,3 +13,4 @@ add_subdirectory(command)
 add_subdirectory(dds)
 add_subdirectory(node)
 add_subdirectory(vision)
+add_subdirectory(robot_sim)

@@ -1,10 +1,19 @@
+# Options and settings loading shared by the bus tools (ildvs bus-check, ildvs-simrobot).
+add_library(ildvs_tool_bus STATIC common/bus_options.cpp)
+target_include_directories(ildvs_tool_bus PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ildvs_tool_bus PUBLIC ildvs_bus_io ildvs_cli)
+ildvs_defaults(ildvs_tool_bus)
+
 # The `ildvs` operator tool: one executable, one subcommand per file under ildvs/ (`topic` is a family of
 # topic_<verb>.cpp files behind cmd_topic.cpp).
 ildvs_executable(ildvs
-  SOURCES ildvs/main.cpp ildvs/subcommands.cpp ildvs/cmd_sim.cpp
+  SOURCES ildvs/main.cpp ildvs/subcommands.cpp ildvs/cmd_sim.cpp ildvs/cmd_bus_check.cpp
           ildvs/cmd_topic.cpp ildvs/topic_common.cpp ildvs/topic_list.cpp ildvs/topic_echo.cpp ildvs/topic_hz.cpp
           ildvs/topic_record.cpp ildvs/topic_pub.cpp
-  DEPS ildvs_sim ildvs_cli ildvs_plot ildvs_dds ildvs_command)
+  DEPS ildvs_sim ildvs_cli ildvs_plot ildvs_dds ildvs_command ildvs_tool_bus)
 
 # One-way features latency between two processes, for tools/bench-dds-latency.
 ildvs_executable(ildvs-dds-latency SOURCES bench/dds_latency.cpp DEPS ildvs_dds ildvs_cli)
+
+# ildvs-simrobot: a simulated arm on the robot bus (both backends, both protocols, fault injection).
+ildvs_executable(ildvs-simrobot SOURCES simrobot/main.cpp DEPS ildvs_tool_bus ildvs_robot_sim)

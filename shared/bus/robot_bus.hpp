@@ -36,19 +36,25 @@ enum BusFault : std::uint32_t {
   bus_fault_none = 0,
   bus_fault_bus_off = 1u << 0,
   bus_fault_error_passive = 1u << 1,
-  bus_fault_tx_overflow = 1u << 2,      // ENOBUFS / queue full
-  bus_fault_counter_error = 1u << 3,    // rolling counter from the robot out of sequence
-  bus_fault_checksum_error = 1u << 4,   // corrupt frame from the robot
-  bus_fault_robot_emergency = 1u << 5,  // EMCY or robot-side error state
-  bus_fault_heartbeat_lost = 1u << 6,   // the robot's heartbeat stopped
-  bus_fault_io_error = 1u << 7,         // any other socket error
+  bus_fault_tx_overflow = 1u << 2,       // ENOBUFS / queue full
+  bus_fault_counter_error = 1u << 3,     // rolling counter from the robot out of sequence
+  bus_fault_checksum_error = 1u << 4,    // corrupt frame from the robot
+  bus_fault_robot_emergency = 1u << 5,   // EMCY or robot-side error state
+  bus_fault_heartbeat_lost = 1u << 6,    // the robot's heartbeat stopped
+  bus_fault_io_error = 1u << 7,          // any other socket error
+  bus_fault_feedback_timeout = 1u << 8,  // no complete feedback within the configured time
+  // The target cannot be sent: out of the frame's range, or (joint mode) unreachable for the inverse
+  // kinematics within the joint limits.
+  bus_fault_command_rejected = 1u << 9,
 };
 
 struct BusHealth {
   std::uint32_t faults = bus_fault_none;  // BusFault bits, latched by the backend until reset()
   std::uint64_t frames_sent = 0;
   std::uint64_t frames_received = 0;
-  std::uint64_t errors = 0;  // error frames and failed writes
+  std::uint64_t errors = 0;          // error frames and failed writes
+  std::uint16_t emergency_code = 0;  // last CANopen EMCY error code received (bus/emcy.hpp describes it)
+  std::uint8_t emergency_node = 0;   // the node that sent it (0: none)
 };
 
 class RobotBus {

@@ -24,3 +24,13 @@ ildvs_test(test_node SOURCES test_node_model.cpp test_node_integrator.cpp DEPS i
 ildvs_test(test_node_alloc SOURCES test_node_alloc.cpp alloc_counter.cpp DEPS ildvs_node LABELS unit)
 ildvs_test(test_controld_shell SOURCES test_controld_rt.cpp alloc_counter.cpp DEPS ildvs_controld_shell ildvs_sim LABELS unit)
 add_subdirectory(vision)
+ildvs_test(ildvs_bus_unit_tests
+  SOURCES bus_codec_test.cpp bus_load_test.cpp dbc_test.cpp
+  DEPS ildvs_bus
+  LABELS unit)
+target_compile_definitions(ildvs_bus_unit_tests PRIVATE ILDVS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+ildvs_test(ildvs_kinematics_tests SOURCES kinematics_test.cpp DEPS ildvs_kinematics LABELS unit)
+ildvs_test(ildvs_bus_engine_tests SOURCES bus_engine_test.cpp DEPS ildvs_bus ildvs_robot_sim LABELS unit)
+ildvs_test(ildvs_bus_alloc_tests SOURCES bus_alloc_test.cpp DEPS ildvs_bus ildvs_robot_sim LABELS unit)
+ildvs_test(ildvs_bus_config_tests SOURCES bus_config_test.cpp DEPS ildvs_bus_io LABELS unit)
+target_compile_definitions(ildvs_bus_config_tests PRIVATE ILDVS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
