@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "config/camera_section.hpp"
 #include "config/yaml_config.hpp"
 #include "core/box_features.hpp"
 #include "node/model.hpp"
@@ -71,25 +72,16 @@ safety::MotionLimits motion_limits(const Node& n, std::string_view unit, std::st
 
 void read_camera(const Node& root, ControldConfig& c) {
   const Node cam = root.child("camera");
+  const config::CameraSection section = config::read_camera_section(cam);
   auto& k = c.control.scheme.camera;
-  k.fx = cam.number("fx", 1e-3, 1e6);
-  k.fy = cam.number("fy", 1e-3, 1e6);
-  k.cx = cam.number("cx", -1e6, 1e6);
-  k.cy = cam.number("cy", -1e6, 1e6);
-  k.width = integer(cam, "width", 0, 1, 100000);
-  k.height = integer(cam, "height", 0, 1, 100000);
+  k = section.intrinsics;
+  c.control.scheme.ee_T_cam = section.ee_T_cam;
   const Node depth = cam.child("depth");
   const std::string mode = depth.choice("mode", {"constant", "object_size"});
   c.control.scheme.depth.kind =
       mode == "constant" ? DepthPolicy::Kind::constant : DepthPolicy::Kind::object_size;
   c.control.scheme.depth.value = depth.number("value_m", 1e-4, 100.0);
   c.control.scheme.depth.min_depth_m = depth.number_or("min_depth_m", 0.01, 1e-4, 10.0);
-  const Node hand_eye = cam.child("ee_T_cam");
-  c.control.scheme.ee_T_cam.position = vector3(hand_eye, "position_m");
-  const auto q = hand_eye.numbers("quaternion_wxyz", 4);
-  const Eigen::Quaterniond quat(q[0], q[1], q[2], q[3]);
-  if (std::abs(quat.norm() - 1.0) > 1e-6) hand_eye.fail("quaternion_wxyz", "must have unit norm");
-  c.control.scheme.ee_T_cam.orientation = quat.normalized();
   c.features.image_width = k.width;
   c.features.image_height = k.height;
 }
@@ -273,17 +265,11 @@ std::string effective_config_yaml(const ControldConfig& c) {
       << YAML::Value << c.rt.lock_memory << YAML::Key << "prefault_stack_kib" << YAML::Value
       << c.rt.prefault_stack_kib << YAML::EndMap;
   out << YAML::Key << "camera" << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "fx" << YAML::Value << k.fx << YAML::Key << "fy" << YAML::Value << k.fy << YAML::Key
-      << "cx" << YAML::Value << k.cx << YAML::Key << "cy" << YAML::Value << k.cy << YAML::Key << "width"
-      << YAML::Value << k.width << YAML::Key << "height" << YAML::Value << k.height;
+  config::emit_camera_section(out, {k, s.ee_T_cam});
   out << YAML::Key << "depth" << YAML::Value << YAML::BeginMap << YAML::Key << "mode" << YAML::Value
       << (s.depth.kind == DepthPolicy::Kind::constant ? "constant" : "object_size") << YAML::Key << "value_m"
       << YAML::Value << s.depth.value << YAML::Key << "min_depth_m" << YAML::Value << s.depth.min_depth_m
       << YAML::EndMap;
-  const auto& q = s.ee_T_cam.orientation;
-  out << YAML::Key << "ee_T_cam" << YAML::Value << YAML::BeginMap << YAML::Key << "position_m" << YAML::Value
-      << YAML::Flow << vec(s.ee_T_cam.position) << YAML::Key << "quaternion_wxyz" << YAML::Value << YAML::Flow
-      << std::vector<double>{q.w(), q.x(), q.y(), q.z()} << YAML::EndMap;
   out << YAML::EndMap;
   if (!c.model_file.empty()) {
     out << YAML::Key << "node" << YAML::Value << YAML::BeginMap << YAML::Key << "model_file" << YAML::Value

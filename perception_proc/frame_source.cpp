@@ -9,28 +9,13 @@
 #include <thread>
 #include <vector>
 
+#include "pacer.hpp"
+#include "sim_source.hpp"
+
 namespace ildvs::perception {
 namespace {
 
 namespace fs = std::filesystem;
-
-// Holds back delivery to `fps` (0: no pacing) on an absolute schedule, so file sources can stand in for a
-// camera.
-class Pacer {
- public:
-  explicit Pacer(double fps) : period_ns_(fps > 0.0 ? static_cast<std::int64_t>(1e9 / fps) : 0) {}
-  void wait() {
-    if (period_ns_ == 0) return;
-    const std::int64_t now = monotonic_ns();
-    if (next_ns_ == 0 || now > next_ns_ + period_ns_) next_ns_ = now;  // first frame, or fell behind: restart
-    std::this_thread::sleep_for(std::chrono::nanoseconds(next_ns_ - now));
-    next_ns_ += period_ns_;
-  }
-
- private:
-  std::int64_t period_ns_;
-  std::int64_t next_ns_ = 0;
-};
 
 void stamp(Frame& f) {
   f.stamp_ns = realtime_ns();
@@ -175,7 +160,7 @@ class ImageDirectorySource final : public FrameSource {
 
 }  // namespace
 
-std::unique_ptr<FrameSource> make_frame_source(const SourceConfig& c) {
+std::unique_ptr<FrameSource> make_frame_source(const SourceConfig& c, const std::string& dds_settings) {
   switch (c.kind) {
     case SourceConfig::Kind::camera:
       return std::make_unique<CameraSource>(c);
@@ -183,6 +168,10 @@ std::unique_ptr<FrameSource> make_frame_source(const SourceConfig& c) {
       return std::make_unique<VideoFileSource>(c);
     case SourceConfig::Kind::images:
       return std::make_unique<ImageDirectorySource>(c);
+    case SourceConfig::Kind::sim:
+      return make_sim_source(c, c.sim.pose_from == SimSourceConfig::PoseFrom::fixed
+                                    ? make_fixed_pose_feed(c.sim.fixed_base_T_ee)
+                                    : make_status_pose_feed(dds_settings));
   }
   throw std::logic_error("unknown source kind");
 }

@@ -1,5 +1,6 @@
-// Where frames come from: a V4L2 camera (through OpenCV's VideoCapture), a video file or a directory of
-// images, behind one small interface so the loop and the tests do not care which.
+// Where frames come from: a V4L2 camera (through OpenCV's VideoCapture), a video file, a directory of
+// images or the simulated camera (sim_source.hpp), behind one small interface so the loop and the tests do
+// not care which.
 #pragma once
 
 #include <cstdint>
@@ -40,8 +41,11 @@ class FrameSource {
 };
 
 // Throws std::runtime_error when a file source cannot be opened at all (a missing directory, a file OpenCV
-// cannot decode as video). A camera that is absent is not an error here: read() reports it and retries.
-std::unique_ptr<FrameSource> make_frame_source(const SourceConfig& config);
+// cannot decode as video) or the sim source's DDS reader cannot be set up. A camera that is absent is not an
+// error here: read() reports it and retries. `dds_settings` (empty: the DDS layer's default lookup) is the
+// process's DDS settings file, which the sim source uses to read the robot's pose.
+std::unique_ptr<FrameSource> make_frame_source(const SourceConfig& config,
+                                               const std::string& dds_settings = {});
 
 // The clocks of the samples (CLOCK_REALTIME for stamp_ns, CLOCK_MONOTONIC for capture_mono_ns), shared with
 // the DDS layer so both sides of the wire read the same clocks.

@@ -67,7 +67,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     detector = make_detector(config.detector);
-    source = make_frame_source(config.source);
+    source = make_frame_source(config.source, config.publish.dds_settings);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "ildvs-perception: error: %s\n", e.what());
     return 2;

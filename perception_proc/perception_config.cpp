@@ -1,6 +1,7 @@
 #include "perception_config.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -36,13 +37,38 @@ std::string existing(const Node& n, std::string_view key, const std::string& bas
   return p;
 }
 
+SimSourceConfig read_sim(const Node& n, const std::string& base) {
+  SimSourceConfig c;
+  c.scene = existing(n, "scene", base);
+  c.world = sim::load_sim_world(c.scene);  // its errors name its own file, line and key
+  c.pose_from = n.choice_or("pose_from", "status", {"status", "fixed"}) == "status"
+                    ? SimSourceConfig::PoseFrom::status
+                    : SimSourceConfig::PoseFrom::fixed;
+  if (c.pose_from == SimSourceConfig::PoseFrom::fixed) {
+    const Node pose = n.child("fixed_pose");
+    const auto p = pose.numbers("position_m", 3);
+    const auto q = pose.numbers("quaternion_wxyz", 4);
+    const Eigen::Quaterniond quat(q[0], q[1], q[2], q[3]);
+    if (std::abs(quat.norm() - 1.0) > 1e-6) pose.fail("quaternion_wxyz", "must have unit norm");
+    c.fixed_base_T_ee = {Eigen::Vector3d(p[0], p[1], p[2]), quat.normalized()};
+  }
+  c.pose_timeout_s = n.number_or("pose_timeout_s", c.pose_timeout_s, 0.005, 60.0);
+  return c;
+}
+
 SourceConfig read_source(const Node& n, const std::string& base) {
   SourceConfig s;
-  const std::string kind = n.choice("kind", {"camera", "video", "images"});
-  s.kind = kind == "camera"  ? SourceConfig::Kind::camera
-           : kind == "video" ? SourceConfig::Kind::video
-                             : SourceConfig::Kind::images;
-  if (s.kind == SourceConfig::Kind::camera) {
+  const std::string kind = n.choice("kind", {"camera", "video", "images", "sim"});
+  s.kind = kind == "camera"   ? SourceConfig::Kind::camera
+           : kind == "video"  ? SourceConfig::Kind::video
+           : kind == "images" ? SourceConfig::Kind::images
+                              : SourceConfig::Kind::sim;
+  if (s.kind == SourceConfig::Kind::sim) {
+    s.fps = n.number_or("fps", s.fps, 1.0, 1000.0);
+    s.sim = read_sim(n, base);
+    s.width = s.sim.world.camera.intrinsics.width;
+    s.height = s.sim.world.camera.intrinsics.height;
+  } else if (s.kind == SourceConfig::Kind::camera) {
     // The device is checked when opened, not here: a camera may be plugged in after start-up.
     s.device = n.get_or<std::string>("device", s.device);
     s.width = integer(n, "width", s.width, 16, 8192);
@@ -233,6 +259,20 @@ std::string describe(const PerceptionConfig& c) {
         << "\n  height: " << src.height << "\n  fps: " << src.fps
         << "\n  reopen_period_s: " << src.reopen_period_s << "\n";
       break;
+    case SourceConfig::Kind::sim: {
+      const auto& k = src.sim;
+      s << "  kind: sim\n  scene: " << k.scene << "\n  fps: " << src.fps
+        << "\n  pose_from: " << (k.pose_from == SimSourceConfig::PoseFrom::status ? "status" : "fixed")
+        << "\n";
+      if (k.pose_from == SimSourceConfig::PoseFrom::fixed) {
+        const auto& p = k.fixed_base_T_ee.position;
+        const auto& q = k.fixed_base_T_ee.orientation;
+        s << "  fixed_pose: {position_m: [" << p.x() << ", " << p.y() << ", " << p.z()
+          << "], quaternion_wxyz: [" << q.w() << ", " << q.x() << ", " << q.y() << ", " << q.z() << "]}\n";
+      }
+      s << "  pose_timeout_s: " << k.pose_timeout_s << "\n";
+      break;
+    }
     case SourceConfig::Kind::video:
     case SourceConfig::Kind::images:
       s << "  kind: " << (src.kind == SourceConfig::Kind::video ? "video" : "images")

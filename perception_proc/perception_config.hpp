@@ -9,12 +9,23 @@
 #include <vector>
 
 #include "config/yaml_config.hpp"
+#include "sim/scene_file.hpp"
 #include "vision/yolo_decode.hpp"
 
 namespace ildvs::perception {
 
+// The simulated camera: the world file (camera + scene, sim/scene_file.hpp) rendered from the end effector's
+// pose, measured by the controller (rt/ildvs/status) or fixed.
+struct SimSourceConfig {
+  std::string scene;    // the world file
+  sim::SimWorld world;  // read from `scene` during validation
+  enum class PoseFrom { status, fixed } pose_from = PoseFrom::status;
+  Pose fixed_base_T_ee;          // pose_from: fixed
+  double pose_timeout_s = 0.25;  // a measured pose older than this is not rendered: the frame is an error
+};
+
 struct SourceConfig {
-  enum class Kind { camera, video, images } kind = Kind::camera;
+  enum class Kind { camera, video, images, sim } kind = Kind::camera;
   std::string device = "/dev/video0";  // camera: V4L2 device path
   std::string path;                    // video: file; images: directory
   int width = 640;                     // camera: requested size and rate
@@ -23,6 +34,7 @@ struct SourceConfig {
   bool loop = false;      // video/images: start again at the end instead of stopping
   double pace_fps = 0.0;  // video/images: deliver at most this many frames a second (0: as fast as possible)
   double reopen_period_s = 1.0;  // camera: how often to retry a camera that failed
+  SimSourceConfig sim;           // sim (frames at `fps`)
 };
 
 struct ColorConfig {

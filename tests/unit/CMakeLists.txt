@@ -2,7 +2,9 @@
 ildvs_test(test_core
   SOURCES test_vs_law.cpp test_interaction.cpp test_so3.cpp test_frames.cpp test_box_features.cpp test_schemes.cpp
   DEPS ildvs_core LABELS unit)
-ildvs_test(test_sim SOURCES test_closed_loop.cpp DEPS ildvs_sim LABELS unit)
+ildvs_test(test_sim SOURCES test_closed_loop.cpp test_scene_fit.cpp DEPS ildvs_sim LABELS unit)
+# The simulated camera: scene geometry against hand-computed projections, rendered pixels against it.
+ildvs_test(test_sim_render SOURCES test_sim_scene.cpp DEPS ildvs_sim_render opencv_imgproc LABELS unit)
 ildvs_test(test_ipc SOURCES test_triple_buffer.cpp test_spsc_ring.cpp DEPS ildvs_ipc Threads::Threads LABELS unit)
 ildvs_test(test_safety SOURCES test_safety_gate.cpp DEPS ildvs_safety LABELS unit)
 ildvs_test(test_control SOURCES test_feature_screen.cpp test_controller.cpp DEPS ildvs_control ildvs_sim LABELS unit)
@@ -34,3 +36,5 @@ ildvs_test(ildvs_bus_engine_tests SOURCES bus_engine_test.cpp DEPS ildvs_bus ild
 ildvs_test(ildvs_bus_alloc_tests SOURCES bus_alloc_test.cpp DEPS ildvs_bus ildvs_robot_sim LABELS unit)
 ildvs_test(ildvs_bus_config_tests SOURCES bus_config_test.cpp DEPS ildvs_bus_io LABELS unit)
 target_compile_definitions(ildvs_bus_config_tests PRIVATE ILDVS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The closed-loop demo's pure parts (run summary, task from demonstrations).
+ildvs_test(test_demo SOURCES test_demo_summary.cpp DEPS ildvs_demo LABELS unit)

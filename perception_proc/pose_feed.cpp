@@ -1,0 +1,69 @@
+#include "pose_feed.hpp"
+
+#include "config/yaml_config.hpp"
+#include "dds/entity.hpp"
+#include "dds/msgs.hpp"
+#include "dds/settings.hpp"
+
+namespace ildvs::perception {
+namespace {
+
+class StatusPoseFeed final : public PoseFeed {
+ public:
+  explicit StatusPoseFeed(const std::string& path)
+      : path_(path), participant_(dds::load_settings(path), "ildvs-perception-sim"), status_(participant_) {}
+
+  std::optional<TimedPose> latest() override {
+    msg::Status s{};
+    dds::SampleInfo info;
+    while (status_.take(s, &info)) {
+      const Eigen::Quaterniond q(s.pose_measured[3], s.pose_measured[4], s.pose_measured[5],
+                                 s.pose_measured[6]);
+      const Eigen::Vector3d p(s.pose_measured[0], s.pose_measured[1], s.pose_measured[2]);
+      // A controller without robot feedback yet reports a zero pose: not a place to render from.
+      if (!p.allFinite() || !q.coeffs().allFinite() || std::abs(q.norm() - 1.0) > 1e-3) continue;
+      latest_ = TimedPose{{p, q.normalized()}, info.source_stamp_ns};
+    }
+    return latest_;
+  }
+
+  std::string describe() const override {
+    return "pose from rt/ildvs/status (domain " + std::to_string(participant_.domain_id()) + ", settings " +
+           path_ + ")";
+  }
+
+ private:
+  std::string path_;
+  dds::Participant participant_;
+  dds::Reader<msg::Status> status_;
+  std::optional<TimedPose> latest_;
+};
+
+class FixedPoseFeed final : public PoseFeed {
+ public:
+  explicit FixedPoseFeed(const Pose& p) : pose_(p) {}
+  std::optional<TimedPose> latest() override { return TimedPose{pose_, dds::realtime_ns()}; }
+  std::string describe() const override { return "fixed pose"; }
+
+ private:
+  Pose pose_;
+};
+
+}  // namespace
+
+std::unique_ptr<PoseFeed> make_status_pose_feed(const std::string& dds_settings_path) {
+  const std::string path = dds_settings_path.empty() ? dds::default_settings_path() : dds_settings_path;
+  try {
+    return std::make_unique<StatusPoseFeed>(path);
+  } catch (const config::ConfigError&) {
+    throw;  // already names the file, line and key
+  } catch (const std::exception& e) {
+    throw std::runtime_error("sim source: status reader (settings " + path + "): " + e.what());
+  }
+}
+
+std::unique_ptr<PoseFeed> make_fixed_pose_feed(const Pose& base_T_ee) {
+  return std::make_unique<FixedPoseFeed>(base_T_ee);
+}
+
+}  // namespace ildvs::perception
