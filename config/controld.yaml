@@ -7,7 +7,7 @@ loop:
   overrun_fault_streak: 20    # this many consecutive cycles started more than one period late: fault
 
 rt:
-  priority: 80                # SCHED_FIFO priority of the control thread only (1..99); SCHED_OTHER if not permitted
+  priority: 80                # SCHED_FIFO priority of the control thread only (1..99; 0: SCHED_OTHER); SCHED_OTHER if not permitted
   cpu: -1                     # pin the control thread to this CPU (-1: no pinning)
   lock_memory: true           # mlockall(MCL_CURRENT | MCL_FUTURE)
   prefault_stack_kib: 256

@@ -1,6 +1,11 @@
 #include "bus_factory.hpp"
 
+#include <sstream>
 #include <stdexcept>
+
+#include "bus/bus_config.hpp"
+#include "bus/fault_names.hpp"
+#include "bus/make_robot_bus.hpp"
 
 namespace ildvs::controld {
 namespace {
@@ -19,24 +24,26 @@ Eigen::Quaterniond unit_quaternion(const config::Node& n, std::string_view key) 
 
 }  // namespace
 
-BusConfig read_bus_config(const config::Node& n) {
+BusConfig read_bus_config(const config::Node& n, double cycle_rate_hz) {
   BusConfig c;
-  c.backend = n.choice("backend", {"loopback"});
-  if (c.backend == "loopback") {
-    const config::Node l = n.child("loopback");
-    c.loopback.initial.position = vector3(l, "initial_position_m");
-    c.loopback.initial.orientation = unit_quaternion(l, "initial_quaternion_wxyz");
-    c.loopback.time_constant_s = l.number_or("time_constant_s", c.loopback.time_constant_s, 0.0, 1.0);
-    c.loopback.silent_after_s = l.number_or("silent_after_s", -1.0, -1.0, 1e6);
-    c.loopback.fault_after_s = l.number_or("fault_after_s", -1.0, -1.0, 1e6);
+  c.backend = n.choice("backend", {"loopback", "socketcan", "udp"});
+  if (c.backend != "loopback") {
+    c.hardware = bus::parse_bus_config(n, cycle_rate_hz);
+    return c;
   }
+  const config::Node l = n.child("loopback");
+  c.loopback.initial.position = vector3(l, "initial_position_m");
+  c.loopback.initial.orientation = unit_quaternion(l, "initial_quaternion_wxyz");
+  c.loopback.time_constant_s = l.number_or("time_constant_s", c.loopback.time_constant_s, 0.0, 1.0);
+  c.loopback.silent_after_s = l.number_or("silent_after_s", -1.0, -1.0, 1e6);
+  c.loopback.fault_after_s = l.number_or("fault_after_s", -1.0, -1.0, 1e6);
   return c;
 }
 
 void emit_bus_config(YAML::Emitter& out, const BusConfig& c) {
   out << YAML::Key << "bus" << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "backend" << YAML::Value << c.backend;
   if (c.backend == "loopback") {
+    out << YAML::Key << "backend" << YAML::Value << c.backend;
     const auto& l = c.loopback;
     out << YAML::Key << "loopback" << YAML::Value << YAML::BeginMap;
     out << YAML::Key << "initial_position_m" << YAML::Value << YAML::Flow
@@ -48,13 +55,22 @@ void emit_bus_config(YAML::Emitter& out, const BusConfig& c) {
     out << YAML::Key << "silent_after_s" << YAML::Value << l.silent_after_s;
     out << YAML::Key << "fault_after_s" << YAML::Value << l.fault_after_s;
     out << YAML::EndMap;
+  } else {
+    bus::emit_bus_settings(out, c.hardware);
   }
   out << YAML::EndMap;
 }
 
 std::unique_ptr<bus::RobotBus> make_robot_bus(const BusConfig& c) {
   if (c.backend == "loopback") return std::make_unique<bus::LoopbackRobot>(c.loopback);
-  throw std::runtime_error("bus backend '" + c.backend + "' is not built into this ildvs-controld");
+  return bus::make_robot_bus(c.hardware);
+}
+
+std::string describe_health(const bus::BusHealth& h) {
+  std::ostringstream o;
+  o << h.frames_sent << " frames sent, " << h.frames_received << " received, " << h.errors << " errors, "
+    << (h.faults == bus::bus_fault_none ? "no faults" : "faults " + bus::fault_names(h.faults));
+  return o.str();
 }
 
 }  // namespace ildvs::controld

@@ -211,7 +211,7 @@ ControldConfig load_config(const std::string& path) {
       static_cast<std::uint32_t>(integer(loop, "overrun_fault_streak", 20, 1, 1000000));
 
   if (const auto rt = root.optional_child("rt")) {
-    c.rt.priority = integer(*rt, "priority", c.rt.priority, 1, 99);
+    c.rt.priority = integer(*rt, "priority", c.rt.priority, 0, 99);
     c.rt.cpu = integer(*rt, "cpu", c.rt.cpu, -1, 1023);
     c.rt.lock_memory = rt->get_or<bool>("lock_memory", c.rt.lock_memory);
     c.rt.prefault_stack_kib = integer(*rt, "prefault_stack_kib", c.rt.prefault_stack_kib, 0, 65536);
@@ -247,7 +247,7 @@ ControldConfig load_config(const std::string& path) {
     }
   }
 
-  c.bus = read_bus_config(root.child("bus"));
+  c.bus = read_bus_config(root.child("bus"), c.control.rate_hz);
   if (c.bus.backend == "loopback" && !c.control.gate.workspace.contains(c.bus.loopback.initial.position)) {
     root.child("bus").child("loopback").fail("initial_position_m", "outside limits.workspace");
   }

@@ -118,6 +118,7 @@ int run(const ControldConfig& cfg, double run_for_s, const std::string& timing_r
   input.stop();
   status.stop();
   const bool at_rest = loop->controller().at_rest();
+  log("bus " + cfg.bus.backend + ": " + describe_health(robot->health()));  // the RT thread has stopped
   log(at_rest ? "at rest, robot disabled; exiting" : "shutdown timed out before the robot was at rest");
   if (!timing_report.empty()) write_timing_report(timing_report, *loop, rt);
   return (at_rest && !failed && !channels->io_failed.load()) ? 0 : 1;

@@ -54,8 +54,12 @@ void configure_rt_thread(const RtConfig& config, RtReport& r) {
   }
   sched_param param{};
   param.sched_priority = config.priority;
-  const int err = pthread_setschedparam(pthread_self(), SCHED_FIFO, &param);
-  if (err == 0) {
+  // Priority 0 asks for SCHED_OTHER on purpose: a machine where the control loop must not starve others on
+  // its only CPU (the simulated robot in the single-CPU user-mode Linux test guest).
+  const int err = config.priority == 0 ? 0 : pthread_setschedparam(pthread_self(), SCHED_FIFO, &param);
+  if (config.priority == 0) {
+    note(r, "SCHED_OTHER (rt.priority: 0), timing is not real-time");
+  } else if (err == 0) {
     r.fifo = true;
     note(r, "SCHED_FIFO priority " + std::to_string(config.priority));
   } else {

@@ -51,7 +51,69 @@ kinematics::KinematicChain parse_kinematics(const config::Node& k) {
   return c;
 }
 
+void emit_pose(YAML::Emitter& out, const char* key, const Pose& p) {
+  const Eigen::Vector3d ypr = p.orientation.toRotationMatrix().eulerAngles(2, 1, 0) / kDeg;
+  out << YAML::Key << key << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "position" << YAML::Value << YAML::Flow
+      << std::vector<double>{p.position.x(), p.position.y(), p.position.z()};
+  out << YAML::Key << "rpy_deg" << YAML::Value << YAML::Flow << std::vector<double>{ypr(2), ypr(1), ypr(0)};
+  out << YAML::EndMap;
+}
+
+void emit_kinematics(YAML::Emitter& out, const kinematics::KinematicChain& c) {
+  out << YAML::Key << "kinematics" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "name" << YAML::Value << c.name;
+  out << YAML::Key << "convention" << YAML::Value
+      << (c.convention == kinematics::DhConvention::standard ? "standard" : "modified");
+  out << YAML::Key << "joints" << YAML::Value << YAML::BeginSeq;
+  for (const auto& j : c.joints) {
+    out << YAML::Flow << YAML::BeginMap << YAML::Key << "a" << YAML::Value << j.a << YAML::Key << "d"
+        << YAML::Value << j.d << YAML::Key << "alpha_deg" << YAML::Value << j.alpha / kDeg << YAML::Key
+        << "theta_offset_deg" << YAML::Value << j.theta_offset / kDeg << YAML::Key << "min_deg" << YAML::Value
+        << j.min / kDeg << YAML::Key << "max_deg" << YAML::Value << j.max / kDeg << YAML::Key
+        << "max_velocity_deg_s" << YAML::Value << j.max_velocity / kDeg << YAML::EndMap;
+  }
+  out << YAML::EndSeq;
+  emit_pose(out, "base", c.base_T_link0);
+  emit_pose(out, "tool", c.flange_T_tool);
+  out << YAML::EndMap;
+}
+
 }  // namespace
+
+void emit_bus_settings(YAML::Emitter& out, const BusSettings& s) {
+  const auto key = [&out](const char* k) -> YAML::Emitter& { return out << YAML::Key << k << YAML::Value; };
+  key("backend") << (s.transport.kind == TransportKind::udp ? "udp" : "socketcan");
+  key("interface") << s.transport.interface;
+  key("udp") << YAML::BeginMap;
+  key("local_port") << s.transport.udp_local_port;
+  key("peer_port") << s.transport.udp_peer_port;
+  out << YAML::EndMap;
+  key("receive_buffer_bytes") << s.transport.receive_buffer_bytes;
+  key("protocol") << (s.protocol == Protocol::joint ? "joint" : "pose");
+  key("can_fd") << s.can_fd;
+  key("bitrate") << s.bitrates.nominal_bps;
+  if (s.can_fd) key("data_bitrate") << s.bitrates.data_bps;
+  key("max_load") << s.max_load;
+  key("feedback_timeout_ms") << static_cast<double>(s.feedback_timeout_ns) / 1e6;
+  key("heartbeat_period_ms") << s.heartbeat_period_s * 1e3;
+  key("heartbeat_timeout_ms") << static_cast<double>(s.heartbeat_timeout_ns) / 1e6;
+  key("pose") << YAML::BeginMap;
+  key("robot_node") << static_cast<int>(s.pose.robot_node);
+  out << YAML::EndMap;
+  key("joint") << YAML::BeginMap;
+  std::vector<int> ids(s.joint.node_ids.begin(), s.joint.node_ids.end());
+  key("node_ids") << YAML::Flow << ids;
+  key("counts_per_revolution") << s.joint.counts_per_rad * 2 * std::numbers::pi;
+  key("max_tracking_error_m") << s.joint.max_tracking_error_m;
+  key("max_tracking_error_deg") << s.joint.max_tracking_error_rad / kDeg;
+  key("ik") << YAML::BeginMap;
+  key("damping") << s.joint.ik.damping;
+  key("iterations") << s.joint.ik.max_iterations;
+  out << YAML::EndMap;
+  if (s.joint.chain.name != kinematics::franka_panda().name) emit_kinematics(out, s.joint.chain);
+  out << YAML::EndMap;
+}
 
 BusSettings parse_bus_config(const config::Node& b, double cycle_rate_hz) {
   BusSettings s;

@@ -2,6 +2,8 @@
 // `ildvs bus-check` read the same section). Every key is documented in docs/can.md and config/bus.yaml.
 #pragma once
 
+#include <yaml-cpp/yaml.h>
+
 #include <string>
 
 #include "bus/bus_settings.hpp"
@@ -13,6 +15,10 @@ namespace ildvs::bus {
 // loop's rate from the caller's own schema. Throws config::ConfigError naming the file, line and key,
 // including the bus-load refusal with its numbers.
 BusSettings parse_bus_config(const config::Node& bus, double cycle_rate_hz);
+
+// The settings as the keys of a `bus:` map (the caller opened the map): what parse_bus_config reads back to
+// the same settings. The kinematics are written only for a custom arm (absent means the Franka Panda).
+void emit_bus_settings(YAML::Emitter& out, const BusSettings& settings);
 
 // The effective settings, one key per line, for a process to print at start-up (no default is silent).
 std::string describe_settings(const BusSettings& settings);

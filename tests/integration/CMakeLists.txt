@@ -22,12 +22,14 @@ function(ildvs_controld_test name)
     ILDVS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     ILDVS_TEST_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config"
     ILDVS_CONTROLD="$<TARGET_FILE:ildvs-controld>"
-    ILDVS_SCRIPTED_PERCEPTION="$<TARGET_FILE:scripted_perception>")
-  add_dependencies(${name} ildvs-controld scripted_perception)
+    ILDVS_SCRIPTED_PERCEPTION="$<TARGET_FILE:scripted_perception>"
+    ILDVS_SIMROBOT="$<TARGET_FILE:ildvs-simrobot>")
+  add_dependencies(${name} ildvs-controld scripted_perception ildvs-simrobot)
 endfunction()
 
 ildvs_controld_test(test_controld_config test_controld_config.cpp)
 ildvs_controld_test(test_controld_loop test_controld_loop.cpp)
+ildvs_controld_test(test_controld_bus test_controld_bus.cpp)
 
 # Real processes talking over the user-space UDP bus transport (the SocketCAN equivalent is tests/socketcan).
 add_test(NAME bus_udp_exchange_and_faults

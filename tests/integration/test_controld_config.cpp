@@ -41,6 +41,37 @@ TEST(ControldConfig, ShippedConfigIsValidAndItsEffectiveConfigReadsBackTheSame) 
   EXPECT_EQ(body(second.out), body(effective));
 }
 
+TEST(ControldConfig, ARobotBusSectionReadsBackTheSame) {
+  TempDir dir("config-bus");
+  ConfigFiles files(dir, 1);
+  files.set("bus",
+            "{backend: udp, udp: {local_port: 47300, peer_port: 47301}, protocol: joint, can_fd: true,"
+            " data_bitrate: 5000000}");
+  const RunResult first = run({ILDVS_CONTROLD, "--check-config", files.write()}, 30s);
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  EXPECT_NE(first.out.find("protocol: joint"), std::string::npos) << first.out;
+  EXPECT_NE(first.out.find("node_ids: [1, 2, 3, 4, 5, 6, 7]"), std::string::npos)
+      << first.out;  // defaults shown
+  std::ofstream(dir.file("effective.yaml")) << first.out;
+  const RunResult second = run({ILDVS_CONTROLD, "--check-config", dir.file("effective.yaml")}, 30s);
+  ASSERT_EQ(second.exit_code, 0) << second.err;
+  const auto body = [](const std::string& s) { return s.substr(s.find('\n')); };
+  EXPECT_EQ(body(second.out), body(first.out));
+}
+
+TEST(ControldConfig, ABusThatCannotCarryTheCycleExits2WithTheNumbers) {
+  // Seven CiA 402 drives on classic CAN at 1 kHz: commands, SYNC and feedback do not fit in 1 ms (DESIGN
+  // §4.2).
+  const auto r =
+      check_config("bus-load", [](ConfigFiles& f) { f.set("bus", "{backend: udp, protocol: joint}"); });
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(
+      r.stderr_text.find("bus: the bus cannot carry this configuration: joint mode, 7 drives, classic CAN"),
+      std::string::npos)
+      << r.stderr_text;
+  EXPECT_NE(r.stderr_text.find("% load, limit 90 %"), std::string::npos) << r.stderr_text;
+}
+
 TEST(ControldConfig, UnknownKeyExits2NamingIt) {
   const auto r = check_config("unknown", [](ConfigFiles& f) { f.set("features.timeout_ms", "100"); });
   EXPECT_EQ(r.exit_code, 2);

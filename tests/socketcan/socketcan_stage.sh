@@ -1,11 +1,12 @@
 #!/bin/sh
 # The SocketCAN stage, run inside the user-mode Linux guest by run_uml.sh (vcan0: CAN FD MTU, vcan1: classic).
 # 1. the SocketCAN gtest binary (transport, filters, FD, error frames, candump comparison);
-# 2. ildvs bus-check (the RobotBus the daemon uses, through make_robot_bus) against ildvs-simrobot at 1 kHz:
-#    pose mode on classic CAN for 10 s, joint mode (CiA 402, IK) on CAN FD for 2 s; no lost frame on either side;
+# 2. ildvs-controld itself against ildvs-simrobot at 1 kHz for 10 s in pose mode on classic CAN, then ildvs
+#    bus-check (the daemon's RobotBus, through make_robot_bus) in joint mode (CiA 402, IK) on CAN FD for 2 s; no
+#    lost frame on either side;
 # 3. error frames written by a raw socket (cansend) put the running bus-check in fault: bus-off, error-passive.
-# bus-check runs with --priority 0: the guest has one CPU, and a SCHED_FIFO loop would starve the simulated robot
-# (on a robot PC the arm is another machine).
+# bus-check runs with --priority 0 and the daemon with rt.priority 0: the guest has one CPU, and a SCHED_FIFO loop
+# would starve the simulated robot (on a robot PC the arm is another machine).
 # Environment from run_uml.sh: ILDVS_BUILD (build tree), ILDVS_SOURCE (source tree); $1 is a writable directory.
 set -u
 B=$ILDVS_BUILD
@@ -88,6 +89,48 @@ exchange() {
   fi
 }
 
+# daemon_exchange NAME SECONDS: ildvs-controld (tests/socketcan/uml_controld.yaml) against simrobot on vcan0 for
+# SECONDS at 1 kHz. The robot sees every command in sequence (no counter gap, none missing, none rejected) and the
+# daemon ends without a bus fault or error (a lost or corrupt feedback frame is a counter or checksum fault there).
+# The daemon skips the periods it wakes up too late for (overrun accounting), and in the starved guest it does
+# (3 200 to 6 300 of the 10 000 periods ran here, depending on the host's load): what is asserted is that nothing
+# sent was lost, over at least 1000 commands. (wait_for owns $seconds.)
+daemon_exchange() {
+  name=$1 duration=$2
+  "$B/tools/ildvs-simrobot" --config "$CFG" >"$LOG/sim-$name.log" 2>&1 &
+  sim=$!
+  if ! wait_for "$LOG/sim-$name.log" "simrobot: ready" 20; then
+    kill "$sim" 2>/dev/null
+    fail "$name" "ildvs-simrobot did not start: $(cat "$LOG/sim-$name.log")"
+    return
+  fi
+  "$B/daemon/ildvs-controld" --config "$S/tests/socketcan/uml_controld.yaml" --run-for-s "$duration" \
+    >"$LOG/controld-$name.log" 2>&1
+  rc=$?
+  kill -INT "$sim"
+  wait "$sim"
+  bus=$(grep "bus socketcan:" "$LOG/controld-$name.log")
+  grep "^simrobot: stats" "$LOG/sim-$name.log"
+  echo "$bus"
+  syncs=$(value_of "$LOG/sim-$name.log" syncs)
+  commands=$(value_of "$LOG/sim-$name.log" commands)
+  gaps=$(value_of "$LOG/sim-$name.log" command_gaps)
+  missing=$(value_of "$LOG/sim-$name.log" missing_commands)
+  rejected=$(value_of "$LOG/sim-$name.log" rejected)
+  if [ "$rc" -ne 0 ]; then
+    cat "$LOG/controld-$name.log"
+    fail "$name" "ildvs-controld exit $rc"
+  elif ! echo "$bus" | grep -q " 0 errors, no faults"; then
+    cat "$LOG/controld-$name.log"
+    fail "$name" "the daemon saw bus errors or faults: $bus"
+  elif [ -z "$commands" ] || [ "$commands" -lt 1000 ] || [ "$syncs" != "$commands" ] ||
+       [ "$gaps" != 0 ] || [ "$missing" != 0 ] || [ "$rejected" != 0 ]; then
+    fail "$name" "robot syncs=$syncs commands=$commands gaps=$gaps missing=$missing rejected=$rejected"
+  else
+    pass "$name: $commands commands in sequence, daemon: $bus"
+  fi
+}
+
 # expect_error_frame NAME FAULT CANSEND_FRAME: bus-check runs until FAULT; cansend writes the error frame.
 expect_error_frame() {
   name=$1 fault=$2 frame=$3
@@ -113,7 +156,7 @@ expect_error_frame() {
   fi
 }
 
-exchange pose-classic-1kHz-10s pose false 10000
+daemon_exchange controld-pose-classic-1kHz-10s 10
 exchange joint-fd-1kHz-2s joint true 2000
 # CAN_ERR_FLAG|CAN_ERR_BUSOFF; CAN_ERR_FLAG|CAN_ERR_CRTL with data[1] = CAN_ERR_CRTL_TX_PASSIVE.
 expect_error_frame error-frame-bus-off bus_off 20000040#0000000000000000

@@ -15,6 +15,8 @@ if busybox insmod "$modules/net/can/can.ko" &&
    busybox insmod "$modules/net/can/can-raw.ko" &&
    busybox insmod "$modules/drivers/net/can/dev/can-dev.ko" &&
    busybox insmod "$modules/drivers/net/can/vcan.ko"; then
+  # Loopback for DDS (ildvs-controld's participant binds to lo).
+  ip link set lo up
   # vcan0: CAN FD capable (MTU 72); vcan1: classic only (MTU 16), for the refusal tests.
   ip link add dev vcan0 type vcan && ip link set vcan0 mtu 72 && ip link set vcan0 up &&
   ip link add dev vcan1 type vcan && ip link set vcan1 mtu 16 && ip link set vcan1 up

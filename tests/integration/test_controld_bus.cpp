@@ -1,0 +1,69 @@
+// ildvs-controld against ildvs-simrobot over the UDP transport of the robot bus: the daemon's own loop, not a
+// driver, exchanges commands and feedback at 1 kHz with nothing lost, in both protocols. (The same exchange
+// on real SocketCAN runs inside user-mode Linux: tests/socketcan/socketcan_stage.sh.)
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <map>
+#include <sstream>
+
+#include "controld_harness.hpp"
+#include "support/dds_test_domain.hpp"
+
+namespace ildvs::test {
+namespace {
+
+// "key=value key=value ..." after `prefix` on the line that has it.
+std::map<std::string, std::string> fields_after(const std::string& text, const std::string& prefix) {
+  std::map<std::string, std::string> out;
+  const auto at = text.find(prefix);
+  if (at == std::string::npos) return out;
+  std::istringstream line(text.substr(at + prefix.size(), text.find('\n', at) - at - prefix.size()));
+  std::string item;
+  while (line >> item) {
+    const auto eq = item.find('=');
+    if (eq != std::string::npos) out[item.substr(0, eq)] = item.substr(eq + 1);
+  }
+  return out;
+}
+
+void exchange(const std::string& name, const std::string& bus_section) {
+  TempDir dir("controld-" + name);
+  ConfigFiles files(dir, test_domain_id());
+  files.set("bus", bus_section);
+  const std::string config = files.write();
+
+  ChildProcess robot({ILDVS_SIMROBOT, "--config", config});  // reads the daemon file's bus: section
+  ASSERT_TRUE(robot.wait_for_line("simrobot: ready", 10s)) << robot.stderr_text();
+  const RunResult daemon = run({ILDVS_CONTROLD, "--config", config, "--run-for-s", "3"}, 60s);
+  robot.signal(SIGINT);
+  ASSERT_EQ(robot.wait(10s), 0) << robot.stderr_text();
+  ASSERT_EQ(daemon.exit_code, 0) << daemon.err;
+
+  const auto stats = fields_after(robot.remaining_stdout(), "simrobot: stats");
+  ASSERT_FALSE(stats.empty()) << robot.remaining_stdout();
+  const long commands = std::stol(stats.at("commands"));
+  // Every period the daemon ran produced one command, seen in sequence by the robot...
+  EXPECT_GE(commands, 1000) << "3 s at 1 kHz";
+  EXPECT_EQ(stats.at("syncs"), stats.at("commands"));
+  EXPECT_EQ(stats.at("command_gaps"), "0");
+  EXPECT_EQ(stats.at("missing_commands"), "0");
+  EXPECT_EQ(stats.at("rejected"), "0");
+  EXPECT_EQ(stats.at("feedback_sets"), stats.at("commands"));
+  // ... and every feedback frame arrived intact: a lost or corrupt one is a counter or checksum fault here.
+  EXPECT_NE(daemon.err.find("bus udp: "), std::string::npos) << daemon.err;
+  EXPECT_NE(daemon.err.find(" 0 errors, no faults"), std::string::npos) << daemon.err;
+}
+
+TEST(ControldOnTheUdpBus, PoseModeClassicCanLosesNothing) {
+  exchange("udp-pose", "{backend: udp, udp: {local_port: 47220, peer_port: 47221}, protocol: pose}");
+}
+
+TEST(ControldOnTheUdpBus, JointModeCanFdLosesNothing) {
+  exchange("udp-joint",
+           "{backend: udp, udp: {local_port: 47222, peer_port: 47223}, protocol: joint, can_fd: true,"
+           " data_bitrate: 5000000}");
+}
+
+}  // namespace
+}  // namespace ildvs::test
