@@ -73,4 +73,12 @@ double angle_between_deg(const Eigen::Quaterniond& q, const Eigen::Quaterniond& 
   return 2.0 * orientation_error(q, goal) * 180.0 / std::numbers::pi;
 }
 
+Eigen::Quaterniond mean_orientation(std::span<const Eigen::Quaterniond> qs) {
+  if (qs.empty()) return Eigen::Quaterniond::Identity();
+  Eigen::Vector4d sum = Eigen::Vector4d::Zero();
+  for (const auto& q : qs)
+    sum += align_hemisphere(q.normalized(), qs.front()).coeffs();
+  return Eigen::Quaterniond(sum.normalized());
+}
+
 }  // namespace ildvs

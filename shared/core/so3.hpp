@@ -4,6 +4,8 @@
 // Quaternions are Hamilton (Eigen), unit, (w, x, y, z).
 #pragma once
 
+#include <span>
+
 #include "core/types.hpp"
 
 namespace ildvs {
@@ -36,5 +38,10 @@ double orientation_error(const Eigen::Quaterniond& q, const Eigen::Quaterniond& 
 
 // The full rotation angle between q and goal, in degrees (= 2ε in degrees).
 double angle_between_deg(const Eigen::Quaterniond& q, const Eigen::Quaterniond& goal);
+
+// The mean of orientations: the normalised sum of the quaternions, each first put in the hemisphere of the
+// first (the chordal L2 mean; it minimises Σ‖R − R_i‖²_F and is exact for two, good for spreads well below
+// 180°). Identity for an empty span.
+Eigen::Quaterniond mean_orientation(std::span<const Eigen::Quaterniond> orientations);
 
 }  // namespace ildvs

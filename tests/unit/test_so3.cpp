@@ -91,5 +91,32 @@ TEST(OrientationError, IsTheHalfAngleAndTheFullAngleInDegrees) {
   EXPECT_NEAR(angle_between_deg(goal, goal), 0.0, 1e-12);
 }
 
+TEST(MeanOrientation, IsTheMidpointOfTwoAndIgnoresTheSignOfEach) {
+  const Eigen::Quaterniond a = from_rotation_vector(Eigen::Vector3d(0, 0, 0.2));
+  const Eigen::Quaterniond b = from_rotation_vector(Eigen::Vector3d(0, 0, 0.8));
+  const std::vector<Eigen::Quaterniond> two{a, Eigen::Quaterniond(-b.coeffs())};
+  EXPECT_LT(quat_distance(mean_orientation(two), from_rotation_vector(Eigen::Vector3d(0, 0, 0.5))), 1e-12);
+  EXPECT_LT(
+      quat_distance(mean_orientation(std::vector<Eigen::Quaterniond>{}), Eigen::Quaterniond::Identity()),
+      1e-15);
+}
+
+TEST(MeanOrientation, IsCloseToEveryMemberOfASpread) {
+  // Random orientations within 30° of a centre: the mean is nearer the centre than the members are on
+  // average.
+  test::Random rng(31);
+  const Eigen::Quaterniond centre = rng.any_rotation();
+  std::vector<Eigen::Quaterniond> qs;
+  double mean_spread = 0.0;
+  for (int i = 0; i < 200; ++i) {
+    const Eigen::Quaterniond q = centre * from_rotation_vector(rng.uniform(0.0, kPi / 6) * rng.direction());
+    qs.push_back(i % 2 ? Eigen::Quaterniond(-q.coeffs()) : q);
+    mean_spread += angle_between_deg(q, centre) / 200;
+  }
+  const Eigen::Quaterniond m = mean_orientation(qs);
+  EXPECT_NEAR(m.norm(), 1.0, 1e-12);
+  EXPECT_LT(angle_between_deg(m, centre), 0.25 * mean_spread);
+}
+
 }  // namespace
 }  // namespace ildvs
