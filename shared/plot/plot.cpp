@@ -80,12 +80,21 @@ void put_text(cv::Mat& img, const std::string& s, cv::Point at, double scale, co
   cv::putText(img, s, {x, at.y + sz.height / 2}, kFont, scale, color, 1, cv::LINE_AA);
 }
 
-void draw_dashed(cv::Mat& img, cv::Point2d a, cv::Point2d b, const cv::Scalar& c, int thickness) {
+// A dashed segment a→b. `phase` (pixels into the current dash period) carries over from one segment to the
+// next, so a polyline of many short segments is dashed along its length instead of drawing every short piece
+// whole.
+void draw_dashed(cv::Mat& img, cv::Point2d a, cv::Point2d b, const cv::Scalar& c, int thickness,
+                 double& phase) {
   const double len = cv::norm(b - a);
-  const double dash = 8.0;
-  for (double s = 0; s < len; s += 2 * dash) {
-    const double e = std::min(s + dash, len);
-    cv::line(img, a + (b - a) * (s / len), a + (b - a) * (e / len), c, thickness, cv::LINE_AA);
+  constexpr double dash = 8.0;
+  double s = 0.0;
+  while (s < len) {
+    const double in_period = std::fmod(phase, 2 * dash);
+    const bool on = in_period < dash;
+    const double e = std::min(len, s + (on ? dash - in_period : 2 * dash - in_period));
+    if (on) cv::line(img, a + (b - a) * (s / len), a + (b - a) * (e / len), c, thickness, cv::LINE_AA);
+    phase += e - s;
+    s = e;
   }
 }
 
@@ -155,8 +164,10 @@ void draw_panel(cv::Mat& img, const Panel& p, std::size_t& colour_index) {
              {left - 6, static_cast<int>(a.y)}, 0.4, kInk, 1);
   }
   cv::rectangle(img, cv::Point(left, top), cv::Point(w - right, h - bottom), kInk, 1);
-  for (double y : p.y_lines)
-    draw_dashed(img, px(rx.lo, ty(y)), px(rx.hi, ty(y)), cv::Scalar(120, 120, 120), 1);
+  for (double y : p.y_lines) {
+    double phase = 0.0;
+    draw_dashed(img, px(rx.lo, ty(y)), px(rx.hi, ty(y)), cv::Scalar(120, 120, 120), 1, phase);
+  }
 
   std::vector<std::pair<std::string, cv::Scalar>> legend;
   for (const auto& s : p.series) {
@@ -165,6 +176,7 @@ void draw_panel(cv::Mat& img, const Panel& p, std::size_t& colour_index) {
     const std::size_t n = std::min(s.x.size(), s.y.size());
     bool have_prev = false;
     cv::Point2d prev;
+    double phase = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
       const double yv = ty(s.y[i]);
       if (!std::isfinite(s.x[i]) || !std::isfinite(yv)) {
@@ -175,7 +187,7 @@ void draw_panel(cv::Mat& img, const Panel& p, std::size_t& colour_index) {
       if (n == 1) cv::circle(img, q, 3, c, cv::FILLED, cv::LINE_AA);
       if (have_prev) {
         if (s.dashed) {
-          draw_dashed(img, prev, q, c, s.thickness);
+          draw_dashed(img, prev, q, c, s.thickness, phase);
         } else {
           cv::line(img, prev, q, c, s.thickness, cv::LINE_AA);
         }
