@@ -7,10 +7,13 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cstddef>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "node/dense.hpp"
 
 namespace ildvs::node {
 
@@ -49,8 +52,10 @@ class MlpParams {
 
   Scalar* data() { return data_.data(); }
   const Scalar* data() const { return data_.data(); }
-  std::vector<Scalar>& values() { return data_; }
-  const std::vector<Scalar>& values() const { return data_; }
+  // Aligned storage: Eigen's kernels then take the same path (and summation order) on every run.
+  using Storage = std::vector<Scalar, Eigen::aligned_allocator<Scalar>>;
+  Storage& values() { return data_; }
+  const Storage& values() const { return data_; }
 
   MatrixMap weight(int l) { return {data_.data() + weight_offsets_[l], sizes_[l + 1], sizes_[l]}; }
   ConstMatrixMap weight(int l) const { return {data_.data() + weight_offsets_[l], sizes_[l + 1], sizes_[l]}; }
@@ -71,22 +76,18 @@ class MlpParams {
   std::vector<int> sizes_;
   std::vector<std::size_t> weight_offsets_;
   std::vector<std::size_t> bias_offsets_;
-  std::vector<Scalar> data_;
+  Storage data_;
 };
 
 // "10-256-256-10".
 std::string describe_sizes(const std::vector<int>& sizes);
 
-// Evaluates one layer on a batch (one sample per column): out = W·in + b, then ReLU unless it is the output
-// layer. `out` must already have the right shape; nothing is allocated for a single column.
-// (`out` is taken const and cast, the Eigen idiom that lets a block expression be the destination.)
-template <typename Scalar, typename In, typename Out>
-void mlp_layer_forward(const MlpParams<Scalar>& p, int l, const Eigen::MatrixBase<In>& in,
-                       const Eigen::MatrixBase<Out>& out_) {
-  auto& out = const_cast<Eigen::MatrixBase<Out>&>(out_);
-  out.noalias() = p.weight(l) * in;
-  out.colwise() += p.bias(l);
-  if (l + 1 < p.layer_count()) out = out.cwiseMax(Scalar(0));
+// Evaluates layer l on a batch of `batch` contiguous columns: out = W·in + b, then ReLU unless it is the
+// output layer. Allocation-free (node/dense.hpp).
+template <typename Scalar>
+void mlp_layer_forward(const MlpParams<Scalar>& p, int l, const Scalar* in, int batch, Scalar* out) noexcept {
+  dense::forward(p.weight(l).data(), p.bias(l).data(), p.sizes()[l + 1], p.sizes()[l], in, batch, out,
+                 l + 1 < p.layer_count());
 }
 
 // The network on one input vector with every intermediate buffer allocated once, at construction: the control

@@ -167,7 +167,6 @@ std::vector<std::uint8_t> encode_model(const NodeModel& m) {
   w.f64(t.learning_rate);
   w.f64(t.initial_loss);
   w.f64(t.final_loss);
-  w.f64(t.seconds);
   w.u32(static_cast<std::uint32_t>(t.dataset.size()));
   w.bytes.insert(w.bytes.end(), t.dataset.begin(), t.dataset.end());
   w.u64(m.network.size());
@@ -275,7 +274,6 @@ NodeModel decode_model(std::span<const std::uint8_t> bytes, const std::string& s
   t.learning_rate = r.f64("learning rate");
   t.initial_loss = r.f64("initial loss");
   t.final_loss = r.f64("final loss");
-  t.seconds = r.f64("training seconds");
   t.dataset = r.text("dataset name", kMaxDatasetName);
 
   m.network = MlpParams<float>(sizes);
@@ -326,8 +324,8 @@ std::string describe(const NodeModel& m) {
     << to_string(t.goal_mode) << "); desired box [" << m.desired_box_px.u_min << ", "
     << m.desired_box_px.v_min << ", " << m.desired_box_px.u_max << ", " << m.desired_box_px.v_max << "] px\n"
     << "trained on '" << t.dataset << "': " << t.iterations << " iterations, segment " << t.segment_length
-    << ", lr " << t.learning_rate << ", seed " << t.seed << ", " << t.threads << " thread(s), " << t.seconds
-    << " s; mean segment loss " << t.initial_loss << " -> " << t.final_loss;
+    << ", lr " << t.learning_rate << ", seed " << t.seed << ", " << t.threads
+    << " thread(s); mean segment loss " << t.initial_loss << " -> " << t.final_loss;
   return s.str();
 }
 

@@ -30,7 +30,7 @@ std::string to_string(OdeMethod m);
 std::string to_string(GoalMode m);
 
 // How the model was made; informative, except that demo_goals (per-demo mode) lets evaluation tools map each
-// demonstration with the goal it was trained with.
+// demonstration with the goal it was trained with. No wall times: the same training gives the same bytes.
 struct NodeTrainingInfo {
   std::string dataset;  // the demonstration file's name
   GoalMode goal_mode = GoalMode::task_mean;
@@ -42,7 +42,6 @@ struct NodeTrainingInfo {
   double learning_rate = 0.0;
   double initial_loss = 0.0;  // mean segment loss over all starts, untrained network
   double final_loss = 0.0;    // the same after training
-  double seconds = 0.0;       // wall time of training
 };
 
 struct NodeModel {
