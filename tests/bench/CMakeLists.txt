@@ -9,3 +9,6 @@ endfunction()
 ildvs_benchmark(bench_core SOURCES bench_core.cpp DEPS ildvs_core)
 # NODE inference: forward pass, Euler and RK4 steps.
 ildvs_benchmark(bench_node SOURCES bench_node.cpp DEPS ildvs_node)
+# NODE training: one iteration's gradient (Euler, RK4; batch of 4 or 2 demonstrations), one Adam step.
+ildvs_benchmark(bench_node_train SOURCES bench_node_train.cpp DEPS ildvs_node_train)
+target_compile_definitions(bench_node_train PRIVATE ILDVS_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

@@ -1,0 +1,6 @@
+find_package(Threads REQUIRED)
+# NODE training (issue 3): demonstration loading and preprocessing, the segment loss with its exact gradient, Adam,
+# the multi-threaded trainer and rollout evaluation. Tools link this; the daemon links only ildvs_node.
+ildvs_library(ildvs_node_train
+  SOURCES demo_csv.cpp preprocess.cpp segment_loss.cpp adam.cpp fork_join.cpp trainer.cpp evaluation.cpp
+  DEPS ildvs_node Threads::Threads)

@@ -1,0 +1,37 @@
+// Adam (Kingma & Ba), in PyTorch's formulation so the two trainers take the same steps:
+//   m ← β₁m + (1−β₁)g,  v ← β₂v + (1−β₂)g²,  θ ← θ − (lr/(1−β₁ᵗ)) · m / (√v/√(1−β₂ᵗ) + ε).
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+namespace ildvs::node {
+
+struct AdamOptions {
+  double learning_rate = 5e-4;
+  double beta1 = 0.9;
+  double beta2 = 0.999;
+  double epsilon = 1e-8;
+};
+
+class Adam {
+ public:
+  Adam(std::size_t parameter_count, AdamOptions options);
+
+  // Advances the step counter; call once per iteration before update().
+  void begin_step();
+  // Updates parameters [begin, end) from their gradients; disjoint ranges may be updated from different
+  // threads.
+  void update(float* params, const float* gradient, std::size_t begin, std::size_t end);
+
+  long step() const { return t_; }
+
+ private:
+  AdamOptions o_;
+  std::vector<float> m_, v_;
+  long t_ = 0;
+  float step_size_ = 0.0f;
+  float bias2_sqrt_ = 1.0f;
+};
+
+}  // namespace ildvs::node
