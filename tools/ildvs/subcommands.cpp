@@ -7,6 +7,9 @@ namespace ildvs::tools {
 std::span<const Subcommand> subcommands() {
   static constexpr std::array table{
       Subcommand{"sim", "closed-loop visual-servoing simulation (the built-in demo)", sim_main},
+      Subcommand{"train", "train the NODE on demonstrations and write a model file", train_main},
+      Subcommand{"rollout", "roll a NODE model out from a demonstration or given values (CSV, PNG)",
+                 rollout_main},
   };
   return table;
 }

@@ -18,5 +18,7 @@ struct Subcommand {
 std::span<const Subcommand> subcommands();
 
 int sim_main(int argc, char** argv);
+int train_main(int argc, char** argv);
+int rollout_main(int argc, char** argv);
 
 }  // namespace ildvs::tools
