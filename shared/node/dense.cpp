@@ -74,7 +74,7 @@ ILDVS_INLINE void forward_block(const S* w, const S* b, int rows, int in, const 
       S s = hsum(acc[r][j]);
       for (int kk = k; kk < in; ++kk)
         s += wr[r][kk] * x[j * in + kk];
-      s += b[r];
+      if (b) s += b[r];
       y[j * ld_y + r] = relu && s < S(0) ? S(0) : s;  // NaN passes: it must be seen, not hidden
     }
   }
@@ -83,8 +83,8 @@ ILDVS_INLINE void forward_block(const S* w, const S* b, int rows, int in, const 
 template <typename S, int NB, int ROWS>
 ILDVS_INLINE void forward_columns(const S* w, const S* b, int out, int in, const S* x, S* y, bool relu) {
   for (int i = 0; i < out; i += ROWS) {
-    forward_block<S, NB, ROWS>(w + static_cast<long>(i) * in, b + i, std::min(ROWS, out - i), in, x, y + i,
-                               out, relu);
+    forward_block<S, NB, ROWS>(w + static_cast<long>(i) * in, b ? b + i : nullptr, std::min(ROWS, out - i),
+                               in, x, y + i, out, relu);
   }
 }
 
@@ -255,6 +255,47 @@ ILDVS_INLINE void weight_gradient_impl(const S* d, int out, const S* x, int in, 
   }
 }
 
+template <typename S>
+ILDVS_INLINE void bias_relu(const S* b, int out, int batch, S* y, bool relu) {
+  for (int j = 0; j < batch; ++j) {
+    S* yj = y + static_cast<long>(j) * out;
+    for (int i = 0; i < out; ++i) {
+      const S s = yj[i] + b[i];
+      yj[i] = relu && s < S(0) ? S(0) : s;
+    }
+  }
+}
+
+// wt·D is forward()'s product (dot products along `out`) with no bias; then the mask.
+template <typename S>
+ILDVS_INLINE void transposed_backward_impl(const S* wt, int out, int in, const S* d, int batch, const S* mask,
+                                           S* g) {
+  for (int b0 = 0; b0 < batch; b0 += 4) {
+    const int nb = std::min(4, batch - b0);
+    const S* db = d + b0 * out;
+    S* gb = g + b0 * in;
+    switch (nb) {
+      case 1:
+        forward_columns<S, 1, 8>(wt, nullptr, in, out, db, gb, false);
+        break;
+      case 2:
+        forward_columns<S, 2, 4>(wt, nullptr, in, out, db, gb, false);
+        break;
+      case 3:
+        forward_columns<S, 3, 2>(wt, nullptr, in, out, db, gb, false);
+        break;
+      default:
+        forward_columns<S, 4, 2>(wt, nullptr, in, out, db, gb, false);
+        break;
+    }
+  }
+  if (mask) {
+    const long n = static_cast<long>(in) * batch;
+    for (long t = 0; t < n; ++t)
+      g[t] = mask[t] > S(0) ? g[t] : S(0);
+  }
+}
+
 }  // namespace
 
 ILDVS_DENSE_CLONES void forward(const float* w, const float* b, int out, int in, const float* x, int batch,
@@ -280,6 +321,26 @@ ILDVS_DENSE_CLONES void weight_gradient(const float* d, int out, const float* x,
 ILDVS_DENSE_CLONES void weight_gradient(const double* d, int out, const double* x, int in, int n, double* dw,
                                         double* db) noexcept {
   weight_gradient_impl(d, out, x, in, n, dw, db);
+}
+
+ILDVS_DENSE_CLONES void forward_transposed(const float* wt, const float* b, int out, int in, const float* x,
+                                           int batch, float* y, bool relu) noexcept {
+  // (wt)ᵀ·X is backward()'s product with the roles of in and out exchanged.
+  backward_impl(wt, in, out, x, batch, static_cast<const float*>(nullptr), y);
+  bias_relu(b, out, batch, y, relu);
+}
+ILDVS_DENSE_CLONES void forward_transposed(const double* wt, const double* b, int out, int in,
+                                           const double* x, int batch, double* y, bool relu) noexcept {
+  backward_impl(wt, in, out, x, batch, static_cast<const double*>(nullptr), y);
+  bias_relu(b, out, batch, y, relu);
+}
+ILDVS_DENSE_CLONES void backward_transposed(const float* wt, int out, int in, const float* d, int batch,
+                                            const float* mask, float* g) noexcept {
+  transposed_backward_impl(wt, out, in, d, batch, mask, g);
+}
+ILDVS_DENSE_CLONES void backward_transposed(const double* wt, int out, int in, const double* d, int batch,
+                                            const double* mask, double* g) noexcept {
+  transposed_backward_impl(wt, out, in, d, batch, mask, g);
 }
 
 const char* isa() noexcept {

@@ -29,6 +29,22 @@ void weight_gradient(const float* d, int out, const float* x, int in, int n, flo
 void weight_gradient(const double* d, int out, const double* x, int in, int n, double* dw,
                      double* db) noexcept;
 
+// The same products with the weights given transposed (wt: in × out, row-major). For a layer with few inputs
+// (the NODE's first, 10 → 256) the dot products along `in` are too short to vectorise; along `out` they are
+// not. forward_transposed: Y = (wt)ᵀ·X + b (ReLU when `relu`); backward_transposed: G = wt·D (masked as
+// backward()).
+void forward_transposed(const float* wt, const float* b, int out, int in, const float* x, int batch, float* y,
+                        bool relu) noexcept;
+void forward_transposed(const double* wt, const double* b, int out, int in, const double* x, int batch,
+                        double* y, bool relu) noexcept;
+void backward_transposed(const float* wt, int out, int in, const float* d, int batch, const float* mask,
+                         float* g) noexcept;
+void backward_transposed(const double* wt, int out, int in, const double* d, int batch, const double* mask,
+                         double* g) noexcept;
+
+// Layers with fewer inputs than this take the transposed kernels.
+inline constexpr int kTransposedBelowInputs = 32;
+
 // "x86-64-v3 (AVX2, FMA)" or "baseline": the path the kernels take on this CPU.
 const char* isa() noexcept;
 

@@ -83,11 +83,33 @@ class MlpParams {
 std::string describe_sizes(const std::vector<int>& sizes);
 
 // Evaluates layer l on a batch of `batch` contiguous columns: out = W·in + b, then ReLU unless it is the
-// output layer. Allocation-free (node/dense.hpp).
+// output layer. Allocation-free (node/dense.hpp). `transposed`, when given, is Wᵀ (in × out, row-major), used
+// for layers with fewer than dense::kTransposedBelowInputs inputs.
 template <typename Scalar>
-void mlp_layer_forward(const MlpParams<Scalar>& p, int l, const Scalar* in, int batch, Scalar* out) noexcept {
-  dense::forward(p.weight(l).data(), p.bias(l).data(), p.sizes()[l + 1], p.sizes()[l], in, batch, out,
-                 l + 1 < p.layer_count());
+void mlp_layer_forward(const MlpParams<Scalar>& p, int l, const Scalar* in, int batch, Scalar* out,
+                       const Scalar* transposed = nullptr) noexcept {
+  const int n_out = p.sizes()[l + 1], n_in = p.sizes()[l];
+  const bool relu = l + 1 < p.layer_count();
+  if (transposed && n_in < dense::kTransposedBelowInputs) {
+    dense::forward_transposed(transposed, p.bias(l).data(), n_out, n_in, in, batch, out, relu);
+  } else {
+    dense::forward(p.weight(l).data(), p.bias(l).data(), n_out, n_in, in, batch, out, relu);
+  }
+}
+
+// Wᵀ of every layer with fewer than dense::kTransposedBelowInputs inputs (empty for the others), row-major.
+template <typename Scalar>
+void transpose_narrow_layers(
+    const MlpParams<Scalar>& p,
+    std::vector<Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>& out) {
+  out.resize(static_cast<std::size_t>(p.layer_count()));
+  for (int l = 0; l < p.layer_count(); ++l) {
+    if (p.sizes()[l] < dense::kTransposedBelowInputs) {
+      out[static_cast<std::size_t>(l)] = p.weight(l).transpose();
+    } else {
+      out[static_cast<std::size_t>(l)].resize(0, 0);
+    }
+  }
 }
 
 // The network on one input vector with every intermediate buffer allocated once, at construction: the control
@@ -103,7 +125,8 @@ class MlpEvaluator {
 
  private:
   MlpParams<float> params_;
-  std::vector<Eigen::VectorXf> activations_;  // activations_[l]: output of layer l
+  std::vector<MlpParams<float>::Matrix> transposed_;  // Wᵀ of narrow-input layers
+  std::vector<Eigen::VectorXf> activations_;          // activations_[l]: output of layer l
 };
 
 }  // namespace ildvs::node

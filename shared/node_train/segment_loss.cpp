@@ -37,24 +37,36 @@ Scalar* SegmentLoss<Scalar>::slot_data(Matrix& m, int e) {
 }
 
 template <typename Scalar>
+const Scalar* SegmentLoss<Scalar>::transposed(int l) const {
+  const auto& t = transposed_[static_cast<std::size_t>(l)];
+  return t.size() ? t.data() : nullptr;
+}
+
+template <typename Scalar>
 void SegmentLoss<Scalar>::forward(const MlpParams<Scalar>& p, int e) {
-  for (int l = 0; l < layers_; ++l)
-    mlp_layer_forward(p, l, slot_data(act_[l], e), batch_, slot_data(act_[l + 1], e));
+  for (int l = 0; l < layers_; ++l) {
+    mlp_layer_forward(p, l, slot_data(act_[l], e), batch_, slot_data(act_[l + 1], e), transposed(l));
+  }
 }
 
 template <typename Scalar>
 void SegmentLoss<Scalar>::backward(const MlpParams<Scalar>& p, int e, const Matrix& c,
                                    Matrix* input_cotangent) {
   slot(delta_[layers_], e) = c;
-  for (int l = layers_ - 1; l >= 1; --l) {
-    // Through layer l (W_l: act_[l] → act_[l+1]) and the ReLU that produced act_[l]: ReLU'(z) = [act > 0].
-    dense::backward(p.weight(l).data(), sizes_[l + 1], sizes_[l], slot_data(delta_[l + 1], e), batch_,
-                    slot_data(act_[l], e), slot_data(delta_[l], e));
-  }
-  if (input_cotangent) {
-    dense::backward(p.weight(0).data(), sizes_[1], sizes_[0], slot_data(delta_[1], e), batch_, nullptr,
-                    input_cotangent->data());
-  }
+  // Through layer l (W_l: act_[l] → act_[l+1]) and, for l ≥ 1, the ReLU that produced act_[l]: ReLU'(z) =
+  // [act > 0].
+  auto through = [&](int l, const Scalar* mask, Scalar* out) {
+    if (const Scalar* wt = transposed(l)) {
+      dense::backward_transposed(wt, sizes_[l + 1], sizes_[l], slot_data(delta_[l + 1], e), batch_, mask,
+                                 out);
+    } else {
+      dense::backward(p.weight(l).data(), sizes_[l + 1], sizes_[l], slot_data(delta_[l + 1], e), batch_, mask,
+                      out);
+    }
+  };
+  for (int l = layers_ - 1; l >= 1; --l)
+    through(l, slot_data(act_[l], e), slot_data(delta_[l], e));
+  if (input_cotangent) through(0, nullptr, input_cotangent->data());
 }
 
 template <typename Scalar>
@@ -64,6 +76,7 @@ Scalar SegmentLoss<Scalar>::evaluate(const MlpParams<Scalar>& p, std::span<const
   if (p.sizes() != sizes_) {
     throw std::invalid_argument("segment loss: network does not match the buffers");
   }
+  transpose_narrow_layers(p, transposed_);
   for (int b = 0; b < batch_; ++b) {
     if (t0 < 0 || t0 + segment_ > demos[b]->cols())
       throw std::invalid_argument("segment loss: t0 out of range");

@@ -45,6 +45,7 @@ class SegmentLoss {
   void backward(const MlpParams<Scalar>& p, int e, const Matrix& c, Matrix* input_cotangent);
   auto slot(Matrix& m, int e) { return m.middleCols(static_cast<Eigen::Index>(e) * batch_, batch_); }
   Scalar* slot_data(Matrix& m, int e);
+  const Scalar* transposed(int l) const;
 
   std::vector<int> sizes_;
   int batch_;
@@ -55,6 +56,8 @@ class SegmentLoss {
   std::vector<Matrix> act_;  // act_[0]: inputs; act_[l]: output of layer l − 1 (ReLU'd; the rates for l = L)
   std::vector<Matrix> delta_;  // delta_[l]: dL/d(pre-activation output of layer l − 1), l = 1 … L
   Matrix states_;              // x̂_k, k = 0 … S − 1
+  std::vector<typename MlpParams<Scalar>::Matrix>
+      transposed_;  // Wᵀ of narrow-input layers, refreshed per call
   Matrix adjoint_, cot_, stage_grad_[4], grad_in_, tmp_;
 };
 

@@ -43,6 +43,14 @@ void check_shapes(double tolerance) {
         dense::backward(w.data(), out, in, d.data(), batch, mask.data(), g.data());
         const ColMat<S> masked = (mask.array() > S(0)).select(gref, S(0));
         EXPECT_LT(rel<S>(g, masked), tolerance) << "backward masked";
+
+        // The same products from the transposed weights (the narrow-input layers' path).
+        const RowMat<S> wt = w.transpose();
+        dense::forward_transposed(wt.data(), b.data(), out, in, x.data(), batch, y.data(), true);
+        EXPECT_LT(rel<S>(y, ColMat<S>(ref.cwiseMax(S(0)))), tolerance)
+            << "forward_transposed " << out << "x" << in;
+        dense::backward_transposed(wt.data(), out, in, d.data(), batch, mask.data(), g.data());
+        EXPECT_LT(rel<S>(g, masked), tolerance) << "backward_transposed " << out << "x" << in;
       }
       for (const int n : {1, 5, 116}) {
         const ColMat<S> d = ColMat<S>::Random(out, n);
