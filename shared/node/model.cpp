@@ -181,7 +181,8 @@ std::vector<std::uint8_t> encode_model(const NodeModel& m) {
 NodeModel decode_model(std::span<const std::uint8_t> bytes, const std::string& source) {
   Reader r(bytes, source);
   const std::size_t magic_len = std::min(bytes.size(), kMagic.size());
-  if (std::memcmp(bytes.data(), kMagic.data(), magic_len) != 0) {
+  if (magic_len > 0 &&
+      std::memcmp(bytes.data(), kMagic.data(), magic_len) != 0) {  // (an empty span's data() may be null)
     r.fail("bad magic: not an ildvs NODE model file");
   }
   if (bytes.size() < kPreambleBytes) {

@@ -128,6 +128,9 @@ int train_main(int argc, char** argv) {
     return 2;
   }
 
+  std::vector<int> network_sizes{node::kStateSize};
+  network_sizes.insert(network_sizes.end(), options.hidden.begin(), options.hidden.end());
+  network_sizes.push_back(node::kStateSize);
   double spread = 0.0;
   for (const auto& d : data.demos) {
     spread =
@@ -139,7 +142,7 @@ int train_main(int argc, char** argv) {
       "of the mean)\n",
       csv.c_str(), data.demo_count(), data.samples(), rate, width, height, goal.c_str(), spread);
   std::printf("network %s, %s, segment %d, %llu iterations, lr %g, seed %llu, %d thread(s)\n",
-              node::describe_sizes(node::initial_network(options).sizes()).c_str(), method.c_str(), segment,
+              node::describe_sizes(network_sizes).c_str(), method.c_str(), segment,
               static_cast<unsigned long long>(iterations), lr, static_cast<unsigned long long>(seed),
               std::min(threads, data.demo_count()));
   std::fflush(stdout);
