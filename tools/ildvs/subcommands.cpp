@@ -10,6 +10,7 @@ std::span<const Subcommand> subcommands() {
       Subcommand{"train", "train the NODE on demonstrations and write a model file", train_main},
       Subcommand{"rollout", "roll a NODE model out from a demonstration or given values (CSV, PNG)",
                  rollout_main},
+      Subcommand{"topic", "inspect the DDS topics: list, echo, hz, record, replay, pub", topic_main},
   };
   return table;
 }

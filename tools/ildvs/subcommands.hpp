@@ -20,5 +20,6 @@ std::span<const Subcommand> subcommands();
 int sim_main(int argc, char** argv);
 int train_main(int argc, char** argv);
 int rollout_main(int argc, char** argv);
+int topic_main(int argc, char** argv);
 
 }  // namespace ildvs::tools
