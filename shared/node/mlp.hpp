@@ -7,10 +7,13 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cstddef>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "node/dense.hpp"
 
 namespace ildvs::node {
 
@@ -49,8 +52,10 @@ class MlpParams {
 
   Scalar* data() { return data_.data(); }
   const Scalar* data() const { return data_.data(); }
-  std::vector<Scalar>& values() { return data_; }
-  const std::vector<Scalar>& values() const { return data_; }
+  // Aligned storage: Eigen's kernels then take the same path (and summation order) on every run.
+  using Storage = std::vector<Scalar, Eigen::aligned_allocator<Scalar>>;
+  Storage& values() { return data_; }
+  const Storage& values() const { return data_; }
 
   MatrixMap weight(int l) { return {data_.data() + weight_offsets_[l], sizes_[l + 1], sizes_[l]}; }
   ConstMatrixMap weight(int l) const { return {data_.data() + weight_offsets_[l], sizes_[l + 1], sizes_[l]}; }
@@ -71,22 +76,40 @@ class MlpParams {
   std::vector<int> sizes_;
   std::vector<std::size_t> weight_offsets_;
   std::vector<std::size_t> bias_offsets_;
-  std::vector<Scalar> data_;
+  Storage data_;
 };
 
 // "10-256-256-10".
 std::string describe_sizes(const std::vector<int>& sizes);
 
-// Evaluates one layer on a batch (one sample per column): out = W·in + b, then ReLU unless it is the output
-// layer. `out` must already have the right shape; nothing is allocated for a single column.
-// (`out` is taken const and cast, the Eigen idiom that lets a block expression be the destination.)
-template <typename Scalar, typename In, typename Out>
-void mlp_layer_forward(const MlpParams<Scalar>& p, int l, const Eigen::MatrixBase<In>& in,
-                       const Eigen::MatrixBase<Out>& out_) {
-  auto& out = const_cast<Eigen::MatrixBase<Out>&>(out_);
-  out.noalias() = p.weight(l) * in;
-  out.colwise() += p.bias(l);
-  if (l + 1 < p.layer_count()) out = out.cwiseMax(Scalar(0));
+// Evaluates layer l on a batch of `batch` contiguous columns: out = W·in + b, then ReLU unless it is the
+// output layer. Allocation-free (node/dense.hpp). `transposed`, when given, is Wᵀ (in × out, row-major), used
+// for layers with fewer than dense::kTransposedBelowInputs inputs.
+template <typename Scalar>
+void mlp_layer_forward(const MlpParams<Scalar>& p, int l, const Scalar* in, int batch, Scalar* out,
+                       const Scalar* transposed = nullptr) noexcept {
+  const int n_out = p.sizes()[l + 1], n_in = p.sizes()[l];
+  const bool relu = l + 1 < p.layer_count();
+  if (transposed && n_in < dense::kTransposedBelowInputs) {
+    dense::forward_transposed(transposed, p.bias(l).data(), n_out, n_in, in, batch, out, relu);
+  } else {
+    dense::forward(p.weight(l).data(), p.bias(l).data(), n_out, n_in, in, batch, out, relu);
+  }
+}
+
+// Wᵀ of every layer with fewer than dense::kTransposedBelowInputs inputs (empty for the others), row-major.
+template <typename Scalar>
+void transpose_narrow_layers(
+    const MlpParams<Scalar>& p,
+    std::vector<Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>& out) {
+  out.resize(static_cast<std::size_t>(p.layer_count()));
+  for (int l = 0; l < p.layer_count(); ++l) {
+    if (p.sizes()[l] < dense::kTransposedBelowInputs) {
+      out[static_cast<std::size_t>(l)] = p.weight(l).transpose();
+    } else {
+      out[static_cast<std::size_t>(l)].resize(0, 0);
+    }
+  }
 }
 
 // The network on one input vector with every intermediate buffer allocated once, at construction: the control
@@ -102,7 +125,8 @@ class MlpEvaluator {
 
  private:
   MlpParams<float> params_;
-  std::vector<Eigen::VectorXf> activations_;  // activations_[l]: output of layer l
+  std::vector<MlpParams<float>::Matrix> transposed_;  // Wᵀ of narrow-input layers
+  std::vector<Eigen::VectorXf> activations_;          // activations_[l]: output of layer l
 };
 
 }  // namespace ildvs::node
