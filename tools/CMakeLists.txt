@@ -11,7 +11,16 @@ ildvs_executable(ildvs
           ildvs/cmd_topic.cpp ildvs/topic_common.cpp ildvs/topic_list.cpp ildvs/topic_echo.cpp ildvs/topic_hz.cpp
           ildvs/topic_record.cpp ildvs/topic_pub.cpp
           ildvs/cmd_train.cpp ildvs/cmd_rollout.cpp ildvs/node_cli.cpp ildvs/node_plots.cpp
-  DEPS ildvs_sim ildvs_cli ildvs_plot ildvs_dds ildvs_command ildvs_tool_bus ildvs_node_train)
+          ildvs/cmd_demo.cpp ildvs/demo_configs.cpp ildvs/demo_operator.cpp ildvs/demo_report.cpp
+          ildvs/supervised_process.cpp ildvs/cmd_fit_scene.cpp
+  DEPS ildvs_sim ildvs_cli ildvs_plot ildvs_dds ildvs_command ildvs_tool_bus ildvs_node_train ildvs_demo
+       ildvs_sim_scene ildvs_camera_config yaml-cpp opencv_core opencv_imgproc opencv_imgcodecs)
+# `ildvs demo` starts the two processes of this build and reads the checkout's data/ and config/.
+target_compile_definitions(ildvs PRIVATE
+  ILDVS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  ILDVS_CONTROLD_PATH="$<TARGET_FILE:ildvs-controld>"
+  ILDVS_PERCEPTION_PATH="$<TARGET_FILE:ildvs-perception>")
+add_dependencies(ildvs ildvs-controld ildvs-perception)
 
 # One-way features latency between two processes, for tools/bench-dds-latency.
 ildvs_executable(ildvs-dds-latency SOURCES bench/dds_latency.cpp DEPS ildvs_dds ildvs_cli)

@@ -6,7 +6,10 @@ namespace ildvs::tools {
 
 std::span<const Subcommand> subcommands() {
   static constexpr std::array table{
-      Subcommand{"sim", "closed-loop visual-servoing simulation (the built-in demo)", sim_main},
+      Subcommand{"demo", "the whole closed loop on a demonstration task: sim camera, perception, controller",
+                 demo_main},
+      Subcommand{"sim", "closed-loop point-feature visual-servoing simulation", sim_main},
+      Subcommand{"fit-scene", "fit the simulated world (object, hand-eye) to demonstrations", fit_scene_main},
       Subcommand{"train", "train the NODE on demonstrations and write a model file", train_main},
       Subcommand{"rollout", "roll a NODE model out from a demonstration or given values (CSV, PNG)",
                  rollout_main},

@@ -18,6 +18,8 @@ struct Subcommand {
 std::span<const Subcommand> subcommands();
 
 int sim_main(int argc, char** argv);
+int demo_main(int argc, char** argv);
+int fit_scene_main(int argc, char** argv);
 int train_main(int argc, char** argv);
 int rollout_main(int argc, char** argv);
 int topic_main(int argc, char** argv);

@@ -1,0 +1,62 @@
+#include "demo/demo_task.hpp"
+
+#include <stdexcept>
+
+namespace ildvs::demo {
+namespace {
+
+Box box_px(const node::DemoSample& s, double w, double h) {
+  const auto& b = s.bbox_normalised;
+  return {b[0] * w, b[1] * h, b[2] * w, b[3] * h};
+}
+
+Pose pose(const node::DemoSample& s) {
+  return {s.position_m, s.orientation};
+}
+
+}  // namespace
+
+DemoTask make_demo_task(const node::DemoSet& demos, int index, double w, double h, int start_step) {
+  if (index < 0 || index >= static_cast<int>(demos.demos.size())) {
+    throw std::invalid_argument(demos.source + ": no demonstration " + std::to_string(index) +
+                                " (the file has " + std::to_string(demos.demos.size()) +
+                                ", numbered from 0)");
+  }
+  const auto& samples = demos.demos[static_cast<std::size_t>(index)].samples;
+  if (samples.empty())
+    throw std::invalid_argument(demos.source + ": demonstration " + std::to_string(index) + " is empty");
+  if (start_step < 0 || start_step >= static_cast<int>(samples.size())) {
+    throw std::invalid_argument(demos.source + ": demonstration " + std::to_string(index) + " has no step " +
+                                std::to_string(start_step) + " (it has " + std::to_string(samples.size()) + ")");
+  }
+  DemoTask t;
+  t.source = demos.source;
+  t.demo_index = index;
+  t.start_step = start_step;
+  t.start = pose(samples[static_cast<std::size_t>(start_step)]);
+  t.goal = pose(samples.back());
+  t.desired_box_px = square(box_px(samples.back(), w, h));
+  for (const auto& d : demos.demos) {
+    std::vector<Pose> path;
+    path.reserve(d.samples.size());
+    for (const auto& s : d.samples)
+      path.push_back(pose(s));
+    t.paths.push_back(std::move(path));
+  }
+  return t;
+}
+
+std::vector<sim::ViewSample> view_samples(const node::DemoSet& demos, double w, double h, int stride) {
+  if (stride < 1) throw std::invalid_argument("view_samples: stride must be at least 1");
+  std::vector<sim::ViewSample> out;
+  for (std::size_t d = 0; d < demos.demos.size(); ++d) {
+    const auto& samples = demos.demos[d].samples;
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      if (i % static_cast<std::size_t>(stride) != 0 && i + 1 != samples.size()) continue;
+      out.push_back({pose(samples[i]), box_px(samples[i], w, h), static_cast<int>(d)});
+    }
+  }
+  return out;
+}
+
+}  // namespace ildvs::demo

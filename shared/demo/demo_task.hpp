@@ -1,0 +1,34 @@
+// The demonstration a closed-loop demo reproduces: start where the demonstration started, servo to its final
+// (squared) box, and compare the end pose with the demonstrated one. Also the demonstrations as the views the
+// scene fit uses. Pure functions over the demonstration file's contents (node_train/demo_csv.hpp reads it).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/box_features.hpp"
+#include "node_train/demo_csv.hpp"
+#include "sim/scene_fit.hpp"
+
+namespace ildvs::demo {
+
+struct DemoTask {
+  std::string source;  // the demonstration file
+  int demo_index = 0;  // which demonstration (0-based, file order)
+  int start_step = 0;  // the sample the robot starts at (0: the demonstration's start)
+  Pose start;          // that sample's pose: where the robot starts
+  Pose goal;           // its last pose: the demonstrated final pose
+  Box desired_box_px;  // its last detector box, squared (DESIGN §3.1): the desired features s*
+  std::vector<std::vector<Pose>> paths;  // every demonstration's poses, for plots
+};
+
+// Throws std::invalid_argument naming the index or step when it is out of range.
+DemoTask make_demo_task(const node::DemoSet& demos, int demo_index, double image_width, double image_height,
+                        int start_step = 0);
+
+// Every `stride`-th sample of every demonstration (and each one's last) as a view: pose and raw box in
+// pixels.
+std::vector<sim::ViewSample> view_samples(const node::DemoSet& demos, double image_width, double image_height,
+                                          int stride);
+
+}  // namespace ildvs::demo

@@ -1,0 +1,43 @@
+// The configuration files of one `ildvs demo` run, written into its output folder from the shipped templates
+// (config/controld.yaml, config/perception-sim.yaml, config/dds.yaml) and the task. Each fact has one source:
+// the camera (intrinsics and hand-eye) and the object come from the world file, the start pose and the
+// desired box from the demonstration, everything else from the templates. The files are kept with the run,
+// so every process's configuration can be read back and re-run by hand.
+#pragma once
+
+#include <string>
+
+#include "demo/demo_task.hpp"
+#include "sim/scene_file.hpp"
+
+namespace ildvs::tools {
+
+struct DemoConfigInputs {
+  std::string out_dir;       // absolute
+  std::string config_dir;    // the shipped templates (the checkout's config/)
+  std::string dds_settings;  // DDS settings file to start from
+  int domain = -1;           // overrides its domain_id when ≥ 0
+  std::string world_file;    // absolute
+  sim::SimWorld world;       // read from world_file
+  demo::DemoTask task;
+  std::string class_name;            // the object's detector class (the task's name)
+  std::string scheme;                // dvs | iil | ildvs
+  std::string sigma_split;  // full | paper
+  std::string model_file;            // absolute; empty for dvs
+  double workspace_margin_m = 0.15;  // the workspace: every demonstration's box grown by this
+};
+
+struct DemoConfigFiles {
+  std::string dds;
+  std::string controld;
+  std::string perception;
+  std::string frames_dir;  // annotated frames (perception writes them)
+  // The controller's switch thresholds and convergence threshold as written (for the plots).
+  double e0_px = 0.0, e1_px = 0.0, converge_eta_px = 0.0;
+  double features_timeout_s = 0.0;  // features.timeout_s: older accepted features do not count as fresh
+};
+
+// Throws std::runtime_error naming the file that cannot be read or written.
+DemoConfigFiles write_demo_configs(const DemoConfigInputs& inputs);
+
+}  // namespace ildvs::tools

@@ -1,0 +1,61 @@
+// `ildvs demo`'s seat at the operator console: commands out on rt/ildvs/command, rt/ildvs/status and
+// rt/ildvs/features in, every status sample kept and written to a recording in the `ildvs topic record`
+// format (dds/record_file.hpp, so `ildvs topic replay` and `echo`-style tools read it). Every wait is on a
+// DDS waitset with a timeout.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <fstream>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dds/entity.hpp"
+#include "dds/settings.hpp"
+
+namespace ildvs::tools {
+
+struct ReceivedStatus {
+  msg::Status status;
+  std::int64_t received_mono_ns = 0;
+};
+
+class DemoOperator {
+ public:
+  // Throws std::runtime_error when DDS cannot be set up or the recording cannot be written.
+  DemoOperator(const dds::Settings& settings, const std::string& record_path);
+
+  // The first status sample matching `pred` among those received after the last mark(); nullopt on timeout.
+  std::optional<msg::Status> wait_status(const std::function<bool(const msg::Status&)>& pred,
+                                         std::chrono::milliseconds timeout);
+  // A valid features sample (the target in view) received from now on; nullopt on timeout.
+  std::optional<msg::Features> wait_valid_features(std::chrono::milliseconds timeout);
+  // Sends a command and returns the status that acknowledges it.
+  std::optional<msg::Status> command(const std::string& verb, std::chrono::milliseconds timeout);
+  // Later waits look only at status received after this point.
+  void mark();
+  // Receives whatever arrived, waiting at most `timeout` for something.
+  void pump(std::chrono::milliseconds timeout);
+
+  const std::vector<ReceivedStatus>& history() const { return history_; }
+
+ private:
+  void take_all();
+
+  dds::Participant participant_;
+  dds::Writer<msg::Command> commands_;
+  dds::Reader<msg::Status> status_;
+  dds::Reader<msg::Features> features_;
+  dds::WaitSet waitset_;
+  std::ofstream record_;
+  std::string record_path_;
+  std::vector<ReceivedStatus> history_;
+  std::size_t checked_ = 0;
+  bool valid_features_ = false;
+  std::optional<msg::Features> last_valid_features_;
+  std::uint64_t seq_ = 0;
+};
+
+}  // namespace ildvs::tools
