@@ -112,6 +112,13 @@ ILDVS_INLINE void forward_impl(const S* w, const S* b, int out, int in, const S*
   }
 }
 
+// g ← g where mask > 0, else 0 (ReLU's derivative); no-op without a mask.
+template <typename S>
+ILDVS_INLINE void apply_mask(const S* mask, long n, S* g) {
+  if (!mask) return;
+  for (long t = 0; t < n; ++t) g[t] = mask[t] > S(0) ? g[t] : S(0);
+}
+
 // G[k0 : k0 + C·L, b0 : b0 + NB] = Σ_i W[i, k0 …]ᵀ · D[i, b0 …], C vectors of k at a time.
 template <typename S, int C, int NB>
 ILDVS_INLINE void backward_block(const S* w, int out, int in, int k0, const S* d, S* g) {
@@ -186,11 +193,7 @@ ILDVS_INLINE void backward_impl(const S* w, int out, int in, const S* d, int bat
         break;
     }
   }
-  if (mask) {
-    const long n = static_cast<long>(in) * batch;
-    for (long t = 0; t < n; ++t)
-      g[t] = mask[t] > S(0) ? g[t] : S(0);
-  }
+  apply_mask(mask, static_cast<long>(in) * batch, g);
 }
 
 // dW[i0 : i0 + R, k0 : k0 + C·L] = Σ_n D[i0 …, n] · X[k0 …, n]ᵀ.
@@ -270,30 +273,8 @@ ILDVS_INLINE void bias_relu(const S* b, int out, int batch, S* y, bool relu) {
 template <typename S>
 ILDVS_INLINE void transposed_backward_impl(const S* wt, int out, int in, const S* d, int batch, const S* mask,
                                            S* g) {
-  for (int b0 = 0; b0 < batch; b0 += 4) {
-    const int nb = std::min(4, batch - b0);
-    const S* db = d + b0 * out;
-    S* gb = g + b0 * in;
-    switch (nb) {
-      case 1:
-        forward_columns<S, 1, 8>(wt, nullptr, in, out, db, gb, false);
-        break;
-      case 2:
-        forward_columns<S, 2, 4>(wt, nullptr, in, out, db, gb, false);
-        break;
-      case 3:
-        forward_columns<S, 3, 2>(wt, nullptr, in, out, db, gb, false);
-        break;
-      default:
-        forward_columns<S, 4, 2>(wt, nullptr, in, out, db, gb, false);
-        break;
-    }
-  }
-  if (mask) {
-    const long n = static_cast<long>(in) * batch;
-    for (long t = 0; t < n; ++t)
-      g[t] = mask[t] > S(0) ? g[t] : S(0);
-  }
+  forward_impl(wt, static_cast<const S*>(nullptr), in, out, d, batch, g, false);
+  apply_mask(mask, static_cast<long>(in) * batch, g);
 }
 
 }  // namespace

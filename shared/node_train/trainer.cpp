@@ -181,7 +181,7 @@ TrainResult train(const TrainingData& data, const TrainOptions& o, const TrainPr
       throw std::runtime_error("training diverged at iteration " + std::to_string(it + 1) + " (loss " +
                                std::to_string(loss) + ")");
     }
-    if (progress) progress(it + 1, loss);
+    if (progress) progress(it + 1, loss, params);
   }
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   result.model.network = params;

@@ -154,7 +154,7 @@ int train_main(int argc, char** argv) {
     if (bar_stream) bar.emplace("training", iterations, bar_stream);
     double running = 0.0;
     char detail[64];
-    result = node::train(data, options, [&](std::uint64_t done, double loss) {
+    result = node::train(data, options, [&](std::uint64_t done, double loss, const node::MlpParams<float>&) {
       running = done == 1 ? loss : 0.99 * running + 0.01 * loss;
       if (!bar) return;
       std::snprintf(detail, sizeof detail, "loss %.4g", running);

@@ -8,40 +8,44 @@
 
 namespace ildvs::tools {
 
-std::vector<int> parse_widths(const std::string& text, const std::string& option) {
-  std::vector<int> out;
+namespace {
+
+// "a,b,c" → {"a", "b", "c"}, each parsed with from_chars; throws std::invalid_argument with `what` on a bad item.
+template <typename T>
+std::vector<T> parse_list(const std::string& text, const std::string& what) {
+  std::vector<T> out;
   std::stringstream in(text);
   std::string item;
   while (std::getline(in, item, ',')) {
-    int v = 0;
+    T v{};
     const auto [end, ec] = std::from_chars(item.data(), item.data() + item.size(), v);
-    if (ec != std::errc() || end != item.data() + item.size() || v < 1 || v > 4096) {
-      throw std::invalid_argument(option + " expects comma-separated widths in [1, 4096], got '" + text +
-                                  "'");
-    }
+    if (ec != std::errc() || end != item.data() + item.size()) throw std::invalid_argument(what + "'" + item + "'");
     out.push_back(v);
   }
-  if (out.empty()) throw std::invalid_argument(option + " needs at least one hidden width");
   return out;
 }
 
+}  // namespace
+
+std::vector<int> parse_widths(const std::string& text, const std::string& option) {
+  const auto widths = parse_list<int>(text, option + " expects comma-separated widths, got ");
+  if (widths.empty()) throw std::invalid_argument(option + " needs at least one hidden width");
+  for (const int w : widths) {
+    if (w < 1 || w > 4096) throw std::invalid_argument(option + ": widths must be in [1, 4096], got " + text);
+  }
+  return widths;
+}
+
 std::vector<double> parse_numbers(const std::string& text, std::size_t count, const std::string& option) {
-  std::vector<double> out;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    double v = 0.0;
-    const auto [end, ec] = std::from_chars(item.data(), item.data() + item.size(), v);
-    if (ec != std::errc() || end != item.data() + item.size() || !std::isfinite(v)) {
-      throw std::invalid_argument(option + ": '" + item + "' is not a finite number");
-    }
-    out.push_back(v);
+  const auto values = parse_list<double>(text, option + ": not a number: ");
+  for (const double v : values) {
+    if (!std::isfinite(v)) throw std::invalid_argument(option + ": non-finite value in '" + text + "'");
   }
-  if (out.size() != count) {
-    throw std::invalid_argument(option + " expects " + std::to_string(count) +
-                                " comma-separated numbers, got " + std::to_string(out.size()));
+  if (values.size() != count) {
+    throw std::invalid_argument(option + " expects " + std::to_string(count) + " comma-separated numbers, got " +
+                                std::to_string(values.size()));
   }
-  return out;
+  return values;
 }
 
 void print_rollout_errors(const std::vector<node::RolloutError>& errors) {
