@@ -35,3 +35,9 @@ ildvs_controld_test(test_controld_bus test_controld_bus.cpp)
 add_test(NAME bus_udp_exchange_and_faults
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bus_udp_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(bus_udp_exchange_and_faults PROPERTIES LABELS integration TIMEOUT 180)
+
+# `ildvs demo`: the built-in closed loop as real processes (sim camera, perception, DDS, controld, NODE).
+add_test(NAME demo_closed_loop COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/demo_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+# Not in the sanitizer stage (LABELS no_sanitizer): rendering and detection under ASan starve the 1 kHz loop of
+# features; every process in it has its own sanitizer-covered tests.
+set_tests_properties(demo_closed_loop PROPERTIES LABELS "integration;no_sanitizer" TIMEOUT 240)

@@ -42,5 +42,7 @@ ildvs_test(test_demo SOURCES test_demo_summary.cpp DEPS ildvs_demo LABELS unit)
 ildvs_test(test_node_train SOURCES test_node_dense.cpp test_node_train.cpp test_node_demos.cpp DEPS ildvs_node_train LABELS unit)
 target_compile_definitions(test_node_train PRIVATE ILDVS_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 # NODE training on the shipped demonstrations, reduced schedule (a few seconds each on 2 cores).
-ildvs_test(test_node_training SOURCES test_node_training.cpp DEPS ildvs_node_train LABELS unit)
+# The reduced training schedule (2 × 3000 iterations) is excluded from the sanitizer stage, where it takes minutes;
+# the trainer's code paths run there through test_node_train's gradient and reproducibility cases.
+ildvs_test(test_node_training SOURCES test_node_training.cpp DEPS ildvs_node_train LABELS training)
 target_compile_definitions(test_node_training PRIVATE ILDVS_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
