@@ -2,7 +2,9 @@
 ildvs_test(test_core
   SOURCES test_vs_law.cpp test_interaction.cpp test_so3.cpp test_frames.cpp test_box_features.cpp test_schemes.cpp
   DEPS ildvs_core LABELS unit)
-ildvs_test(test_sim SOURCES test_closed_loop.cpp DEPS ildvs_sim LABELS unit)
+ildvs_test(test_sim SOURCES test_closed_loop.cpp test_scene_fit.cpp DEPS ildvs_sim LABELS unit)
+# The simulated camera: scene geometry against hand-computed projections, rendered pixels against it.
+ildvs_test(test_sim_render SOURCES test_sim_scene.cpp DEPS ildvs_sim_render opencv_imgproc LABELS unit)
 ildvs_test(test_ipc SOURCES test_triple_buffer.cpp test_spsc_ring.cpp DEPS ildvs_ipc Threads::Threads LABELS unit)
 ildvs_test(test_safety SOURCES test_safety_gate.cpp DEPS ildvs_safety LABELS unit)
 ildvs_test(test_control SOURCES test_feature_screen.cpp test_controller.cpp DEPS ildvs_control ildvs_sim LABELS unit)
@@ -34,3 +36,13 @@ ildvs_test(ildvs_bus_engine_tests SOURCES bus_engine_test.cpp DEPS ildvs_bus ild
 ildvs_test(ildvs_bus_alloc_tests SOURCES bus_alloc_test.cpp DEPS ildvs_bus ildvs_robot_sim LABELS unit)
 ildvs_test(ildvs_bus_config_tests SOURCES bus_config_test.cpp DEPS ildvs_bus_io LABELS unit)
 target_compile_definitions(ildvs_bus_config_tests PRIVATE ILDVS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The closed-loop demo's pure parts (run summary, task from demonstrations).
+ildvs_test(test_demo SOURCES test_demo_summary.cpp DEPS ildvs_demo LABELS unit)
+# NODE training: kernels, exact gradient, Adam, worker pool, reproducibility; demonstration loading.
+ildvs_test(test_node_train SOURCES test_node_dense.cpp test_node_train.cpp test_node_demos.cpp DEPS ildvs_node_train LABELS unit)
+target_compile_definitions(test_node_train PRIVATE ILDVS_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+# NODE training on the shipped demonstrations, reduced schedule (a few seconds each on 2 cores).
+# The reduced training schedule (2 × 3000 iterations) is excluded from the sanitizer stage, where it takes minutes;
+# the trainer's code paths run there through test_node_train's gradient and reproducibility cases.
+ildvs_test(test_node_training SOURCES test_node_training.cpp DEPS ildvs_node_train LABELS training)
+target_compile_definitions(test_node_training PRIVATE ILDVS_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
