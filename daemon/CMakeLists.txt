@@ -9,7 +9,7 @@ add_library(ildvs_controld_shell STATIC
 target_include_directories(ildvs_controld_shell PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ildvs_controld_shell PUBLIC
   ildvs_control ildvs_ipc ildvs_bus ildvs_bus_io ildvs_config ildvs_camera_config ildvs_command ildvs_dds ildvs_node
-  Threads::Threads)
+  ildvs_clock Threads::Threads)
 ildvs_defaults(ildvs_controld_shell)
 
 ildvs_executable(ildvs-controld SOURCES main.cpp DEPS ildvs_controld_shell ildvs_cli PkgConfig::SYSTEMD)

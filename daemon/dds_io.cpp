@@ -64,7 +64,7 @@ void DdsInput::take_commands() {
   msg::Command wire{};
   while (commands_.take(wire)) {
     channels_.counters.commands_received.fetch_add(1, std::memory_order_relaxed);
-    const CommandSlot slot = command_from_wire(wire, dds::realtime_ns(), command_limits_);
+    const CommandSlot slot = command_from_wire(wire, ildvs::realtime_ns(), command_limits_);
     if (!channels_.commands.try_push(slot)) channels_.counters.command_ring_drops.fetch_add(1);
   }
 }
@@ -121,7 +121,7 @@ std::string StatusPublisher::summary() const {
 }
 
 void StatusPublisher::publish(const StatusSlot& s) {
-  status_to_wire(s, channels_.counters, ++seq_, dds::realtime_ns(), *wire_);
+  status_to_wire(s, channels_.counters, ++seq_, ildvs::realtime_ns(), *wire_);
   writer_.write(*wire_);
   const auto& c = s.control;
   if (c.transition.count != last_transition_) {

@@ -67,7 +67,7 @@ int run(const ControldConfig& cfg, double run_for_s, const std::string& timing_r
   std::thread rt_thread([&] {
     pthread_setname_np(pthread_self(), "ildvs-rt");
     configure_rt_thread(cfg.rt, rt);
-    PeriodicWakeup wakeup(period_ns, monotonic_now_ns() + period_ns);
+    PeriodicWakeup wakeup(period_ns, monotonic_ns() + period_ns);
     loop->run(wakeup, cfg.control.hold_decel_s + 1.0);
   });
 

@@ -5,12 +5,6 @@
 
 namespace ildvs::controld {
 
-std::int64_t monotonic_now_ns() noexcept {
-  timespec ts{};
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
-}
-
 PeriodicWakeup::PeriodicWakeup(std::int64_t period_ns, std::int64_t start_ns)
     : period_ns_(period_ns), next_ns_(start_ns) {}
 
@@ -20,7 +14,7 @@ Tick PeriodicWakeup::wait() noexcept {
   deadline.tv_nsec = static_cast<long>(next_ns_ % 1'000'000'000);
   while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &deadline, nullptr) == EINTR) {
   }
-  return account(monotonic_now_ns());
+  return account(monotonic_ns());
 }
 
 Tick PeriodicWakeup::account(std::int64_t now_ns) noexcept {

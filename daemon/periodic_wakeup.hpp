@@ -5,6 +5,8 @@
 
 #include <cstdint>
 
+#include "clock/clock.hpp"
+
 namespace ildvs::controld {
 
 struct Tick {
@@ -35,7 +37,5 @@ class PeriodicWakeup {
   std::uint64_t skipped_ = 0;
   std::uint32_t streak_ = 0;
 };
-
-std::int64_t monotonic_now_ns() noexcept;
 
 }  // namespace ildvs::controld

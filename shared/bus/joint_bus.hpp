@@ -21,7 +21,7 @@ namespace ildvs::bus {
 class JointBus final : public RobotBus {
  public:
   // The transport must outlive the bus. settings must pass check_settings().
-  JointBus(FrameTransport& transport, const BusSettings& settings, ClockFn clock = monotonic_now_ns);
+  JointBus(FrameTransport& transport, const BusSettings& settings, ClockFn clock = monotonic_ns);
 
   bool send(const RobotCommand& command) noexcept override;
   bool poll(RobotFeedback& out) noexcept override;

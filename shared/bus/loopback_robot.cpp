@@ -1,15 +1,8 @@
 #include "bus/loopback_robot.hpp"
 
 #include <cmath>
-#include <ctime>
 
 namespace ildvs::bus {
-
-std::int64_t monotonic_ns() noexcept {
-  timespec ts{};
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
-}
 
 LoopbackRobot::LoopbackRobot(const LoopbackRobotConfig& config, ClockFn clock)
     : config_(config), clock_(clock), start_ns_(clock()), last_ns_(start_ns_), measured_(config.initial) {}

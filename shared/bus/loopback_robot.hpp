@@ -9,6 +9,7 @@
 #include <cstdint>
 
 #include "bus/robot_bus.hpp"
+#include "clock/clock.hpp"
 
 namespace ildvs::bus {
 
@@ -23,10 +24,7 @@ struct LoopbackRobotConfig {
   std::uint32_t fault_bits = bus_fault_robot_emergency;
 };
 
-using ClockFn = std::int64_t (*)() noexcept;
-
-// CLOCK_MONOTONIC in nanoseconds.
-std::int64_t monotonic_ns() noexcept;
+using ildvs::ClockFn;
 
 class LoopbackRobot final : public RobotBus {
  public:

@@ -15,7 +15,7 @@ namespace ildvs::bus {
 class PoseBus final : public RobotBus {
  public:
   // The transport must outlive the bus.
-  PoseBus(FrameTransport& transport, const BusSettings& settings, ClockFn clock = monotonic_now_ns);
+  PoseBus(FrameTransport& transport, const BusSettings& settings, ClockFn clock = monotonic_ns);
 
   bool send(const RobotCommand& command) noexcept override;
   bool poll(RobotFeedback& out) noexcept override;

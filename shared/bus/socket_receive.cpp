@@ -69,7 +69,7 @@ Received receive_with_metadata(int fd, void* buffer, std::size_t size, StampMapp
       r.has_drops = true;
     }
   }
-  if (!stamped) r.stamp_ns = monotonic_now_ns();
+  if (!stamped) r.stamp_ns = monotonic_ns();
   return r;
 }
 

@@ -13,12 +13,6 @@ constexpr uint32_t kReaderStatuses =
     DDS_SUBSCRIPTION_MATCHED_STATUS | DDS_LIVELINESS_CHANGED_STATUS | DDS_REQUESTED_DEADLINE_MISSED_STATUS;
 constexpr uint32_t kWriterStatuses = DDS_PUBLICATION_MATCHED_STATUS;
 
-std::int64_t clock_ns(clockid_t clock) {
-  timespec ts{};
-  clock_gettime(clock, &ts);
-  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
-}
-
 // A domain may be created once per process; participants of the same domain share it and the last one deletes
 // it.
 std::shared_ptr<const Entity> acquire_domain(const Settings& settings) {
@@ -250,13 +244,6 @@ std::size_t WaitSet::wait(std::chrono::nanoseconds timeout, std::span<dds_attach
 
 void WaitSet::wake() {
   check(dds_set_guardcondition(guard_.handle(), true), "dds_set_guardcondition");
-}
-
-std::int64_t monotonic_ns() {
-  return clock_ns(CLOCK_MONOTONIC);
-}
-std::int64_t realtime_ns() {
-  return clock_ns(CLOCK_REALTIME);
 }
 
 std::string to_string(const dds_guid_t& guid) {

@@ -27,6 +27,7 @@
 #include <string>
 #include <string_view>
 
+#include "clock/clock.hpp"
 #include "dds/error.hpp"
 #include "dds/qos.hpp"
 #include "dds/settings.hpp"
@@ -175,10 +176,6 @@ class WaitSet {
   Entity waitset_;
   Entity guard_;
 };
-
-// CLOCK_MONOTONIC and CLOCK_REALTIME in nanoseconds.
-std::int64_t monotonic_ns();
-std::int64_t realtime_ns();
 
 // "0110f2a3:4e5b6c7d:..." for logs and `ildvs topic list`.
 std::string to_string(const dds_guid_t& guid);

@@ -115,7 +115,7 @@ class Operator {
   std::uint64_t send(const std::string& verb, const std::string& args = "") {
     msg::Command c{};
     c.seq = ++seq_;
-    c.stamp_ns = dds::realtime_ns();
+    c.stamp_ns = ildvs::realtime_ns();
     c.request_id = 1000 + seq_;
     (void)msg::set_text(c.verb, verb);
     (void)msg::set_text(c.args, args);

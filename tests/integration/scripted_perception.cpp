@@ -136,8 +136,8 @@ int main(int argc, char** argv) {
       }
       const auto publish = [&](msg::Features& s) {
         s.seq = ++seq;
-        s.stamp_ns = dds::realtime_ns();
-        s.capture_mono_ns = dds::monotonic_ns();
+        s.stamp_ns = ildvs::realtime_ns();
+        s.capture_mono_ns = ildvs::monotonic_ns();
         writer.write(s);
       };
       if (!injected && !kinds.empty() && elapsed >= inject_after_s) {
@@ -146,8 +146,8 @@ int main(int argc, char** argv) {
           for (int i = 0; i < inject_count; ++i) {
             msg::Features bad = f;
             bad.seq = ++seq;
-            bad.stamp_ns = dds::realtime_ns();
-            bad.capture_mono_ns = dds::monotonic_ns();
+            bad.stamp_ns = ildvs::realtime_ns();
+            bad.capture_mono_ns = ildvs::monotonic_ns();
             bad.valid = true;
             if (kind == "nan") bad.filtered_corners[2] = std::numeric_limits<double>::quiet_NaN();
             if (kind == "out_of_range") {

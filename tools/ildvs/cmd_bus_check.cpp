@@ -125,7 +125,7 @@ int bus_check_main(int argc, char** argv) {
   bus::RobotFeedback fb;
   bool have = false, ready = false;
   std::uint64_t sent = 0;
-  std::int64_t t = bus::monotonic_now_ns();
+  std::int64_t t = ildvs::monotonic_ns();
   const std::int64_t deadline = t + static_cast<std::int64_t>(wait_s * 1e9);
   while (!ready && t < deadline) {
     t += period;
@@ -136,7 +136,7 @@ int bus_check_main(int argc, char** argv) {
     if (ready) break;
     if (have) hold.target = fb.measured;
     hold.sequence = sent++;
-    hold.stamp_ns = bus::monotonic_now_ns();
+    hold.stamp_ns = ildvs::monotonic_ns();
     send_ns[sent % kRing] = hold.stamp_ns;
     bus->send(hold);
   }
@@ -163,15 +163,15 @@ int bus_check_main(int argc, char** argv) {
 
   std::uint64_t overruns = 0, ran = 0;
   std::int64_t fault_cycle = -1;
-  t = bus::monotonic_now_ns();
+  t = ildvs::monotonic_ns();
   for (std::uint64_t k = 0; k < cycles; ++k) {
     t += period;
-    if (bus::monotonic_now_ns() > t + period) {  // more than a period late: start again from now, no burst
+    if (ildvs::monotonic_ns() > t + period) {  // more than a period late: start again from now, no burst
       ++overruns;
-      t = bus::monotonic_now_ns();
+      t = ildvs::monotonic_ns();
     }
     sleep_until(t);
-    const std::int64_t woke = bus::monotonic_now_ns();
+    const std::int64_t woke = ildvs::monotonic_ns();
     wake[k] = woke - t;
     if (bus->poll(fb) && fb.sequence >= 1 && fb.sequence <= sent && sent - fb.sequence < kRing) {
       trip.push_back(fb.stamp_ns - send_ns[(fb.sequence - 1) % kRing]);
@@ -187,8 +187,8 @@ int bus_check_main(int argc, char** argv) {
     if (expected_bit != 0 && (faults & expected_bit)) break;
   }
   // Drain: the last commands' feedback is still on its way; stop as soon as everything is answered.
-  const std::int64_t drain_until = bus::monotonic_now_ns() + static_cast<std::int64_t>(drain_s * 1e9);
-  while (fb.sequence < sent && bus::monotonic_now_ns() < drain_until) {
+  const std::int64_t drain_until = ildvs::monotonic_ns() + static_cast<std::int64_t>(drain_s * 1e9);
+  while (fb.sequence < sent && ildvs::monotonic_ns() < drain_until) {
     if (!bus->poll(fb)) {
       const timespec ms{0, 1'000'000};
       nanosleep(&ms, nullptr);
