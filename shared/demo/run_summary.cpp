@@ -36,7 +36,7 @@ std::string format_summary(const RunSummary& s) {
   std::string out;
   char line[256];
   const auto row = [&](const char* name, const char* value) {
-    std::snprintf(line, sizeof line, "  %-34s %s\n", name, value);
+    std::snprintf(line, sizeof line, "  %-37s %s\n", name, value);
     out += line;
   };
   char v[96];
