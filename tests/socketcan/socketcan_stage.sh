@@ -1,9 +1,9 @@
 #!/bin/sh
 # The SocketCAN stage, run inside the user-mode Linux guest by run_uml.sh (vcan0: CAN FD MTU, vcan1: classic).
 # 1. the SocketCAN gtest binary (transport, filters, FD, error frames, candump comparison);
-# 2. ildvs-controld itself against ildvs-simrobot at 1 kHz for 10 s in pose mode on classic CAN, then ildvs
-#    bus-check (the daemon's RobotBus, through make_robot_bus) in joint mode (CiA 402, IK) on CAN FD for 2 s; no
-#    lost frame on either side;
+# 2. ildvs-controld itself against ildvs-simrobot at 1 kHz: 10 s in pose mode on classic CAN and 6 s in joint mode
+#    (CiA 402, IK) on CAN FD; then ildvs bus-check (the daemon's RobotBus, through make_robot_bus) in joint mode for
+#    2 s; no lost frame on either side;
 # 3. error frames written by a raw socket (cansend) put the running bus-check in fault: bus-off, error-passive.
 # bus-check runs with --priority 0 and the daemon with rt.priority 0: the guest has one CPU, and a SCHED_FIFO loop
 # would starve the simulated robot (on a robot PC the arm is another machine).
@@ -89,22 +89,24 @@ exchange() {
   fi
 }
 
-# daemon_exchange NAME SECONDS: ildvs-controld (tests/socketcan/uml_controld.yaml) against simrobot on vcan0 for
-# SECONDS at 1 kHz. The robot sees every command in sequence (no counter gap, none missing, none rejected) and the
+# daemon_exchange NAME SECONDS PROTOCOL CAN_FD: ildvs-controld (tests/socketcan/uml_controld.yaml with the bus
+# protocol and FD flag set) against simrobot on vcan0 for SECONDS at 1 kHz. The robot sees every command in sequence (no counter gap, none missing, none rejected) and the
 # daemon ends without a bus fault or error (a lost or corrupt feedback frame is a counter or checksum fault there).
 # The daemon skips the periods it wakes up too late for (overrun accounting), and in the starved guest it does
 # (3 200 to 6 300 of the 10 000 periods ran here, depending on the host's load): what is asserted is that nothing
 # sent was lost, over at least 1000 commands. (wait_for owns $seconds.)
 daemon_exchange() {
-  name=$1 duration=$2
-  "$B/tools/ildvs-simrobot" --config "$CFG" >"$LOG/sim-$name.log" 2>&1 &
+  name=$1 duration=$2 protocol=$3 fd=$4
+  sed -e "s/^  protocol: pose/  protocol: $protocol/" -e "s/^  can_fd: false/  can_fd: $fd/" \
+    "$S/tests/socketcan/uml_controld.yaml" >"$LOG/controld-$name.yaml"
+  "$B/tools/ildvs-simrobot" --config "$CFG" --protocol "$protocol" --can-fd "$fd" >"$LOG/sim-$name.log" 2>&1 &
   sim=$!
   if ! wait_for "$LOG/sim-$name.log" "simrobot: ready" 20; then
     kill "$sim" 2>/dev/null
     fail "$name" "ildvs-simrobot did not start: $(cat "$LOG/sim-$name.log")"
     return
   fi
-  "$B/daemon/ildvs-controld" --config "$S/tests/socketcan/uml_controld.yaml" --run-for-s "$duration" \
+  "$B/daemon/ildvs-controld" --config "$LOG/controld-$name.yaml" --run-for-s "$duration" \
     >"$LOG/controld-$name.log" 2>&1
   rc=$?
   kill -INT "$sim"
@@ -156,7 +158,8 @@ expect_error_frame() {
   fi
 }
 
-daemon_exchange controld-pose-classic-1kHz-10s 10
+daemon_exchange controld-pose-classic-1kHz-10s 10 pose false
+daemon_exchange controld-joint-fd-1kHz-6s 6 joint true
 exchange joint-fd-1kHz-2s joint true 2000
 # CAN_ERR_FLAG|CAN_ERR_BUSOFF; CAN_ERR_FLAG|CAN_ERR_CRTL with data[1] = CAN_ERR_CRTL_TX_PASSIVE.
 expect_error_frame error-frame-bus-off bus_off 20000040#0000000000000000
