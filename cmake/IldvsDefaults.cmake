@@ -12,6 +12,14 @@ if(ILDVS_SANITIZE)
   add_link_options(-fsanitize=${ILDVS_SANITIZE})
 endif()
 
+# Debug information: line tables only (-g1) unless asked for more. Backtraces, perf and sanitizer reports keep
+# file:line; full -g makes a clean build about 40 % slower on the 2-core machines, where CI builds the tree twice.
+# The later -g1 on the command line overrides the build type's -g.
+option(ILDVS_FULL_DEBUG_INFO "Full -g debug information (variables, types) instead of line tables" OFF)
+if(NOT ILDVS_FULL_DEBUG_INFO)
+  add_compile_options($<$<CONFIG:RelWithDebInfo,Debug>:-g1>)
+endif()
+
 # ildvs_defaults(<target>): C++20 and -Wall -Wextra -Werror on project code.
 function(ildvs_defaults target)
   get_target_property(_type ${target} TYPE)

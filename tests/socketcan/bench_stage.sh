@@ -11,10 +11,10 @@ echo "ILDVS-STAGE-BEGIN"
   --benchmark_report_aggregates_only=true 2>&1 | grep -E "median|Benchmark|ERROR"
 for run in "pose false" "joint true"; do
   set -- $run
-  "$B/tools/ildvs-simrobot" --config "$CFG" --protocol "$1" --can-fd "$2" >/tmp/sim.log 2>&1 &
+  "$B/tools/ildvs-simrobot" --config "$CFG" --protocol "$1" --can-fd "$2" >"$TMPDIR/sim.log" 2>&1 &
   sim=$!
   n=0
-  while ! grep -q "simrobot: ready" /tmp/sim.log && [ "$n" -lt 400 ]; do n=$((n + 1)); sleep 0.05; done
+  while ! grep -q "simrobot: ready" "$TMPDIR/sim.log" && [ "$n" -lt 400 ]; do n=$((n + 1)); sleep 0.05; done
   echo "rtt $1 (can_fd $2):"
   "$B/tools/ildvs" bus-check --config "$CFG" --protocol "$1" --can-fd "$2" --cycles 3000 --priority 0 \
     --drain 30 2>/dev/null | grep "^bus-check: cycles"

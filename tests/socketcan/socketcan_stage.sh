@@ -12,7 +12,7 @@ set -u
 B=$ILDVS_BUILD
 S=$ILDVS_SOURCE
 CFG=$S/tests/socketcan/uml_bus.yaml
-LOG=/tmp
+LOG=$TMPDIR  # the guest's writable scratch directory (uml_init.sh)
 echo "ILDVS-STAGE-BEGIN"
 failures=0
 
@@ -97,7 +97,12 @@ exchange() {
 # sent was lost, over at least 1000 commands. (wait_for owns $seconds.)
 daemon_exchange() {
   name=$1 duration=$2 protocol=$3 fd=$4
-  sed -e "s/^  protocol: pose/  protocol: $protocol/" -e "s/^  can_fd: false/  can_fd: $fd/" \
+  # The copy lives in the scratch directory, so its relative DDS settings path becomes absolute; CAN FD needs
+  # its data-phase bitrate.
+  bitrate=""
+  [ "$fd" = true ] && bitrate="\n  data_bitrate: 5000000"
+  sed -e "s/^  protocol: pose/  protocol: $protocol/" -e "s/^  can_fd: false/  can_fd: $fd$bitrate/" \
+    -e "s#^  settings: \.\./\.\./config/#  settings: $S/config/#" \
     "$S/tests/socketcan/uml_controld.yaml" >"$LOG/controld-$name.yaml"
   "$B/tools/ildvs-simrobot" --config "$CFG" --protocol "$protocol" --can-fd "$fd" >"$LOG/sim-$name.log" 2>&1 &
   sim=$!

@@ -14,6 +14,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -230,7 +231,9 @@ bool dump_contains(const std::string& path, std::uint32_t id, std::uint8_t marke
 }
 
 TEST(SocketCan, CandumpSeesExactlyTheFramesBothProtocolsSent) {
-  const std::string dump = "/tmp/ildvs-candump.log";
+  // The guest's writable scratch directory (uml_init.sh sets TMPDIR; the host's root is read-only there).
+  const char* tmp = std::getenv("TMPDIR");
+  const std::string dump = std::string(tmp ? tmp : "/tmp") + "/ildvs-candump.log";
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, 1, dump.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);

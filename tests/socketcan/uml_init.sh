@@ -7,8 +7,12 @@ PATH=/usr/sbin:/usr/bin:/sbin:/bin
 export PATH
 mount -t proc proc /proc
 mount -t sysfs sysfs /sys
-mount -t tmpfs tmpfs /tmp
+# Scratch space is a tmpfs on /run, exported as TMPDIR. Nothing is mounted over /tmp: a checkout under /tmp (a
+# fresh clone in a temporary folder) must stay visible to the guest.
 mount -t tmpfs tmpfs /run
+mkdir -p /run/tmp
+TMPDIR=/run/tmp
+export TMPDIR
 rc=1
 modules=/usr/lib/uml/modules/$(uname -r)/kernel
 if busybox insmod "$modules/net/can/can.ko" &&
