@@ -177,7 +177,7 @@ TEST(TopicTools, RecordThenReplayPreservesContentOrderAndTiming) {
   // The recorder's readers exist once the replayer's writers match them: replay waits for that itself.
   const auto replay = test::run(tool({"replay", original_path, "--wait", "10", "--rt-priority", "20"}));
   ASSERT_EQ(replay.exit_code, 0) << replay.err;
-  ASSERT_EQ(rec.wait(20s), 0) << rec.stderr_text();
+  ASSERT_EQ(rec.wait(20s), 0) << "recorder:\n" << rec.stderr_text() << "replay:\n" << replay.err;
   const dds::Recording replayed = dds::read_recording(replayed_path);
   ASSERT_EQ(replayed.entries.size(), original.entries.size());
   std::vector<double> error_ms;

@@ -13,6 +13,7 @@
 #include <cstring>
 #include <fstream>
 #include <memory>
+#include <thread>
 #include <vector>
 
 #include "cli/progress.hpp"
@@ -112,20 +113,25 @@ int replay_main(int argc, char** argv) {
       "Publish a recording again, each sample at its recorded time offset (timing-faithful), with\n"
       "the recorded content (sequence numbers included).");
   std::string path;
-  double speed = 1.0, wait = 5.0;
+  double speed = 1.0, wait = 5.0, settle = 0.5;
   int rt_priority = 0;
   bool restamp = false;
   DdsOptions dds_options;
   args.positional("FILE", path, "a recording from `ildvs topic record`")
       .option("--speed", speed, "time scale: 2 plays twice as fast")
       .option("--wait", wait, "seconds to wait for a subscriber on every recorded topic before starting")
+      .option("--settle", settle,
+              "seconds between the subscribers matching and the first sample. Discovery is asymmetric: the "
+              "writer can know a reader before that reader knows the writer, and a sample sent then is lost")
       .option(
           "--rt-priority", rt_priority,
           "SCHED_FIFO priority for the replay (1..99; 0: normal scheduling). Keeps other load from delaying "
           "samples; needs CAP_SYS_NICE or an RLIMIT_RTPRIO, else a warning and normal scheduling");
   add_dds_options(args, dds_options);
   if (auto rc = args.parse(argc, argv)) return *rc;
-  if (!(speed > 0) || wait < 0) throw std::invalid_argument("--speed must be > 0 and --wait >= 0");
+  if (!(speed > 0) || wait < 0 || !(settle >= 0 && settle <= 60)) {
+    throw std::invalid_argument("--speed must be > 0, --wait >= 0 and --settle in [0, 60]");
+  }
   if (rt_priority < 0 || rt_priority > 99) throw std::invalid_argument("--rt-priority must be in [0, 99]");
   dds::Recording rec;
   try {
@@ -138,16 +144,22 @@ int replay_main(int argc, char** argv) {
   install_stop_handlers();
   dds::Participant participant(load_settings(dds_options), participant_name("replay"));
   std::vector<std::unique_ptr<dds::RawWriter>> writers(dds::all_topics().size());
+  bool any_matched = false;
   for (const auto* t : rec.topics) {
     auto& w = writers[static_cast<std::size_t>(t->id)];
     w = std::make_unique<dds::RawWriter>(participant, *t);
-    if (!w->wait_for_readers(
+    if (w->wait_for_readers(
             1, std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(wait)))) {
+      any_matched = true;
+    } else {
       std::fprintf(stderr,
                    "ildvs topic replay: warning: nobody subscribes to %s (waited %g s); replaying anyway\n",
                    std::string(t->dds_name).c_str(), wait);
     }
   }
+  // The readers' side of the match (their discovery of these writers) finishes shortly after ours; DDS has no
+  // status that shows it to the writer, so the replay gives it this much time.
+  if (any_matched) std::this_thread::sleep_for(std::chrono::duration<double>(settle));
   for (const auto& e : rec.entries) {
     if (!writers[static_cast<std::size_t>(e.topic->id)]) {
       writers[static_cast<std::size_t>(e.topic->id)] =
