@@ -50,7 +50,20 @@ void DdsInput::take_features() {
                                                                                   std::memory_order_relaxed);
     if (control::is_rejection(v)) {
       channels_.counters.features_rejected.fetch_add(1, std::memory_order_relaxed);
+      if (v != rejecting_) {
+        std::fprintf(stderr, "ildvs-controld: features rejected from sequence %llu on: %s\n",
+                     static_cast<unsigned long long>(s.sequence), std::string(control::to_string(v)).c_str());
+        rejecting_ = v;
+      }
+      ++run_rejected_;
       continue;
+    }
+    if (rejecting_ != control::Verdict::accepted) {
+      std::fprintf(stderr, "ildvs-controld: features accepted again at sequence %llu after %llu rejected\n",
+                   static_cast<unsigned long long>(s.sequence),
+                   static_cast<unsigned long long>(run_rejected_));
+      rejecting_ = control::Verdict::accepted;
+      run_rejected_ = 0;
     }
     last_accepted_seq_ = s.sequence;
     FeatureSlot& slot = channels_.features.back();

@@ -40,6 +40,10 @@ class DdsInput {
   std::atomic<bool> stop_{false};
   std::thread thread_;
   std::uint64_t last_accepted_seq_ = 0;
+  // The reason of the current run of rejected samples (accepted when there is none): the log says why once
+  // per run, since status carries only the count.
+  control::Verdict rejecting_ = control::Verdict::accepted;
+  std::uint64_t run_rejected_ = 0;
   bool alive_ = false;
 };
 

@@ -228,6 +228,15 @@ TEST(ControldProcess, NanOutOfRangeOldAndFutureFeaturesAreRejectedAndCounted) {
   EXPECT_EQ(later->features_rejected, 12u);  // exactly the injected ones, and the good ones were taken
   EXPECT_GT(later->features_received, 12u + 30u);
   EXPECT_LT(later->feature_age_s, 0.1);
+  // Status carries the count; the log says why, once per run of one reason, and when good samples return.
+  for (const char* reason :
+       {"non-finite corners", "corners out of range", "too old", "stamped in the future"}) {
+    EXPECT_TRUE(rig.daemon().wait_for_stderr(std::string(" on: ") + reason, 2s))
+        << reason << "\n"
+        << rig.daemon().stderr_text();
+  }
+  EXPECT_TRUE(rig.daemon().wait_for_stderr("features accepted again at sequence ", 2s))
+      << rig.daemon().stderr_text();
 }
 
 TEST(ControldProcess, SigtermWhileServoingDeceleratesAndExitsZero) {
