@@ -12,6 +12,8 @@ namespace {
 constexpr double limit_slack = 1e-12;
 // Bisection steps when the jerk-limited acceleration is not admissible: the segment is resolved to 2⁻³⁰.
 constexpr int bisection_steps = 30;
+// Velocity (m/s, rad/s) below which a stop is complete (with acceleration below rest_residue / dt).
+constexpr double rest_residue = 1e-12;
 
 bool positive_finite(double x) {
   return std::isfinite(x) && x > 0.0;
@@ -77,6 +79,14 @@ bool rate_limit(const MotionLimits& m, double dt, const Eigen::Vector3d& request
   }
   a = next;
   v += next * dt;
+  // Stopping ends exactly at zero. A residue below rest_residue is rounding, not motion, and it would never
+  // leave by itself: once |v_i| < 1e-162 the squared norm underflows, ‖dv‖ reads 0 and the velocity freezes
+  // (seen at ~1e-164 m/s after 9 of 200 random motions), so at_rest() would never hold.
+  if (request.isZero(0.0) && v.lpNorm<Eigen::Infinity>() < rest_residue &&
+      a.lpNorm<Eigen::Infinity>() < rest_residue / dt) {
+    v.setZero();
+    a.setZero();
+  }
   return (v - request).norm() > limit_slack * (1.0 + request.norm());
 }
 

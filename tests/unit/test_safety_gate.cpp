@@ -158,6 +158,37 @@ TEST(SafetyGate, ApproachingAWallSlowsDownAndNeverLeavesTheBox) {
   EXPECT_LT(out.velocity_base[0], 0.02);                           // and is nearly stopped there
 }
 
+// Every stop ends at rest, exactly. Random motions, then zero: before the rest threshold 9 of these 200 froze
+// at ~1e-164 m/s (the squared norm of such a velocity underflows to 0), at_rest() never held, and the daemon
+// could not finish a shutdown from hold (found in `ildvs demo --task cup`).
+TEST(SafetyGate, EveryStopEndsExactlyAtRest) {
+  const GateLimits l = test_limits();
+  const int stop_cycles = static_cast<int>(std::ceil(stop_time_bound(l.angular, dt) / dt)) + 1000;
+  std::mt19937 rng(1);
+  std::normal_distribution<double> speed(0.0, 0.05);
+  int not_at_rest = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    SafetyGate gate(l, dt);
+    gate.reset(start_pose());
+    Twist request;
+    for (int k = 0; k < 2000; ++k) {
+      if (k % 100 == 0) {
+        for (int i = 0; i < 6; ++i)
+          request[i] = speed(rng);
+      }
+      gate.step(request);
+    }
+    for (int k = 0; k < stop_cycles; ++k)
+      gate.step(Twist::Zero());
+    if (!gate.at_rest()) {
+      ++not_at_rest;
+      ADD_FAILURE() << "trial " << trial << ": velocity " << gate.velocity().transpose() << ", acceleration "
+                    << gate.acceleration().transpose();
+    }
+  }
+  EXPECT_EQ(not_at_rest, 0);
+}
+
 // Checks the limits on the sequence of emitted twists (finite differences of what the robot receives, not the
 // gate's own bookkeeping).
 struct LimitChecker {
