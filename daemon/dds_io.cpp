@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdio>
 
+#include "bus/fault_names.hpp"
 #include "wire.hpp"
 
 namespace ildvs::controld {
@@ -145,6 +146,15 @@ void StatusPublisher::publish(const StatusSlot& s) {
     last_ack_ = s.ack.count;
     log_("command " + std::string(s.ack.verb.view()) + " (request " + std::to_string(s.ack.request_id) +
          "): " + (s.ack.result == 1 ? "accepted: " : "rejected: ") + std::string(s.ack.reason.view()));
+  }
+  // Bus faults latch in the backend whatever the state (idle included), so they get their own line: the
+  // moment one latched is what an integrator looks for in the journal.
+  if (s.bus.faults != last_bus_faults_) {
+    last_bus_faults_ = s.bus.faults;
+    log_(s.bus.faults
+             ? "bus fault: " + bus::fault_names(s.bus.faults) + " (" + std::to_string(s.bus.frames_sent) +
+                   " frames sent, " + std::to_string(s.bus.frames_received) + " received)"
+             : std::string("bus faults cleared"));
   }
   char line[160];
   std::snprintf(line, sizeof line, "%s, eta %.1f px, overruns %llu%s",

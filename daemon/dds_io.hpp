@@ -72,6 +72,7 @@ class StatusPublisher {
   std::uint64_t seq_ = 0;
   std::uint64_t last_transition_ = 0;
   std::uint64_t last_ack_ = 0;
+  std::uint32_t last_bus_faults_ = 0;
   mutable std::mutex summary_mutex_;
   std::string summary_;
   std::unique_ptr<msg::Status> wire_;

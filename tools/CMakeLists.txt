@@ -1,5 +1,5 @@
-# Options and settings loading shared by the bus tools (ildvs bus-check, ildvs-simrobot).
-add_library(ildvs_tool_bus STATIC common/bus_options.cpp)
+# Options, settings loading and RT scheduling shared by the bus tools (ildvs bus-check, ildvs-simrobot).
+add_library(ildvs_tool_bus STATIC common/bus_options.cpp common/realtime.cpp)
 target_include_directories(ildvs_tool_bus PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ildvs_tool_bus PUBLIC ildvs_bus_io ildvs_cli)
 ildvs_defaults(ildvs_tool_bus)

@@ -33,7 +33,11 @@ void exchange(const std::string& name, const std::string& bus_section) {
   files.set("bus", bus_section);
   const std::string config = files.write();
 
-  ChildProcess robot({ILDVS_SIMROBOT, "--config", config});  // reads the daemon file's bus: section
+  // The robot reads the daemon file's bus: section. It runs SCHED_FIFO like the daemon (when permitted): a
+  // robot's controller is real-time, and a SCHED_OTHER stand-in starved for 20 ms by the other tests ctest
+  // runs beside this one trips the daemon's feedback watchdog (bus.feedback_timeout_ms), which is a fault,
+  // not a lost frame (seen once in CI: "faults feedback_timeout", every command received in sequence).
+  ChildProcess robot({ILDVS_SIMROBOT, "--config", config, "--priority", "70"});
   ASSERT_TRUE(robot.wait_for_line("simrobot: ready", 10s)) << robot.stderr_text();
   const RunResult daemon = run({ILDVS_CONTROLD, "--config", config, "--run-for-s", "3"}, 60s);
   robot.signal(SIGINT);
@@ -52,7 +56,8 @@ void exchange(const std::string& name, const std::string& bus_section) {
   EXPECT_EQ(stats.at("feedback_sets"), stats.at("commands"));
   // ... and every feedback frame arrived intact: a lost or corrupt one is a counter or checksum fault here.
   EXPECT_NE(daemon.err.find("bus udp: "), std::string::npos) << daemon.err;
-  EXPECT_NE(daemon.err.find(" 0 errors, no faults"), std::string::npos) << daemon.err;
+  EXPECT_NE(daemon.err.find(" 0 errors, no faults"), std::string::npos)
+      << daemon.err << "robot: " << robot.stderr_text();
 }
 
 TEST(ControldOnTheUdpBus, PoseModeClassicCanLosesNothing) {
@@ -63,6 +68,37 @@ TEST(ControldOnTheUdpBus, JointModeCanFdLosesNothing) {
   exchange("udp-joint",
            "{backend: udp, udp: {local_port: 47222, peer_port: 47223}, protocol: joint, can_fd: true,"
            " data_bitrate: 5000000}");
+}
+
+// The robot goes silent one second into the exchange: the daemon latches feedback_timeout (20 ms without
+// feedback) then heartbeat_lost, says so in its log when each happens, and still shuts down cleanly.
+TEST(ControldOnTheUdpBus, ASilentRobotLatchesFeedbackTimeoutAndTheLogSaysWhen) {
+  TempDir dir("controld-udp-silent");
+  ConfigFiles files(dir, test_domain_id());
+  files.set("bus", "{backend: udp, udp: {local_port: 47224, peer_port: 47225}, protocol: pose}");
+  const std::string config = files.write();
+
+  ChildProcess robot({ILDVS_SIMROBOT, "--config", config, "--priority", "70", "--silent-after", "1"});
+  ASSERT_TRUE(robot.wait_for_line("simrobot: ready", 10s)) << robot.stderr_text();
+  const RunResult daemon = run({ILDVS_CONTROLD, "--config", config, "--run-for-s", "2"}, 60s);
+  robot.signal(SIGINT);
+  ASSERT_EQ(robot.wait(10s), 0) << robot.stderr_text();
+  ASSERT_EQ(daemon.exit_code, 0) << daemon.err;
+
+  const auto logged = daemon.err.find("ildvs-controld: bus fault: ");
+  ASSERT_NE(logged, std::string::npos) << daemon.err;
+  const std::string line = daemon.err.substr(logged, daemon.err.find('\n', logged) - logged);
+  EXPECT_NE(line.find("feedback_timeout"), std::string::npos) << line;
+  // Logged when it latched (about 1 s in, ~1000 cycles of a few frames), not at exit after 2 s.
+  const auto sent_at = line.find(" (");
+  ASSERT_NE(sent_at, std::string::npos) << line;
+  const long sent = std::stol(line.substr(sent_at + 2));
+  EXPECT_GT(sent, 500) << line;
+  EXPECT_LT(sent, 3 * 1500) << line;
+  // The heartbeat consumer's longer timeout follows with its own line; both are still latched at exit.
+  EXPECT_NE(daemon.err.find("bus fault: heartbeat_lost|feedback_timeout"), std::string::npos) << daemon.err;
+  EXPECT_NE(daemon.err.find("faults heartbeat_lost|feedback_timeout\n"), std::string::npos) << daemon.err;
+  EXPECT_EQ(daemon.err.find("bus faults cleared"), std::string::npos) << daemon.err;
 }
 
 }  // namespace

@@ -3,9 +3,6 @@
 // every command answered, no frame lost, no fault, loop timing, and the command → feedback round
 // trip. The loop is the daemon's in miniature: absolute-time sleeps, nothing allocated or printed between the
 // first and last cycle.
-#include <sched.h>
-#include <sys/mman.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -19,6 +16,7 @@
 #include "bus/make_robot_bus.hpp"
 #include "cli/args.hpp"
 #include "common/bus_options.hpp"
+#include "common/realtime.hpp"
 #include "subcommands.hpp"
 
 namespace ildvs::tools {
@@ -28,17 +26,6 @@ void sleep_until(std::int64_t t_ns) {
   timespec ts{static_cast<time_t>(t_ns / 1'000'000'000), static_cast<long>(t_ns % 1'000'000'000)};
   while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) != 0) {
   }
-}
-
-// SCHED_FIFO and locked memory when permitted; says once what it got.
-void try_realtime(int priority) {
-  if (priority <= 0) return;
-  sched_param p{};
-  p.sched_priority = priority;
-  const bool fifo = sched_setscheduler(0, SCHED_FIFO, &p) == 0;
-  const bool locked = mlockall(MCL_CURRENT | MCL_FUTURE) == 0;
-  std::fprintf(stderr, "bus-check: %s, memory %s\n", fifo ? "SCHED_FIFO" : "SCHED_OTHER (no RT privileges)",
-               locked ? "locked" : "not locked");
 }
 
 double percentile_us(std::vector<std::int64_t>& v, double p) {
@@ -97,10 +84,11 @@ int bus_check_main(int argc, char** argv) {
     expected_bit = *b;
   }
   if (cycles == 0 || cycles > 100'000'000 || !(amplitude >= 0.0 && amplitude <= 0.2) || !(wait_s > 0.0) ||
-      !(drain_s >= 0.0)) {
+      !(drain_s >= 0.0) || priority < 0 || priority > 99) {
     std::fprintf(
         stderr,
-        "ildvs bus-check: --cycles must be in 1..1e8, --amplitude in [0, 0.2] m, --wait > 0, --drain >= 0\n");
+        "ildvs bus-check: --cycles must be in 1..1e8, --amplitude in [0, 0.2] m, --wait > 0, --drain >= 0,\n"
+        "--priority in 0..99\n");
     return 2;
   }
   bus::BusSettings settings;
@@ -156,7 +144,8 @@ int bus_check_main(int argc, char** argv) {
 
   std::vector<std::int64_t> wake(cycles), trip;
   trip.reserve(cycles);
-  try_realtime(priority);
+  if (const auto rt = try_realtime(priority); !rt.empty())
+    std::fprintf(stderr, "bus-check: %s\n", rt.c_str());
   std::printf("bus-check: running %llu cycles at %g Hz\n", static_cast<unsigned long long>(cycles),
               bus_options.rate_hz);
   std::fflush(stdout);

@@ -14,6 +14,7 @@
 #include "bus/make_robot_bus.hpp"
 #include "cli/args.hpp"
 #include "common/bus_options.hpp"
+#include "common/realtime.hpp"
 #include "config/yaml_config.hpp"
 #include "robot_sim/joint_robot.hpp"
 #include "robot_sim/sim_robot.hpp"
@@ -43,10 +44,13 @@ int run(int argc, char** argv) {
   tools::add_bus_options(args, bus_options);
   double duration_s = 0.0;
   double time_constant_s = 0.01;
+  int priority = 0;
   Injection inj;
   args.option("--duration", duration_s,
               "stop this many seconds after the controller's first frame (0: at SIGINT/SIGTERM)");
   args.option("--time-constant", time_constant_s, "first-order response of the arm to its targets, s");
+  args.option("--priority", priority,
+              "SCHED_FIFO priority when permitted, as a robot's RT controller would have (0: do not try)");
   args.option("--drop-feedback-every", inj.drop_feedback_every,
               "skip the feedback of every Nth cycle (0: never)");
   args.option("--corrupt-counter-every", inj.corrupt_counter_every,
@@ -70,6 +74,10 @@ int run(int argc, char** argv) {
   if (auto code = args.parse(argc, argv)) return *code;
   if (inj.drop_feedback_every < 0 || inj.corrupt_counter_every < 0 || inj.corrupt_checksum_every < 0) {
     std::fprintf(stderr, "ildvs-simrobot: the --*-every options take N >= 0\n%s", args.usage().c_str());
+    return 2;
+  }
+  if (priority < 0 || priority > 99) {
+    std::fprintf(stderr, "ildvs-simrobot: --priority must be in 0..99 (SCHED_FIFO range)\n");
     return 2;
   }
   if (!(time_constant_s > 0.0 && time_constant_s < 10.0)) {
@@ -109,6 +117,8 @@ int run(int argc, char** argv) {
   robot->faults().corrupt_checksum_every = static_cast<std::uint32_t>(inj.corrupt_checksum_every);
   auto transport = bus::make_frame_transport(settings, bus::Role::robot);
 
+  if (const auto rt = tools::try_realtime(priority); !rt.empty())
+    std::fprintf(stderr, "simrobot: %s\n", rt.c_str());
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   std::printf("simrobot: ready (%s)\n", bus::describe_configuration(settings).c_str());
