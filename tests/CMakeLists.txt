@@ -15,6 +15,10 @@ function(ildvs_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
 endfunction()
 
+# Header-only helpers under tests/support/ for the tests that need nothing else from it.
+add_library(ildvs_test_headers INTERFACE)
+target_include_directories(ildvs_test_headers INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+
 add_subdirectory(unit)
 add_subdirectory(socketcan)
 add_subdirectory(integration)

@@ -21,4 +21,4 @@ target_compile_definitions(bench_perception PRIVATE
   ILDVS_TEST_SAMPLE_DATA_DIR="/usr/share/doc/opencv-doc/examples/data"
   ILDVS_TEST_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 target_link_libraries(bench_perception PRIVATE GTest::gtest)
-ildvs_benchmark(bench_bus SOURCES bench_bus.cpp DEPS ildvs_bus_io)
+ildvs_benchmark(bench_bus SOURCES bench_bus.cpp DEPS ildvs_bus_io ildvs_test_headers)

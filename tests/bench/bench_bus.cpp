@@ -19,26 +19,10 @@
 #include "bus/udp_transport.hpp"
 #include "kinematics/franka_panda.hpp"
 #include "kinematics/ik.hpp"
+#include "support/bus_test_settings.hpp"
 
 namespace ildvs::bus {
 namespace {
-
-BusSettings pose_settings(bool fd) {
-  BusSettings s;
-  s.can_fd = fd;
-  s.bitrates = {1e6, fd ? 5e6 : 0.0};
-  return s;
-}
-
-BusSettings joint_settings() {
-  BusSettings s;
-  s.protocol = Protocol::joint;
-  s.can_fd = true;
-  s.bitrates = {1e6, 5e6};
-  s.joint.chain = kinematics::franka_panda();
-  s.joint.node_ids = {1, 2, 3, 4, 5, 6, 7};
-  return s;
-}
 
 RobotCommand command_at(const Pose& start, std::int64_t k) {
   RobotCommand c;
@@ -77,7 +61,7 @@ void BM_JointIkPerCycle(benchmark::State& state) {
   const auto chain = kinematics::franka_panda();
   kinematics::JointVector q = kinematics::franka_panda_ready();
   const Pose start = kinematics::forward_kinematics(chain, q);
-  const BusSettings s = joint_settings();
+  const BusSettings s = test::joint_bus_settings();
   std::int64_t k = 0;
   for (auto _ : state) {
     const auto r = kinematics::track_ik(chain, command_at(start, k++).target, q, 1e-3, s.joint.ik);
@@ -93,7 +77,7 @@ void bus_send(benchmark::State& state, MakeTransport make) {
   std::unique_ptr<FrameTransport> t = make();
   if (!t) return;
   const int mode = static_cast<int>(state.range(0));
-  const BusSettings s = mode == 2 ? joint_settings() : pose_settings(mode == 1);
+  const BusSettings s = mode == 2 ? test::joint_bus_settings() : test::pose_bus_settings(mode == 1);
   std::unique_ptr<RobotBus> bus;
   Pose start;
   start.position = {0.4, 0.1, 0.5};

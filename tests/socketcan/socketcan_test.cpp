@@ -26,7 +26,7 @@
 #include "bus/joint_bus.hpp"
 #include "bus/pose_bus.hpp"
 #include "bus/socketcan_transport.hpp"
-#include "kinematics/franka_panda.hpp"
+#include "support/bus_test_settings.hpp"
 
 extern char** environ;
 
@@ -97,18 +97,8 @@ TEST(SocketCan, ErrorsNameTheInterfaceAndTheReason) {
   EXPECT_EQ(classic.send(data_frame(0x102, 32, true)), TxResult::error);
 }
 
-BusSettings joint_settings() {
-  BusSettings s;
-  s.protocol = Protocol::joint;
-  s.can_fd = true;
-  s.bitrates = {1e6, 5e6};
-  s.joint.chain = kinematics::franka_panda();
-  s.joint.node_ids = {1, 2, 3, 4, 5, 6, 7};
-  return s;
-}
-
 TEST(SocketCan, KernelReceiveFiltersPassOnlyWhatTheRoleNeeds) {
-  const BusSettings s = joint_settings();
+  const BusSettings s = test::joint_bus_settings();
   SocketCanTransport tx({"vcan0", true, {}, 0, 1 << 16, false});
   SocketCanTransport controller({"vcan0", true, receive_filters(s, Role::controller), 0, 1 << 16, false});
   for (const auto& f : {data_frame(0x201, 6), data_frame(0x181, 6, false, true), data_frame(0x123, 8),
@@ -264,7 +254,7 @@ TEST(SocketCan, CandumpSeesExactlyTheFramesBothProtocolsSent) {
   pose_fd.bitrates = {1e6, 5e6};
   PoseBus classic_bus(recorder, pose_classic);
   PoseBus fd_bus(recorder, pose_fd);
-  JointBus joint_bus(recorder, joint_settings());
+  JointBus joint_bus(recorder, test::joint_bus_settings());
   RobotCommand c;
   c.enabled = true;
   c.target.position = {0.3, -0.1, 0.5};

@@ -8,29 +8,12 @@
 #include "fake_bus.hpp"
 #include "kinematics/franka_panda.hpp"
 #include "robot_sim/joint_robot.hpp"
+#include "support/bus_test_settings.hpp"
 
 namespace ildvs::bus {
 namespace {
 
 using testing::Rig;
-
-BusSettings pose_settings(bool fd) {
-  BusSettings s;
-  s.protocol = Protocol::pose;
-  s.can_fd = fd;
-  s.bitrates = {1e6, fd ? 5e6 : 0.0};
-  return s;
-}
-
-BusSettings joint_settings() {
-  BusSettings s;
-  s.protocol = Protocol::joint;
-  s.can_fd = true;
-  s.bitrates = {1e6, 5e6};
-  s.joint.chain = kinematics::franka_panda();
-  s.joint.node_ids = {1, 2, 3, 4, 5, 6, 7};
-  return s;
-}
 
 // A command that moves the end effector on a 2 cm circle around `centre` (0.13 m/s at 1 kHz).
 RobotCommand circle(const Pose& centre, int k) {
@@ -46,7 +29,7 @@ RobotCommand circle(const Pose& centre, int k) {
 class PoseBusTest : public ::testing::TestWithParam<bool> {};
 
 TEST_P(PoseBusTest, FeedbackEveryCycleAndTheRobotFollows) {
-  Rig rig(pose_settings(GetParam()));
+  Rig rig(test::pose_bus_settings(GetParam()));
   const Pose start = rig.robot->pose();
   std::uint64_t last_sequence = 0;
   for (int k = 0; k < 1000; ++k) {
@@ -66,7 +49,7 @@ TEST_P(PoseBusTest, FeedbackEveryCycleAndTheRobotFollows) {
 }
 
 TEST_P(PoseBusTest, DroppedFeedbackIsACounterErrorAndTheSequenceShowsTheGap) {
-  Rig rig(pose_settings(GetParam()));
+  Rig rig(test::pose_bus_settings(GetParam()));
   rig.robot->faults().drop_feedback_every = 50;
   const Pose start = rig.robot->pose();
   int fresh = 0;
@@ -81,9 +64,9 @@ TEST_P(PoseBusTest, DroppedFeedbackIsACounterErrorAndTheSequenceShowsTheGap) {
 }
 
 TEST_P(PoseBusTest, CorruptCountersAndChecksumsAreFaults) {
-  Rig counters(pose_settings(GetParam()));
+  Rig counters(test::pose_bus_settings(GetParam()));
   counters.robot->faults().corrupt_counter_every = 30;
-  Rig checksums(pose_settings(GetParam()));
+  Rig checksums(test::pose_bus_settings(GetParam()));
   checksums.robot->faults().corrupt_checksum_every = 30;
   const Pose start = counters.robot->pose();
   for (int k = 0; k < 29; ++k) {
@@ -102,7 +85,7 @@ TEST_P(PoseBusTest, CorruptCountersAndChecksumsAreFaults) {
 }
 
 TEST_P(PoseBusTest, SilentRobotTimesOutThenResetClearsOnlyWhenItAnswers) {
-  Rig rig(pose_settings(GetParam()));
+  Rig rig(test::pose_bus_settings(GetParam()));
   const Pose start = rig.robot->pose();
   for (int k = 0; k < 10; ++k)
     rig.cycle(circle(start, k));
@@ -129,7 +112,7 @@ TEST_P(PoseBusTest, SilentRobotTimesOutThenResetClearsOnlyWhenItAnswers) {
 }
 
 TEST_P(PoseBusTest, ABacklogAfterAStallIsNotSilence) {
-  Rig rig(pose_settings(GetParam()));
+  Rig rig(test::pose_bus_settings(GetParam()));
   const Pose start = rig.robot->pose();
   for (int k = 0; k < 5; ++k)
     rig.cycle(circle(start, k));
@@ -153,7 +136,7 @@ TEST_P(PoseBusTest, ABacklogAfterAStallIsNotSilence) {
 }
 
 TEST_P(PoseBusTest, ErrorFramesBecomeBusOffAndErrorPassive) {
-  Rig rig(pose_settings(GetParam()));
+  Rig rig(test::pose_bus_settings(GetParam()));
   const Pose start = rig.robot->pose();
   rig.cycle(circle(start, 0));
   rig.robot_end.send(make_error_frame(CAN_ERR_CRTL, CAN_ERR_CRTL_TX_PASSIVE));
@@ -169,7 +152,7 @@ TEST_P(PoseBusTest, ErrorFramesBecomeBusOffAndErrorPassive) {
 }
 
 TEST_P(PoseBusTest, FullTransmitQueueIsTxOverflow) {
-  Rig rig(pose_settings(GetParam()));
+  Rig rig(test::pose_bus_settings(GetParam()));
   const Pose start = rig.robot->pose();
   rig.cycle(circle(start, 0));
   rig.controller.queue_full = true;
@@ -179,7 +162,7 @@ TEST_P(PoseBusTest, FullTransmitQueueIsTxOverflow) {
 }
 
 TEST_P(PoseBusTest, UnrepresentableTargetIsRejectedNotSent) {
-  Rig rig(pose_settings(GetParam()));
+  Rig rig(test::pose_bus_settings(GetParam()));
   RobotCommand c = circle(rig.robot->pose(), 0);
   c.target.position.x() = GetParam() ? 3000.0 : 2.0;
   rig.cycle(c);
@@ -192,7 +175,7 @@ INSTANTIATE_TEST_SUITE_P(ClassicAndFd, PoseBusTest, ::testing::Values(false, tru
                          [](const ::testing::TestParamInfo<bool>& p) { return p.param ? "fd" : "classic"; });
 
 TEST(JointBus, StartsTheDrivesAndTracksACartesianPath) {
-  Rig rig(joint_settings());
+  Rig rig(test::joint_bus_settings());
   auto& robot = static_cast<robot_sim::JointRobot&>(*rig.robot);
   const Pose start = robot.pose();
   RobotCommand hold;
@@ -222,7 +205,7 @@ TEST(JointBus, StartsTheDrivesAndTracksACartesianPath) {
 }
 
 TEST(JointBus, EmergencyIsAFaultWithItsCodeAndResetRecovers) {
-  Rig rig(joint_settings());
+  Rig rig(test::joint_bus_settings());
   auto& robot = static_cast<robot_sim::JointRobot&>(*rig.robot);
   RobotCommand hold;
   hold.target = robot.pose();
@@ -246,7 +229,7 @@ TEST(JointBus, EmergencyIsAFaultWithItsCodeAndResetRecovers) {
 }
 
 TEST(JointBus, UnreachableTargetIsRejectedAndTheArmHolds) {
-  Rig rig(joint_settings());
+  Rig rig(test::joint_bus_settings());
   RobotCommand hold;
   hold.target = rig.robot->pose();
   for (int k = 0; k < 10; ++k)
@@ -261,7 +244,7 @@ TEST(JointBus, UnreachableTargetIsRejectedAndTheArmHolds) {
 }
 
 TEST(JointBus, SilentDrivesLoseHeartbeatAndFeedback) {
-  Rig rig(joint_settings());
+  Rig rig(test::joint_bus_settings());
   RobotCommand hold;
   hold.target = rig.robot->pose();
   for (int k = 0; k < 10; ++k)
