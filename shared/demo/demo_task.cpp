@@ -1,5 +1,6 @@
 #include "demo/demo_task.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace ildvs::demo {
@@ -27,7 +28,8 @@ DemoTask make_demo_task(const node::DemoSet& demos, int index, double w, double 
     throw std::invalid_argument(demos.source + ": demonstration " + std::to_string(index) + " is empty");
   if (start_step < 0 || start_step >= static_cast<int>(samples.size())) {
     throw std::invalid_argument(demos.source + ": demonstration " + std::to_string(index) + " has no step " +
-                                std::to_string(start_step) + " (it has " + std::to_string(samples.size()) + ")");
+                                std::to_string(start_step) + " (it has " + std::to_string(samples.size()) +
+                                ")");
   }
   DemoTask t;
   t.source = demos.source;
@@ -44,6 +46,11 @@ DemoTask make_demo_task(const node::DemoSet& demos, int index, double w, double 
     t.paths.push_back(std::move(path));
   }
   return t;
+}
+
+double goal_margin_px(const DemoTask& t, double w, double h) {
+  const Box& b = t.desired_box_px;
+  return std::min({b.u_min, b.v_min, w - b.u_max, h - b.v_max});
 }
 
 std::vector<sim::ViewSample> view_samples(const node::DemoSet& demos, double w, double h, int stride) {

@@ -26,6 +26,11 @@ struct DemoTask {
 DemoTask make_demo_task(const node::DemoSet& demos, int demo_index, double image_width, double image_height,
                         int start_step = 0);
 
+// How far the desired box lies inside the image: the smallest distance from its edges to the image's (px),
+// negative when it reaches outside. The controller rejects features whose corners leave the image (by more
+// than features.margin_px), so a goal on the border can only be approached without any overshoot.
+double goal_margin_px(const DemoTask& task, double image_width, double image_height);
+
 // Every `stride`-th sample of every demonstration (and each one's last) as a view: pose and raw box in
 // pixels.
 std::vector<sim::ViewSample> view_samples(const node::DemoSet& demos, double image_width, double image_height,

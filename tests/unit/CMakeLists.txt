@@ -37,7 +37,8 @@ ildvs_test(ildvs_bus_alloc_tests SOURCES bus_alloc_test.cpp DEPS ildvs_bus ildvs
 ildvs_test(ildvs_bus_config_tests SOURCES bus_config_test.cpp DEPS ildvs_bus_io LABELS unit)
 target_compile_definitions(ildvs_bus_config_tests PRIVATE ILDVS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The closed-loop demo's pure parts (run summary, task from demonstrations).
-ildvs_test(test_demo SOURCES test_demo_summary.cpp DEPS ildvs_demo LABELS unit)
+ildvs_test(test_demo SOURCES test_demo_summary.cpp test_demo_task.cpp DEPS ildvs_demo LABELS unit)
+target_compile_definitions(test_demo PRIVATE ILDVS_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 # NODE training: kernels, exact gradient, Adam, worker pool, reproducibility; demonstration loading.
 ildvs_test(test_node_train SOURCES test_node_dense.cpp test_node_train.cpp test_node_demos.cpp DEPS ildvs_node_train LABELS unit)
 target_compile_definitions(test_node_train PRIVATE ILDVS_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
