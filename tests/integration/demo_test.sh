@@ -53,5 +53,12 @@ code=$?
 [ "$code" -eq 2 ] || fail "--demo 9 exited $code, expected 2"
 grep -q "\-\-demo" "$dir/bad.log" || fail "--demo 9: the error does not name the option: $(cat "$dir/bad.log")"
 
+# The cup task is refused before anything starts: its demonstrations end with the cup cut by the image border,
+# a goal the controller's out-of-image rejection makes unreachable. The message says so.
+"$B/tools/ildvs" demo --task cup --source-dir "$S" --out "$dir/bad" >"$dir/bad.log" 2>&1
+code=$?
+[ "$code" -eq 2 ] || fail "--task cup exited $code, expected 2"
+grep -q "cut off by the image border" "$dir/bad.log" || fail "--task cup: the refusal does not say why: $(cat "$dir/bad.log")"
+
 [ "$failures" -eq 0 ] && echo "demo test: all checks passed"
 exit "$failures"

@@ -64,6 +64,10 @@ demo::StatusPoint to_point(const msg::Status& s, std::int64_t start_stamp_ns) {
   return p;
 }
 
+// The least distance of the desired box from the image border the demo accepts: a few frames of overshoot at
+// the approach speed near the goal (the mouse task's closest is 126 px).
+constexpr double kMinGoalMarginPx = 10.0;
+
 struct Options {
   std::string task = "mouse";
   int demo = 0;
@@ -100,6 +104,24 @@ int run(const Options& o, const topic::DdsOptions& dds_options) {
     task = demo::make_demo_task(demos, o.demo, cam.width, cam.height, o.start_step);
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "ildvs demo: --demo/--start-step: %s\n", e.what());
+    return 2;
+  }
+  // A goal on the image border cannot be servoed to: any overshoot, or squaring a box the border clips, puts
+  // a corner outside the image, and the controller rightly rejects such features and holds until the timeout.
+  // The shipped cup demonstrations all end with the cup cut by the right and bottom edges (margins 0.3, -50,
+  // -33, -25 px); the mouse ones end at least 126 px inside. Refuse instead of running a demo that can only
+  // end in a hold.
+  if (const double margin = demo::goal_margin_px(task, cam.width, cam.height); margin < kMinGoalMarginPx) {
+    std::fprintf(
+        stderr,
+        "ildvs demo: task %s, demonstration %d cannot be reproduced: its final box (the desired features) "
+        "%s %.1f px %s the image, at least %.0f px inside are needed.\n"
+        "  The object ends cut off by the image border, so the goal sits on the border: the controller "
+        "rejects features whose corners leave the image and holds, and the run can only time out.\n"
+        "  Needed: demonstrations whose final view keeps the whole object in the image (README: the cup "
+        "task).\n",
+        o.task.c_str(), o.demo, margin >= 0.0 ? "lies" : "reaches", std::abs(margin),
+        margin >= 0.0 ? "inside" : "outside", kMinGoalMarginPx);
     return 2;
   }
   fs::create_directories(o.out);
@@ -139,10 +161,11 @@ int run(const Options& o, const topic::DdsOptions& dds_options) {
   in.model_file = model;
   const DemoConfigFiles files = write_demo_configs(in);
   const dds::Settings settings = dds::load_settings(files.dds);
-  std::printf("ildvs demo: task %s, demonstration %d from step %d, scheme %s (sigma split %s)%s%s\n"
-              "  configs: %s, %s\n",
-              o.task.c_str(), o.demo, o.start_step, o.scheme.c_str(), o.sigma_split.c_str(),
-              model.empty() ? "" : ", model ", model.c_str(), files.controld.c_str(), files.perception.c_str());
+  std::printf(
+      "ildvs demo: task %s, demonstration %d from step %d, scheme %s (sigma split %s)%s%s\n"
+      "  configs: %s, %s\n",
+      o.task.c_str(), o.demo, o.start_step, o.scheme.c_str(), o.sigma_split.c_str(),
+      model.empty() ? "" : ", model ", model.c_str(), files.controld.c_str(), files.perception.c_str());
   std::fflush(stdout);
 
   DemoOperator op(settings, out + "/status.jsonl");
@@ -177,7 +200,8 @@ int run(const Options& o, const topic::DdsOptions& dds_options) {
   };
   const auto arm = op.command("arm", 5s);
   if (!arm || arm->ack_result != ildvs_msgs_msg_Status_Constants_ACK_ACCEPTED) {
-    return fail("arm: " + (arm ? "rejected: " + std::string(msg::text(arm->ack_reason)) : "no acknowledgement in 5 s"),
+    return fail("arm: " + (arm ? "rejected: " + std::string(msg::text(arm->ack_reason))
+                               : "no acknowledgement in 5 s"),
                 controld.get());
   }
   std::optional<msg::Status> started;
@@ -231,8 +255,8 @@ int run(const Options& o, const topic::DdsOptions& dds_options) {
   }
   if (topic::stop_requested()) outcome = "interrupted";
 
-  // Stop: the controller first (it decelerates and disables the robot), then perception. The summary is of the
-  // run up to here; the shutdown's samples stay in the recording.
+  // Stop: the controller first (it decelerates and disables the robot), then perception. The summary is of
+  // the run up to here; the shutdown's samples stay in the recording.
   op.pump(0ms);
   const std::size_t run_samples = op.history().size();
   bool killed_c = false, killed_p = false;
@@ -271,13 +295,15 @@ int demo_main(int argc, char** argv) {
       "The whole closed loop on a real demonstration task: simulated camera -> ildvs-perception -> "
       "DDS -> ildvs-controld (IL-DVS, NODE) -> robot -> camera pose. Writes out/demo/.");
   args.choice("--task", o.task, {"mouse", "cup"},
-              "demonstration task (data/demos/<task>_train.csv, config/sim/<task>.yaml)")
+              "demonstration task (data/demos/<task>_train.csv, config/sim/<task>.yaml); cup is refused: its "
+              "demonstrations end with the cup cut by the image border")
       .option("--demo", o.demo, "which demonstration to reproduce: start pose and desired box (0-based)")
       .option("--start-step", o.start_step,
               "start the robot at this sample of the demonstration instead of its first (a shorter run)")
       .choice("--scheme", o.scheme, {"ildvs", "dvs", "iil"}, "control scheme")
       .choice("--sigma-split", o.sigma_split, {"full", "paper"},
-              "full: the 6-D NODE twist is projected; paper: only its linear part, the angular part goes straight "
+              "full: the 6-D NODE twist is projected; paper: only its linear part, the angular part goes "
+              "straight "
               "to the robot")
       .option("--model", o.model,
               "NODE model (default models/<task>.node; trained with ildvs train when missing)")
