@@ -109,15 +109,16 @@ int run(const Options& o, const topic::DdsOptions& dds_options) {
   // A goal on the image border cannot be servoed to: any overshoot, or squaring a box the border clips, puts
   // a corner outside the image, and the controller rightly rejects such features and holds until the timeout.
   // The shipped cup demonstrations all end with the cup cut by the right and bottom edges (margins 0.3, -50,
-  // -33, -25 px); the mouse ones end at least 126 px inside. Refuse instead of running a demo that can only
-  // end in a hold.
+  // -33, -25 px); the mouse ones end at least 126 px inside. Refuse instead of running a demo that holds on
+  // the first overshoot (IL-DVS: at 3.7 s; plain DVS reaches the image goal but 249 mm / 106 deg off the
+  // pose).
   if (const double margin = demo::goal_margin_px(task, cam.width, cam.height); margin < kMinGoalMarginPx) {
     std::fprintf(
         stderr,
         "ildvs demo: task %s, demonstration %d cannot be reproduced: its final box (the desired features) "
         "%s %.1f px %s the image, at least %.0f px inside are needed.\n"
         "  The object ends cut off by the image border, so the goal sits on the border: the controller "
-        "rejects features whose corners leave the image and holds, and the run can only time out.\n"
+        "rejects features whose corners leave the image and holds on the first overshoot.\n"
         "  Needed: demonstrations whose final view keeps the whole object in the image (README: the cup "
         "task).\n",
         o.task.c_str(), o.demo, margin >= 0.0 ? "lies" : "reaches", std::abs(margin),
