@@ -116,7 +116,8 @@ ILDVS_INLINE void forward_impl(const S* w, const S* b, int out, int in, const S*
 template <typename S>
 ILDVS_INLINE void apply_mask(const S* mask, long n, S* g) {
   if (!mask) return;
-  for (long t = 0; t < n; ++t) g[t] = mask[t] > S(0) ? g[t] : S(0);
+  for (long t = 0; t < n; ++t)
+    g[t] = mask[t] > S(0) ? g[t] : S(0);
 }
 
 // G[k0 : k0 + C·L, b0 : b0 + NB] = Σ_i W[i, k0 …]ᵀ · D[i, b0 …], C vectors of k at a time.

@@ -32,8 +32,8 @@ struct TrainResult {
   double seconds = 0.0;     // wall time of the iterations (not stored in the model, which stays reproducible)
 };
 
-// Called after every iteration from the training thread with (iterations done, that iteration's loss, the network
-// as it is now: for checkpoints and evaluation during training).
+// Called after every iteration from the training thread with (iterations done, that iteration's loss, the
+// network as it is now: for checkpoints and evaluation during training).
 using TrainProgress = std::function<void(std::uint64_t, double, const MlpParams<float>&)>;
 
 // Throws std::invalid_argument for options that do not fit the data.

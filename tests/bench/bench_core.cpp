@@ -10,7 +10,9 @@ namespace {
 
 const CameraIntrinsics kCamera{600.0, 600.0, 320.0, 240.0, 640, 480};
 
-CornerFeatures desired() { return corner_features(Box{245, 165, 395, 315}); }
+CornerFeatures desired() {
+  return corner_features(Box{245, 165, 395, 315});
+}
 
 CornerFeatures current(double scale) {
   CornerFeatures s = desired();
@@ -49,7 +51,8 @@ void BM_IldvsScheme(benchmark::State& state) {
   SchemeParams p;
   p.camera = kCamera;
   p.depth = DepthPolicy::from_object_size(0.1);
-  p.ee_T_cam = {Eigen::Vector3d(0.05, 0.0, 0.1), Eigen::Quaterniond(Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitZ()))};
+  p.ee_T_cam = {Eigen::Vector3d(0.05, 0.0, 0.1),
+                Eigen::Quaterniond(Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitZ()))};
   SchemeInput in;
   in.desired = desired();
   in.features = current(6.2);  // blended: the most expensive branch

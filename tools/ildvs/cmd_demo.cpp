@@ -304,8 +304,7 @@ int demo_main(int argc, char** argv) {
       .choice("--scheme", o.scheme, {"ildvs", "dvs", "iil"}, "control scheme")
       .choice("--sigma-split", o.sigma_split, {"full", "paper"},
               "full: the 6-D NODE twist is projected; paper: only its linear part, the angular part goes "
-              "straight "
-              "to the robot")
+              "straight to the robot")
       .option("--model", o.model,
               "NODE model (default models/<task>.node; trained with ildvs train when missing)")
       .option("--timeout", o.timeout_s, "give up after this many seconds of servoing")

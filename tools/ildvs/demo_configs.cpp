@@ -112,7 +112,8 @@ DemoConfigFiles write_demo_configs(const DemoConfigInputs& in) {
     if (!c["control"][key]) throw std::runtime_error(controld_template + ": control." + key + " is missing");
     *value = c["control"][key].as<double>();
   }
-  if (!c["features"]["timeout_s"]) throw std::runtime_error(controld_template + ": features.timeout_s is missing");
+  if (!c["features"]["timeout_s"])
+    throw std::runtime_error(controld_template + ": features.timeout_s is missing");
   f.features_timeout_s = c["features"]["timeout_s"].as<double>();
   save(f.controld, c,
        "ildvs-controld config of this demo run (from " + controld_template + ", task " + in.task.source +

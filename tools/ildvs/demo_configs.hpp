@@ -22,7 +22,7 @@ struct DemoConfigInputs {
   demo::DemoTask task;
   std::string class_name;            // the object's detector class (the task's name)
   std::string scheme;                // dvs | iil | ildvs
-  std::string sigma_split;  // full | paper
+  std::string sigma_split;           // full | paper
   std::string model_file;            // absolute; empty for dvs
   double workspace_margin_m = 0.15;  // the workspace: every demonstration's box grown by this
 };

@@ -10,7 +10,8 @@ namespace ildvs::tools {
 
 namespace {
 
-// "a,b,c" → {"a", "b", "c"}, each parsed with from_chars; throws std::invalid_argument with `what` on a bad item.
+// "a,b,c" → {"a", "b", "c"}, each parsed with from_chars; throws std::invalid_argument with `what` on a bad
+// item.
 template <typename T>
 std::vector<T> parse_list(const std::string& text, const std::string& what) {
   std::vector<T> out;
@@ -19,7 +20,8 @@ std::vector<T> parse_list(const std::string& text, const std::string& what) {
   while (std::getline(in, item, ',')) {
     T v{};
     const auto [end, ec] = std::from_chars(item.data(), item.data() + item.size(), v);
-    if (ec != std::errc() || end != item.data() + item.size()) throw std::invalid_argument(what + "'" + item + "'");
+    if (ec != std::errc() || end != item.data() + item.size())
+      throw std::invalid_argument(what + "'" + item + "'");
     out.push_back(v);
   }
   return out;
@@ -42,8 +44,8 @@ std::vector<double> parse_numbers(const std::string& text, std::size_t count, co
     if (!std::isfinite(v)) throw std::invalid_argument(option + ": non-finite value in '" + text + "'");
   }
   if (values.size() != count) {
-    throw std::invalid_argument(option + " expects " + std::to_string(count) + " comma-separated numbers, got " +
-                                std::to_string(values.size()));
+    throw std::invalid_argument(option + " expects " + std::to_string(count) +
+                                " comma-separated numbers, got " + std::to_string(values.size()));
   }
   return values;
 }
