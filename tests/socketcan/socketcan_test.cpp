@@ -14,6 +14,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -23,6 +24,7 @@
 
 #include "bus/clock.hpp"
 #include "bus/error_frames.hpp"
+#include "bus/fault_names.hpp"
 #include "bus/joint_bus.hpp"
 #include "bus/pose_bus.hpp"
 #include "bus/socketcan_transport.hpp"
@@ -116,16 +118,29 @@ TEST(SocketCan, KernelReceiveFiltersPassOnlyWhatTheRoleNeeds) {
   EXPECT_EQ(got, (std::vector<std::uint32_t>{0x181, 0x703, 0x085}));
 }
 
-void write_raw_error_frame(std::uint32_t error_class, std::uint8_t controller) {
+// A CAN_RAW socket bound to `interface`, written to directly (not through the project's transport), or -1.
+int raw_socket(const char* interface) {
   const int s = socket(PF_CAN, SOCK_RAW, CAN_RAW);
-  ASSERT_GE(s, 0);
+  if (s < 0) return -1;
   ifreq ifr{};
-  std::strcpy(ifr.ifr_name, "vcan0");
-  ASSERT_EQ(ioctl(s, SIOCGIFINDEX, &ifr), 0);
+  std::strncpy(ifr.ifr_name, interface, IFNAMSIZ - 1);
+  if (ioctl(s, SIOCGIFINDEX, &ifr) != 0) {
+    close(s);
+    return -1;
+  }
   sockaddr_can addr{};
   addr.can_family = AF_CAN;
   addr.can_ifindex = ifr.ifr_ifindex;
-  ASSERT_EQ(bind(s, reinterpret_cast<sockaddr*>(&addr), sizeof addr), 0);
+  if (bind(s, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0) {
+    close(s);
+    return -1;
+  }
+  return s;
+}
+
+void write_raw_error_frame(std::uint32_t error_class, std::uint8_t controller) {
+  const int s = raw_socket("vcan0");
+  ASSERT_GE(s, 0) << std::strerror(errno);
   can_frame f{};
   f.can_id = CAN_ERR_FLAG | error_class;
   f.len = CAN_ERR_DLC;
@@ -158,6 +173,51 @@ TEST(SocketCan, ErrorFramesFromARawSocketPutTheBusInFault) {
   bus.poll(fb);
   EXPECT_EQ(bus.health().faults, bus_fault_none);
   EXPECT_EQ(bus.health().errors, 3u);
+}
+
+// vcan2 has a plug qdisc that never releases a frame and holds at most 160 bytes (uml_init.sh): a bus whose
+// frames do not get out (saturated by higher-priority traffic, or a controller that stopped transmitting).
+// The kernel refuses the next write with ENOBUFS; the transport must return queue_full at once, not block,
+// and the bus engine must latch tx_overflow.
+TEST(SocketCan, AFullTransmitQueueIsEnobufsAndLatchesTxOverflow) {
+  const int s = raw_socket("vcan2");
+  ASSERT_GE(s, 0) << "vcan2: " << std::strerror(errno);
+  can_frame f{};
+  f.can_id = 0x123;
+  f.len = 8;
+  int queued = 0, error = 0;
+  for (int i = 0; i < 1000 && error == 0; ++i) {
+    if (write(s, &f, sizeof f) == static_cast<ssize_t>(sizeof f)) {
+      ++queued;
+    } else {
+      error = errno;
+    }
+  }
+  close(s);
+  EXPECT_EQ(error, ENOBUFS) << std::strerror(error);
+  EXPECT_GT(queued, 0);
+  EXPECT_LE(queued, 10) << "160 bytes hold ten 16-byte classic frames";
+
+  SocketCanTransport transport({"vcan2", false, {}, 0, 1 << 16, false});
+  EXPECT_EQ(transport.send(data_frame(0x124, 8)), TxResult::queue_full);
+
+  BusSettings settings = test::pose_bus_settings(false);
+  SocketCanTransport bus_transport({"vcan2", false, receive_filters(settings, Role::controller),
+                                    subscribed_error_classes(), 1 << 16, false});
+  PoseBus bus(bus_transport, settings);
+  RobotCommand c;
+  c.enabled = true;
+  c.target.position = {0.3, -0.1, 0.5};
+  EXPECT_FALSE(bus.send(c));
+  EXPECT_EQ(bus.health().faults, bus_fault_tx_overflow) << fault_names(bus.health().faults);
+  EXPECT_EQ(fault_names(bus.health().faults), "tx_overflow");
+  // Latched until an explicit reset, like every bus fault (a poll can add feedback_timeout in a slow guest:
+  // nothing answers on vcan2).
+  RobotFeedback fb;
+  bus.poll(fb);
+  EXPECT_NE(bus.health().faults & bus_fault_tx_overflow, 0u);
+  bus.reset();
+  EXPECT_EQ(bus.health().faults, bus_fault_none);
 }
 
 // Everything a transport sent, in order (test helper around the real transport).
