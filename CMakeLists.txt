@@ -5,6 +5,8 @@ project(ildvs VERSION 0.1.0 LANGUAGES C CXX)
 option(ILDVS_BUILD_TESTS "Build the gtest suite" ON)
 option(ILDVS_BUILD_BENCHMARKS "Build the Google Benchmark executables" ON)
 set(ILDVS_SANITIZE "" CACHE STRING "Sanitizers for every project target: '', 'address,undefined' or 'thread'")
+# Where the installed processes and tools read their configuration (cmake/IldvsInstall.cmake installs the rest).
+set(ILDVS_CONFIG_DIR "/etc/ildvs" CACHE PATH "Configuration directory of an installed ildvs")
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -26,6 +28,8 @@ add_subdirectory(shared)
 add_subdirectory(daemon)
 add_subdirectory(perception_proc)
 add_subdirectory(tools)
+
+include(IldvsInstall)
 
 if(ILDVS_BUILD_TESTS)
   enable_testing()

@@ -13,3 +13,4 @@ target_link_libraries(ildvs_controld_shell PUBLIC
 ildvs_defaults(ildvs_controld_shell)
 
 ildvs_executable(ildvs-controld SOURCES main.cpp DEPS ildvs_controld_shell ildvs_cli PkgConfig::SYSTEMD)
+target_compile_definitions(ildvs-controld PRIVATE ILDVS_CONFIG_DIR="${ILDVS_CONFIG_DIR}")

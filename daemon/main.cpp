@@ -127,7 +127,7 @@ int run(const ControldConfig& cfg, double run_for_s, const std::string& timing_r
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string config_path = "/etc/ildvs/controld.yaml";
+  std::string config_path = ILDVS_CONFIG_DIR "/controld.yaml";  // the installed one
   std::string check_config;
   double run_for_s = 0.0;
   std::string timing_report;

@@ -12,4 +12,5 @@ ildvs_library(ildvs_dds
 # The generated C is compiled once, here, with its own (C) flags; consumers get its header through ildvs_dds.
 target_link_libraries(ildvs_dds PRIVATE ildvs_msgs_idl)
 target_include_directories(ildvs_dds PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
-target_compile_definitions(ildvs_dds PRIVATE ILDVS_SOURCE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+target_compile_definitions(ildvs_dds PRIVATE ILDVS_SOURCE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config"
+  ILDVS_BUILD_DIR="${PROJECT_BINARY_DIR}" ILDVS_CONFIG_DIR="${ILDVS_CONFIG_DIR}")

@@ -37,11 +37,17 @@ Settings load_settings(const std::string& yaml_path) {
 
 std::string default_settings_path() {
   if (const char* env = std::getenv("ILDVS_DDS_CONFIG"); env && *env) return env;
-#ifdef ILDVS_SOURCE_CONFIG_DIR
-  const std::filesystem::path in_tree = std::filesystem::path(ILDVS_SOURCE_CONFIG_DIR) / "dds.yaml";
-  if (std::filesystem::is_regular_file(in_tree)) return in_tree.string();
-#endif
-  return "/etc/ildvs/dds.yaml";
+  const std::filesystem::path installed = std::filesystem::path(ILDVS_CONFIG_DIR) / "dds.yaml";
+  // The checkout's config only for a binary that runs from this build tree: an installed tool on the robot PC
+  // must read the installed file even where the checkout it was built from still exists.
+  std::error_code ec;
+  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec).string();
+  const std::string build_dir = ILDVS_BUILD_DIR "/";
+  if (!ec && exe.compare(0, build_dir.size(), build_dir) == 0) {
+    const std::filesystem::path in_tree = std::filesystem::path(ILDVS_SOURCE_CONFIG_DIR) / "dds.yaml";
+    if (std::filesystem::is_regular_file(in_tree)) return in_tree.string();
+  }
+  return installed.string();
 }
 
 }  // namespace ildvs::dds

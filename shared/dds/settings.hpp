@@ -25,8 +25,8 @@ struct Settings {
 Settings read_settings(const config::Node& root);
 Settings load_settings(const std::string& yaml_path);
 
-// The settings file a tool uses when none is given: $ILDVS_DDS_CONFIG, else the config/dds.yaml of this
-// checkout (compiled in), else an installed /etc/ildvs/dds.yaml.
+// The settings file a tool uses when none is given: $ILDVS_DDS_CONFIG; else, for a binary run from its build
+// tree, the config/dds.yaml of its checkout; else the installed ILDVS_CONFIG_DIR/dds.yaml (/etc/ildvs).
 std::string default_settings_path();
 
 }  // namespace ildvs::dds

@@ -42,6 +42,7 @@ add_test(NAME demo_closed_loop COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/demo_test.sh 
 # features; every process in it has its own sanitizer-covered tests.
 set_tests_properties(demo_closed_loop PROPERTIES LABELS "integration;no_sanitizer" TIMEOUT 240)
 
-# The systemd units verify cleanly and their ExecStartPre checks accept the shipped configs.
-add_test(NAME systemd_units COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/systemd_units_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-set_tests_properties(systemd_units PROPERTIES LABELS integration TIMEOUT 60)
+# cmake --install into a staging root, then sysusers, tmpfiles, unit verification and the ExecStartPre checks there.
+add_test(NAME installed_system
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(installed_system PROPERTIES LABELS integration TIMEOUT 120)

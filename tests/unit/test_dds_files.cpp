@@ -2,6 +2,7 @@
 // settings schema, each with the errors an operator would see.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -202,6 +203,17 @@ TEST(Settings, RepositoryDefaultIsLoopbackOnDomainZero) {
   EXPECT_EQ(s.domain_id, 0);
   EXPECT_EQ(std::filesystem::path(s.cyclone_config).filename(), "cyclonedds-loopback.xml");
   EXPECT_EQ(s.qos, QosTimings{});
+}
+
+// This test runs from the build tree, so the default is the checkout's file; the environment overrides it.
+// (An installed binary defaulting to ILDVS_CONFIG_DIR is checked by the installed_system test.)
+TEST(Settings, DefaultPathIsTheCheckoutsFromTheBuildTreeAndTheEnvironmentWins) {
+  ::unsetenv("ILDVS_DDS_CONFIG");
+  EXPECT_EQ(std::filesystem::path(default_settings_path()),
+            std::filesystem::path(ILDVS_TEST_CONFIG_DIR) / "dds.yaml");
+  ::setenv("ILDVS_DDS_CONFIG", "/somewhere/else.yaml", 1);
+  EXPECT_EQ(default_settings_path(), "/somewhere/else.yaml");
+  ::unsetenv("ILDVS_DDS_CONFIG");
 }
 
 }  // namespace

@@ -1,0 +1,92 @@
+#!/bin/sh
+# `cmake --install` into a staging root (DESTDIR) and what the robot PC then does with it, run with --root on
+# that staging root: systemd-sysusers creates the ildvs user; systemd-tmpfiles creates /var/lib/ildvs and the
+# editable configuration directory from the installed defaults, and leaves an edited one alone on a second run;
+# systemd-analyze verify has nothing to say about the installed units (it exits 0 on most mistakes, so any output
+# is a failure); each unit's ExecStartPre check accepts the installed configuration; the installed tools read
+# the installed DDS settings, not the checkout's. Usage: install_test.sh BUILD SOURCE.
+set -u
+B=$1
+S=$2
+root=$(mktemp -d)
+trap 'rm -rf "$root"' EXIT
+failures=0
+fail() {
+  echo "FAIL $1"
+  failures=$((failures + 1))
+}
+
+cache() { sed -n "s/^$1:[A-Z]*=//p" "$B/CMakeCache.txt"; }
+prefix=$(cache CMAKE_INSTALL_PREFIX)
+confdir=$(cache ILDVS_CONFIG_DIR)
+P=$root$prefix
+if ! DESTDIR=$root cmake --install "$B" >"$root/install.log" 2>&1; then
+  cat "$root/install.log"
+  echo "FAIL cmake --install"
+  exit 1
+fi
+
+for f in bin/ildvs-controld bin/ildvs-perception bin/ildvs bin/ildvs-simrobot \
+  lib/systemd/system/ildvs-controld.service lib/systemd/system/ildvs-perception.service \
+  lib/sysusers.d/ildvs.conf lib/tmpfiles.d/ildvs.conf \
+  share/ildvs/config/controld.yaml share/ildvs/config/perception.yaml share/ildvs/config/dds.yaml \
+  share/ildvs/config/cyclonedds-loopback.xml share/ildvs/config/coco.names share/doc/ildvs/README.md \
+  share/doc/ildvs/controld.md share/doc/ildvs/perception.md; do
+  [ -e "$P/$f" ] || fail "not installed: $prefix/$f"
+done
+grep -rq "@ILDVS_" "$P/lib" && fail "an installed file still has an @ILDVS_...@ placeholder: $(grep -rl "@ILDVS_" "$P/lib")"
+
+# The first boot's set-up, inside the staging root (a real root has /etc already).
+mkdir -p "$root/etc"
+systemd-sysusers --root="$root" "$P/lib/sysusers.d/ildvs.conf" >"$root/sysusers.log" 2>&1 ||
+  fail "systemd-sysusers: $(cat "$root/sysusers.log")"
+grep -q "^ildvs:" "$root/etc/passwd" 2>/dev/null || fail "systemd-sysusers did not create the ildvs user"
+systemd-tmpfiles --root="$root" --create "$P/lib/tmpfiles.d/ildvs.conf" >"$root/tmpfiles.log" 2>&1 ||
+  fail "systemd-tmpfiles: $(cat "$root/tmpfiles.log")"
+[ -d "$root/var/lib/ildvs" ] || fail "systemd-tmpfiles did not create /var/lib/ildvs"
+cmp -s "$P/share/ildvs/config/controld.yaml" "$root$confdir/controld.yaml" ||
+  fail "systemd-tmpfiles did not copy the default configuration to $confdir"
+echo "# edited by the integrator" >>"$root$confdir/controld.yaml"
+systemd-tmpfiles --root="$root" --create "$P/lib/tmpfiles.d/ildvs.conf" >/dev/null 2>&1
+grep -q "^# edited by the integrator" "$root$confdir/controld.yaml" ||
+  fail "a second systemd-tmpfiles run overwrote the edited $confdir/controld.yaml"
+
+# The installed units name the installed binaries and configuration; verify needs them to exist, so map those
+# paths into the staging root.
+for unit in "$P"/lib/systemd/system/*.service; do
+  name=$(basename "$unit")
+  grep -q "^ExecStart=$prefix/bin/" "$unit" || fail "$name: ExecStart does not name $prefix/bin"
+  grep -q -- "--config $confdir/" "$unit" || fail "$name: the config is not read from $confdir"
+  grep -q "^RestartPreventExitStatus=2" "$unit" || fail "$name: config errors (exit 2) must not be restarted"
+  sed -e "s#$prefix/bin/#$P/bin/#g" -e "s#$confdir/#$root$confdir/#g" "$unit" >"$root/$name"
+  out=$(systemd-analyze verify "$root/$name" 2>&1)
+  rc=$?
+  [ "$rc" -eq 0 ] && [ -z "$out" ] || fail "$name: systemd-analyze verify (exit $rc): $out"
+done
+
+# ExecStartPre of ildvs-controld.service on the installed configuration.
+"$P/bin/ildvs-controld" --check-config "$root$confdir/controld.yaml" >"$root/check.log" 2>&1 ||
+  fail "ildvs-controld --check-config $confdir/controld.yaml: $(tail -3 "$root/check.log")"
+# ExecStartPre of ildvs-perception.service: the installed perception.yaml names the installed detector (made by
+# tools/fetch-models, which tools/test runs); without it the check must fail with exit 2 and name the model.
+model=$prefix/share/ildvs/third_party_models/centernet/centernet.pb
+grep -q "model: $model" "$root$confdir/perception.yaml" ||
+  fail "the installed perception.yaml does not name the installed model $model"
+sed "s#$model#$root$model#" "$root$confdir/perception.yaml" >"$root$confdir/perception-staged.yaml"
+"$P/bin/ildvs-perception" --config "$root$confdir/perception-staged.yaml" --check >"$root/check.log" 2>&1
+rc=$?
+if [ -f "$root$model" ]; then
+  [ "$rc" -eq 0 ] || fail "ildvs-perception --check with the installed model: exit $rc: $(tail -3 "$root/check.log")"
+else
+  [ "$rc" -eq 2 ] && grep -q "centernet" "$root/check.log" ||
+    fail "ildvs-perception --check without the model: exit $rc, expected 2 naming it: $(tail -3 "$root/check.log")"
+fi
+
+# An installed tool reads the installed DDS settings even though the checkout it was built from is here.
+"$P/bin/ildvs" topic list --help | grep -q "default: '$confdir/dds.yaml'" ||
+  fail "installed ildvs topic does not default to $confdir/dds.yaml: $("$P/bin/ildvs" topic list --help | grep -A1 dds-config)"
+"$B/tools/ildvs" topic list --help | grep -q "default: '$S/config/dds.yaml'" ||
+  fail "ildvs topic in the build tree does not default to the checkout's config/dds.yaml"
+
+[ "$failures" -eq 0 ] && echo "installed system: all checks passed"
+exit "$failures"
