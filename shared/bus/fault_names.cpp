@@ -31,6 +31,13 @@ std::string fault_names(std::uint32_t faults) {
   return s.empty() ? "none" : s;
 }
 
+std::string_view fault_name(std::uint32_t bit) noexcept {
+  for (const auto& [b, name] : kNames) {
+    if (b == bit) return name;
+  }
+  return "unknown";
+}
+
 std::optional<std::uint32_t> fault_bit(std::string_view name) {
   for (const auto& [bit, n] : kNames) {
     if (n == name) return bit;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "bus/fault_names.hpp"
 #include "core/box_features.hpp"
 
 namespace ildvs::control {
@@ -179,7 +180,10 @@ void Controller::watchdogs(const CycleInput& in) {
     return;
   }
   if (in.bus.faults != bus::bus_fault_none) {
-    detail.append("bus fault bits ").append_int(in.bus.faults);
+    // Names, not bits, for the operator reading status; fault_name() does not allocate.
+    for (std::uint32_t bit = 1; bit != 0; bit <<= 1) {
+      if (in.bus.faults & bit) detail.append(detail.view().empty() ? "" : "|").append(bus::fault_name(bit));
+    }
     latch_fault(Reason::bus_fault, detail.view());
     return;
   }

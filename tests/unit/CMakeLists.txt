@@ -27,7 +27,7 @@ ildvs_test(test_node_alloc SOURCES test_node_alloc.cpp alloc_counter.cpp DEPS il
 ildvs_test(test_controld_shell SOURCES test_controld_rt.cpp alloc_counter.cpp DEPS ildvs_controld_shell ildvs_sim LABELS unit)
 add_subdirectory(vision)
 ildvs_test(ildvs_bus_unit_tests
-  SOURCES bus_codec_test.cpp bus_load_test.cpp dbc_test.cpp
+  SOURCES bus_codec_test.cpp bus_load_test.cpp dbc_test.cpp bus_fault_names_test.cpp
   DEPS ildvs_bus
   LABELS unit)
 target_compile_definitions(ildvs_bus_unit_tests PRIVATE ILDVS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

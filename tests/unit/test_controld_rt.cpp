@@ -36,6 +36,9 @@ TEST(ControlLoopAllocation, HundredThousandCyclesThroughEveryStateAllocateNothin
   auto channels = std::make_unique<Channels>();
   bus::LoopbackRobotConfig robot_config;
   robot_config.initial = test::start_pose();
+  // A bus fault 1 s in, while servoing, so the fault text with the bus fault names is built in the loop too
+  // (the script's reset at 6 s clears it for good).
+  robot_config.fault_after_s = 1.0;
   bus::LoopbackRobot robot(robot_config, &test::sim_clock);
   node::NodeModel model = node::testing::make_test_model(3, 64, 0.2);
   control::NodeSigma sigma(model);
@@ -50,6 +53,7 @@ TEST(ControlLoopAllocation, HundredThousandCyclesThroughEveryStateAllocateNothin
   std::uint64_t seq = 0;
   std::uint64_t request = 0;
   unsigned states_seen = 0;  // bit per control::State
+  bool bus_fault_seen = false;
 
   const std::uint64_t before = testing::allocation_count();
   constexpr int cycles = 100000;
@@ -95,6 +99,7 @@ TEST(ControlLoopAllocation, HundredThousandCyclesThroughEveryStateAllocateNothin
     while (channels->status.try_pop(status)) {
       ++statuses;
       states_seen |= 1u << static_cast<unsigned>(status.control.state);
+      bus_fault_seen |= (status.control.fault_bits & control::fault_bus) != 0;
     }
   }
   const std::uint64_t after = testing::allocation_count();
@@ -107,6 +112,7 @@ TEST(ControlLoopAllocation, HundredThousandCyclesThroughEveryStateAllocateNothin
                         control::State::hold, control::State::fault}) {
     EXPECT_TRUE(states_seen & (1u << static_cast<unsigned>(st))) << control::to_string(st);
   }
+  EXPECT_TRUE(bus_fault_seen);
   EXPECT_GT(loop->overruns(), 50u);
   EXPECT_GT(loop->stats().step.total().count(), static_cast<std::uint64_t>(cycles - 1));
 }

@@ -168,6 +168,9 @@ TEST(Controller, BusFaultAndOverrunStreakFault) {
     rig.run_for(0.01);
     EXPECT_EQ(rig.controller().state(), State::fault);
     EXPECT_EQ(rig.status().fault_bits, fault_bus);
+    // The reason names the bus fault bits (operators read status, not bit masks).
+    EXPECT_NE(std::string(rig.status().fault_reason.view()).find(": robot_emergency"), std::string::npos)
+        << rig.status().fault_reason.view();
   }
   {
     ControlRig rig;
