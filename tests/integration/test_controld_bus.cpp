@@ -6,6 +6,7 @@
 #include <csignal>
 #include <map>
 #include <sstream>
+#include <vector>
 
 #include "controld_harness.hpp"
 #include "support/dds_test_domain.hpp"
@@ -27,7 +28,15 @@ std::map<std::string, std::string> fields_after(const std::string& text, const s
   return out;
 }
 
-void exchange(const std::string& name, const std::string& bus_section) {
+struct Exchange {
+  RunResult daemon;
+  std::string robot_out, robot_err;
+};
+
+// ildvs-controld against ildvs-simrobot (with `robot_args`) on the UDP bus `bus_section` for `seconds`; both
+// must exit 0.
+void run_exchange(const std::string& name, const std::string& bus_section, const std::string& seconds,
+                  const std::vector<std::string>& robot_args, Exchange& out) {
   TempDir dir("controld-" + name);
   ConfigFiles files(dir, test_domain_id());
   files.set("bus", bus_section);
@@ -37,15 +46,25 @@ void exchange(const std::string& name, const std::string& bus_section) {
   // robot's controller is real-time, and a SCHED_OTHER stand-in starved for 20 ms by the other tests ctest
   // runs beside this one trips the daemon's feedback watchdog (bus.feedback_timeout_ms), which is a fault,
   // not a lost frame (seen once in CI: "faults feedback_timeout", every command received in sequence).
-  ChildProcess robot({ILDVS_SIMROBOT, "--config", config, "--priority", "70"});
+  std::vector<std::string> robot_argv = {ILDVS_SIMROBOT, "--config", config, "--priority", "70"};
+  robot_argv.insert(robot_argv.end(), robot_args.begin(), robot_args.end());
+  ChildProcess robot(robot_argv);
   ASSERT_TRUE(robot.wait_for_line("simrobot: ready", 10s)) << robot.stderr_text();
-  const RunResult daemon = run({ILDVS_CONTROLD, "--config", config, "--run-for-s", "3"}, 60s);
+  out.daemon = run({ILDVS_CONTROLD, "--config", config, "--run-for-s", seconds}, 60s);
   robot.signal(SIGINT);
   ASSERT_EQ(robot.wait(10s), 0) << robot.stderr_text();
-  ASSERT_EQ(daemon.exit_code, 0) << daemon.err;
+  ASSERT_EQ(out.daemon.exit_code, 0) << out.daemon.err;
+  out.robot_out = robot.remaining_stdout();
+  out.robot_err = robot.stderr_text();
+}
 
-  const auto stats = fields_after(robot.remaining_stdout(), "simrobot: stats");
-  ASSERT_FALSE(stats.empty()) << robot.remaining_stdout();
+void exchange(const std::string& name, const std::string& bus_section) {
+  Exchange x;
+  ASSERT_NO_FATAL_FAILURE(run_exchange(name, bus_section, "3", {}, x));
+  const RunResult& daemon = x.daemon;
+
+  const auto stats = fields_after(x.robot_out, "simrobot: stats");
+  ASSERT_FALSE(stats.empty()) << x.robot_out;
   const long commands = std::stol(stats.at("commands"));
   // Every period the daemon ran produced one command, seen in sequence by the robot...
   EXPECT_GE(commands, 1000) << "3 s at 1 kHz";
@@ -57,7 +76,7 @@ void exchange(const std::string& name, const std::string& bus_section) {
   // ... and every feedback frame arrived intact: a lost or corrupt one is a counter or checksum fault here.
   EXPECT_NE(daemon.err.find("bus udp: "), std::string::npos) << daemon.err;
   EXPECT_NE(daemon.err.find(" 0 errors, no faults"), std::string::npos)
-      << daemon.err << "robot: " << robot.stderr_text();
+      << daemon.err << "robot: " << x.robot_err;
 }
 
 TEST(ControldOnTheUdpBus, PoseModeClassicCanLosesNothing) {
@@ -73,17 +92,11 @@ TEST(ControldOnTheUdpBus, JointModeCanFdLosesNothing) {
 // The robot goes silent one second into the exchange: the daemon latches feedback_timeout (20 ms without
 // feedback) then heartbeat_lost, says so in its log when each happens, and still shuts down cleanly.
 TEST(ControldOnTheUdpBus, ASilentRobotLatchesFeedbackTimeoutAndTheLogSaysWhen) {
-  TempDir dir("controld-udp-silent");
-  ConfigFiles files(dir, test_domain_id());
-  files.set("bus", "{backend: udp, udp: {local_port: 47224, peer_port: 47225}, protocol: pose}");
-  const std::string config = files.write();
-
-  ChildProcess robot({ILDVS_SIMROBOT, "--config", config, "--priority", "70", "--silent-after", "1"});
-  ASSERT_TRUE(robot.wait_for_line("simrobot: ready", 10s)) << robot.stderr_text();
-  const RunResult daemon = run({ILDVS_CONTROLD, "--config", config, "--run-for-s", "2"}, 60s);
-  robot.signal(SIGINT);
-  ASSERT_EQ(robot.wait(10s), 0) << robot.stderr_text();
-  ASSERT_EQ(daemon.exit_code, 0) << daemon.err;
+  Exchange x;
+  ASSERT_NO_FATAL_FAILURE(
+      run_exchange("udp-silent", "{backend: udp, udp: {local_port: 47224, peer_port: 47225}, protocol: pose}",
+                   "2", {"--silent-after", "1"}, x));
+  const RunResult& daemon = x.daemon;
 
   const auto logged = daemon.err.find("ildvs-controld: bus fault: ");
   ASSERT_NE(logged, std::string::npos) << daemon.err;
