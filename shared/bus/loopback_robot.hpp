@@ -8,8 +8,8 @@
 
 #include <cstdint>
 
+#include "bus/clock.hpp"
 #include "bus/robot_bus.hpp"
-#include "clock/clock.hpp"
 
 namespace ildvs::bus {
 
@@ -23,8 +23,6 @@ struct LoopbackRobotConfig {
   double fault_after_s = -1.0;
   std::uint32_t fault_bits = bus_fault_robot_emergency;
 };
-
-using ildvs::ClockFn;
 
 class LoopbackRobot final : public RobotBus {
  public:
