@@ -44,24 +44,18 @@ SchemeOutput compute_scheme(const SchemeInput& in, const SchemeParams& p) {
   if (L.status != Status::ok) return failed(L.status, out);
   out.depth_m = L.depth_m;
 
-  // The part of σ that goes through the projector, and the part (paper split: the angular one) that bypasses
-  // it.
-  Twist projected_base = Twist::Zero();
-  Twist bypass_base = Twist::Zero();
-  if (p.scheme == Scheme::ildvs) {
-    if (p.split == SigmaSplit::full) {
-      projected_base = in.sigma_base;
-    } else {
-      projected_base.head<3>() = in.sigma_base.head<3>();
-      bypass_base.tail<3>() = in.sigma_base.tail<3>();
-    }
+  if (p.scheme == Scheme::ildvs && p.split == SigmaSplit::paper) {
+    // The orientation is σ's (the NODE's): the law moves the camera's origin only and compensates the image
+    // motion σ's rotation causes.
+    out.sigma_camera = base_to_camera(in.sigma_base, p.ee_T_cam, in.base_R_ee);
+    out.law = translation_law(out.error, L.L, out.sigma_camera.head<3>(), out.sigma_camera.tail<3>(), p.law);
+  } else {
+    if (p.scheme == Scheme::ildvs) out.sigma_camera = base_to_camera(in.sigma_base, p.ee_T_cam, in.base_R_ee);
+    out.law = primary_law(out.error, L.L, out.sigma_camera, p.law);
   }
-  out.sigma_camera = base_to_camera(projected_base, p.ee_T_cam, in.base_R_ee);
-  out.law = primary_law(out.error, L.L, out.sigma_camera, p.law);
   if (out.law.status != Status::ok) return failed(out.law.status, out);
-
-  out.velocity_base = camera_to_base(out.law.velocity, p.ee_T_cam, in.base_R_ee) + bypass_base;
-  out.velocity_camera = base_to_camera(out.velocity_base, p.ee_T_cam, in.base_R_ee);
+  out.velocity_camera = out.law.velocity;
+  out.velocity_base = camera_to_base(out.law.velocity, p.ee_T_cam, in.base_R_ee);
   return out;
 }
 

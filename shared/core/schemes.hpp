@@ -14,8 +14,12 @@ enum class Scheme : std::uint8_t {
   ildvs,  // the switched law with the NODE's σ as secondary task
 };
 
-// How σ enters the law. Boxes carry no orientation, so the paper projects only σ's linear part and sends its
-// angular part to the robot untouched (`paper`); `full` projects the whole 6-D σ.
+// How σ enters the IL-DVS law (DESIGN §3.4). A box carries no orientation, so in the paper the orientation is
+// the NODE's alone: `paper` solves the primary task over the camera's translation with σ's rotation imposed
+// (core translation_law: σ's angular part goes to the robot untouched and its image motion is compensated, so
+// η still decays at λ), and projects σ's linear part into that task's null space. `full` projects the whole
+// 6-D σ into the 6-D law; the classic law's null space is empty for 4 corners and 6 DOF, so σ, orientation
+// included, is cut off once the law switches to classic near the goal.
 enum class SigmaSplit : std::uint8_t { paper, full };
 
 struct SchemeParams {
@@ -37,7 +41,7 @@ struct SchemeInput {
 struct SchemeOutput {
   Twist velocity_base = Twist::Zero();    // end-effector base twist to command (before the safety gate)
   Twist velocity_camera = Twist::Zero();  // the same motion as a camera body twist
-  Twist sigma_camera = Twist::Zero();     // the part of σ that entered the projection, camera frame
+  Twist sigma_camera = Twist::Zero();     // σ as the law received it, camera frame
   CornerFeatures error = CornerFeatures::Zero();  // e = s − s*
   LawResult law;                                  // η, α, g, branch (η is filled for every scheme)
   double depth_m = 0.0;

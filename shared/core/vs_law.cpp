@@ -6,27 +6,52 @@
 namespace ildvs {
 namespace {
 
-// L⁺ and I − L⁺L from one eigen-decomposition of the 6×6 LᵀL: cheaper than an SVD of the 8×6 L, and both come
-// out consistent (the null-space projector is exactly the span of the discarded directions).
+// L⁺ and I − L⁺L from one eigen-decomposition of the small LᵀL: cheaper than an SVD of L, and both come out
+// consistent (the null-space projector is exactly the span of the discarded directions).
+template <int Cols>
 struct PseudoInverse {
-  Eigen::Matrix<double, 6, 8> pinv;
-  Matrix6d null_projector;
+  Eigen::Matrix<double, Cols, 8> pinv;
+  Eigen::Matrix<double, Cols, Cols> null_projector;
 };
 
-PseudoInverse pseudo_inverse(const InteractionMatrix& L, double tolerance) {
-  const Matrix6d ltl = L.transpose() * L;
-  const Eigen::SelfAdjointEigenSolver<Matrix6d> eig(ltl);
-  const Vector6d d = eig.eigenvalues();  // squared singular values, ascending
-  const Matrix6d& V = eig.eigenvectors();
-  const double cut = tolerance * tolerance * d(5);
-  Vector6d inv_d;
-  Vector6d null_mask;
-  for (int i = 0; i < 6; ++i) {
+template <int Cols>
+PseudoInverse<Cols> pseudo_inverse(const Eigen::Matrix<double, 8, Cols>& L, double tolerance) {
+  using Square = Eigen::Matrix<double, Cols, Cols>;
+  using Vector = Eigen::Matrix<double, Cols, 1>;
+  const Square ltl = L.transpose() * L;
+  const Eigen::SelfAdjointEigenSolver<Square> eig(ltl);
+  const Vector d = eig.eigenvalues();  // squared singular values, ascending
+  const Square& V = eig.eigenvectors();
+  const double cut = tolerance * tolerance * d(Cols - 1);
+  Vector inv_d;
+  Vector null_mask;
+  for (int i = 0; i < Cols; ++i) {
     const bool kept = d(i) > cut && d(i) > 0.0;
     inv_d(i) = kept ? 1.0 / d(i) : 0.0;
     null_mask(i) = kept ? 0.0 : 1.0;
   }
   return {V * inv_d.asDiagonal() * V.transpose() * L.transpose(), V * null_mask.asDiagonal() * V.transpose()};
+}
+
+// The switch shared by both primary laws: which branches run and with which weights.
+struct Blend {
+  bool use_large = false;
+  bool use_classic = false;
+  double w_large = 0.0;
+  double w_classic = 0.0;
+  LawBranch branch = LawBranch::none;
+};
+
+Blend blend(double alpha, bool guard_active) {
+  Blend b;
+  b.use_large = alpha > 0.0 && !guard_active;
+  b.use_classic = alpha < 1.0 || !b.use_large;
+  b.w_large = b.use_classic ? alpha : 1.0;
+  b.w_classic = b.use_large ? 1.0 - alpha : 1.0;
+  b.branch = b.use_large && b.use_classic ? LawBranch::blended
+             : b.use_large                ? LawBranch::large_projection
+                                          : LawBranch::classic;
+  return b;
 }
 
 }  // namespace
@@ -46,7 +71,7 @@ double switch_alpha(double eta, double e0, double e1) {
 
 Twist classic_law(const CornerFeatures& e, const InteractionMatrix& L, const Twist& sigma, double lambda,
                   double tolerance) {
-  const PseudoInverse p = pseudo_inverse(L, tolerance);
+  const PseudoInverse<6> p = pseudo_inverse<6>(L, tolerance);
   return -lambda * (p.pinv * e) + p.null_projector * sigma;
 }
 
@@ -81,21 +106,54 @@ LawResult primary_law(const CornerFeatures& e, const InteractionMatrix& L, const
   r.alpha = params.primary == PrimaryLaw::switched ? switch_alpha(r.eta, params.e0_px, params.e1_px) : 0.0;
   r.guard_active = !(r.g > params.guard_ratio * r.eta * r.eta * L.squaredNorm()) || r.eta == 0.0;
 
-  const bool use_large = r.alpha > 0.0 && !r.guard_active;
-  const bool use_classic = r.alpha < 1.0 || !use_large;
+  const Blend b = blend(r.alpha, r.guard_active);
   Twist v = Twist::Zero();
-  if (use_large) v += (use_classic ? r.alpha : 1.0) * large_projection_law(e, L, sigma, params.lambda);
-  if (use_classic) {
-    v += (use_large ? 1.0 - r.alpha : 1.0) * classic_law(e, L, sigma, params.lambda, params.pinv_tolerance);
-  }
-  r.branch = use_large && use_classic ? LawBranch::blended
-             : use_large              ? LawBranch::large_projection
-                                      : LawBranch::classic;
+  if (b.use_large) v += b.w_large * large_projection_law(e, L, sigma, params.lambda);
+  if (b.use_classic) v += b.w_classic * classic_law(e, L, sigma, params.lambda, params.pinv_tolerance);
+  r.branch = b.branch;
   if (!v.allFinite()) {
     r.status = Status::non_finite_output;
     return r;
   }
   r.velocity = v;
+  return r;
+}
+
+LawResult translation_law(const CornerFeatures& e, const InteractionMatrix& L, const Eigen::Vector3d& sigma_v,
+                          const Eigen::Vector3d& omega, const LawParams& params) {
+  LawResult r;
+  if (!is_valid(params)) {
+    r.status = Status::invalid_parameters;
+    return r;
+  }
+  if (!e.allFinite() || !L.allFinite() || !sigma_v.allFinite() || !omega.allFinite()) {
+    r.status = Status::non_finite_input;
+    return r;
+  }
+  const Eigen::Matrix<double, 8, 3> Lv = L.leftCols<3>();
+  const CornerFeatures rotation_rate = L.rightCols<3>() * omega;  // ė caused by ω alone
+  r.eta = e.norm();
+  const Eigen::Vector3d a = Lv.transpose() * e;
+  r.g = a.squaredNorm();
+  r.alpha = params.primary == PrimaryLaw::switched ? switch_alpha(r.eta, params.e0_px, params.e1_px) : 0.0;
+  r.guard_active = !(r.g > params.guard_ratio * r.eta * r.eta * Lv.squaredNorm()) || r.eta == 0.0;
+
+  const Blend b = blend(r.alpha, r.guard_active);
+  Eigen::Vector3d v = Eigen::Vector3d::Zero();
+  if (b.use_large) {
+    const double along = (params.lambda * r.eta * r.eta + e.dot(rotation_rate)) / r.g;
+    v += b.w_large * (-along * a + (sigma_v - a * (a.dot(sigma_v) / r.g)));
+  }
+  if (b.use_classic) {
+    const PseudoInverse<3> p = pseudo_inverse<3>(Lv, params.pinv_tolerance);
+    v += b.w_classic * (-(p.pinv * (params.lambda * e + rotation_rate)) + p.null_projector * sigma_v);
+  }
+  r.branch = b.branch;
+  if (!v.allFinite()) {
+    r.status = Status::non_finite_output;
+    return r;
+  }
+  r.velocity << v, omega;
   return r;
 }
 

@@ -60,6 +60,19 @@ Twist large_projection_law(const CornerFeatures& error, const InteractionMatrix&
 LawResult primary_law(const CornerFeatures& error, const InteractionMatrix& L, const Twist& sigma,
                       const LawParams& params);
 
+// The primary task solved over the camera's translation only, with its rotation ω imposed from outside (the
+// paper's split: a box carries no orientation, so the orientation comes from the NODE). The features' motion
+// is ė = L_v v + L_ω ω (L_v, L_ω: the linear and angular columns of L), and ω's part L_ω ω is a known
+// feed-forward the translation cancels, so the promise of the 6-D law survives:
+//   large projection: v_η = −a (λη² + eᵀL_ω ω)/g_v + (I₃ − a aᵀ/g_v) σ_v,  a = L_vᵀe, g_v = ‖a‖²
+//                     ⇒ η̇ = −λη whatever σ_v and ω are;
+//   classic:          v_e = −L_v⁺ (λe + L_ω ω) + (I₃ − L_v⁺L_v) σ_v      ⇒ ė = −λe in L_v's range;
+// blended by α(η) and guarded (g_v → 0) like primary_law. The result's velocity is the 6-D camera twist
+// (v, ω); `g` reports g_v. sigma_v and omega are camera-frame.
+LawResult translation_law(const CornerFeatures& error, const InteractionMatrix& L,
+                          const Eigen::Vector3d& sigma_v, const Eigen::Vector3d& omega,
+                          const LawParams& params);
+
 constexpr std::string_view to_string(LawBranch b) {
   switch (b) {
     case LawBranch::none:

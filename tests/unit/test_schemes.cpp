@@ -71,20 +71,46 @@ TEST(Schemes, FullSplitKeepsTheNormRateAtMinusLambdaEta) {
   EXPECT_GT((out.velocity_base - dvs.velocity_base).norm(), 1e-3);
 }
 
-TEST(Schemes, PaperSplitProjectsTheLinearPartAndSendsTheAngularPartToTheRobot) {
+TEST(Schemes, PaperSplitSendsSigmasRotationAndStillDecaysTheNormAtMinusLambdaEta) {
   const SchemeParams p = params(Scheme::ildvs, SigmaSplit::paper);
-  const SchemeInput in = input(30.0);
+  const SchemeInput in = input(30.0);  // η ≈ 180 px > e1: pure large projection
   const SchemeOutput out = compute_scheme(in, p);
   ASSERT_EQ(out.status, Status::ok);
-  // Reference: the full-split law with σ's angular part removed, plus the angular part added in base axes.
-  SchemeInput linear_only = in;
-  linear_only.sigma_base.tail<3>().setZero();
-  const SchemeOutput projected = compute_scheme(linear_only, params(Scheme::ildvs, SigmaSplit::full));
-  Twist expected = projected.velocity_base;
-  expected.tail<3>() += in.sigma_base.tail<3>();
-  EXPECT_LT((out.velocity_base - expected).norm(), 1e-12);
-  // The projected σ has no angular part in base axes.
-  EXPECT_LT((camera_to_base(out.sigma_camera, p.ee_T_cam, in.base_R_ee).tail<3>()).norm(), 1e-12);
+  ASSERT_EQ(out.law.branch, LawBranch::large_projection);
+  // The orientation is the NODE's: the commanded angular velocity is σ's, untouched.
+  EXPECT_LT((out.velocity_base.tail<3>() - in.sigma_base.tail<3>()).norm(), 1e-12);
+  // The translation compensates the image motion of that rotation: the norm still decays at λ.
+  EXPECT_NEAR(eta_rate(out, p, in), -p.law.lambda * out.law.eta, 1e-9 * out.law.eta);
+  // Without the compensation (the authors drop the 6-D law's angular part) it would not.
+  SchemeOutput no_rotation = compute_scheme(
+      [&] {
+        SchemeInput i = in;
+        i.sigma_base.tail<3>().setZero();
+        return i;
+      }(),
+      p);
+  no_rotation.velocity_camera.tail<3>() = out.velocity_camera.tail<3>();
+  EXPECT_GT(std::abs(eta_rate(no_rotation, p, in) + p.law.lambda * out.law.eta), 0.1 * out.law.eta);
+  // The same motion in both frames.
+  EXPECT_LT((out.velocity_camera - base_to_camera(out.velocity_base, p.ee_T_cam, in.base_R_ee)).norm(),
+            1e-12);
+}
+
+TEST(Schemes, PaperSplitKeepsSigmasRotationNearTheGoalWhereTheFullSplitLosesIt) {
+  const SchemeInput in = input(1.0);  // η ≈ 6 px < e0: the classic law
+  const SchemeOutput paper = compute_scheme(in, params(Scheme::ildvs, SigmaSplit::paper));
+  const SchemeOutput full = compute_scheme(in, params(Scheme::ildvs, SigmaSplit::full));
+  const SchemeOutput dvs = compute_scheme(in, params(Scheme::dvs, SigmaSplit::full));
+  ASSERT_EQ(paper.law.branch, LawBranch::classic);
+  EXPECT_LT((paper.velocity_base.tail<3>() - in.sigma_base.tail<3>()).norm(), 1e-12);
+  EXPECT_LT((full.velocity_base - dvs.velocity_base).norm(), 1e-9);  // σ cut off entirely
+  // The classic translation law: ė = −λe within the range of L_v (what translation can change).
+  const SchemeParams p = params(Scheme::ildvs, SigmaSplit::paper);
+  const InteractionResult L = corner_interaction(in.features, p.camera, p.depth);
+  const Eigen::Matrix<double, 8, 3> Lv = L.L.leftCols<3>();
+  const Eigen::Matrix<double, 8, 8> range = Lv * (Lv.transpose() * Lv).inverse() * Lv.transpose();
+  const CornerFeatures rate = L.L * paper.velocity_camera;
+  EXPECT_LT((range * rate + p.law.lambda * range * paper.error).norm(), 1e-9 * paper.error.norm());
 }
 
 TEST(Schemes, NearTheGoalTheClassicLawTakesOverAndSigmaFades) {
