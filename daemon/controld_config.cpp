@@ -90,6 +90,7 @@ void read_node(const Node& root, ControldConfig& c, std::shared_ptr<const node::
   const auto n = root.optional_child("node");
   if (!n) return;
   const std::string file = n->get_or<std::string>("model_file", "");
+  c.node.end_fade_s = n->number_or("end_fade_s", c.node.end_fade_s, 1e-3, 60.0);
   if (file.empty()) return;
   c.model_file = resolve(*n, file);
   if (!fs::is_regular_file(c.model_file)) n->fail("model_file", "no such file '" + c.model_file + "'");
@@ -123,6 +124,7 @@ void read_control(const Node& root, ControldConfig& c, const node::NodeModel* mo
   s.law.primary = n.choice_or("primary_law", "switched", {"switched", "classic"}) == "switched"
                       ? PrimaryLaw::switched
                       : PrimaryLaw::classic;
+  c.control.belief_gain_per_s = n.number_or("belief_gain_per_s", c.control.belief_gain_per_s, 0.0, 100.0);
   c.control.converge_eta_px = n.number_or("converge_eta_px", 2.0, 1e-6, 1e4);
   c.control.converge_dwell_s = n.number_or("converge_dwell_s", 0.5, 0.0, 60.0);
   c.desired_source = n.choice("desired_from", {"config", "model"});
@@ -136,12 +138,14 @@ void read_control(const Node& root, ControldConfig& c, const node::NodeModel* mo
     const auto b = n.numbers("desired_box_px", 4);
     desired = {b[0], b[1], b[2], b[3]};
   }
+  // The desired box is a squared box like the features: a goal the border clips squares to a box beyond it,
+  // so it is held to the features' sanity bound (one image size beyond each border), not to the image.
   const auto& cam = s.camera;
-  if (!is_valid(desired) || desired.u_min < 0 || desired.v_min < 0 || desired.u_max > cam.width ||
-      desired.v_max > cam.height) {
+  if (!is_valid(desired) || desired.u_min < -cam.width || desired.v_min < -cam.height ||
+      desired.u_max > 2.0 * cam.width || desired.v_max > 2.0 * cam.height) {
     n.fail(c.desired_source == "model" ? "desired_from" : "desired_box_px",
-           "desired box must have positive size and lie inside the " + std::to_string(cam.width) + "x" +
-               std::to_string(cam.height) + " image");
+           "desired box must have positive size and lie within one image size of the " +
+               std::to_string(cam.width) + "x" + std::to_string(cam.height) + " image");
   }
   c.control.desired = corner_features(desired);
 }
@@ -220,6 +224,8 @@ ControldConfig load_config(const std::string& path) {
   c.features.max_age_s = f.number_or("max_age_s", 0.2, 1e-3, 10.0);
   c.features.max_future_s = f.number_or("max_future_s", 0.005, 0.0, 1.0);
   c.features.margin_px = f.number_or("margin_px", 2.0, 0.0, 1000.0);
+  c.features.min_box_px = f.number_or("min_box_px", c.features.min_box_px, 0.0, 1000.0);
+  c.control.predict_features = f.get_or<bool>("predict", c.control.predict_features);
   c.control.auto_resume = f.get_or<bool>("auto_resume", false);
 
   const Node robot = root.child("robot");
@@ -273,7 +279,7 @@ std::string effective_config_yaml(const ControldConfig& c) {
   out << YAML::EndMap;
   if (!c.model_file.empty()) {
     out << YAML::Key << "node" << YAML::Value << YAML::BeginMap << YAML::Key << "model_file" << YAML::Value
-        << c.model_file << YAML::EndMap;
+        << c.model_file << YAML::Key << "end_fade_s" << YAML::Value << c.node.end_fade_s << YAML::EndMap;
   }
   const Box d = box_from_corners(c.control.desired);
   out << YAML::Key << "control" << YAML::Value << YAML::BeginMap;
@@ -281,7 +287,8 @@ std::string effective_config_yaml(const ControldConfig& c) {
       << "sigma_split" << YAML::Value << std::string(to_string(s.split)) << YAML::Key << "primary_law"
       << YAML::Value << (s.law.primary == PrimaryLaw::switched ? "switched" : "classic") << YAML::Key
       << "lambda" << YAML::Value << s.law.lambda << YAML::Key << "e0_px" << YAML::Value << s.law.e0_px
-      << YAML::Key << "e1_px" << YAML::Value << s.law.e1_px << YAML::Key << "converge_eta_px" << YAML::Value
+      << YAML::Key << "e1_px" << YAML::Value << s.law.e1_px << YAML::Key << "belief_gain_per_s" << YAML::Value
+      << c.control.belief_gain_per_s << YAML::Key << "converge_eta_px" << YAML::Value
       << c.control.converge_eta_px << YAML::Key << "converge_dwell_s" << YAML::Value
       << c.control.converge_dwell_s;
   out << YAML::Key << "desired_from" << YAML::Value << "config";
@@ -292,8 +299,9 @@ std::string effective_config_yaml(const ControldConfig& c) {
   out << YAML::Key << "features" << YAML::Value << YAML::BeginMap << YAML::Key << "timeout_s" << YAML::Value
       << c.control.feature_timeout_s << YAML::Key << "max_age_s" << YAML::Value << c.features.max_age_s
       << YAML::Key << "max_future_s" << YAML::Value << c.features.max_future_s << YAML::Key << "margin_px"
-      << YAML::Value << c.features.margin_px << YAML::Key << "auto_resume" << YAML::Value
-      << c.control.auto_resume << YAML::EndMap;
+      << YAML::Value << c.features.margin_px << YAML::Key << "min_box_px" << YAML::Value
+      << c.features.min_box_px << YAML::Key << "predict" << YAML::Value << c.control.predict_features
+      << YAML::Key << "auto_resume" << YAML::Value << c.control.auto_resume << YAML::EndMap;
   out << YAML::Key << "robot" << YAML::Value << YAML::BeginMap << YAML::Key << "feedback_timeout_s"
       << YAML::Value << c.control.feedback_timeout_s << YAML::Key << "max_tracking_error_m" << YAML::Value
       << c.control.max_tracking_error_m << YAML::EndMap;

@@ -9,6 +9,7 @@
 #include "bus_factory.hpp"
 #include "control/controller.hpp"
 #include "control/feature_screen.hpp"
+#include "control/node_sigma.hpp"
 #include "dds/settings.hpp"
 #include "node/model.hpp"
 
@@ -27,8 +28,9 @@ struct ControldConfig {
   control::FeatureLimits features;
   RtConfig rt;
   BusConfig bus;
-  std::string model_file;      // absolute path of the NODE model; empty: none (DVS only)
-  std::string desired_source;  // "config" or "model": where s* came from
+  std::string model_file;         // absolute path of the NODE model; empty: none (DVS only)
+  control::NodeSigmaParams node;  // how σ ends (node.end_fade_s)
+  std::string desired_source;     // "config" or "model": where s* came from
   double status_rate_hz = 100.0;
   std::string dds_settings_file;  // absolute path of the DDS settings (config/dds.yaml)
   dds::Settings dds;

@@ -59,6 +59,7 @@ void DdsInput::take_features() {
       ++run_rejected_;
       continue;
     }
+    if (!control::hands_over(v)) continue;  // a missed frame: the loop keeps the last measurement
     if (rejecting_ != control::Verdict::accepted) {
       std::fprintf(stderr, "ildvs-controld: features accepted again at sequence %llu after %llu rejected\n",
                    static_cast<unsigned long long>(s.sequence),

@@ -40,7 +40,15 @@ int run(const ControldConfig& cfg, double run_for_s, const std::string& timing_r
 
   std::unique_ptr<bus::RobotBus> robot = make_robot_bus(cfg.bus);
   std::unique_ptr<control::NodeSigma> sigma;
-  if (cfg.model) sigma = std::make_unique<control::NodeSigma>(*cfg.model);
+  if (cfg.model) sigma = std::make_unique<control::NodeSigma>(*cfg.model, cfg.node);
+  // A goal cut by the image border is legitimate (the shipped cup task ends so): say so, it explains a
+  // desired box that reaches beyond the image.
+  const auto& cam = cfg.control.scheme.camera;
+  if (const auto borders =
+          control::borders_touched(box_from_corners(cfg.control.desired), cam.width, cam.height, 0.5)) {
+    log("desired box touches the image border (" + control::border_names(borders) +
+        "): a truncated goal, accepted");
+  }
 
   auto channels = std::make_unique<Channels>();
   const auto status_every =

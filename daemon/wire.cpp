@@ -74,8 +74,11 @@ control::FeatureSample features_from_wire(const msg::Features& w, std::int64_t r
   control::FeatureSample s;
   s.sequence = w.seq;
   s.capture_ns = w.capture_mono_ns;
+  s.reference_ns = w.filtered_capture_mono_ns;
+  s.raw_box = {w.raw_box[0], w.raw_box[1], w.raw_box[2], w.raw_box[3]};
   s.received_ns = received_mono_ns;
   s.valid = w.valid;
+  s.frames_in_filter = w.frames_in_filter;
   for (int i = 0; i < 8; ++i)
     s.corners[i] = w.filtered_corners[i];
   s.image_width = w.image_width;
@@ -134,10 +137,20 @@ void status_to_wire(const StatusSlot& slot, const InputCounters& counters, std::
   pose_to(c.commanded, out.pose_commanded);
   vector_to<10>(c.belief_state, out.node_belief);
   out.node_tau = c.belief_phase;
+  out.node_weight = c.sigma_weight;
+  out.node_outside_envelope = c.node_outside_envelope;
+  out.node_finished = c.imitation_finished;
+  msg::set_text_truncated(out.node_envelope_detail, c.envelope_detail.view());
+  out.features_predicted = c.features_predicted;
+  out.prediction_s = c.prediction_s;
+  out.prediction_misses = c.prediction_misses;
+  out.gate_flags = c.gate_flags;
+  out.gate_interventions = c.gate_interventions;
   timing_to(slot.period, out.period);
   timing_to(slot.compute, out.compute);
   out.overruns = slot.overruns;
   out.feature_age_s = c.feature_age_s;
+  out.features_valid = c.features_valid;
   out.robot_feedback_age_s = c.feedback_age_s;
   out.perception_alive = c.perception_alive;
   out.feature_deadline_misses = counters.feature_deadline_misses.load(std::memory_order_relaxed);

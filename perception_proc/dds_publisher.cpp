@@ -61,6 +61,7 @@ msg::Features to_wire(const FeatureSample& s) {
     m.filtered_corners[i] = s.filtered_corners[i];
   }
   m.frames_in_filter = s.frames_in_filter;
+  m.filtered_capture_mono_ns = s.filtered_capture_mono_ns;
   return m;
 }
 

@@ -102,6 +102,7 @@ FeatureSample make_sample(const FrameInfo& f, const vision::Features& x,
     s.filtered_corners[static_cast<std::size_t>(i)] = x.corners(i);
   }
   s.frames_in_filter = static_cast<std::uint32_t>(x.frames_in_filter);
+  s.filtered_capture_mono_ns = x.filtered_capture_ns;
   return s;
 }
 
@@ -118,6 +119,7 @@ std::string to_json(const FeatureSample& s) {
          ",\"raw_box\":" + json_array(s.raw_box) + ",\"squared_corners\":" + json_array(s.squared_corners) +
          ",\"filtered_corners\":" + json_array(s.filtered_corners) +
          ",\"frames_in_filter\":" + std::to_string(s.frames_in_filter) +
+         ",\"filtered_capture_mono_ns\":" + std::to_string(s.filtered_capture_mono_ns) +
          ",\"error\":" + json_string(s.error) + "}";
 }
 

@@ -30,6 +30,7 @@ struct FeatureSample {
   std::array<double, 8>
       filtered_corners{};  // the moving average: the VS features s [px]; zero when not valid
   std::uint32_t frames_in_filter = 0;
+  std::int64_t filtered_capture_mono_ns = 0;  // mean capture time of the filtered detections (0: none)
   std::string error;  // why the frame gave no measurement (source or detector error), if it did
 };
 

@@ -233,6 +233,13 @@ PerceptionConfig parse_perception_config(const std::string& text, const std::str
                                                     "): such detections are never produced");
   }
   c.filter_window = integer(root, "filter_window", c.filter_window, 1, 512);
+  if (const auto f = root.optional_child("faults")) {
+    c.faults.corner_jitter_px = f->number_or("corner_jitter_px", 0.0, 0.0, 100.0);
+    c.faults.aspect_jitter = f->number_or("aspect_jitter", 0.0, 0.0, 0.49);
+    c.faults.dropout_probability = f->number_or("dropout_probability", 0.0, 0.0, 1.0);
+    c.faults.false_positive_probability = f->number_or("false_positive_probability", 0.0, 0.0, 1.0);
+    c.faults.seed = static_cast<std::uint64_t>(integer(*f, "seed", 1, 0, 2147483647));
+  }
   if (root.has("output")) c.output = read_output(root.child("output"), base_dir);
   if (root.has("publish")) c.publish = read_publish(root.child("publish"), base_dir);
   c.stats_period_s = root.number_or("stats_period_s", c.stats_period_s, 0.0, 3600.0);
@@ -303,8 +310,15 @@ std::string describe(const PerceptionConfig& c) {
   }
   s << "target:\n  class: " << c.target.class_name << " (id " << c.target.class_id
     << ")\n  min_confidence: " << c.target.min_confidence << "\n  max_misses: " << c.target.max_misses
-    << "\n  min_iou: " << c.target.min_iou << "\nfilter_window: " << c.filter_window
-    << "\noutput:\n  annotate: "
+    << "\n  min_iou: " << c.target.min_iou << "\nfilter_window: " << c.filter_window;
+  if (c.faults.any()) {
+    s << "\nfaults: {corner_jitter_px: " << c.faults.corner_jitter_px
+      << ", aspect_jitter: " << c.faults.aspect_jitter
+      << ", dropout_probability: " << c.faults.dropout_probability
+      << ", false_positive_probability: " << c.faults.false_positive_probability
+      << ", seed: " << c.faults.seed << "}";
+  }
+  s << "\noutput:\n  annotate: "
     << (c.output.annotate == OutputConfig::Annotate::none     ? "none"
         : c.output.annotate == OutputConfig::Annotate::images ? "images"
                                                               : "video");

@@ -10,6 +10,7 @@
 
 #include "config/yaml_config.hpp"
 #include "sim/scene_file.hpp"
+#include "vision/detector_faults.hpp"
 #include "vision/yolo_decode.hpp"
 
 namespace ildvs::perception {
@@ -92,6 +93,9 @@ struct PerceptionConfig {
   DetectorConfig detector;
   TargetConfig target;
   int filter_window = 50;
+  // Injected detector faults (jitter, dropouts, false positives) for tests and the evaluation's trials; off
+  // unless the `faults:` section asks for them.
+  vision::DetectorFaults faults;
   OutputConfig output;
   PublishConfig publish;
   double stats_period_s = 5.0;  // how often latency figures are logged (0: only at exit)

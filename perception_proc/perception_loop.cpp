@@ -20,6 +20,7 @@ PerceptionLoop::PerceptionLoop(const PerceptionConfig& c, FrameSource& source, D
       sink_(sink),
       annotation_(annotation),
       tracker_(tracker_params(c)),
+      faults_(c.faults),
       features_({static_cast<std::size_t>(c.filter_window),
                  c.source.kind == SourceConfig::Kind::camera ? c.source.width : 640,
                  c.source.kind == SourceConfig::Kind::camera ? c.source.height : 480}),
@@ -56,11 +57,13 @@ PerceptionLoop::Step PerceptionLoop::step() {
       detections.clear();
     }
   }
+  if (config_.faults.any() && read.status == ReadStatus::frame)
+    faults_.apply(detections, config_.target.class_id, width_, height_);
   const std::int64_t t2 = monotonic_ns();
 
   // A frame without a measurement (read or detector error) counts as a miss, like a frame without the target.
   const vision::TrackUpdate track = tracker_.update(detections);
-  const vision::Features f = features_.update(track);
+  const vision::Features f = features_.update(track, frame_.capture_mono_ns);
   FrameInfo info{
       ++seq_, frame_.stamp_ns, frame_.capture_mono_ns, static_cast<std::uint32_t>(config_.camera_id),
       width_, height_};

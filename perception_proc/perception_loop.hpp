@@ -50,6 +50,7 @@ class PerceptionLoop {
   FeatureSink& sink_;
   AnnotationWriter* annotation_;
   vision::TargetTracker tracker_;
+  vision::DetectorFaultInjector faults_;
   vision::FeaturePipeline features_;
   vision::LatencyStats latency_;
   LoopCounters counters_;

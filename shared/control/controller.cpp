@@ -4,6 +4,9 @@
 
 #include "bus/fault_names.hpp"
 #include "core/box_features.hpp"
+#include "core/feature_transport.hpp"
+#include "core/frames.hpp"
+#include "core/so3.hpp"
 
 namespace ildvs::control {
 namespace {
@@ -23,7 +26,10 @@ bool needs_sigma(Scheme s) {
 }  // namespace
 
 Controller::Controller(const ControllerConfig& config, SigmaSource* sigma)
-    : config_(config), sigma_(sigma), gate_(config.gate, config.period_s()) {
+    : config_(config),
+      sigma_(sigma),
+      gate_(config.gate, config.period_s()),
+      poses_(static_cast<std::size_t>(std::ceil(config.pose_history_s * config.rate_hz)) + 2) {
   status_.scheme = config.scheme.scheme;
   status_.split = config.scheme.split;
   status_.transition = {State::idle, State::idle, Reason::startup, {}, 0, 0};
@@ -208,12 +214,49 @@ void Controller::watchdogs(const CycleInput& in) {
   }
 }
 
+CornerFeatures Controller::predicted_features() {
+  status_.features_predicted = false;
+  status_.prediction_s = 0.0;
+  if (!config_.predict_features) return features_.corners;
+  const std::int64_t reference = features_.reference_or_capture_ns();
+  // Feedback comes once a period and may lag by up to its timeout: a reference newer than the newest pose is
+  // the newest pose.
+  const auto forward = static_cast<std::int64_t>(config_.feedback_timeout_s * 1e9);
+  const auto then = poses_.at(reference, forward);
+  if (!then) {
+    ++status_.prediction_misses;
+    return features_.corners;
+  }
+  const Pose& cam = config_.scheme.ee_T_cam;
+  const Pose now_T_then = compose(inverse(compose(feedback_.measured, cam)), compose(*then, cam));
+  const TransportResult moved =
+      transport_corners(features_.corners, now_T_then, config_.scheme.camera, config_.scheme.depth);
+  if (moved.status != Status::ok) {
+    ++status_.prediction_misses;
+    return features_.corners;
+  }
+  status_.features_predicted = true;
+  status_.prediction_s = seconds(feedback_.stamp_ns - reference);
+  return moved.corners;
+}
+
+Twist Controller::belief_tracking(const Pose& belief, bool position) const {
+  const Pose& target = gate_.target();
+  Twist t = Twist::Zero();
+  // base_R_belief = Exp(φ)·base_R_target: φ, in base axes, is the rotation still to go.
+  t.tail<3>() =
+      config_.belief_gain_per_s * rotation_vector(align_hemisphere(belief.orientation, target.orientation) *
+                                                  target.orientation.conjugate());
+  if (position) t.head<3>() = config_.belief_gain_per_s * (belief.position - target.position);
+  return t;
+}
+
 Twist Controller::servo() {
   SchemeParams params = config_.scheme;
   params.scheme = status_.scheme;
   params.split = status_.split;
   SchemeInput si;
-  si.features = features_.corners;
+  si.features = uses_features() ? predicted_features() : features_.corners;
   si.desired = config_.desired;
   si.base_R_ee = feedback_.measured.orientation;
   status_.belief_valid = false;
@@ -223,14 +266,33 @@ Twist Controller::servo() {
       latch_fault(Reason::sigma_failed, {});
       return Twist::Zero();
     }
-    si.sigma_base = sigma.sigma_base;
     status_.sigma_base = sigma.sigma_base;
     status_.belief = sigma.belief;
     status_.belief_state = sigma.belief_state;
     status_.belief_phase = sigma.phase;
     status_.belief_valid = true;
+    status_.sigma_weight = sigma.weight;
+    status_.node_outside_envelope = sigma.outside_envelope;
+    status_.imitation_finished = sigma.finished;
+    status_.envelope_detail.clear();
+    status_.envelope_detail.append(sigma.envelope_detail.view());
+    si.sigma_base = sigma.sigma_base;
+    const bool node_orientation = status_.scheme == Scheme::iil || status_.split == SigmaSplit::paper;
+    if (node_orientation) si.sigma_base += belief_tracking(sigma.belief, status_.scheme == Scheme::iil);
+    if (status_.scheme == Scheme::iil) {
+      // σ is all IIL has: leaving the envelope holds the robot, the end of the imitation is its convergence.
+      if (sigma.outside_envelope) {
+        transition(State::hold, Reason::node_envelope, sigma.envelope_detail.view());
+        return Twist::Zero();
+      }
+      if (sigma.finished) {
+        transition(State::converged, Reason::imitation_done);
+        return Twist::Zero();
+      }
+    }
   } else {
     status_.sigma_base.setZero();
+    status_.sigma_weight = 0.0;
   }
   const SchemeOutput out = compute_scheme(si, params);
   status_.eta_px = out.law.eta;
@@ -244,7 +306,16 @@ Twist Controller::servo() {
                 to_string(out.status));
     return Twist::Zero();
   }
-  if (out.law.eta < config_.converge_eta_px) {
+  if (!uses_features()) {
+    // IIL's η is informative only (the last features it saw, possibly old); it never ends the run.
+    if (!features_fresh()) status_.eta_px = 0.0;
+    return out.velocity_base;
+  }
+  // Converged means the whole task is done: the image error is small and, where the NODE drives, its
+  // imitation has ended (τ past 1, σ faded out). Stopping earlier would freeze the demonstrated motion half
+  // way, e.g. the orientation the NODE was still turning towards its goal.
+  const bool imitation_over = !needs_sigma(status_.scheme) || status_.imitation_finished;
+  if (out.law.eta < config_.converge_eta_px && imitation_over) {
     converged_for_s_ += config_.period_s();
     if (converged_for_s_ >= config_.converge_dwell_s) {
       ReasonText detail;
@@ -269,6 +340,7 @@ CycleOutput Controller::step(const CycleInput& in) {
   if (in.feedback_new && pose_finite(in.feedback.measured)) {
     feedback_ = in.feedback;
     have_feedback_ = true;
+    poses_.push(in.feedback.stamp_ns, in.feedback.measured);
   }
   features_present_ = in.features_present;
   if (in.features_present) features_ = in.features;
@@ -279,7 +351,7 @@ CycleOutput Controller::step(const CycleInput& in) {
 
   // Feature-driven transitions of the servoing states.
   const bool fresh = features_fresh();
-  if (status_.state == State::servoing && !fresh) {
+  if (status_.state == State::servoing && !fresh && uses_features()) {
     ReasonText detail;
     if (features_present_ && !features_.valid) {
       transition(State::hold, Reason::target_lost);
@@ -291,12 +363,12 @@ CycleOutput Controller::step(const CycleInput& in) {
           .append(" s");
       transition(State::hold, Reason::features_stale, detail.view());
     }
-  } else if (status_.state == State::hold && fresh && config_.auto_resume) {
-    if (restart_sigma()) {
-      transition(State::servoing, Reason::features_resumed);
-    } else {
-      latch_fault(Reason::sigma_failed, "refused the measured start state on resume");
-    }
+  } else if (status_.state == State::hold && fresh && config_.auto_resume && uses_features() &&
+             status_.transition.reason != Reason::node_envelope) {
+    // The hold paused the imitation (the NODE is not stepped while holding); resuming continues it where it
+    // stopped. Restarting it from the measured state would begin the demonstrated motion again from wherever
+    // the robot stopped, once per brief perception stall.
+    transition(State::servoing, Reason::features_resumed);
   }
 
   Twist request = Twist::Zero();
@@ -316,6 +388,7 @@ CycleOutput Controller::step(const CycleInput& in) {
     const safety::GateOutput g = gate_.step(request);
     status_.gate_flags = g.flags;
     status_.gate_scale = g.scale;
+    if (s == State::servoing && g.flags != safety::gate_none) ++status_.gate_interventions;
     robot_enabled_ = true;
     if (g.fault()) latch_fault(Reason::non_finite, "requested twist");
   }
@@ -332,6 +405,7 @@ CycleOutput Controller::step(const CycleInput& in) {
   status_.commanded = gate_.target();
   status_.measured = feedback_.measured;
   status_.feature_age_s = features_present_ ? seconds(now_ns_ - features_.capture_ns) : -1.0;
+  status_.features_valid = features_present_ && features_.valid;
   status_.feedback_age_s = have_feedback_ ? seconds(now_ns_ - feedback_.stamp_ns) : -1.0;
   status_.last_feature_seq = features_present_ ? features_.sequence : 0;
   ++status_.robot_commands_sent;

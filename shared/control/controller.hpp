@@ -3,14 +3,27 @@
 // the state machine (DESIGN §5) and the one safety gate; the daemon shell only moves data between threads and
 // the bus.
 //
-//   idle ──arm──> armed ──start──> servoing ──η < threshold for dwell──> converged
-//                   ^                 │ features stale / target lost          │
+//   idle ──arm──> armed ──start──> servoing ──η < threshold for dwell, imitation over──> converged
+//                   ^                 │ features stale / target lost          │  (IIL: imitation done)
 //                   │                 v                                       │
 //                   └──start──────  hold ──(auto_resume and fresh)──> servoing │
 //   any active state ──watchdog──> fault (latched) ──reset──> idle;  stop: any active state ──> idle
 //
 // Every state that does not servo commands a zero twist through the gate, so stopping always respects the
 // acceleration and jerk limits; idle and fault disable the robot only once the gate is at rest.
+//
+// The schemes (DESIGN §3.4): DVS and IL-DVS servo on the features and hold when they go stale; IIL is the
+// NODE's motion alone, open loop, so after its start (which needs features for the NODE's initial state) it
+// neither uses features nor holds for them, and holds instead when the NODE's belief leaves the
+// demonstrations' envelope (σ is all it has). Where the orientation is the NODE's (IL-DVS with the paper
+// split, and IIL), the commanded orientation tracks the NODE's integrated belief, as the authors command the
+// belief's orientation rather than add an angular velocity to the measured pose: it follows the belief to its
+// goal and cannot drift by integration. IIL tracks the belief's position too.
+//
+// Features are predicted to the present before the law uses them: the perception pipeline's moving average
+// describes the object as seen at the window's mean capture time, and the camera has moved since; the
+// controller keeps the measured poses of the last seconds and carries the corners through that motion
+// (core/feature_transport.hpp), so the 50-frame filter's lag does not stall the primary task.
 //
 // RT-safe: step() and the command methods allocate nothing, lock nothing and do no I/O.
 #pragma once
@@ -21,6 +34,7 @@
 #include "bus/robot_bus.hpp"
 #include "control/feature_screen.hpp"
 #include "control/fixed_text.hpp"
+#include "control/pose_history.hpp"
 #include "control/sigma_source.hpp"
 #include "control/state.hpp"
 #include "core/schemes.hpp"
@@ -40,6 +54,12 @@ struct ControllerConfig {
   double feedback_timeout_s = 0.02;         // robot feedback older than this: fault
   std::uint32_t overrun_fault_streak = 20;  // this many consecutive overruns: fault
   double max_tracking_error_m = 0.05;       // commanded vs measured position: fault beyond this
+  // Move the features with the camera's measured motion since the time they describe (reference_ns).
+  bool predict_features = true;
+  double pose_history_s = 8.0;  // how far back the measured poses are kept for that
+  // Where the orientation is the NODE's: the commanded orientation (IIL: pose) is pulled towards the belief's
+  // at this rate, on top of σ's own velocity, which already carries it along.
+  double belief_gain_per_s = 5.0;
   safety::GateLimits gate;
 
   double period_s() const { return 1.0 / rate_hz; }
@@ -88,10 +108,19 @@ struct ControlStatus {
   Eigen::Matrix<double, 10, 1> belief_state = Eigen::Matrix<double, 10, 1>::Zero();
   double belief_phase = 0.0;
   bool belief_valid = false;
+  double sigma_weight = 0.0;            // how much of the NODE's σ is let through (SigmaSample::weight)
+  bool node_outside_envelope = false;   // the NODE's belief is outside the demonstrations' envelope
+  bool imitation_finished = false;      // τ past 1 and σ faded out
+  FixedText<128> envelope_detail;       // which value left the envelope (empty inside)
+  bool features_predicted = false;      // the law's features were moved to the present this cycle
+  double prediction_s = 0.0;            // over how long (now − the features' reference time)
+  std::uint64_t prediction_misses = 0;  // cycles the pose history could not cover the reference time
   std::uint32_t gate_flags = 0;
   double gate_scale = 1.0;
-  double feature_age_s = -1.0;   // -1: no features yet
-  double feedback_age_s = -1.0;  // -1: no feedback yet
+  std::uint64_t gate_interventions = 0;  // cycles in which the gate changed what the law asked for
+  double feature_age_s = -1.0;           // -1: no features yet
+  bool features_valid = false;           // the newest sample measured the target (false: lost, or none yet)
+  double feedback_age_s = -1.0;          // -1: no feedback yet
   bool perception_alive = false;
   std::uint64_t last_feature_seq = 0;
   std::uint64_t robot_commands_sent = 0;
@@ -141,10 +170,14 @@ class Controller {
   void watchdogs(const CycleInput& in);
   Twist servo();
   bool restart_sigma();
+  bool uses_features() const { return status_.scheme != Scheme::iil; }
+  CornerFeatures predicted_features();
+  Twist belief_tracking(const Pose& belief, bool position) const;
 
   ControllerConfig config_;
   SigmaSource* sigma_;
   safety::SafetyGate gate_;
+  PoseHistory poses_;
   ControlStatus status_;
   std::int64_t now_ns_ = 0;
   bool have_feedback_ = false;

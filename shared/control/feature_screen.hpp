@@ -1,13 +1,19 @@
-// Screening of received features before the control loop may use them: NaN/Inf, out-of-image or degenerate
-// boxes, stale and future-stamped samples and sequence numbers that go backwards are rejected and counted by
-// reason. Pure: the caller passes the clock.
+// Screening of received features before the control loop may use them (DESIGN §3.1, §5). What is checked
+// against the image is what the detector saw, the raw box: a detector cannot report a box outside the image,
+// so a raw box beyond it (by more than a margin), non-finite, degenerate or of implausible size is a broken
+// sample. The squared and filtered corners are the law's features and may lie outside the image: the squared
+// box of an object the border clips always does (the shipped cup demonstrations end so), so they are only
+// held to a loose sanity bound, one image size beyond each border, and to being a box. Stale and
+// future-stamped samples and sequence numbers that go backwards are rejected too. Every rejection is counted
+// by its reason. Pure: the caller passes the clock.
 #pragma once
 
 #include <array>
 #include <cstdint>
+#include <string>
 #include <string_view>
 
-#include "core/types.hpp"
+#include "core/box_features.hpp"
 
 namespace ildvs::control {
 
@@ -16,33 +22,52 @@ struct FeatureSample {
   std::uint64_t sequence = 0;
   std::int64_t capture_ns = 0;   // CLOCK_MONOTONIC when the frame was captured (same host as the controller)
   std::int64_t received_ns = 0;  // CLOCK_MONOTONIC when the controller received it
-  bool valid = false;            // false: the perception process says the target is lost
-  CornerFeatures corners = CornerFeatures::Zero();  // the filtered corners C1..C4, pixels
+  // CLOCK_MONOTONIC the filtered corners describe: the mean capture time of the detections in the moving
+  // average (0: unknown, capture_ns is used). The controller predicts the corners forward from this time.
+  std::int64_t reference_ns = 0;
+  bool valid = false;  // false: no measurement in this frame (missed, or the target is lost)
+  // Detections in perception's moving average: with valid = false, above 0 means the tracker still follows
+  // the target and only this frame missed it; 0 means the target is lost (the filter restarted).
+  std::uint32_t frames_in_filter = 0;
+  Box raw_box;                                      // the detector's box of this frame, pixels
+  CornerFeatures corners = CornerFeatures::Zero();  // the filtered squared corners C1..C4, pixels
   std::uint32_t image_width = 0;
   std::uint32_t image_height = 0;
+
+  std::int64_t reference_or_capture_ns() const { return reference_ns != 0 ? reference_ns : capture_ns; }
 };
 
 struct FeatureLimits {
   int image_width = 0;  // the camera the controller is configured for
   int image_height = 0;
-  double margin_px = 0.0;       // corners may lie this far outside the image
+  double margin_px = 2.0;       // the raw box may lie this far outside the image
+  double min_box_px = 4.0;      // the raw box's smaller side must be at least this
   double max_age_s = 0.2;       // older samples are rejected on arrival
   double max_future_s = 0.005;  // samples stamped further ahead than this are rejected (clock trouble)
 };
 
 enum class Verdict : std::uint8_t {
   accepted,
-  target_lost,         // accepted: valid == false, the loop will hold
-  non_finite,          // NaN/Inf among the corners
-  out_of_range,        // a corner outside the image (+ margin), a degenerate box, or the wrong image size
-  too_old,             // capture time older than max_age_s
-  future_stamped,      // capture time in the future
-  sequence_regressed,  // sequence number not above the last accepted one (replayed or duplicated sample)
+  target_lost,          // accepted: valid == false and the tracker gave the target up, the loop will hold
+  missed,               // not a rejection: one frame without a detection while the target is still tracked;
+                        // the loop keeps the last measurement until it goes stale
+  non_finite,           // NaN/Inf in the raw box or the corners
+  wrong_image_size,     // the sample's image is not the configured camera's
+  box_outside_image,    // the raw detector box reaches beyond the image by more than the margin
+  degenerate_box,       // the raw box is empty, thinner than min_box_px or larger than the image allows
+  corners_implausible,  // the filtered corners are not an axis-aligned box, or lie beyond the sanity bound
+  too_old,              // capture time older than max_age_s
+  future_stamped,       // capture time in the future
+  sequence_regressed,   // sequence number not above the last accepted one (replayed or duplicated sample)
 };
-constexpr std::size_t verdict_count = 7;
+constexpr std::size_t verdict_count = 11;
 
 constexpr bool is_rejection(Verdict v) {
-  return v != Verdict::accepted && v != Verdict::target_lost;
+  return v != Verdict::accepted && v != Verdict::target_lost && v != Verdict::missed;
+}
+// Whether the sample goes on to the control loop (the newest such sample is what it uses).
+constexpr bool hands_over(Verdict v) {
+  return v == Verdict::accepted || v == Verdict::target_lost;
 }
 
 std::string_view to_string(Verdict v);
@@ -50,5 +75,12 @@ std::string_view to_string(Verdict v);
 // last_sequence: the sequence of the last accepted sample (0 before the first).
 Verdict screen_features(const FeatureSample& sample, std::int64_t now_ns, std::uint64_t last_sequence,
                         const FeatureLimits& limits);
+
+// Which image borders a box touches or crosses (within `tolerance_px`): a goal or a detection cut by the
+// border. Bits: 1 left, 2 top, 4 right, 8 bottom.
+enum BorderBit : std::uint8_t { border_left = 1, border_top = 2, border_right = 4, border_bottom = 8 };
+std::uint8_t borders_touched(const Box& box, int image_width, int image_height, double tolerance_px);
+// "left, bottom" for the bits set (not for the RT thread: it allocates).
+std::string border_names(std::uint8_t bits);
 
 }  // namespace ildvs::control

@@ -1,33 +1,55 @@
-// σ from a trained NODE: the controller's SigmaSource over node::NodeIntegrator (shared/node).
-// Allocation-free after construction, like the integrator.
+// σ from a trained NODE: the controller's SigmaSource over node::NodeIntegrator (shared/node), with the end
+// of the imitation handled (DESIGN §3.5): the network is trained on τ ∈ [0, 1] and only extrapolates past it,
+// so once τ reaches 1 the weight fades to zero over `end_fade_s` and the belief stops with it. The belief
+// advances by weight·dt each period (a time warp), so σ = weight · (the NODE's rate) is exactly the belief's
+// own motion and the orientation a controller tracks from the belief never drifts. Allocation-free after
+// construction.
 #pragma once
 
 #include "control/sigma_source.hpp"
+#include "control/sigma_weight.hpp"
 #include "node/node_integrator.hpp"
 
 namespace ildvs::control {
 
+struct NodeSigmaParams {
+  double end_fade_s = 1.0;  // how long σ takes to fade out once τ passes 1, seconds
+};
+
 class NodeSigma final : public SigmaSource {
  public:
-  explicit NodeSigma(const node::NodeModel& model) : integrator_(model) {}
+  NodeSigma(const node::NodeModel& model, const NodeSigmaParams& params = {})
+      : integrator_(model), weight_(params.end_fade_s) {}
 
   bool reset(const NodeFeatures& f0, const Pose& base_T_ee) noexcept override {
+    weight_.reset();
     return integrator_.reset(f0, base_T_ee) == Status::ok;
   }
 
   SigmaSample step(double dt) noexcept override {
-    const node::NodeStep s = integrator_.step(dt);
     SigmaSample out;
-    out.ok = s.status == Status::ok;
-    out.sigma_base = s.sigma_base;
-    out.belief = s.belief_base_T_ee;
+    const double target = integrator_.tau() >= 1.0 ? 0.0 : 1.0;
+    out.weight = weight_.step(target, dt);
+    out.finished = target == 0.0 && out.weight == 0.0;
+    if (out.weight > 0.0) {
+      const node::NodeStep s = integrator_.step(out.weight * dt);
+      out.ok = s.status == Status::ok;
+      // The integrator reports the rate per second of warped time; per second of run time it is weight times
+      // that.
+      out.sigma_base = out.weight * s.sigma_base;
+      out.belief = s.belief_base_T_ee;
+    } else {
+      out.ok = integrator_.ready();
+      out.belief = integrator_.state_map().pose(integrator_.state());
+    }
     out.belief_state = integrator_.state();
-    out.phase = s.tau;
+    out.phase = integrator_.tau();
     return out;
   }
 
  private:
   node::NodeIntegrator integrator_;
+  SigmaWeight weight_;
 };
 
 }  // namespace ildvs::control

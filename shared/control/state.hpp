@@ -29,6 +29,8 @@ enum class Reason : std::uint8_t {
   law_failed,        // the VS law refused its inputs (bad depth, invalid parameters)
   sigma_failed,      // the NODE integrator failed
   shutdown,          // SIGTERM/SIGINT: decelerate and exit
+  imitation_done,    // IIL: the NODE's imitation ended (τ past 1, σ faded out)
+  node_envelope,     // IIL: the NODE's belief left the demonstrations' envelope, so σ faded out
 };
 
 // Latched faults; the values match the Status_ wire constants FAULT_* (shared/dds IDL).
@@ -101,6 +103,10 @@ constexpr std::string_view to_string(Reason r) {
       return "NODE integrator failed";
     case Reason::shutdown:
       return "shutdown";
+    case Reason::imitation_done:
+      return "imitation done";
+    case Reason::node_envelope:
+      return "NODE belief outside its envelope";
   }
   return "unknown";
 }

@@ -68,6 +68,7 @@ const StructLayout& features_layout() {
       ILDVS_FIELD(S, squared_corners),
       ILDVS_FIELD(S, filtered_corners),
       ILDVS_FIELD(S, frames_in_filter),
+      ILDVS_FIELD(S, filtered_capture_mono_ns),
   };
   static const StructLayout layout{"Features_", sizeof(S), fields};
   return layout;
@@ -110,10 +111,20 @@ const StructLayout& status_layout() {
       ILDVS_FIELD(S, pose_commanded),
       ILDVS_FIELD(S, node_belief),
       ILDVS_FIELD(S, node_tau),
+      ILDVS_FIELD(S, node_weight),
+      ILDVS_FIELD(S, node_outside_envelope),
+      ILDVS_FIELD(S, node_finished),
+      ILDVS_FIELD(S, node_envelope_detail),
+      ILDVS_FIELD(S, features_predicted),
+      ILDVS_FIELD(S, prediction_s),
+      ILDVS_FIELD(S, prediction_misses),
+      ILDVS_FIELD(S, gate_flags),
+      ILDVS_FIELD(S, gate_interventions),
       ILDVS_FIELD(S, period),
       ILDVS_FIELD(S, compute),
       ILDVS_FIELD(S, overruns),
       ILDVS_FIELD(S, feature_age_s),
+      ILDVS_FIELD(S, features_valid),
       ILDVS_FIELD(S, robot_feedback_age_s),
       ILDVS_FIELD(S, perception_alive),
       ILDVS_FIELD(S, feature_deadline_misses),

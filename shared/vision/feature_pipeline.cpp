@@ -1,10 +1,12 @@
 #include "vision/feature_pipeline.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace ildvs::vision {
 
-FeaturePipeline::FeaturePipeline(FeatureParams p) : params_(p), filter_(p.filter_window) {
+FeaturePipeline::FeaturePipeline(FeatureParams p)
+    : params_(p), filter_(p.filter_window), capture_times_(p.filter_window) {
   if (p.image_width <= 0 || p.image_height <= 0) {
     throw std::invalid_argument("feature pipeline: image size must be positive");
   }
@@ -12,13 +14,15 @@ FeaturePipeline::FeaturePipeline(FeatureParams p) : params_(p), filter_(p.filter
 
 void FeaturePipeline::reset() {
   filter_.reset();
+  capture_times_.reset();
   last_ = Features{};
 }
 
-Features FeaturePipeline::update(const TrackUpdate& track) {
+Features FeaturePipeline::update(const TrackUpdate& track, std::int64_t capture_ns) {
   if (track.state == TrackState::acquired || track.state == TrackState::lost ||
       track.state == TrackState::searching) {
     filter_.reset();
+    capture_times_.reset();
   }
   Features f;
   f.state = track.state;
@@ -28,6 +32,8 @@ Features FeaturePipeline::update(const TrackUpdate& track) {
     f.detection = *track.target;
     f.squared = square(track.target->box);
     filter_.push(corner_features(f.squared));
+    if (capture_times_.empty()) time_base_ns_ = capture_ns;
+    capture_times_.push(Eigen::Matrix<double, 1, 1>(static_cast<double>(capture_ns - time_base_ns_)));
     f.corners = filter_.mean();
     f.node = node_features(box_from_corners(f.corners), params_.image_width, params_.image_height);
   } else if (track.state == TrackState::missed) {
@@ -37,6 +43,8 @@ Features FeaturePipeline::update(const TrackUpdate& track) {
     f.squared = last_.squared;
   }
   f.frames_in_filter = filter_.size();
+  if (!capture_times_.empty())
+    f.filtered_capture_ns = time_base_ns_ + static_cast<std::int64_t>(std::llround(capture_times_.mean()(0)));
   last_ = f;
   return f;
 }

@@ -26,6 +26,10 @@ struct Features {
       CornerFeatures::Zero();                // filtered squared corners C1..C4 (the last ones when missed)
   NodeFeatures node = NodeFeatures::Zero();  // NODE features of the filtered box
   std::size_t frames_in_filter = 0;
+  // The mean capture time of the detections in the filter (the clock the caller passes): the moment the
+  // filtered corners describe, since a moving average of a steadily moving box is the box at the window's
+  // mean time. The controller predicts the corners forward from it. 0 when the filter is empty.
+  std::int64_t filtered_capture_ns = 0;
   std::uint32_t track_id = 0;
 };
 
@@ -34,7 +38,8 @@ class FeaturePipeline {
   // Throws std::invalid_argument for a window outside 1..capacity or a non-positive image size.
   explicit FeaturePipeline(FeatureParams params);
 
-  Features update(const TrackUpdate& track);
+  // capture_ns: when the frame of this update was captured.
+  Features update(const TrackUpdate& track, std::int64_t capture_ns);
   void reset();
 
   const FeatureParams& params() const { return params_; }
@@ -42,6 +47,9 @@ class FeaturePipeline {
  private:
   FeatureParams params_;
   CornerFilter filter_;
+  // Capture times relative to the first one in the filter, so a double keeps nanoseconds exactly.
+  MovingAverage<1, CornerFilter::capacity> capture_times_;
+  std::int64_t time_base_ns_ = 0;
   Features last_;
 };
 

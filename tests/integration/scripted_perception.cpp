@@ -150,7 +150,9 @@ int main(int argc, char** argv) {
             bad.capture_mono_ns = ildvs::monotonic_ns();
             bad.valid = true;
             if (kind == "nan") bad.filtered_corners[2] = std::numeric_limits<double>::quiet_NaN();
-            if (kind == "out_of_range") {
+            if (kind == "out_of_range") {  // a detector box far outside the image, and its corners
+              bad.raw_box[0] += 5000.0;
+              bad.raw_box[2] += 5000.0;
               for (int k = 0; k < 8; k += 2)
                 bad.filtered_corners[k] += 5000.0;
             }

@@ -230,7 +230,7 @@ TEST(ControldProcess, NanOutOfRangeOldAndFutureFeaturesAreRejectedAndCounted) {
   EXPECT_LT(later->feature_age_s, 0.1);
   // Status carries the count; the log says why, once per run of one reason, and when good samples return.
   for (const char* reason :
-       {"non-finite corners", "corners out of range", "too old", "stamped in the future"}) {
+       {"non-finite box or corners", "detector box outside the image", "too old", "stamped in the future"}) {
     EXPECT_TRUE(rig.daemon().wait_for_stderr(std::string(" on: ") + reason, 2s))
         << reason << "\n"
         << rig.daemon().stderr_text();

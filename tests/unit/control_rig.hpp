@@ -78,7 +78,10 @@ class ControlRig {
       const auto corners = sim::observe_box(scene, controller_.config().scheme.camera,
                                             compose(robot_.measured(), controller_.config().scheme.ee_T_cam));
       s.valid = corners.has_value() && !target_lost;
-      if (s.valid) s.corners = *corners;
+      if (s.valid) {
+        s.corners = *corners;
+        s.raw_box = box_from_corners(*corners);  // the point scene's box is square already
+      }
       if (tamper) tamper(s);
       last_verdict = control::screen_features(s, g_sim_now_ns, accepted_sequence_, limits_);
       if (!control::is_rejection(last_verdict)) {

@@ -197,10 +197,10 @@ std::string joined(const std::vector<std::string>& lines) {
 TEST(DdsSchema, IdlParsesIntoTheFourStructs) {
   const Schema idl = parse_idl(read(kRoot / "shared/dds/idl/ildvs_msgs.idl"));
   ASSERT_EQ(idl.structs.size(), 4u);
-  EXPECT_EQ(idl.structs.at("Features_").size(), 14u);
+  EXPECT_EQ(idl.structs.at("Features_").size(), 15u);
   EXPECT_EQ(idl.structs.at("Command_").size(), 6u);
   EXPECT_EQ(idl.structs.at("Status_").front(), (Field{"uint64", "seq", 0}));
-  EXPECT_EQ(idl.structs.at("Status_").at(17), (Field{"TimingStats_", "period", 0}));
+  EXPECT_EQ(idl.structs.at("Status_").at(26), (Field{"TimingStats_", "period", 0}));
   EXPECT_EQ(idl.constants.at("Status_").at(0), (Constant{"uint8", "STATE_IDLE", "0"}));
 }
 
@@ -230,7 +230,7 @@ TEST(DdsSchema, ComparisonCatchesADriftedField) {
   ASSERT_EQ(diff.size(), 4u) << joined(diff);
   EXPECT_EQ(diff[0], "Command_ field 4: IDL 'string<31> verb', ROS 'string<31> action'");
   EXPECT_EQ(diff[1], "Features_ field 8: IDL 'string<63> class_label', ROS 'string<64> class_label'");
-  EXPECT_EQ(diff[2], "Status_ field 36: IDL 'string<255> ack_reason', ROS '(none)'");
+  EXPECT_EQ(diff[2], "Status_ field 46: IDL 'string<255> ack_reason', ROS '(none)'");
   EXPECT_EQ(diff[3], "Status_ constant 1: IDL 'uint8 STATE_IDLE=0', ROS 'uint8 STATE_IDLE=7'");
 }
 

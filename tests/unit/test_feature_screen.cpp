@@ -26,6 +26,7 @@ FeatureSample good() {
   s.capture_ns = now - 30'000'000;
   s.received_ns = now;
   s.valid = true;
+  s.raw_box = {200.0, 170.0, 400.0, 330.0};  // wider than tall: its square is the corners below
   s.corners = corner_features({200.0, 150.0, 400.0, 350.0});
   s.image_width = 640;
   s.image_height = 480;
@@ -44,29 +45,69 @@ TEST(FeatureScreen, TargetLostIsAcceptedAsLost) {
   EXPECT_FALSE(is_rejection(Verdict::target_lost));
 }
 
-TEST(FeatureScreen, NonFiniteCornersAreRejected) {
+TEST(FeatureScreen, NonFiniteBoxOrCornersAreRejected) {
   for (const double bad :
        {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
     FeatureSample s = good();
     s.corners[3] = bad;
     EXPECT_EQ(screen_features(s, now, 4, limits()), Verdict::non_finite);
+    s = good();
+    s.raw_box.v_max = bad;
+    EXPECT_EQ(screen_features(s, now, 4, limits()), Verdict::non_finite);
   }
 }
 
-TEST(FeatureScreen, OutOfImageDegenerateOrNonBoxCornersAreRejected) {
+TEST(FeatureScreen, TheRawDetectorBoxMustLieInTheImage) {
   FeatureSample s = good();
-  s.corners = corner_features({-10.0, 150.0, 400.0, 350.0});  // beyond the 2 px margin
-  EXPECT_EQ(screen_features(s, now, 4, limits()), Verdict::out_of_range);
-  s.corners = corner_features({-1.5, 150.0, 400.0, 481.5});  // inside the margin
+  s.raw_box = {-2.5, 150.0, 400.0, 350.0};  // beyond the 2 px margin
+  EXPECT_EQ(screen_features(s, now, 4, limits()), Verdict::box_outside_image);
+  s.raw_box = {200.0, 150.0, 400.0, 482.5};
+  EXPECT_EQ(screen_features(s, now, 4, limits()), Verdict::box_outside_image);
+  s.raw_box = {-1.5, 150.0, 400.0, 481.5};  // inside the margin
   EXPECT_EQ(screen_features(s, now, 4, limits()), Verdict::accepted);
-  s.corners = corner_features({300.0, 150.0, 300.0, 350.0});  // zero width
-  EXPECT_EQ(screen_features(s, now, 4, limits()), Verdict::out_of_range);
+}
+
+TEST(FeatureScreen, SquaredCornersOutsideTheImageAreAcceptedWithinOneImageSize) {
+  // The cup task's end: the raw box touches the right and bottom borders, 234 x 150 px, so its square reaches
+  // 42 px below the image. The law must get it.
+  FeatureSample s = good();
+  s.raw_box = {406.0, 330.0, 640.0, 480.0};
+  s.corners = corner_features(square(s.raw_box));
+  ASSERT_GT(box_from_corners(s.corners).v_max, 480.0 + 40.0);
+  EXPECT_EQ(screen_features(s, now, 4, limits()), Verdict::accepted);
+  s.corners = corner_features({-640.0, -480.0, 1280.0, 960.0});  // at the bound
+  EXPECT_EQ(screen_features(s, now, 4, limits()), Verdict::accepted);
+  s.corners = corner_features({-641.0, 100.0, 100.0, 200.0});
+  EXPECT_EQ(screen_features(s, now, 4, limits()), Verdict::corners_implausible);
+  s.corners = corner_features({100.0, 100.0, 200.0, 961.0});
+  EXPECT_EQ(screen_features(s, now, 4, limits()), Verdict::corners_implausible);
+}
+
+TEST(FeatureScreen, DegenerateBoxesAndNonBoxCornersAreRejected) {
+  FeatureSample s = good();
+  s.raw_box = {300.0, 150.0, 300.0, 350.0};  // zero width
+  EXPECT_EQ(screen_features(s, now, 4, limits()), Verdict::degenerate_box);
+  s.raw_box = {300.0, 150.0, 303.9, 350.0};  // thinner than min_box_px (4)
+  EXPECT_EQ(screen_features(s, now, 4, limits()), Verdict::degenerate_box);
+  s.raw_box = {300.0, 350.0, 400.0, 150.0};  // inverted
+  EXPECT_EQ(screen_features(s, now, 4, limits()), Verdict::degenerate_box);
+  s = good();
+  s.corners = corner_features({300.0, 150.0, 300.0, 350.0});  // zero-width corners
+  EXPECT_EQ(screen_features(s, now, 4, limits()), Verdict::corners_implausible);
   s = good();
   s.corners[6] += 5.0;  // C4 no longer on the box
-  EXPECT_EQ(screen_features(s, now, 4, limits()), Verdict::out_of_range);
+  EXPECT_EQ(screen_features(s, now, 4, limits()), Verdict::corners_implausible);
   s = good();
   s.image_width = 1280;  // another camera
-  EXPECT_EQ(screen_features(s, now, 4, limits()), Verdict::out_of_range);
+  EXPECT_EQ(screen_features(s, now, 4, limits()), Verdict::wrong_image_size);
+}
+
+TEST(FeatureScreen, BordersTouchedNamesTheEdgesOfATruncatedBox) {
+  EXPECT_EQ(borders_touched({10, 10, 630, 470}, 640, 480, 0.5), 0);
+  const std::uint8_t cup = borders_touched({403.6, 240.6, 639.9, 478.5}, 640, 480, 2.0);
+  EXPECT_EQ(cup, border_right | border_bottom);
+  EXPECT_EQ(border_names(cup), "right, bottom");
+  EXPECT_EQ(border_names(borders_touched({-5, -5, 700, 500}, 640, 480, 0.0)), "left, top, right, bottom");
 }
 
 TEST(FeatureScreen, OldAndFutureStampsAreRejectedAtTheirBounds) {

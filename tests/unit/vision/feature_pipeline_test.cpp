@@ -13,7 +13,7 @@ TrackUpdate seen(TrackState s, Box b) {
 
 TEST(FeaturePipeline, SquaresTheBoxAndGivesCornersInC1toC4Order) {
   FeaturePipeline p({50, 640, 480});
-  const Features f = p.update(seen(TrackState::acquired, {100, 200, 160, 240}));  // 60 x 40 -> 60 x 60
+  const Features f = p.update(seen(TrackState::acquired, {100, 200, 160, 240}), 0);  // 60 x 40 -> 60 x 60
   ASSERT_TRUE(f.valid);
   EXPECT_DOUBLE_EQ(f.squared.v_min, 190.0);
   EXPECT_DOUBLE_EQ(f.squared.v_max, 250.0);
@@ -29,12 +29,12 @@ TEST(FeaturePipeline, SquaresTheBoxAndGivesCornersInC1toC4Order) {
 
 TEST(FeaturePipeline, AveragesTheLastNSquaredBoxes) {
   FeaturePipeline p({3, 640, 480});
-  p.update(seen(TrackState::acquired, {0, 0, 10, 10}));
-  p.update(seen(TrackState::tracking, {10, 0, 20, 10}));
-  Features f = p.update(seen(TrackState::tracking, {20, 0, 30, 10}));
+  p.update(seen(TrackState::acquired, {0, 0, 10, 10}), 0);
+  p.update(seen(TrackState::tracking, {10, 0, 20, 10}), 0);
+  Features f = p.update(seen(TrackState::tracking, {20, 0, 30, 10}), 0);
   EXPECT_NEAR(f.corners(0), 10.0, 1e-12);  // mean of u_min 0, 10, 20
   EXPECT_EQ(f.frames_in_filter, 3u);
-  f = p.update(seen(TrackState::tracking, {30, 0, 40, 10}));  // window 3: 10, 20, 30
+  f = p.update(seen(TrackState::tracking, {30, 0, 40, 10}), 0);  // window 3: 10, 20, 30
   EXPECT_NEAR(f.corners(0), 20.0, 1e-12);
   EXPECT_NEAR(f.corners(4), 30.0, 1e-12);  // C3 u = mean u_max
   EXPECT_EQ(f.frames_in_filter, 3u);
@@ -42,27 +42,45 @@ TEST(FeaturePipeline, AveragesTheLastNSquaredBoxes) {
 
 TEST(FeaturePipeline, MissedFrameKeepsTheFilterAndIsInvalid) {
   FeaturePipeline p({50, 640, 480});
-  p.update(seen(TrackState::acquired, {0, 0, 10, 10}));
-  const Features missed = p.update({TrackState::missed, std::nullopt, 1, 1});
+  p.update(seen(TrackState::acquired, {0, 0, 10, 10}), 0);
+  const Features missed = p.update({TrackState::missed, std::nullopt, 1, 1}, 0);
   EXPECT_FALSE(missed.valid);
   EXPECT_EQ(missed.frames_in_filter, 1u);
   EXPECT_NEAR(missed.corners(4), 10.0, 1e-12);
-  const Features back = p.update(seen(TrackState::tracking, {20, 0, 30, 10}));
+  const Features back = p.update(seen(TrackState::tracking, {20, 0, 30, 10}), 0);
   EXPECT_EQ(back.frames_in_filter, 2u);
   EXPECT_NEAR(back.corners(0), 10.0, 1e-12);
 }
 
 TEST(FeaturePipeline, LossAndNewAcquisitionRestartTheFilter) {
   FeaturePipeline p({50, 640, 480});
-  p.update(seen(TrackState::acquired, {0, 0, 10, 10}));
-  p.update(seen(TrackState::tracking, {0, 0, 10, 10}));
-  const Features lost = p.update({TrackState::lost, std::nullopt, 5, 1});
+  p.update(seen(TrackState::acquired, {0, 0, 10, 10}), 0);
+  p.update(seen(TrackState::tracking, {0, 0, 10, 10}), 0);
+  const Features lost = p.update({TrackState::lost, std::nullopt, 5, 1}, 0);
   EXPECT_FALSE(lost.valid);
   EXPECT_EQ(lost.frames_in_filter, 0u);
   EXPECT_TRUE(lost.corners.isZero());
-  const Features fresh = p.update(seen(TrackState::acquired, {100, 100, 110, 110}));
+  const Features fresh = p.update(seen(TrackState::acquired, {100, 100, 110, 110}), 0);
   EXPECT_EQ(fresh.frames_in_filter, 1u);
   EXPECT_NEAR(fresh.corners(0), 100.0, 1e-12);  // nothing of the old target averaged in
+}
+
+TEST(FeaturePipeline, ReportsTheMeanCaptureTimeOfTheDetectionsItAverages) {
+  // A box moving at a constant rate: the window's mean is the box at the window's mean capture time, which
+  // is what the controller predicts forward from.
+  FeaturePipeline p({3, 640, 480});
+  const std::int64_t t0 = 5'000'000'000'000;  // a monotonic clock days after boot
+  p.update(seen(TrackState::acquired, {0, 0, 10, 10}), t0);
+  Features f = p.update(seen(TrackState::tracking, {10, 0, 20, 10}), t0 + 33'000'000);
+  EXPECT_EQ(f.filtered_capture_ns, t0 + 16'500'000);
+  f = p.update({TrackState::missed, std::nullopt, 1, 1}, t0 + 66'000'000);  // a miss adds no time
+  EXPECT_EQ(f.filtered_capture_ns, t0 + 16'500'000);
+  p.update(seen(TrackState::tracking, {20, 0, 30, 10}), t0 + 99'000'000);
+  f = p.update(seen(TrackState::tracking, {30, 0, 40, 10}), t0 + 132'000'000);  // window: 33, 99, 132 ms
+  EXPECT_EQ(f.filtered_capture_ns, t0 + 88'000'000);
+  EXPECT_NEAR(f.corners(0), 20.0, 1e-12);
+  const Features lost = p.update({TrackState::lost, std::nullopt, 5, 1}, t0 + 165'000'000);
+  EXPECT_EQ(lost.filtered_capture_ns, 0);
 }
 
 TEST(FeaturePipeline, RejectsBadWindowAndImageSize) {

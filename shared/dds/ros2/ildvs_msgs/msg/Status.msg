@@ -38,10 +38,20 @@ float64[7] pose_measured        # x y z [m] qw qx qy qz
 float64[7] pose_commanded
 float64[10] node_belief
 float64 node_tau
+float64 node_weight             # share of the NODE's sigma let through (end of imitation, envelope)
+bool node_outside_envelope
+bool node_finished
+string<=127 node_envelope_detail
+bool features_predicted         # features moved to the present with the measured camera motion
+float64 prediction_s
+uint64 prediction_misses
+uint32 gate_flags
+uint64 gate_interventions
 TimingStats period
 TimingStats compute
 uint64 overruns
 float64 feature_age_s
+bool features_valid
 float64 robot_feedback_age_s
 bool perception_alive
 uint64 feature_deadline_misses
