@@ -115,6 +115,15 @@ void draw_panel(cv::Mat& img, const Panel& p, std::size_t& colour_index) {
       if (std::isfinite(s.x[i]) && std::isfinite(ty(s.y[i]))) {
         rx.add(s.x[i]);
         ry.add(ty(s.y[i]));
+        if (s.bar_width > 0.0) {
+          rx.add(s.x[i] - s.bar_width);
+          rx.add(s.x[i] + s.bar_width);
+          if (!p.log_y) ry.add(0.0);
+        }
+        if (i < s.y_error.size() && std::isfinite(s.y_error[i])) {
+          ry.add(ty(s.y[i] + s.y_error[i]));
+          ry.add(ty(s.y[i] - s.y_error[i]));
+        }
       }
     }
   }
@@ -152,10 +161,15 @@ void draw_panel(cv::Mat& img, const Panel& p, std::size_t& colour_index) {
   } else {
     yticks = nice_ticks(ry.lo, ry.hi);
   }
-  for (double t : nice_ticks(rx.lo, rx.hi)) {
-    const cv::Point2d a = px(t, ry.lo);
-    cv::line(img, a, px(t, ry.hi), kGrid, 1);
-    put_text(img, tick_label(t, false), {static_cast<int>(a.x), h - bottom + 14}, 0.4, kInk);
+  if (p.x_ticks.empty()) {
+    for (double t : nice_ticks(rx.lo, rx.hi)) {
+      const cv::Point2d a = px(t, ry.lo);
+      cv::line(img, a, px(t, ry.hi), kGrid, 1);
+      put_text(img, tick_label(t, false), {static_cast<int>(a.x), h - bottom + 14}, 0.4, kInk);
+    }
+  } else {
+    for (const auto& [t, label] : p.x_ticks)
+      put_text(img, label, {static_cast<int>(px(t, ry.lo).x), h - bottom + 14}, 0.4, kInk);
   }
   for (double t : yticks) {
     const cv::Point2d a = px(rx.lo, t);
@@ -174,6 +188,24 @@ void draw_panel(cv::Mat& img, const Panel& p, std::size_t& colour_index) {
     const cv::Scalar c = bgr(s.color ? *s.color : palette(colour_index++));
     if (!s.label.empty()) legend.emplace_back(s.label, c);
     const std::size_t n = std::min(s.x.size(), s.y.size());
+    if (s.bar_width > 0.0) {
+      for (std::size_t i = 0; i < n; ++i) {
+        const double yv = ty(s.y[i]);
+        if (!std::isfinite(s.x[i]) || !std::isfinite(yv)) continue;
+        const double base = p.log_y ? ry.lo : 0.0;
+        cv::rectangle(img, px(s.x[i] - s.bar_width / 2, base), px(s.x[i] + s.bar_width / 2, yv), c,
+                      cv::FILLED);
+      }
+    }
+    for (std::size_t i = 0; i < std::min(n, s.y_error.size()); ++i) {
+      const double e = s.y_error[i];
+      if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i]) || !std::isfinite(e) || e <= 0.0) continue;
+      const cv::Point2d lo = px(s.x[i], ty(s.y[i] - e)), hi = px(s.x[i], ty(s.y[i] + e));
+      cv::line(img, lo, hi, kInk, 1, cv::LINE_AA);
+      cv::line(img, lo - cv::Point2d(5, 0), lo + cv::Point2d(5, 0), kInk, 1, cv::LINE_AA);
+      cv::line(img, hi - cv::Point2d(5, 0), hi + cv::Point2d(5, 0), kInk, 1, cv::LINE_AA);
+    }
+    if (s.bar_width > 0.0) continue;
     bool have_prev = false;
     cv::Point2d prev;
     double phase = 0.0;

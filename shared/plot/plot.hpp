@@ -1,5 +1,6 @@
-// Line plots rendered to PNG with OpenCV: loss curves, trajectories, error norms. Small on purpose: panels of
-// x/y series with axes, ticks, grid, legend and title; log-y and equal-aspect panels.
+// Line plots rendered to PNG with OpenCV: loss curves, trajectories, error norms, and bar charts with error
+// bars. Small on purpose: panels of x/y series with axes, ticks, grid, legend and title; log-y and
+// equal-aspect panels; labelled x ticks for categories.
 #pragma once
 
 #include <cstdint>
@@ -25,6 +26,10 @@ struct Series {
   std::optional<Color> color;
   bool dashed = false;
   int thickness = 2;
+  // Bars: when positive, every point is a filled bar this wide (x units) from 0 to y, not a line vertex.
+  double bar_width = 0.0;
+  // Error bars: ± these half-widths around each y (empty: none; non-finite entries are skipped).
+  std::vector<double> y_error = {};
 };
 
 struct Panel {
@@ -35,6 +40,8 @@ struct Panel {
   bool log_y = false;           // non-positive values are dropped
   bool equal_aspect = false;    // one unit is the same length on both axes (top and side views)
   std::vector<double> y_lines;  // horizontal reference lines (thresholds)
+  // Category labels at x positions, in place of numeric x ticks (bar charts).
+  std::vector<std::pair<double, std::string>> x_ticks = {};
 };
 
 struct Figure {

@@ -15,7 +15,9 @@ using namespace ildvs::bus;
 PoseRobot::PoseRobot(const SimSettings& s) : settings_(s) {
   heartbeat_period_ns_ = static_cast<std::int64_t>(s.bus.heartbeat_period_s * 1e9);
   // Start where a Panda in its ready pose would be, so pose and joint mode begin at the same place.
-  pose_ = kinematics::forward_kinematics(kinematics::franka_panda(), kinematics::franka_panda_ready());
+  pose_ = s.initial
+              ? *s.initial
+              : kinematics::forward_kinematics(kinematics::franka_panda(), kinematics::franka_panda_ready());
   target_ = pose_;
 }
 

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "bus/bus_settings.hpp"
@@ -69,6 +70,7 @@ struct SimSettings {
       bus;  // protocol, FD, node ids, chain, counts per rad: the same section the controller reads
   double cycle_s = 1e-3;  // the integration step per SYNC
   Dynamics dynamics;
+  std::optional<Pose> initial;  // pose mode: start here instead of the Panda's ready pose
 };
 
 // The robot for settings.bus.protocol, starting at the chain's ready pose (joint mode) or its pose (pose

@@ -4,6 +4,7 @@
 // faults on request. Prints "simrobot: ready" once the transport is open and a stats line when it stops
 // (SIGINT/SIGTERM or
 // --duration), which the tests read.
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <exception>
@@ -49,6 +50,10 @@ int run(int argc, char** argv) {
   args.option("--duration", duration_s,
               "stop this many seconds after the controller's first frame (0: at SIGINT/SIGTERM)");
   args.option("--time-constant", time_constant_s, "first-order response of the arm to its targets, s");
+  std::string initial_pose;
+  args.option(
+      "--initial-pose", initial_pose,
+      "pose mode: start at x,y,z,qw,qx,qy,qz (metres, unit quaternion) instead of the Panda's ready pose");
   args.option("--priority", priority,
               "SCHED_FIFO priority when permitted, as a robot's RT controller would have (0: do not try)");
   args.option("--drop-feedback-every", inj.drop_feedback_every,
@@ -108,6 +113,36 @@ int run(int argc, char** argv) {
     return 2;
   }
   robot_sim::SimSettings sim;
+  if (!initial_pose.empty()) {
+    std::vector<double> v;
+    std::size_t at = 0;
+    try {
+      while (at <= initial_pose.size()) {
+        const std::size_t comma = std::min(initial_pose.find(',', at), initial_pose.size());
+        std::size_t used = 0;
+        const std::string field = initial_pose.substr(at, comma - at);
+        v.push_back(std::stod(field, &used));
+        if (used != field.size()) throw std::invalid_argument(field);
+        at = comma + 1;
+      }
+    } catch (const std::exception&) {
+      v.clear();
+    }
+    const Eigen::Quaterniond q =
+        v.size() == 7 ? Eigen::Quaterniond(v[3], v[4], v[5], v[6]) : Eigen::Quaterniond();
+    if (v.size() != 7 || !std::isfinite(q.norm()) || std::abs(q.norm() - 1.0) > 1e-3) {
+      std::fprintf(
+          stderr, "ildvs-simrobot: --initial-pose wants x,y,z,qw,qx,qy,qz with a unit quaternion, got '%s'\n",
+          initial_pose.c_str());
+      return 2;
+    }
+    if (settings.protocol != bus::Protocol::pose) {
+      std::fprintf(stderr,
+                   "ildvs-simrobot: --initial-pose needs the pose protocol (joint mode starts ready)\n");
+      return 2;
+    }
+    sim.initial = Pose{Eigen::Vector3d(v[0], v[1], v[2]), q.normalized()};
+  }
   sim.bus = settings;
   sim.cycle_s = 1.0 / bus_options.rate_hz;
   sim.dynamics.time_constant_s = time_constant_s;
