@@ -12,15 +12,21 @@ ildvs_executable(ildvs
           ildvs/topic_record.cpp ildvs/topic_pub.cpp
           ildvs/cmd_train.cpp ildvs/cmd_rollout.cpp ildvs/node_cli.cpp ildvs/node_plots.cpp
           ildvs/cmd_demo.cpp ildvs/demo_configs.cpp ildvs/demo_operator.cpp ildvs/demo_report.cpp
-          ildvs/supervised_process.cpp ildvs/cmd_fit_scene.cpp
+          ildvs/supervised_process.cpp ildvs/cmd_fit_scene.cpp ildvs/live_run.cpp ildvs/model_cache.cpp
+          ildvs/evaluate/cmd_evaluate.cpp ildvs/evaluate/evaluate_config.cpp ildvs/evaluate/plan.cpp
+          ildvs/evaluate/inprocess_run.cpp ildvs/evaluate/hil_run.cpp ildvs/evaluate/run_metrics.cpp
+          ildvs/evaluate/report.cpp
   DEPS ildvs_sim ildvs_cli ildvs_plot ildvs_dds ildvs_command ildvs_tool_bus ildvs_node_train ildvs_demo
-       ildvs_sim_scene ildvs_camera_config yaml-cpp opencv_core opencv_imgproc opencv_imgcodecs)
+       ildvs_sim_scene ildvs_camera_config ildvs_eval ildvs_controld_shell ildvs_perception yaml-cpp opencv_core
+       opencv_imgproc opencv_imgcodecs)
+target_include_directories(ildvs PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/ildvs ${CMAKE_CURRENT_SOURCE_DIR}/ildvs/evaluate)
 # `ildvs demo` starts the two processes of this build and reads the checkout's data/ and config/.
 target_compile_definitions(ildvs PRIVATE
   ILDVS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   ILDVS_CONTROLD_PATH="$<TARGET_FILE:ildvs-controld>"
-  ILDVS_PERCEPTION_PATH="$<TARGET_FILE:ildvs-perception>")
-add_dependencies(ildvs ildvs-controld ildvs-perception)
+  ILDVS_PERCEPTION_PATH="$<TARGET_FILE:ildvs-perception>"
+  ILDVS_SIMROBOT_PATH="$<TARGET_FILE:ildvs-simrobot>")
+add_dependencies(ildvs ildvs-controld ildvs-perception ildvs-simrobot)
 
 # One-way features latency between two processes, for tools/bench-dds-latency.
 ildvs_executable(ildvs-dds-latency SOURCES bench/dds_latency.cpp DEPS ildvs_dds ildvs_cli)

@@ -37,7 +37,8 @@ DemoTask make_demo_task(const node::DemoSet& demos, int index, double w, double 
   t.start_step = start_step;
   t.start = pose(samples[static_cast<std::size_t>(start_step)]);
   t.goal = pose(samples.back());
-  t.desired_box_px = square(box_px(samples.back(), w, h));
+  t.final_raw_box_px = box_px(samples.back(), w, h);
+  t.desired_box_px = square(t.final_raw_box_px);
   for (const auto& d : demos.demos) {
     std::vector<Pose> path;
     path.reserve(d.samples.size());

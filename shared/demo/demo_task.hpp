@@ -13,12 +13,13 @@
 namespace ildvs::demo {
 
 struct DemoTask {
-  std::string source;  // the demonstration file
-  int demo_index = 0;  // which demonstration (0-based, file order)
-  int start_step = 0;  // the sample the robot starts at (0: the demonstration's start)
-  Pose start;          // that sample's pose: where the robot starts
-  Pose goal;           // its last pose: the demonstrated final pose
-  Box desired_box_px;  // its last detector box, squared (DESIGN §3.1): the desired features s*
+  std::string source;    // the demonstration file
+  int demo_index = 0;    // which demonstration (0-based, file order)
+  int start_step = 0;    // the sample the robot starts at (0: the demonstration's start)
+  Pose start;            // that sample's pose: where the robot starts
+  Pose goal;             // its last pose: the demonstrated final pose
+  Box desired_box_px;    // its last detector box, squared (DESIGN §3.1): the desired features s*
+  Box final_raw_box_px;  // that detector box as recorded (clipped to the image, not squared)
   std::vector<std::vector<Pose>> paths;  // every demonstration's poses, for plots
 };
 
@@ -27,8 +28,7 @@ DemoTask make_demo_task(const node::DemoSet& demos, int demo_index, double image
                         int start_step = 0);
 
 // How far the desired box lies inside the image: the smallest distance from its edges to the image's (px),
-// negative when it reaches outside. The controller rejects features whose corners leave the image (by more
-// than features.margin_px), so a goal on the border can only be approached without any overshoot.
+// negative when it reaches outside (a squared box of an object the border clips).
 double goal_margin_px(const DemoTask& task, double image_width, double image_height);
 
 // Every `stride`-th sample of every demonstration (and each one's last) as a view: pose and raw box in

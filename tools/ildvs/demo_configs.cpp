@@ -75,14 +75,31 @@ DemoConfigFiles write_demo_configs(const DemoConfigInputs& in) {
   YAML::Node c = load(controld_template);
   c["camera"] = camera_node(in.world.camera, c["camera"]);
   const auto& size = in.world.scene.object.size_m;
-  c["camera"]["depth"]["mode"] = "object_size";
-  c["camera"]["depth"]["value_m"] = std::max(size.x(), size.y());  // the squared box's side is the longer one
-  const auto& start = in.task.start;
-  c["bus"]["backend"] = "loopback";
-  c["bus"]["loopback"]["initial_position_m"] =
-      seq({start.position.x(), start.position.y(), start.position.z()});
-  c["bus"]["loopback"]["initial_quaternion_wxyz"] =
-      seq({start.orientation.w(), start.orientation.x(), start.orientation.y(), start.orientation.z()});
+  if (in.constant_depth) {
+    // The authors' "distance between EE and top of cup measured at the goal pose".
+    c["camera"]["depth"]["mode"] = "constant";
+    c["camera"]["depth"]["value_m"] = 0.17;
+  } else {
+    c["camera"]["depth"]["mode"] = "object_size";
+    c["camera"]["depth"]["value_m"] =
+        std::max(size.x(), size.y());  // the squared box's side is the longer one
+  }
+  const Pose& start = in.start ? *in.start : in.task.start;
+  if (in.bus_backend == "udp") {
+    // ildvs-simrobot on loopback UDP, pose protocol: the bus section a robot PC without CAN would use.
+    YAML::Node bus;
+    bus["backend"] = "udp";
+    bus["udp"]["local_port"] = in.udp_local_port;
+    bus["udp"]["peer_port"] = in.udp_peer_port;
+    bus["protocol"] = "pose";
+    c["bus"] = bus;
+  } else {
+    c["bus"]["backend"] = "loopback";
+    c["bus"]["loopback"]["initial_position_m"] =
+        seq({start.position.x(), start.position.y(), start.position.z()});
+    c["bus"]["loopback"]["initial_quaternion_wxyz"] =
+        seq({start.orientation.w(), start.orientation.x(), start.orientation.y(), start.orientation.z()});
+  }
   const Box& g = in.task.desired_box_px;
   c["control"]["scheme"] = in.scheme;
   c["control"]["sigma_split"] = in.sigma_split;
@@ -131,8 +148,19 @@ DemoConfigFiles write_demo_configs(const DemoConfigInputs& in) {
   for (int i = 0; i < 8; ++i)
     desired.push_back(gc[i]);
   desired.SetStyle(YAML::EmitterStyle::Flow);
-  p["output"]["annotate"] = "images";
-  p["output"]["annotate_path"] = f.frames_dir;
+  if (in.annotate) {
+    p["output"]["annotate"] = "images";
+    p["output"]["annotate_path"] = f.frames_dir;
+  } else {
+    p["output"]["annotate"] = "none";
+  }
+  if (in.faults.any()) {
+    p["faults"]["corner_jitter_px"] = in.faults.corner_jitter_px;
+    p["faults"]["aspect_jitter"] = in.faults.aspect_jitter;
+    p["faults"]["dropout_probability"] = in.faults.dropout_probability;
+    p["faults"]["false_positive_probability"] = in.faults.false_positive_probability;
+    p["faults"]["seed"] = static_cast<long long>(in.faults.seed % 2147483647ULL);
+  }
   p["output"]["desired_corners"] = desired;
   p["publish"]["kind"] = "dds";
   p["publish"]["dds_settings"] = f.dds;

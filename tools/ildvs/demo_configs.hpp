@@ -5,10 +5,12 @@
 // so every process's configuration can be read back and re-run by hand.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "demo/demo_task.hpp"
 #include "sim/scene_file.hpp"
+#include "vision/detector_faults.hpp"
 
 namespace ildvs::tools {
 
@@ -20,9 +22,17 @@ struct DemoConfigInputs {
   std::string world_file;    // absolute
   sim::SimWorld world;       // read from world_file
   demo::DemoTask task;
-  std::string class_name;            // the object's detector class (the task's name)
-  std::string scheme;                // dvs | iil | ildvs
-  std::string sigma_split;           // full | paper
+  std::string class_name;       // the object's detector class (the task's name)
+  std::string scheme;           // dvs | iil | ildvs
+  std::string sigma_split;      // full | paper
+  bool constant_depth = false;  // the authors' constant Z = 0.17 m instead of the object-size depth
+  std::optional<Pose> start;    // where the robot starts, when not the demonstration's start
+  // The robot: the in-process loopback robot, or ildvs-simrobot on the UDP bus (the controller's and the
+  // robot's ports).
+  std::string bus_backend = "loopback";
+  int udp_local_port = 0, udp_peer_port = 0;
+  vision::DetectorFaults faults;     // injected by perception (off unless any() is true)
+  bool annotate = true;              // perception writes annotated frames (frames_dir)
   std::string model_file;            // absolute; empty for dvs
   double workspace_margin_m = 0.15;  // the workspace: every demonstration's box grown by this
 };

@@ -13,7 +13,8 @@ DemoOperator::DemoOperator(const dds::Settings& settings, const std::string& rec
       commands_(participant_),
       // Deep history: the operator reads every status sample (transitions and acknowledgements included).
       status_(participant_, dds::with_history_depth(dds::status_qos(participant_.qos_timings()), 256)),
-      features_(participant_),
+      // Deep enough to count every features sample between two takes (30 Hz, taken at least every 100 ms).
+      features_(participant_, dds::with_history_depth(dds::features_qos(participant_.qos_timings()), 64)),
       waitset_(participant_),
       record_(record_path),
       record_path_(record_path) {
@@ -36,6 +37,8 @@ void DemoOperator::take_all() {
   msg::Features f{};
   while (features_.take(f)) {
     if (f.valid) last_valid_features_ = f;
+    ++feature_counts_.seen;
+    if (!f.valid) ++feature_counts_.invalid;
   }
 }
 

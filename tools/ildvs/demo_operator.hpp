@@ -41,6 +41,17 @@ class DemoOperator {
 
   const std::vector<ReceivedStatus>& history() const { return history_; }
 
+  // Features samples seen since the last reset_feature_counts(), and how many had no measurement.
+  struct FeatureCounts {
+    std::uint64_t seen = 0;
+    std::uint64_t invalid = 0;
+  };
+  const FeatureCounts& feature_counts() const { return feature_counts_; }
+  void reset_feature_counts() {
+    take_all();
+    feature_counts_ = {};
+  }
+
  private:
   void take_all();
 
@@ -55,6 +66,7 @@ class DemoOperator {
   std::size_t checked_ = 0;
   bool valid_features_ = false;
   std::optional<msg::Features> last_valid_features_;
+  FeatureCounts feature_counts_;
   std::uint64_t seq_ = 0;
 };
 

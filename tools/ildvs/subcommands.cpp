@@ -8,6 +8,9 @@ std::span<const Subcommand> subcommands() {
   static constexpr std::array table{
       Subcommand{"demo", "the whole closed loop on a demonstration task: sim camera, perception, controller",
                  demo_main},
+      Subcommand{"evaluate",
+                 "the paper's comparison of DVS, IIL and IL-DVS on seeded trials (Table 1, figures)",
+                 evaluate_main},
       Subcommand{"sim", "closed-loop point-feature visual-servoing simulation", sim_main},
       Subcommand{"fit-scene", "fit the simulated world (object, hand-eye) to demonstrations", fit_scene_main},
       Subcommand{"train", "train the NODE on demonstrations and write a model file", train_main},

@@ -19,6 +19,7 @@ std::span<const Subcommand> subcommands();
 
 int sim_main(int argc, char** argv);
 int demo_main(int argc, char** argv);
+int evaluate_main(int argc, char** argv);
 int fit_scene_main(int argc, char** argv);
 int train_main(int argc, char** argv);
 int rollout_main(int argc, char** argv);

@@ -1,0 +1,28 @@
+# ildvs evaluate: the paper's comparison protocol (docs/paper.md) and its models. Read strictly (unknown keys,
+# wrong types and out-of-range values are errors naming the line and key); `ildvs evaluate --print-config`
+# prints the effective values. Command-line options (--trials, --horizon-s, --positions ...) override the
+# defaults here.
+
+goal_demo: 0                  # the demonstration whose final box is the desired features (the authors': 0)
+trials: 3                     # per object position (the paper: 3 trials at each of 5 positions)
+horizon_s: 17.5               # the paper's 700 steps at 40 Hz, run at the controller's 1 kHz, no early stop
+positions: "trained;paper"    # trained | paper (the four novel ones, 15 cm along x and y) | dx,dy[,dyaw_deg]; ...
+
+start:                        # trial k starts at demonstration (k mod 4)'s start, aimed at the object, perturbed
+  position_m: 0.02            # radius of the uniform ball the start position is drawn from
+  angle_deg: 3.0              # largest start rotation (uniform angle about a uniform axis)
+
+detector_faults:              # injected by ildvs-perception each frame (perception `faults:` section)
+  corner_jitter_px: 1.0       # σ of the Gaussian noise on each box edge
+  aspect_jitter: 0.02         # σ of the relative aspect change (width·(1+a), height/(1+a))
+  dropout_probability: 0.03   # a frame without the detection
+  false_positive_probability: 0.01   # a frame with an extra detection of the class elsewhere
+
+inprocess:
+  perception_latency_s: 0.025  # capture → controller (the real processes: 20–30 ms with the sim camera)
+  workers: 2                   # runs in parallel (one per core)
+
+drop:                         # the cup task's success (Table 1): the object falls from the release point
+  object_radius_m: 0.012      # the dropped object's footprint (a 2.4 cm cube or ball)
+  tool_offset_m: [0.0, 0.0, 0.0]   # the release point in the end-effector frame (panda EE: between the fingers)
+  rim_width_m: 0.004          # the cup's wall at the rim; its radius and height come from config/sim/cup.yaml

@@ -1,0 +1,35 @@
+// The schema of config/evaluate.yaml: the evaluation's protocol defaults and its models (start perturbation,
+// injected detector faults, in-process latency, the drop model's object and tool), read strictly.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "eval/drop_model.hpp"
+#include "eval/protocol.hpp"
+#include "vision/detector_faults.hpp"
+
+namespace ildvs::tools::evaluate {
+
+struct EvaluateConfig {
+  std::string file;
+  int goal_demo = 0;
+  int trials = 3;
+  double horizon_s = 17.5;
+  std::string positions = "trained;paper";
+  eval::StartPerturbation perturbation;
+  std::string start_rule =
+      "aim";  // aim: turn the demonstration's start to the object; carry: move it with the object
+  vision::DetectorFaults faults;  // seed: set per trial
+  double perception_latency_s = 0.025;
+  int workers = 2;
+  double object_radius_m = 0.012;
+  Eigen::Vector3d tool_offset_m = Eigen::Vector3d::Zero();
+  double rim_width_m = 0.004;
+};
+
+// Throws config::ConfigError naming the file, line and key.
+EvaluateConfig load_evaluate_config(const std::string& path);
+std::string describe(const EvaluateConfig& config);
+
+}  // namespace ildvs::tools::evaluate
