@@ -4,22 +4,32 @@ target_include_directories(ildvs_tool_bus PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ildvs_tool_bus PUBLIC ildvs_bus_io ildvs_cli)
 ildvs_defaults(ildvs_tool_bus)
 
+# What the closed-loop commands (`ildvs demo`, `ildvs evaluate`) are built from, as a library the tests link
+# too: run configs, the operator seat, process supervision, a live run over the real processes, the model
+# cache, and the evaluation's plan, run modes and report.
+add_library(ildvs_closed_loop_runs STATIC
+  ildvs/demo_configs.cpp ildvs/demo_operator.cpp ildvs/supervised_process.cpp ildvs/live_run.cpp
+  ildvs/model_cache.cpp ildvs/topic_common.cpp
+  ildvs/evaluate/evaluate_config.cpp ildvs/evaluate/plan.cpp ildvs/evaluate/inprocess_run.cpp
+  ildvs/evaluate/hil_run.cpp ildvs/evaluate/run_metrics.cpp ildvs/evaluate/report.cpp)
+target_include_directories(ildvs_closed_loop_runs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/ildvs
+                                                         ${CMAKE_CURRENT_SOURCE_DIR}/ildvs/evaluate)
+target_link_libraries(ildvs_closed_loop_runs PUBLIC
+  ildvs_eval ildvs_controld_shell ildvs_perception ildvs_demo ildvs_dds ildvs_node ildvs_sim_scene ildvs_plot
+  ildvs_cli yaml-cpp opencv_core)
+ildvs_defaults(ildvs_closed_loop_runs)
+
 # The `ildvs` operator tool: one executable, one subcommand per file under ildvs/ (`topic` is a family of
-# topic_<verb>.cpp files behind cmd_topic.cpp).
+# topic_<verb>.cpp files behind cmd_topic.cpp; `evaluate` lives in ildvs/evaluate/).
 ildvs_executable(ildvs
   SOURCES ildvs/main.cpp ildvs/subcommands.cpp ildvs/cmd_sim.cpp ildvs/cmd_bus_check.cpp
-          ildvs/cmd_topic.cpp ildvs/topic_common.cpp ildvs/topic_list.cpp ildvs/topic_echo.cpp ildvs/topic_hz.cpp
+          ildvs/cmd_topic.cpp ildvs/topic_list.cpp ildvs/topic_echo.cpp ildvs/topic_hz.cpp
           ildvs/topic_record.cpp ildvs/topic_pub.cpp
           ildvs/cmd_train.cpp ildvs/cmd_rollout.cpp ildvs/node_cli.cpp ildvs/node_plots.cpp
-          ildvs/cmd_demo.cpp ildvs/demo_configs.cpp ildvs/demo_operator.cpp ildvs/demo_report.cpp
-          ildvs/supervised_process.cpp ildvs/cmd_fit_scene.cpp ildvs/live_run.cpp ildvs/model_cache.cpp
-          ildvs/evaluate/cmd_evaluate.cpp ildvs/evaluate/evaluate_config.cpp ildvs/evaluate/plan.cpp
-          ildvs/evaluate/inprocess_run.cpp ildvs/evaluate/hil_run.cpp ildvs/evaluate/run_metrics.cpp
-          ildvs/evaluate/report.cpp
-  DEPS ildvs_sim ildvs_cli ildvs_plot ildvs_dds ildvs_command ildvs_tool_bus ildvs_node_train ildvs_demo
-       ildvs_sim_scene ildvs_camera_config ildvs_eval ildvs_controld_shell ildvs_perception yaml-cpp opencv_core
-       opencv_imgproc opencv_imgcodecs)
-target_include_directories(ildvs PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/ildvs ${CMAKE_CURRENT_SOURCE_DIR}/ildvs/evaluate)
+          ildvs/cmd_demo.cpp ildvs/demo_report.cpp ildvs/cmd_fit_scene.cpp ildvs/evaluate/cmd_evaluate.cpp
+  DEPS ildvs_closed_loop_runs ildvs_sim ildvs_cli ildvs_plot ildvs_dds ildvs_command ildvs_tool_bus
+       ildvs_node_train ildvs_demo ildvs_sim_scene ildvs_camera_config yaml-cpp opencv_core opencv_imgproc
+       opencv_imgcodecs)
 # `ildvs demo` starts the two processes of this build and reads the checkout's data/ and config/.
 target_compile_definitions(ildvs PRIVATE
   ILDVS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -1,13 +1,16 @@
 # Unit tests of the functional core: no processes, no I/O.
 ildvs_test(test_core
   SOURCES test_vs_law.cpp test_interaction.cpp test_so3.cpp test_frames.cpp test_box_features.cpp test_schemes.cpp
+          test_feature_transport.cpp
   DEPS ildvs_core LABELS unit)
+ildvs_test(test_eval SOURCES test_eval.cpp DEPS ildvs_eval LABELS unit)
 ildvs_test(test_sim SOURCES test_closed_loop.cpp test_scene_fit.cpp DEPS ildvs_sim LABELS unit)
 # The simulated camera: scene geometry against hand-computed projections, rendered pixels against it.
 ildvs_test(test_sim_render SOURCES test_sim_scene.cpp DEPS ildvs_sim_render opencv_imgproc LABELS unit)
 ildvs_test(test_ipc SOURCES test_triple_buffer.cpp test_spsc_ring.cpp DEPS ildvs_ipc Threads::Threads LABELS unit)
 ildvs_test(test_safety SOURCES test_safety_gate.cpp DEPS ildvs_safety LABELS unit)
-ildvs_test(test_control SOURCES test_feature_screen.cpp test_controller.cpp DEPS ildvs_control ildvs_sim LABELS unit)
+ildvs_test(test_control SOURCES test_feature_screen.cpp test_controller.cpp test_pose_history.cpp DEPS ildvs_control ildvs_sim
+           LABELS unit)
 ildvs_test(test_command SOURCES test_command.cpp DEPS ildvs_command LABELS unit)
 # In-process DDS on loopback (each test on a domain of its own): the RAII layer, topics, QoS.
 ildvs_test(test_dds_layer SOURCES test_dds_layer.cpp DEPS ildvs_dds LABELS unit)

@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <cstdint>
+#include <deque>
+#include <optional>
 #include <functional>
 
 #include "bus/loopback_robot.hpp"
@@ -75,8 +77,12 @@ class ControlRig {
       s.received_ns = g_sim_now_ns;
       s.image_width = 640;
       s.image_height = 480;
+      // With a lag, the corners describe the view of `features_lag_s` ago, as perception's moving average does,
+      // and say so in reference_ns.
+      const Pose seen_from = pose_ago(features_lag_s);
+      if (features_lag_s > 0.0) s.reference_ns = g_sim_now_ns - static_cast<std::int64_t>(features_lag_s * 1e9);
       const auto corners = sim::observe_box(scene, controller_.config().scheme.camera,
-                                            compose(robot_.measured(), controller_.config().scheme.ee_T_cam));
+                                            compose(seen_from, controller_.config().scheme.ee_T_cam));
       s.valid = corners.has_value() && !target_lost;
       if (s.valid) {
         s.corners = *corners;
@@ -102,6 +108,9 @@ class ControlRig {
     in.bus = robot_.health();
     in.overrun_streak = overrun_streak;
     const control::CycleOutput out = controller_.step(in);
+    past_.push_back({g_sim_now_ns, robot_.measured()});
+    while (past_.size() > 20000)
+      past_.pop_front();
     last_command = out.command;
     robot_.send(out.command);
     if (out.bus_reset) robot_.reset();
@@ -131,8 +140,15 @@ class ControlRig {
     return static_cast<std::int64_t>(std::llround(1e9 / controller_.config().rate_hz));
   }
 
+  // What the camera sees: the truth at the robot's pose now (no lag).
+  std::optional<CornerFeatures> view_now() const {
+    return sim::observe_box(scene, controller_.config().scheme.camera,
+                            compose(robot_.measured(), controller_.config().scheme.ee_T_cam));
+  }
+
   sim::PointScene scene = sim::square_target(0.10);
   bool camera_on = true;
+  double features_lag_s = 0.0;
   bool target_lost = false;
   bool perception_alive = true;
   std::uint32_t overrun_streak = 0;
@@ -151,8 +167,16 @@ class ControlRig {
     return r;
   }
 
+  Pose pose_ago(double lag_s) const {
+    const auto t = g_sim_now_ns - static_cast<std::int64_t>(lag_s * 1e9);
+    for (auto it = past_.rbegin(); it != past_.rend(); ++it)
+      if (it->first <= t) return it->second;
+    return past_.empty() ? robot_.measured() : past_.front().second;
+  }
+
   bus::LoopbackRobot robot_;
   control::Controller controller_;
+  std::deque<std::pair<std::int64_t, Pose>> past_;
   control::FeatureLimits limits_;
   bool features_present_ = false;
   control::FeatureSample features_;

@@ -3,10 +3,13 @@
 // that it runs.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
+#include <vector>
 
 #include "control/controller.hpp"
 #include "control_rig.hpp"
+#include "core/so3.hpp"
 
 namespace ildvs::control {
 namespace {
@@ -220,15 +223,22 @@ class FakeSigma final : public SigmaSource {
   SigmaSample step(double dt) noexcept override {
     ++steps_;
     SigmaSample s;
-    s.sigma_base = sigma;
+    const bool done = finished_after >= 0 && steps_ > finished_after;
+    s.sigma_base = done ? Twist::Zero() : sigma;
+    s.weight = done ? 0.0 : 1.0;
+    s.finished = done;
+    s.outside_envelope = outside_after >= 0 && steps_ > outside_after;
+    if (s.outside_envelope) s.envelope_detail.append("position x 61.0 cm > 60.0 cm");
     if (nan_after >= 0 && steps_ > nan_after) s.sigma_base[0] = std::numeric_limits<double>::quiet_NaN();
-    belief_ = integrate_base_twist(belief_, sigma, dt);
+    belief_ = integrate_base_twist(belief_, s.sigma_base, dt);
     s.belief = belief_;
     s.ok = true;
     return s;
   }
   Twist sigma = Twist::Zero();
   int nan_after = -1;
+  int finished_after = -1;  // steps after which the imitation is over (σ zero, finished)
+  int outside_after = -1;   // steps after which the belief is outside its envelope
   NodeFeatures f0_ = NodeFeatures::Zero();
 
  private:
@@ -256,6 +266,131 @@ TEST(Controller, IlDvsStartsTheNodeFromTheMeasuredStateAndFaultsOnNonFiniteSigma
   ASSERT_TRUE(rig.run_until_state(State::fault, 0.5));
   EXPECT_EQ(rig.status().transition.reason, Reason::sigma_failed);
   EXPECT_TRUE(rig.controller().status().twist_cmd.allFinite());
+}
+
+TEST(Controller, IilKeepsMovingWithoutFeaturesOnceStarted) {
+  FakeSigma sigma;
+  sigma.sigma.head<3>() = Eigen::Vector3d(0.02, 0.0, 0.0);
+  auto cfg = test::rig_config();
+  cfg.scheme.scheme = Scheme::iil;
+  ControlRig rig(cfg, &sigma);
+  arm_and_start(rig);
+  rig.camera_on = false;  // the target is gone: DVS and IL-DVS would hold after feature_timeout_s
+  rig.run_for(1.0);
+  EXPECT_EQ(rig.controller().state(), State::servoing);
+  EXPECT_NEAR(rig.status().twist_cmd[0], 0.02, 1e-3);  // σ, plus the pull towards the belief
+  rig.target_lost = true;
+  rig.camera_on = true;
+  rig.run_for(0.5);
+  EXPECT_EQ(rig.controller().state(), State::servoing);
+}
+
+TEST(Controller, IilHoldsWhenTheBeliefLeavesTheEnvelopeAndSaysWhich) {
+  FakeSigma sigma;
+  sigma.sigma.head<3>() = Eigen::Vector3d(0.02, 0.0, 0.0);
+  sigma.outside_after = 400;
+  auto cfg = test::rig_config();
+  cfg.scheme.scheme = Scheme::iil;
+  cfg.auto_resume = true;  // an envelope hold must not resume on fresh features
+  ControlRig rig(cfg, &sigma);
+  arm_and_start(rig);
+  ASSERT_TRUE(rig.run_until_state(State::hold, 1.0));
+  EXPECT_EQ(rig.status().transition.reason, Reason::node_envelope);
+  EXPECT_EQ(rig.status().transition.detail.view(), "position x 61.0 cm > 60.0 cm");
+  rig.run_for(1.0);
+  EXPECT_EQ(rig.controller().state(), State::hold);
+  EXPECT_TRUE(rig.status().twist_cmd.isZero());
+}
+
+TEST(Controller, IlDvsConvergesOnlyOnceTheImitationIsOver) {
+  FakeSigma sigma;  // σ = 0: the primary task alone converges, but the imitation runs for 6 s
+  sigma.finished_after = 6000;
+  auto cfg = test::rig_config();
+  cfg.scheme.scheme = Scheme::ildvs;
+  ControlRig rig(cfg, &sigma);
+  arm_and_start(rig);
+  ASSERT_TRUE(rig.run_until([&] { return rig.status().eta_px < cfg.converge_eta_px; }, 5.0));
+  rig.run_for(5.9 - seconds(rig.status().stamp_ns - rig.status().transition.stamp_ns));
+  EXPECT_EQ(rig.controller().state(), State::servoing);  // η has been small for a while: not yet
+  ASSERT_TRUE(rig.run_until_state(State::converged, 1.0));
+  EXPECT_NEAR(seconds(rig.status().transition.stamp_ns - rig.status().stamp_ns), 0.0, 1e-9);
+}
+
+TEST(Controller, AfterConvergingTheRobotStaysPut) {
+  ControlRig rig;
+  arm_and_start(rig);
+  ASSERT_TRUE(rig.run_until_state(State::converged, 20.0));
+  rig.run_for(1.0);  // the gate's deceleration
+  const Pose at = rig.robot().measured();
+  double worst_eta = 0.0;
+  for (int i = 0; i < 100; ++i) {  // 10 s
+    rig.run_for(0.1);
+    worst_eta = std::max(worst_eta, (*rig.view_now() - rig.controller().config().desired).norm());
+  }
+  EXPECT_EQ(rig.controller().state(), State::converged);
+  EXPECT_LT(worst_eta, 2.0);
+  EXPECT_LT(angle_between_deg(rig.robot().measured().orientation, at.orientation), 0.5);
+  EXPECT_LT((rig.robot().measured().position - at.position).norm(), 1e-4);
+}
+
+TEST(Controller, PaperSplitTracksTheBeliefsOrientation) {
+  FakeSigma sigma;
+  sigma.sigma.tail<3>() = Eigen::Vector3d(0.0, 0.0, 0.1);  // the belief turns 0.1 rad/s about base z
+  auto cfg = test::rig_config();
+  cfg.scheme.scheme = Scheme::ildvs;
+  cfg.scheme.split = SigmaSplit::paper;
+  ControlRig rig(cfg, &sigma);
+  arm_and_start(rig);
+  rig.run_for(1.5);
+  ASSERT_EQ(rig.controller().state(), State::servoing);
+  // The commanded orientation is the belief's (within the gate's rate limiting), not the measured pose plus
+  // an integrated angular velocity.
+  EXPECT_LT(angle_between_deg(rig.status().commanded.orientation, rig.status().belief.orientation), 0.2);
+  EXPECT_NEAR(rig.status().twist_cmd[5], 0.1, 0.02);
+}
+
+// The rate at which η decays while the large projection alone acts (η > e1), from a log-linear fit.
+double large_projection_decay_rate(test::ControlRig& rig, double e1_px) {
+  std::vector<double> t, log_eta;
+  for (int i = 0; i < 400 && rig.controller().state() == State::servoing; ++i) {
+    rig.run_for(0.01);
+    const auto view = rig.view_now();
+    if (!view) break;
+    const double eta = (*view - rig.controller().config().desired).norm();
+    if (eta < 1.5 * e1_px) break;
+    t.push_back(i * 0.01);
+    log_eta.push_back(std::log(eta));
+  }
+  const double n = static_cast<double>(t.size());
+  double st = 0, sl = 0, stt = 0, stl = 0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    st += t[i];
+    sl += log_eta[i];
+    stt += t[i] * t[i];
+    stl += t[i] * log_eta[i];
+  }
+  return n < 10 ? 0.0 : -(n * stl - st * sl) / (n * stt - st * st);
+}
+
+TEST(Controller, PredictionKeepsTheDecayAtLambdaWhenTheFeaturesLag) {
+  // Features describing the view of 0.8 s ago, as the paper's 50-frame average at 30 fps does.
+  auto cfg = test::rig_config();
+  cfg.scheme.law.lambda = 1.0;
+  const Pose far_start{Eigen::Vector3d(0.12, -0.09, -0.55), from_rotation_vector(Eigen::Vector3d(0.0, 0.0, 0.3))};
+  double rate[2] = {0, 0};
+  for (const bool predict : {true, false}) {
+    cfg.predict_features = predict;
+    ControlRig rig(cfg, nullptr, far_start);
+    rig.features_lag_s = 0.8;
+    arm_and_start(rig);
+    rate[predict ? 0 : 1] = large_projection_decay_rate(rig, cfg.scheme.law.e1_px);
+    if (predict) {
+      EXPECT_GT(rig.status().prediction_s, 0.7);
+    }
+  }
+  // Measured here: 1.02/s with the prediction, 0.22/s without (lambda = 1).
+  EXPECT_NEAR(rate[0], 1.0, 0.3) << "with prediction";
+  EXPECT_GT(std::abs(rate[1] - 1.0), 0.3) << "without prediction the lag alone spoils it (" << rate[1] << "/s)";
 }
 
 TEST(Controller, ShutdownDeceleratesToRest) {

@@ -213,3 +213,93 @@ TEST(PrimaryLaw, RejectsInvalidParameters) {
 
 }  // namespace
 }  // namespace ildvs
+
+namespace ildvs {
+namespace {
+
+// ė of the camera twist (v, ω) through L.
+CornerFeatures feature_rate(const InteractionMatrix& L, const Twist& v) {
+  return L * v;
+}
+
+TEST(TranslationLaw, LargeProjectionDecaysTheNormAtLambdaWhateverTheImposedRotation) {
+  test::Random rng(21);
+  LawParams p;
+  p.lambda = 0.7;
+  for (int trial = 0; trial < 300; ++trial) {
+    const CornerFeatures e = rng.matrix<8, 1>(-300, 300);  // η ≫ e1: large projection only
+    const InteractionMatrix L = rng.matrix<8, 6>(-2000, 2000);
+    const Eigen::Vector3d sigma_v = rng.matrix<3, 1>(-0.2, 0.2);
+    const Eigen::Vector3d omega = rng.matrix<3, 1>(-0.5, 0.5);
+    const LawResult r = translation_law(e, L, sigma_v, omega, p);
+    ASSERT_EQ(r.status, Status::ok);
+    ASSERT_EQ(r.branch, LawBranch::large_projection);
+    EXPECT_EQ(r.velocity.tail<3>(), omega);  // the rotation goes through untouched
+    EXPECT_NEAR(e.dot(feature_rate(L, r.velocity)) / e.norm(), -p.lambda * e.norm(), 1e-9 * e.norm()) << trial;
+  }
+}
+
+TEST(TranslationLaw, SigmaMovesTheTranslationOnlyAlongTheNormsLevelSet) {
+  test::Random rng(22);
+  const CornerFeatures e = rng.matrix<8, 1>(-100, 100);
+  const InteractionMatrix L = rng.matrix<8, 6>(-500, 500);
+  const Eigen::Vector3d omega(0.1, -0.2, 0.05);
+  const LawResult a = translation_law(e, L, Eigen::Vector3d::Zero(), omega, {});
+  const LawResult b = translation_law(e, L, Eigen::Vector3d(0.05, -0.02, 0.03), omega, {});
+  EXPECT_GT((b.velocity - a.velocity).norm(), 1e-3);  // two of σ's three directions survive
+  // The difference is orthogonal to L_vᵀe: it does not change η.
+  const Eigen::Vector3d grad = L.leftCols<3>().transpose() * e;
+  EXPECT_NEAR((b.velocity - a.velocity).head<3>().dot(grad), 0.0, 1e-9 * grad.norm());
+}
+
+TEST(TranslationLaw, ClassicBranchDrivesTheErrorWithinTheTranslationsRange) {
+  test::Random rng(23);
+  for (int trial = 0; trial < 100; ++trial) {
+    const CornerFeatures e = rng.matrix<8, 1>(-2, 2);  // η < e0: classic
+    const InteractionMatrix L = rng.matrix<8, 6>(-2000, 2000);
+    const Eigen::Vector3d omega = rng.matrix<3, 1>(-0.3, 0.3);
+    LawParams p;
+    const LawResult r = translation_law(e, L, rng.matrix<3, 1>(), omega, p);
+    ASSERT_EQ(r.branch, LawBranch::classic);
+    const Eigen::Matrix<double, 8, 3> Lv = L.leftCols<3>();
+    const Eigen::Matrix<double, 8, 8> range = Lv * (Lv.transpose() * Lv).inverse() * Lv.transpose();
+    EXPECT_LT((range * (feature_rate(L, r.velocity) + p.lambda * e)).norm(), 1e-8 * (1.0 + e.norm())) << trial;
+  }
+}
+
+TEST(TranslationLaw, IsContinuousThroughTheSwitchAndGuardedAtTheGoal) {
+  test::Random rng(24);
+  const InteractionMatrix L = rng.matrix<8, 6>(-800, 800);
+  const CornerFeatures dir = rng.matrix<8, 1>(-1, 1).normalized();
+  const Eigen::Vector3d sigma_v(0.01, 0.02, -0.01), omega(0.05, 0.0, -0.1);
+  const LawParams p;
+  for (const double eta : {p.e0_px, p.e1_px}) {
+    const LawResult below = translation_law((eta - 1e-7) * dir, L, sigma_v, omega, p);
+    const LawResult above = translation_law((eta + 1e-7) * dir, L, sigma_v, omega, p);
+    // The paper's logistic is 1/(1 + e⁶) ≈ 0.25 % rather than 0 at e0 (and as far from 1 at e1): the law steps
+    // by that share of the difference between its branches, no more.
+    EXPECT_LT((below.velocity - above.velocity).norm(), 0.005 * (below.velocity.norm() + 1e-3)) << eta << " px";
+  }
+  const LawResult zero = translation_law(CornerFeatures::Zero(), L, sigma_v, omega, p);
+  EXPECT_EQ(zero.status, Status::ok);
+  EXPECT_TRUE(zero.guard_active);
+  EXPECT_TRUE(zero.velocity.allFinite());
+}
+
+TEST(TranslationLaw, RejectsNonFiniteInputsWithAZeroVelocity) {
+  const InteractionMatrix L = InteractionMatrix::Constant(100.0);
+  const CornerFeatures e = CornerFeatures::Constant(30.0);
+  for (int which = 0; which < 3; ++which) {
+    Eigen::Vector3d sigma_v = Eigen::Vector3d::Zero(), omega = Eigen::Vector3d::Zero();
+    CornerFeatures ee = e;
+    if (which == 0) ee(2) = kNaN;
+    if (which == 1) sigma_v(1) = kInf;
+    if (which == 2) omega(0) = kNaN;
+    const LawResult r = translation_law(ee, L, sigma_v, omega, {});
+    EXPECT_EQ(r.status, Status::non_finite_input) << which;
+    EXPECT_TRUE(r.velocity.isZero());
+  }
+}
+
+}  // namespace
+}  // namespace ildvs
