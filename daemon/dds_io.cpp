@@ -157,6 +157,18 @@ void StatusPublisher::publish(const StatusSlot& s) {
                    " frames sent, " + std::to_string(s.bus.frames_received) + " received)"
              : std::string("bus faults cleared"));
   }
+  // The NODE's trust region and the end of its imitation change what moves the robot without a state
+  // transition (under IL-DVS): each gets a line when it starts and ends.
+  if (c.node_outside_envelope != last_outside_envelope_) {
+    last_outside_envelope_ = c.node_outside_envelope;
+    log_(c.node_outside_envelope ? "NODE belief left its envelope (" + std::string(c.envelope_detail.view()) +
+                                       "): sigma fades out"
+                                 : std::string("NODE belief back inside its envelope"));
+  }
+  if (c.imitation_finished != last_imitation_finished_) {
+    last_imitation_finished_ = c.imitation_finished;
+    if (c.imitation_finished) log_("NODE imitation finished (tau " + std::to_string(c.belief_phase) + "): sigma is zero");
+  }
   char line[160];
   std::snprintf(line, sizeof line, "%s, eta %.1f px, overruns %llu%s",
                 std::string(control::to_string(c.state)).c_str(), c.eta_px,

@@ -73,6 +73,8 @@ class StatusPublisher {
   std::uint64_t last_transition_ = 0;
   std::uint64_t last_ack_ = 0;
   std::uint32_t last_bus_faults_ = 0;
+  bool last_outside_envelope_ = false;
+  bool last_imitation_finished_ = false;
   mutable std::mutex summary_mutex_;
   std::string summary_;
   std::unique_ptr<msg::Status> wire_;

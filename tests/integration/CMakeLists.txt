@@ -46,3 +46,16 @@ set_tests_properties(demo_closed_loop PROPERTIES LABELS "integration;no_sanitize
 add_test(NAME installed_system
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(installed_system PROPERTIES LABELS integration TIMEOUT 120)
+
+# `ildvs evaluate`'s claims on the rendered sim, in process and over the real processes. One gtest process for
+# every case (the NODE models are trained once, at its start), minutes long: not under the sanitizers.
+ildvs_executable(test_evaluate SOURCES test_evaluate.cpp DEPS ildvs_closed_loop_runs ildvs_node_train GTest::gtest_main)
+target_compile_definitions(test_evaluate PRIVATE
+  ILDVS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  ILDVS_TEST_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/evaluate_work"
+  ILDVS_CONTROLD="$<TARGET_FILE:ildvs-controld>"
+  ILDVS_PERCEPTION="$<TARGET_FILE:ildvs-perception>"
+  ILDVS_SIMROBOT="$<TARGET_FILE:ildvs-simrobot>")
+add_dependencies(test_evaluate ildvs-controld ildvs-perception ildvs-simrobot)
+add_test(NAME evaluate_claims COMMAND test_evaluate)
+set_tests_properties(evaluate_claims PROPERTIES LABELS "integration;no_sanitizer" TIMEOUT 1200)
