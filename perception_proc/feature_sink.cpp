@@ -89,6 +89,10 @@ FeatureSample make_sample(const FrameInfo& f, const vision::Features& x,
   s.image_height = static_cast<std::uint32_t>(f.image_height);
   s.state = x.state;
   s.valid = x.valid;
+  // The filter's state travels with every sample: a missed frame (valid = false) with detections still in the
+  // filter tells the controller the target is still tracked, not lost (control/feature_screen.hpp).
+  s.frames_in_filter = static_cast<std::uint32_t>(x.frames_in_filter);
+  s.filtered_capture_mono_ns = x.filtered_capture_ns;
   if (!x.valid) return s;
   s.class_id = x.detection.class_id;
   if (s.class_id >= 0 && static_cast<std::size_t>(s.class_id) < names.size())
@@ -101,8 +105,6 @@ FeatureSample make_sample(const FrameInfo& f, const vision::Features& x,
     s.squared_corners[static_cast<std::size_t>(i)] = sq(i);
     s.filtered_corners[static_cast<std::size_t>(i)] = x.corners(i);
   }
-  s.frames_in_filter = static_cast<std::uint32_t>(x.frames_in_filter);
-  s.filtered_capture_mono_ns = x.filtered_capture_ns;
   return s;
 }
 

@@ -151,13 +151,16 @@ ValidationResult parse_set_desired(const CommandText& t, const std::vector<std::
     return fail("set_desired: v_min " + number_text(box.v_min) + " must be below v_max " +
                 number_text(box.v_max));
   }
-  if (limits.image_width > 0 && (box.u_min < 0 || box.u_max > limits.image_width)) {
+  // A desired box is a squared box: the square of a goal the border clips reaches beyond the image (the cup
+  // task's does), so it is held to the features' sanity bound, one image size beyond each border.
+  const double w = limits.image_width, h = limits.image_height;
+  if (limits.image_width > 0 && (box.u_min < -w || box.u_max > 2.0 * w)) {
     return fail("set_desired: u range [" + number_text(box.u_min) + ", " + number_text(box.u_max) +
-                "] leaves the image width " + number_text(limits.image_width));
+                "] is more than an image width (" + number_text(w) + ") beyond the image");
   }
-  if (limits.image_height > 0 && (box.v_min < 0 || box.v_max > limits.image_height)) {
+  if (limits.image_height > 0 && (box.v_min < -h || box.v_max > 2.0 * h)) {
     return fail("set_desired: v range [" + number_text(box.v_min) + ", " + number_text(box.v_max) +
-                "] leaves the image height " + number_text(limits.image_height));
+                "] is more than an image height (" + number_text(h) + ") beyond the image");
   }
   return with(t, Verb::set_desired, SetDesired{corner_features(box)});
 }

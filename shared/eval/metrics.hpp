@@ -1,8 +1,7 @@
 // The paper's per-run measures (Section 5, Table 1 and its bar charts), as pure functions of the final pose,
 // the object's pose and the demonstration being reproduced:
-//   η  the final image error, px: here the squared box a perfect detector sees from the final pose against
-//   the
-//      desired corners, so it is defined for every scheme (IIL included) and identical in every run mode;
+//   η  the final image error, px: the controller's, its filtered features against the desired ones (defined
+//      for IIL too, which receives the features it does not use; undefined once the object left the view);
 //   δ  the final position error against the demonstrated final pose, cm (only where the object is where the
 //      demonstrations were recorded: elsewhere the demonstrated pose is not the goal);
 //   ε  the orientation error of the camera relative to the object against the demonstrated relative

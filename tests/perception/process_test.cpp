@@ -155,6 +155,8 @@ TEST(PerceptionProcess, CorruptFramesAreInvalidSamplesThenAnExplicitLostThenReac
   EXPECT_TRUE(has(r.samples[2], "\"valid\":false,\"state\":\"missed\"")) << r.samples[2];
   EXPECT_TRUE(has(r.samples[2], "02.png: unreadable or corrupt image")) << r.samples[2];
   EXPECT_TRUE(has(r.samples[2], "\"filtered_corners\":[0.000,")) << "invalid samples carry no corners";
+  // but they say the filter still holds the two detections: a missed frame, not a lost target.
+  EXPECT_TRUE(has(r.samples[2], "\"frames_in_filter\":2")) << r.samples[2];
   EXPECT_TRUE(has(r.samples[3], "\"valid\":false,\"state\":\"lost\"")) << r.samples[3];
   EXPECT_TRUE(has(r.samples[3], "\"frames_in_filter\":0")) << r.samples[3];
   EXPECT_TRUE(has(r.samples[4], "\"valid\":true,\"state\":\"acquired\"")) << r.samples[4];
