@@ -1,6 +1,8 @@
 # Simulators around the core (no I/O): the point-feature closed loop, the scene of the simulated camera (table,
-# object, silhouette boxes) and its fit to demonstrations.
-ildvs_library(ildvs_sim SOURCES point_servo.cpp box_camera.cpp scene.cpp least_squares.cpp scene_fit.cpp
+# object, silhouette boxes, ray casting) and its fit to demonstrations.
+ildvs_library(ildvs_sim
+  SOURCES point_servo.cpp box_camera.cpp polygon2d.cpp cup_geometry.cpp scene.cpp ray_object.cpp least_squares.cpp
+          scene_fit.cpp
   DEPS ildvs_core)
 # The simulated camera's renderer: needs OpenCV, so it is kept out of the pure ildvs_sim.
 ildvs_library(ildvs_sim_render SOURCES render.cpp DEPS ildvs_sim opencv_core)

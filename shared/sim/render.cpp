@@ -4,13 +4,16 @@
 #include <cmath>
 
 #include "core/frames.hpp"
+#include "sim/ray_caster.hpp"
 
 namespace ildvs::sim {
 namespace {
 
 cv::Vec3b shade(const Bgr& c, double factor) {
+  // v·factor ≥ 0, so adding ½ and truncating rounds like std::lround, without a libm call per channel (it was
+  // a fifth of a frame's time).
   const auto channel = [factor](std::uint8_t v) {
-    return static_cast<std::uint8_t>(std::clamp(std::lround(v * factor), 0L, 255L));
+    return static_cast<std::uint8_t>(std::min(255.0, v * factor + 0.5));
   };
   return {channel(c.b), channel(c.g), channel(c.r)};
 }
@@ -48,6 +51,7 @@ void render(const Scene& scene, const CameraIntrinsics& camera, const Pose& base
   const Eigen::Matrix3d object_R_cam = base_R_object.transpose() * base_R_cam;
   const Eigen::Vector3d eye_object = transform_point(inverse(object_pose), eye);
   const cv::Rect region = object_region(scene, camera, base_T_cam);
+  const ObjectRayCaster object(scene.object);
   const Table& table = scene.table;
   const Eigen::Vector3d table_normal = Eigen::Vector3d::UnitZ();
   const double table_shade = lambert(scene.light, table_normal);
@@ -78,7 +82,7 @@ void render(const Scene& scene, const CameraIntrinsics& camera, const Pose& base
         }
       }
       if (object_row && u >= region.x && u < region.x + region.width) {
-        const auto hit = intersect_object_local(scene.object, eye_object, object_R_cam * ray_cam);
+        const auto hit = object.intersect(eye_object, object_R_cam * ray_cam);
         if (hit && (t_table < 0.0 || hit->t < t_table)) {
           colour = shade(scene.object.colour, lambert(scene.light, base_R_object * hit->normal));
           if (object_mask) object_mask->at<std::uint8_t>(v, u) = 255;
