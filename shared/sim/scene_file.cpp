@@ -13,6 +13,9 @@ namespace {
 
 using config::Node;
 
+// A derived key must agree with what it is derived from to this much (the file keeps 10 digits).
+constexpr double kDerivedTolerance = 1e-6;
+
 Bgr colour(const Node& n, std::string_view key, const Bgr& fallback) {
   if (!n.has(key)) return fallback;
   const auto v = n.numbers(key, 3);
@@ -29,6 +32,82 @@ Eigen::Vector2d vector2(const Node& n, std::string_view key) {
 
 std::vector<double> list(const Bgr& c) {
   return {double(c.b), double(c.g), double(c.r)};
+}
+
+const char* shape_name(ObjectShape s) {
+  switch (s) {
+    case ObjectShape::box:
+      return "box";
+    case ObjectShape::cylinder:
+      return "cylinder";
+    case ObjectShape::cup:
+      return "cup";
+  }
+  return "box";
+}
+
+ObjectShape shape_of(const std::string& name) {
+  if (name == "cylinder") return ObjectShape::cylinder;
+  if (name == "cup") return ObjectShape::cup;
+  return ObjectShape::box;
+}
+
+void read_cup(const Node& object, const Scene& scene, SceneObject& o) {
+  const Node cup = object.child("cup");
+  o.cup.bottom_diameter_m = cup.number("bottom_diameter_m", 1e-4, 10.0);
+  o.cup.rim_width_m = cup.number("rim_width_m", 1e-5, 10.0);
+  o.cup.floor_m = cup.number("floor_m", 0.0, 10.0);
+  std::optional<Node> handle = cup.optional_child("handle");
+  if (handle) {
+    CupHandle& k = o.cup.handle.emplace();
+    k.bottom_m = handle->number("bottom_m", 0.0, 10.0);
+    k.top_m = handle->number("top_m", 0.0, 10.0);
+    k.reach_m = handle->number("reach_m", 1e-5, 10.0);
+    k.thickness_m = handle->number("thickness_m", 1e-5, 10.0);
+  }
+  if (const auto problem = cup_shape_problem(o)) {
+    if (problem->key == "size_m") object.fail("size_m", problem->problem);
+    if (problem->key.rfind("handle.", 0) == 0) handle->fail(problem->key.substr(7), problem->problem);
+    cup.fail(problem->key, problem->problem);
+  }
+  if (const auto opening = object.optional_child("opening")) {
+    const CupOpening expected = *cup_opening(scene);
+    const auto c = opening->numbers("centre_m", 3);
+    if ((Eigen::Vector3d(c[0], c[1], c[2]) - expected.centre_m).norm() > kDerivedTolerance) {
+      std::ostringstream why;
+      why << "does not match the cup (position_m and table.height_m + size_m[2] give ["
+          << expected.centre_m.x() << ", " << expected.centre_m.y() << ", " << expected.centre_m.z()
+          << "]); it is derived, not a setting";
+      opening->fail("centre_m", why.str());
+    }
+    const double radius = opening->number("radius_m", 0.0, 10.0);
+    if (std::abs(radius - expected.radius_m) > kDerivedTolerance) {
+      std::ostringstream why;
+      why << "does not match the cup (size_m[0]/2 - cup.rim_width_m = " << expected.radius_m
+          << "); it is derived, not a setting";
+      opening->fail("radius_m", why.str());
+    }
+  }
+}
+
+void emit_cup(YAML::Emitter& out, const Scene& scene) {
+  const SceneObject& o = scene.object;
+  const CupShape& c = o.cup;
+  out << YAML::Key << "cup" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "bottom_diameter_m" << YAML::Value << c.bottom_diameter_m << YAML::Key << "rim_width_m"
+      << YAML::Value << c.rim_width_m << YAML::Key << "floor_m" << YAML::Value << c.floor_m;
+  if (c.handle) {
+    out << YAML::Key << "handle" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "bottom_m"
+        << YAML::Value << c.handle->bottom_m << YAML::Key << "top_m" << YAML::Value << c.handle->top_m
+        << YAML::Key << "reach_m" << YAML::Value << c.handle->reach_m << YAML::Key << "thickness_m"
+        << YAML::Value << c.handle->thickness_m << YAML::EndMap;
+  }
+  out << YAML::EndMap;
+  const CupOpening opening = *cup_opening(scene);
+  out << YAML::Key << "opening" << YAML::Comment("derived: the circle inside the rim, base frame");
+  out << YAML::Value << YAML::BeginMap << YAML::Key << "centre_m" << YAML::Value << YAML::Flow
+      << std::vector<double>{opening.centre_m.x(), opening.centre_m.y(), opening.centre_m.z()} << YAML::Key
+      << "radius_m" << YAML::Value << opening.radius_m << YAML::EndMap;
 }
 
 }  // namespace
@@ -50,16 +129,25 @@ SimWorld read_sim_world(const Node& root) {
 
   SceneObject& o = w.scene.object;
   const Node object = root.child("object");
-  o.shape = object.choice("shape", {"box", "cylinder"}) == "box" ? ObjectShape::box : ObjectShape::cylinder;
+  o.shape = shape_of(object.choice("shape", {"box", "cylinder", "cup"}));
   const auto size = object.numbers("size_m", 3);
   o.size_m = Eigen::Vector3d(size[0], size[1], size[2]);
   if (!(o.size_m.array() > 1e-4).all() || !(o.size_m.array() < 10.0).all())
     object.fail("size_m", "every extent must be in (0.0001, 10) m");
-  if (o.shape == ObjectShape::cylinder && o.size_m.x() != o.size_m.y())
-    object.fail("size_m", "a cylinder's first two extents are its diameter and must be equal");
+  if (o.shape != ObjectShape::box && o.size_m.x() != o.size_m.y())
+    object.fail("size_m", std::string("a ") + shape_name(o.shape) +
+                              "'s first two extents are its diameter and must be equal");
   o.position_m = vector2(object, "position_m");
   o.yaw_rad = object.number_or("yaw_rad", 0.0, -10.0, 10.0);
   o.colour = colour(object, "colour_bgr", o.colour);
+  if (o.shape == ObjectShape::cup) {
+    read_cup(object, w.scene, o);
+  } else {
+    for (const char* key : {"cup", "opening"}) {
+      if (object.has(key))
+        object.fail(key, std::string("only a cup has it (shape is ") + shape_name(o.shape) + ")");
+    }
+  }
 
   if (const auto light = root.optional_child("light")) {
     if (light->has("towards_light")) {
@@ -96,11 +184,13 @@ std::string sim_world_yaml(const SimWorld& w, const std::string& header) {
       << YAML::EndMap;
   const SceneObject& o = w.scene.object;
   out << YAML::Key << "object" << YAML::Value << YAML::BeginMap << YAML::Key << "shape" << YAML::Value
-      << (o.shape == ObjectShape::box ? "box" : "cylinder") << YAML::Key << "size_m" << YAML::Value
-      << YAML::Flow << std::vector<double>{o.size_m.x(), o.size_m.y(), o.size_m.z()} << YAML::Key
-      << "position_m" << YAML::Value << YAML::Flow << std::vector<double>{o.position_m.x(), o.position_m.y()}
-      << YAML::Key << "yaw_rad" << YAML::Value << o.yaw_rad << YAML::Key << "colour_bgr" << YAML::Value
-      << YAML::Flow << list(o.colour) << YAML::EndMap;
+      << shape_name(o.shape) << YAML::Key << "size_m" << YAML::Value << YAML::Flow
+      << std::vector<double>{o.size_m.x(), o.size_m.y(), o.size_m.z()} << YAML::Key << "position_m"
+      << YAML::Value << YAML::Flow << std::vector<double>{o.position_m.x(), o.position_m.y()} << YAML::Key
+      << "yaw_rad" << YAML::Value << o.yaw_rad << YAML::Key << "colour_bgr" << YAML::Value << YAML::Flow
+      << list(o.colour);
+  if (o.shape == ObjectShape::cup) emit_cup(out, w.scene);
+  out << YAML::EndMap;
   const Light& l = w.scene.light;
   out << YAML::Key << "light" << YAML::Value << YAML::BeginMap << YAML::Key << "towards_light" << YAML::Value
       << YAML::Flow << std::vector<double>{l.towards_light.x(), l.towards_light.y(), l.towards_light.z()}

@@ -5,6 +5,9 @@ ildvs_test(test_core
 ildvs_test(test_sim SOURCES test_closed_loop.cpp test_scene_fit.cpp DEPS ildvs_sim LABELS unit)
 # The simulated camera: scene geometry against hand-computed projections, rendered pixels against it.
 ildvs_test(test_sim_render SOURCES test_sim_scene.cpp DEPS ildvs_sim_render opencv_imgproc LABELS unit)
+# The world files: the cup's schema, and the shipped worlds against the shipped demonstrations.
+ildvs_test(test_sim_worlds SOURCES test_sim_worlds.cpp DEPS ildvs_sim_scene ildvs_demo LABELS unit)
+target_compile_definitions(test_sim_worlds PRIVATE ILDVS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 ildvs_test(test_ipc SOURCES test_triple_buffer.cpp test_spsc_ring.cpp DEPS ildvs_ipc Threads::Threads LABELS unit)
 ildvs_test(test_safety SOURCES test_safety_gate.cpp DEPS ildvs_safety LABELS unit)
 ildvs_test(test_control SOURCES test_feature_screen.cpp test_controller.cpp DEPS ildvs_control ildvs_sim LABELS unit)
