@@ -53,14 +53,18 @@ double goal_margin_px(const DemoTask& t, double w, double h) {
   return std::min({b.u_min, b.v_min, w - b.u_max, h - b.v_max});
 }
 
-std::vector<sim::ViewSample> view_samples(const node::DemoSet& demos, double w, double h, int stride) {
+std::vector<sim::ViewSample> view_samples(const node::DemoSet& demos, double w, double h, int stride,
+                                          int lag) {
   if (stride < 1) throw std::invalid_argument("view_samples: stride must be at least 1");
   std::vector<sim::ViewSample> out;
   for (std::size_t d = 0; d < demos.demos.size(); ++d) {
     const auto& samples = demos.demos[d].samples;
     for (std::size_t i = 0; i < samples.size(); ++i) {
       if (i % static_cast<std::size_t>(stride) != 0 && i + 1 != samples.size()) continue;
-      out.push_back({pose(samples[i]), box_px(samples[i], w, h), static_cast<int>(d)});
+      const auto posed = static_cast<std::size_t>(
+          std::clamp(static_cast<long>(i) - lag, 0L, static_cast<long>(samples.size()) - 1));
+      out.push_back(
+          {pose(samples[posed]), box_px(samples[i], w, h), static_cast<int>(d), static_cast<int>(i)});
     }
   }
   return out;

@@ -32,8 +32,9 @@ DemoTask make_demo_task(const node::DemoSet& demos, int demo_index, double image
 double goal_margin_px(const DemoTask& task, double image_width, double image_height);
 
 // Every `stride`-th sample of every demonstration (and each one's last) as a view: pose and raw box in
-// pixels.
+// pixels. With pose_lag_steps = L the box of step i is paired with the pose of step i − L (the first pose
+// before step L): a box that was recorded L samples late.
 std::vector<sim::ViewSample> view_samples(const node::DemoSet& demos, double image_width, double image_height,
-                                          int stride);
+                                          int stride, int pose_lag_steps = 0);
 
 }  // namespace ildvs::demo

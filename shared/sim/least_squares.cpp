@@ -5,10 +5,8 @@
 #include <stdexcept>
 
 namespace ildvs::sim {
-namespace {
-
-Eigen::MatrixXd jacobian(const ResidualFunction& r, const Eigen::VectorXd& x, const Eigen::VectorXd& scale,
-                         Eigen::Index rows) {
+Eigen::MatrixXd central_difference_jacobian(const ResidualFunction& r, const Eigen::VectorXd& x,
+                                            const Eigen::VectorXd& scale, Eigen::Index rows) {
   Eigen::MatrixXd j(rows, x.size());
   for (Eigen::Index i = 0; i < x.size(); ++i) {
     const double h = 1e-6 * scale[i];
@@ -20,10 +18,17 @@ Eigen::MatrixXd jacobian(const ResidualFunction& r, const Eigen::VectorXd& x, co
   return j;
 }
 
-}  // namespace
-
 LeastSquaresResult levenberg_marquardt(const ResidualFunction& r, const Eigen::VectorXd& x0,
                                        const Eigen::VectorXd& scale, const LeastSquaresOptions& options) {
+  const JacobianFunction differences = [&](const Eigen::VectorXd& x, const Eigen::VectorXd& res) {
+    return central_difference_jacobian(r, x, scale, res.size());
+  };
+  return levenberg_marquardt(r, differences, x0, scale, options);
+}
+
+LeastSquaresResult levenberg_marquardt(const ResidualFunction& r, const JacobianFunction& jacobian,
+                                       const Eigen::VectorXd& x0, const Eigen::VectorXd& scale,
+                                       const LeastSquaresOptions& options) {
   if (scale.size() != x0.size() || !(scale.array() > 0.0).all())
     throw std::invalid_argument("levenberg_marquardt: scale must be positive, one per parameter");
   LeastSquaresResult out;
@@ -33,7 +38,7 @@ LeastSquaresResult levenberg_marquardt(const ResidualFunction& r, const Eigen::V
   out.cost = 0.5 * res.squaredNorm();
   double mu = options.initial_damping;
   for (out.iterations = 0; out.iterations < options.max_iterations; ++out.iterations) {
-    const Eigen::MatrixXd j = jacobian(r, out.x, scale, res.size());
+    const Eigen::MatrixXd j = jacobian(out.x, res);
     const Eigen::MatrixXd jtj = j.transpose() * j;
     const Eigen::VectorXd g = j.transpose() * res;
     bool accepted = false;

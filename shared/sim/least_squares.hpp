@@ -9,6 +9,9 @@
 namespace ildvs::sim {
 
 using ResidualFunction = std::function<Eigen::VectorXd(const Eigen::VectorXd&)>;
+// The Jacobian of r at x given r(x), for problems whose structure makes a better one than plain central
+// differences over every residual (the scene fit: an object's parameters move only its own task's boxes).
+using JacobianFunction = std::function<Eigen::MatrixXd(const Eigen::VectorXd& x, const Eigen::VectorXd& r)>;
 
 struct LeastSquaresOptions {
   int max_iterations = 200;
@@ -29,5 +32,13 @@ struct LeastSquaresResult {
 // all finite (use a large finite penalty where r is undefined).
 LeastSquaresResult levenberg_marquardt(const ResidualFunction& r, const Eigen::VectorXd& x0,
                                        const Eigen::VectorXd& scale, const LeastSquaresOptions& options = {});
+// The same with the caller's Jacobian.
+LeastSquaresResult levenberg_marquardt(const ResidualFunction& r, const JacobianFunction& jacobian,
+                                       const Eigen::VectorXd& x0, const Eigen::VectorXd& scale,
+                                       const LeastSquaresOptions& options = {});
+
+// Central differences of r at x, step 1e-6·scale per parameter.
+Eigen::MatrixXd central_difference_jacobian(const ResidualFunction& r, const Eigen::VectorXd& x,
+                                            const Eigen::VectorXd& scale, Eigen::Index rows);
 
 }  // namespace ildvs::sim

@@ -45,5 +45,43 @@ TEST(DemoTask, ShippedCupDemonstrationsEndOnTheImageBorderAndTheMouseOnesInside)
   }
 }
 
+// Seven samples whose x position is their step (cm) and whose box u_min is 10 px per step.
+node::DemoSet seven_steps() {
+  node::DemoSet set;
+  node::Demonstration d;
+  for (int i = 0; i < 7; ++i) {
+    node::DemoSample s;
+    s.position_m = Eigen::Vector3d(0.01 * i, 0.0, 0.3);
+    s.bbox_normalised = Eigen::Vector4d(10.0 * i / 640, 0.25, 0.75, 0.75);
+    d.samples.push_back(s);
+  }
+  set.demos = {d, d};
+  return set;
+}
+
+TEST(DemoTask, ViewSamplesTakeEveryStrideThSampleAndTheLast) {
+  const auto views = view_samples(seven_steps(), 640, 480, 3);
+  ASSERT_EQ(views.size(), 6u);  // steps 0, 3, 6 of each demonstration
+  EXPECT_EQ(views[1].step, 3);
+  EXPECT_EQ(views[4].demo, 1);
+  EXPECT_NEAR(views[1].box_px.u_min, 30.0, 1e-9);
+  EXPECT_NEAR(views[1].box_px.v_min, 120.0, 1e-9);
+  EXPECT_NEAR(views[1].base_T_ee.position.x(), 0.03, 1e-12);
+  EXPECT_EQ(view_samples(seven_steps(), 640, 480, 4).size(), 6u);  // steps 0, 4 and the last, 6, of each
+  EXPECT_THROW(view_samples(seven_steps(), 640, 480, 0), std::invalid_argument);
+}
+
+TEST(DemoTask, ViewSamplesPairBoxesWithEarlierPosesForAPoseLag) {
+  // Lag 2: the box of step 3 with the pose of step 1; before step 2 the first pose, a negative lag the later
+  // pose, clamped to the last.
+  const auto lagged = view_samples(seven_steps(), 640, 480, 3, 2);
+  EXPECT_NEAR(lagged[1].box_px.u_min, 30.0, 1e-9);
+  EXPECT_NEAR(lagged[1].base_T_ee.position.x(), 0.01, 1e-12);
+  EXPECT_NEAR(lagged[0].base_T_ee.position.x(), 0.0, 1e-12);
+  const auto leading = view_samples(seven_steps(), 640, 480, 3, -2);
+  EXPECT_NEAR(leading[1].base_T_ee.position.x(), 0.05, 1e-12);
+  EXPECT_NEAR(leading[2].base_T_ee.position.x(), 0.06, 1e-12);
+}
+
 }  // namespace
 }  // namespace ildvs::demo

@@ -1,9 +1,12 @@
-// `ildvs fit-scene`: the simulated world for a demonstration task. Fits the object's place, size and yaw and
-// the camera's mounting on the end effector (hand-eye) so that the object's silhouette box, seen from every
-// demonstrated pose, matches the box the detector recorded (sim/scene_fit.hpp), and writes the world file the
-// `sim` frame source renders (config/sim/<task>.yaml) with the exact command and the residuals in its header.
+// `ildvs fit-scene`: the simulated worlds of demonstration tasks. Fits each task's object (place, size,
+// shape) and one camera mounting on the end effector (hand-eye) shared by all the tasks given, so that each
+// object's silhouette box, seen from every demonstrated pose, matches the box the detector recorded
+// (sim/scene_fit.hpp), and writes one world file per task for the `sim` frame source
+// (config/sim/<task>.yaml) with the exact command, the fitted numbers and the residuals in its header.
+#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
@@ -11,13 +14,17 @@
 
 #include "cli/args.hpp"
 #include "config/camera_section.hpp"
+#include "core/frames.hpp"
 #include "demo/demo_task.hpp"
+#include "sim/fit_report.hpp"
 #include "sim/scene_file.hpp"
 #include "sim/scene_fit.hpp"
 #include "subcommands.hpp"
 
 namespace ildvs::tools {
 namespace {
+
+namespace fs = std::filesystem;
 
 sim::Bgr parse_bgr(const std::string& text, const char* option) {
   std::stringstream in(text);
@@ -31,141 +38,288 @@ sim::Bgr parse_bgr(const std::string& text, const char* option) {
   return {static_cast<std::uint8_t>(v[0]), static_cast<std::uint8_t>(v[1]), static_cast<std::uint8_t>(v[2])};
 }
 
-// Per-demonstration rms and the worst coordinate, for the file header and the terminal.
-std::string residual_report(const sim::SimWorld& world, const std::vector<sim::ViewSample>& views,
-                            int demos) {
-  std::ostringstream out;
-  char line[160];
-  for (int d = 0; d < demos; ++d) {
-    double sq = 0.0, worst = 0.0, last_worst = 0.0;
-    int n = 0;
-    const sim::ViewSample* last = nullptr;
-    for (const auto& v : views) {
-      if (v.demo != d) continue;
-      const Eigen::Vector4d r =
-          sim::box_residual(world.scene, world.camera.intrinsics, world.camera.ee_T_cam, v);
-      sq += r.squaredNorm();
-      worst = std::max(worst, r.cwiseAbs().maxCoeff());
-      n += 4;
-      last = &v;
+std::vector<std::string> split(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');)
+    out.push_back(item);
+  return out;
+}
+
+// One value per demonstration file from a comma list: one value for all, or exactly one per file.
+std::vector<std::string> per_file(const std::string& text, std::size_t files, const char* option) {
+  std::vector<std::string> v = split(text);
+  if (v.size() == 1) v.assign(files, v[0]);
+  if (v.size() != files)
+    throw std::invalid_argument(std::string(option) + ": give one value or one per demonstration file (" +
+                                std::to_string(files) + "), comma separated");
+  return v;
+}
+
+// "data/demos/cup_train.csv" -> "cup".
+std::string task_name(const std::string& path) {
+  std::string stem = fs::path(path).stem().string();
+  if (const auto cut = stem.find('_'); cut != std::string::npos && cut > 0) stem.resize(cut);
+  return stem;
+}
+
+std::string fmt(const char* format, auto... values) {
+  char text[512];
+  std::snprintf(text, sizeof text, format, values...);
+  return text;
+}
+
+std::string describe_object(const sim::SceneObject& o) {
+  switch (o.shape) {
+    case sim::ObjectShape::box:
+      return fmt("box %.1f x %.1f x %.1f mm (height fixed), at %.1f, %.1f mm, yaw %.1f deg",
+                 o.size_m.x() * 1e3, o.size_m.y() * 1e3, o.size_m.z() * 1e3, o.position_m.x() * 1e3,
+                 o.position_m.y() * 1e3, o.yaw_rad * 180 / std::numbers::pi);
+    case sim::ObjectShape::cylinder:
+      return fmt("cylinder diameter %.1f mm, height %.1f mm (fixed), at %.1f, %.1f mm", o.size_m.x() * 1e3,
+                 o.size_m.z() * 1e3, o.position_m.x() * 1e3, o.position_m.y() * 1e3);
+    case sim::ObjectShape::cup: {
+      std::string s = fmt("cup: rim diameter %.1f mm, bottom %.1f mm, height %.1f mm, at %.1f, %.1f mm",
+                          o.size_m.x() * 1e3, o.cup.bottom_diameter_m * 1e3, o.size_m.z() * 1e3,
+                          o.position_m.x() * 1e3, o.position_m.y() * 1e3);
+      if (o.cup.handle) {
+        const auto& k = *o.cup.handle;
+        s += fmt("; handle towards %.1f deg, %.1f-%.1f mm above the table, reaching %.1f mm",
+                 o.yaw_rad * 180 / std::numbers::pi, k.bottom_m * 1e3, k.top_m * 1e3, k.reach_m * 1e3);
+      }
+      return s;
     }
-    if (last) {
-      last_worst = sim::box_residual(world.scene, world.camera.intrinsics, world.camera.ee_T_cam, *last)
-                       .cwiseAbs()
-                       .maxCoeff();
-    }
-    std::snprintf(line, sizeof line, "demo %d: rms %.2f px, worst %.1f px, final box within %.1f px\n", d,
-                  n ? std::sqrt(sq / n) : 0.0, worst, last_worst);
-    out << line;
   }
-  return out.str();
+  return "";
+}
+
+std::string fixed_priors(const sim::SceneObject& o) {
+  switch (o.shape) {
+    case sim::ObjectShape::box:
+    case sim::ObjectShape::cylinder:
+      return fmt("object height %.3f m", o.size_m.z());
+    case sim::ObjectShape::cup: {
+      std::string s = fmt("rim width %.1f mm, floor %.1f mm", o.cup.rim_width_m * 1e3, o.cup.floor_m * 1e3);
+      if (o.cup.handle) s += fmt(", handle thickness %.1f mm", o.cup.handle->thickness_m * 1e3);
+      return s;
+    }
+  }
+  return "";
 }
 
 }  // namespace
 
 int fit_scene_main(int argc, char** argv) {
-  std::string demos_path, output, intrinsics_from = std::string(ILDVS_SOURCE_DIR) + "/config/controld.yaml";
-  std::string shape = "box", colour = "40,40,200";
-  double object_height = 0.04, table_height = 0.0, table_size = 1.2;
-  int stride = 5;
+  std::vector<std::string> demo_paths;
+  std::string output, out_dir, intrinsics_from = std::string(ILDVS_SOURCE_DIR) + "/config/controld.yaml";
+  std::string shapes, object_heights = "0.04", colour = "40,40,200", table_mode = "auto";
+  double table_height = 0.0, table_size = 1.2, rim_width = 0.004, floor = 0.008, handle_thickness = 0.012;
+  bool no_handle = false;
+  int stride = 5, yaw_starts = 8, pose_lag = 0;
+  std::string residuals_csv;
   cli::ArgParser args(
       "ildvs fit-scene",
-      "Fit the simulated world (object place, size, yaw and the camera's hand-eye) to the boxes "
-      "recorded along demonstrations, and write it as a world file for the sim frame source.");
-  args.positional("DEMOS", demos_path, "demonstration CSV (data/demos/<task>_train.csv)")
-      .option("-o", output, "world file to write (e.g. config/sim/mouse.yaml; required)")
-      .choice("--shape", shape, {"box", "cylinder"}, "object shape (a mouse: box, a cup: cylinder)")
-      .option("--object-height", object_height,
-              "object height in m (a prior: boxes from above barely see it)")
-      .option("--table-height", table_height, "table plane z in the robot base frame, m")
-      .option("--table-size", table_size, "side of the square table around the object, m")
+      "Fit the simulated worlds of one or more demonstration tasks (each task's object, one hand-eye for the "
+      "one camera on the robot, the table) to the boxes recorded along the demonstrations, and write one "
+      "world file per task for the sim frame source.");
+  args.rest("DEMOS", demo_paths, "demonstration CSVs (data/demos/<task>_train.csv), one per task", 1)
+      .option("-o", output, "world file to write (one demonstration file only)")
+      .option("--out-dir", out_dir,
+              "write <DIR>/<task>.yaml per demonstration file (<task>: its name up to '_')")
+      .option("--shape", shapes,
+              "object shape per file, box|cylinder|cup, comma separated (default: cup for a task named cup, "
+              "box otherwise)")
+      .option(
+          "--object-height", object_heights,
+          "box or cylinder height in m per file, or one for all (a prior: boxes from above barely see it)")
+      .choice(
+          "--table", table_mode, {"auto", "fixed", "shared", "per-task"},
+          "table height: fixed at --table-height, one fitted for all tasks, or one fitted per task; auto: "
+          "shared for several files, fixed for one")
+      .option("--table-height", table_height,
+              "table plane z in the robot base frame, m (fixed, or the start)")
+      .option("--table-size", table_size, "side of the square table around each object, m")
+      .option("--rim-width", rim_width, "a cup's wall thickness at the rim, m (a prior: boxes cannot see it)")
+      .option("--floor", floor, "a cup's inner floor above the table, m (a prior)")
+      .option("--handle-thickness", handle_thickness, "a cup handle's thickness, m (a prior)")
+      .flag("--no-handle", no_handle, "a cup without a handle")
       .option("--stride", stride, "use every n-th sample of each demonstration (and its last)")
+      .option(
+          "--pose-lag", pose_lag,
+          "pair each box with the pose this many samples earlier (negative: later), to test a time offset")
+      .option("--residuals-csv", residuals_csv, "write every view's recorded and fitted box to this CSV")
+      .option("--yaw-starts", yaw_starts,
+              "hand-eye rotations about the flange axis and handle directions tried")
       .option("--intrinsics-from", intrinsics_from,
               "a YAML file whose camera: section gives the intrinsics (its hand-eye is ignored)")
       .option("--colour", colour,
               "object colour B,G,R (the default red matches the colour detector's default)")
       .epilog(
-          "The intrinsics, the table height and the object height are fixed; everything else is fitted by "
-          "Levenberg-Marquardt from 8 hand-eye rotations about the flange axis. Exit codes: 0 written, "
-          "2 bad arguments or input.");
+          "Every task given shares the one hand-eye (one robot, one camera). The intrinsics and what boxes "
+          "cannot see (a box's height; a cup's wall, floor and handle thickness) are fixed; everything else "
+          "is "
+          "fitted by Levenberg-Marquardt from --yaw-starts hand-eye rotations about the flange axis. "
+          "Example: ildvs fit-scene data/demos/mouse_train.csv data/demos/cup_train.csv --out-dir "
+          "config/sim. "
+          "Exit codes: 0 written, 2 bad arguments or input.");
   if (auto code = args.parse(argc, argv)) return *code;
-  if (output.empty()) {
-    std::fprintf(stderr, "ildvs fit-scene: -o FILE is required\n%s", args.usage().c_str());
+  const std::size_t files = demo_paths.size();
+  if (output.empty() == out_dir.empty() || (!output.empty() && files != 1)) {
+    std::fprintf(stderr, "ildvs fit-scene: give -o FILE (one demonstration file) or --out-dir DIR\n%s",
+                 args.usage().c_str());
     return 2;
   }
-  if (!(object_height > 0.0 && object_height < 2.0) || !(table_size > 0.0) || stride < 1) {
+  if (!(table_size > 0.0) || stride < 1 || yaw_starts < 1) {
     std::fprintf(stderr,
-                 "ildvs fit-scene: --object-height must be in (0, 2) m, --table-size positive, "
-                 "--stride at least 1\n");
+                 "ildvs fit-scene: --table-size must be positive, --stride and --yaw-starts at least 1\n");
     return 2;
   }
 
-  sim::SimWorld world;
-  node::DemoSet demos;
+  std::vector<sim::FitTask> tasks(files);
+  sim::Bgr object_colour;
+  CameraIntrinsics camera;
   try {
-    world.scene.object.colour = parse_bgr(colour, "--colour");
-    const config::Node root = config::Node::load_file(intrinsics_from);
-    world.camera.intrinsics = config::read_camera_section(root.child("camera")).intrinsics;
-    demos = node::load_demo_csv(demos_path);
+    object_colour = parse_bgr(colour, "--colour");
+    camera = config::read_camera_section(config::Node::load_file(intrinsics_from).child("camera")).intrinsics;
+    std::vector<std::string> shape_list(files);
+    if (!shapes.empty()) shape_list = per_file(shapes, files, "--shape");
+    const std::vector<std::string> heights = per_file(object_heights, files, "--object-height");
+    for (std::size_t i = 0; i < files; ++i) {
+      sim::FitTask& t = tasks[i];
+      t.name = task_name(demo_paths[i]);
+      for (std::size_t j = 0; j < i; ++j) {
+        if (tasks[j].name == t.name)
+          throw std::invalid_argument("two demonstration files for task '" + t.name + "'");
+      }
+      std::string shape = shape_list[i].empty() ? (t.name == "cup" ? "cup" : "box") : shape_list[i];
+      if (shape != "box" && shape != "cylinder" && shape != "cup")
+        throw std::invalid_argument("--shape: '" + shape + "' is not box, cylinder or cup");
+      sim::SceneObject& p = t.prior;
+      p.colour = object_colour;
+      if (shape == "cup") {
+        p.shape = sim::ObjectShape::cup;
+        p.size_m = Eigen::Vector3d(0.08, 0.08, 0.09);  // starting values, fitted
+        p.cup.bottom_diameter_m = 0.08;
+        p.cup.rim_width_m = rim_width;
+        p.cup.floor_m = floor;
+        if (!no_handle) {
+          p.cup.handle.emplace();
+          p.cup.handle->thickness_m = handle_thickness;
+        }
+        if (const auto problem = sim::cup_shape_problem(p))
+          throw std::invalid_argument("cup prior: " + problem->key + " " + problem->problem);
+      } else {
+        p.shape = shape == "box" ? sim::ObjectShape::box : sim::ObjectShape::cylinder;
+        char* end = nullptr;
+        const double h = std::strtod(heights[i].c_str(), &end);
+        if (end == heights[i].c_str() || *end != '\0')
+          throw std::invalid_argument("--object-height: '" + heights[i] + "' is not a number");
+        if (!(h > 0.0 && h < 2.0)) throw std::invalid_argument("--object-height must be in (0, 2) m");
+        p.size_m.z() = h;
+      }
+      const node::DemoSet demos = node::load_demo_csv(demo_paths[i]);
+      t.views = demo::view_samples(demos, camera.width, camera.height, stride, pose_lag);
+    }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "ildvs fit-scene: %s\n", e.what());
     return 2;
   }
-  const auto& k = world.camera.intrinsics;
-  const auto views = demo::view_samples(demos, k.width, k.height, stride);
+
   sim::SceneFitOptions o;
-  o.camera = k;
-  o.shape = shape == "box" ? sim::ObjectShape::box : sim::ObjectShape::cylinder;
-  o.object_height_m = object_height;
+  o.camera = camera;
+  if (table_mode == "auto") table_mode = files > 1 ? "shared" : "fixed";
+  o.table = table_mode == "fixed"    ? sim::TableFit::fixed
+            : table_mode == "shared" ? sim::TableFit::shared
+                                     : sim::TableFit::per_task;
   o.table_height_m = table_height;
-  std::fprintf(stderr, "ildvs fit-scene: fitting %zu views of %zu demonstrations ...\n", views.size(),
-               demos.demos.size());
-  const sim::SceneFitResult fit = sim::fit_scene(views, o);
+  o.yaw_starts = yaw_starts;
+  std::size_t total_views = 0;
+  for (const auto& t : tasks)
+    total_views += t.views.size();
+  std::fprintf(stderr, "ildvs fit-scene: fitting %zu views of %zu task(s) ...\n", total_views, files);
+  const auto started = std::chrono::steady_clock::now();
+  const sim::SceneFitResult fit = sim::fit_scene(tasks, o);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  std::fprintf(stderr, "ildvs fit-scene: fitted in %.0f s\n",
+               seconds);  // not in the files: they stay reproducible
 
-  const sim::Bgr chosen_colour = world.scene.object.colour;
-  world.scene.object = fit.object;
-  world.scene.object.colour = chosen_colour;
-  world.camera.ee_T_cam = fit.ee_T_cam;
-  world.scene.table.height_m = table_height;
-  world.scene.table.centre_m = fit.object.position_m;
-  world.scene.table.size_m = Eigen::Vector2d(table_size, table_size);
-
-  const Eigen::AngleAxisd he(fit.ee_T_cam.orientation);
-  std::ostringstream header;
-  char text[256];
-  header << "Simulated world for " << std::filesystem::path(demos_path).filename().string()
-         << " (the sim frame source of ildvs-perception renders it).\n";
-  header << "Written by: ildvs fit-scene";
+  // What every world file says about the joint fit.
+  std::ostringstream command;
+  command << "ildvs fit-scene";
   for (int i = 1; i < argc; ++i)
-    header << ' ' << argv[i];
-  header << "\n";
-  std::snprintf(
-      text, sizeof text,
-      "Fitted: object place, size and yaw, and the hand-eye ee_T_cam (%.1f deg about [%.3f, %.3f, %.3f], "
-      "offset %.0f, %.0f, %.0f mm);\n",
-      he.angle() * 180 / std::numbers::pi, he.axis().x(), he.axis().y(), he.axis().z(),
-      fit.ee_T_cam.position.x() * 1e3, fit.ee_T_cam.position.y() * 1e3, fit.ee_T_cam.position.z() * 1e3);
-  header << text;
-  std::snprintf(
-      text, sizeof text, "fixed priors: the intrinsics (from %s), table z = %.3f m, object height %.3f m.\n",
-      std::filesystem::path(intrinsics_from).filename().string().c_str(), table_height, object_height);
-  header << text;
-  std::snprintf(text, sizeof text,
-                "Box residuals over %zu views (every %d-th sample): rms %.2f px, worst %.1f px.\n",
-                views.size(), stride, fit.rms_px, fit.max_px);
-  header << text << residual_report(world, views, static_cast<int>(demos.demos.size()));
-
-  const std::string yaml = sim::sim_world_yaml(world, header.str());
-  std::error_code ec;
-  if (const auto dir = std::filesystem::path(output).parent_path(); !dir.empty())
-    std::filesystem::create_directories(dir, ec);
-  std::ofstream out(output);
-  if (!out || !(out << yaml)) {
-    std::fprintf(stderr, "ildvs fit-scene: cannot write '%s'\n", output.c_str());
-    return 1;
+    command << ' ' << argv[i];
+  const Eigen::AngleAxisd he(fit.ee_T_cam.orientation);
+  std::string common =
+      fmt("Hand-eye ee_T_cam (fitted): %.1f deg about [%.3f, %.3f, %.3f], offset %.1f, %.1f, %.1f mm",
+          he.angle() * 180 / std::numbers::pi, he.axis().x(), he.axis().y(), he.axis().z(),
+          fit.ee_T_cam.position.x() * 1e3, fit.ee_T_cam.position.y() * 1e3, fit.ee_T_cam.position.z() * 1e3);
+  if (files > 1) {
+    common += ", shared by the tasks";
+    for (std::size_t i = 0; i < files; ++i)
+      common += fmt(" %s (weight %.3f)", tasks[i].name.c_str(), fit.tasks[i].weight);
   }
-  std::fputs(header.str().c_str(), stdout);
-  std::printf("wrote %s\n", output.c_str());
+  common += fmt(";\nall %zu views of %zu task(s): rms %.2f px, worst %.1f px.\n", total_views, files,
+                fit.rms_px, fit.max_px);
+  common +=
+      fmt("Fixed priors: the intrinsics (from %s)", fs::path(intrinsics_from).filename().string().c_str());
+  common += o.table == sim::TableFit::fixed ? fmt(", table z = %.3f m", table_height) : std::string();
+  common += ".\nFitted, with standard errors from the residuals' spread:\n";
+  for (const auto& p : fit.parameters)
+    common += fmt("  %s %.4f +- %.4f\n", p.name.c_str(), p.value, p.standard_error);
+
+  for (std::size_t i = 0; i < files; ++i) {
+    const sim::TaskFit& r = fit.tasks[i];
+    sim::SimWorld world;
+    world.camera = {camera, fit.ee_T_cam};
+    world.scene.object = r.object;
+    world.scene.table.height_m = r.table_height_m;
+    world.scene.table.centre_m = r.object.position_m;
+    world.scene.table.size_m = Eigen::Vector2d(table_size, table_size);
+    std::ostringstream header;
+    header << "Simulated world for " << fs::path(demo_paths[i]).filename().string()
+           << " (the sim frame source of ildvs-perception renders it).\n";
+    header << "Written by: " << command.str() << "\n" << common;
+    header << "Object (fitted): " << describe_object(r.object) << fmt("; table z = %.4f m", r.table_height_m)
+           << (o.table == sim::TableFit::fixed ? " (fixed)" : "") << ".\n";
+    header << "Object priors (fixed): " << fixed_priors(r.object) << ".\n";
+    if (const auto opening = sim::cup_opening(world.scene)) {
+      header << fmt("Opening (object.opening): centre %.4f, %.4f, %.4f m, inner radius %.4f m, rim %.4f m.\n",
+                    opening->centre_m.x(), opening->centre_m.y(), opening->centre_m.z(), opening->radius_m,
+                    opening->rim_width_m);
+    }
+    header << fmt("Box residuals over %zu views (every %d-th sample): rms %.2f px, worst %.1f px.\n",
+                  tasks[i].views.size(), stride, r.rms_px, r.max_px);
+    header << sim::format_residuals(
+        sim::residuals_by_demo(world.scene, camera, fit.ee_T_cam, tasks[i].views));
+    const std::string path =
+        output.empty() ? (fs::path(out_dir) / (tasks[i].name + ".yaml")).string() : output;
+    std::error_code ec;
+    if (const auto dir = fs::path(path).parent_path(); !dir.empty()) fs::create_directories(dir, ec);
+    std::ofstream out(path);
+    if (!out || !(out << sim::sim_world_yaml(world, header.str()))) {
+      std::fprintf(stderr, "ildvs fit-scene: cannot write '%s'\n", path.c_str());
+      return 1;
+    }
+    std::fputs(header.str().c_str(), stdout);
+    std::printf("wrote %s\n\n", path.c_str());
+  }
+  if (!residuals_csv.empty()) {
+    std::ofstream csv(residuals_csv);
+    csv << "task,demo,step,rec_umin,rec_vmin,rec_umax,rec_vmax,fit_umin,fit_vmin,fit_umax,fit_vmax\n";
+    for (std::size_t i = 0; i < files; ++i) {
+      sim::Scene scene;
+      scene.object = fit.tasks[i].object;
+      scene.table.height_m = fit.tasks[i].table_height_m;
+      const sim::ObjectSilhouette silhouette(scene);
+      for (const auto& v : tasks[i].views) {
+        const auto b = silhouette.visible_box(camera, compose(v.base_T_ee, fit.ee_T_cam), 1e-3);
+        csv << tasks[i].name << ',' << v.demo << ',' << v.step << ',' << v.box_px.u_min << ','
+            << v.box_px.v_min << ',' << v.box_px.u_max << ',' << v.box_px.v_max;
+        if (b) csv << ',' << b->u_min << ',' << b->v_min << ',' << b->u_max << ',' << b->v_max;
+        csv << "\n";
+      }
+    }
+  }
   return 0;
 }
 
