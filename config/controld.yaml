@@ -12,19 +12,20 @@ rt:
   lock_memory: true           # mlockall(MCL_CURRENT | MCL_FUTURE)
   prefault_stack_kib: 256
 
-camera:                       # the calibrated end-effector camera
-  fx: 600.0
-  fy: 600.0
-  cx: 320.0
-  cy: 240.0
+camera:                       # the calibrated end-effector camera (the authors' intrinsics for their 640x480 images)
+  fx: 609.18
+  fy: 611.49
+  cx: 315.01
+  cy: 246.18
   width: 640
   height: 480
   depth:
     mode: object_size         # constant: Z = value_m; object_size: Z = fx * value_m / box side
     value_m: 0.10
-  ee_T_cam:                   # hand-eye extrinsics: the camera frame in the end-effector frame
-    position_m: [0.0, 0.0, 0.0]
-    quaternion_wxyz: [1.0, 0.0, 0.0, 0.0]
+  ee_T_cam:                   # hand-eye extrinsics: the camera frame in the end-effector frame; fitted to both tasks'
+                              # demonstrations by `ildvs fit-scene` (the same as in config/sim/*.yaml)
+    position_m: [0.07343300082, -0.0283112201, -0.08447394813]
+    quaternion_wxyz: [0.7074357223, 0.01556599753, -0.01733523247, 0.7063935789]
 
 node:
   model_file: ""              # trained NODE (ildvs train); empty: none, only the dvs scheme can run

@@ -61,7 +61,15 @@ class ControldRig {
  public:
   explicit ControldRig(const std::string& name, const std::function<void(ConfigFiles&)>& edit = {})
       : dir_(name), files_(dir_, test_domain_id()) {
-    files_.set("control.lambda", "1.0")
+    // The geometry above is for a camera at the flange (identity hand-eye), fx = fy = 600 at (320, 240), not
+    // the shipped camera (the authors' intrinsics, the hand-eye fitted to the demonstrations).
+    files_.set("camera.fx", "600.0")
+        .set("camera.fy", "600.0")
+        .set("camera.cx", "320.0")
+        .set("camera.cy", "240.0")
+        .set("camera.ee_T_cam.position_m", "[0.0, 0.0, 0.0]")
+        .set("camera.ee_T_cam.quaternion_wxyz", "[1.0, 0.0, 0.0, 0.0]")
+        .set("control.lambda", "1.0")
         .set("control.converge_dwell_s", "0.3")
         .set("loop.overrun_fault_streak", "200")  // shared CI machines: do not fault on scheduling noise
         .set("rt.lock_memory", "false")           // sanitizer builds map terabytes of shadow memory

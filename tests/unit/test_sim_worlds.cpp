@@ -1,12 +1,22 @@
-// The simulated world files: the cup's schema (round trip, errors naming file, line and key).
+// The simulated world files: the cup's schema (round trip, errors naming file, line and key), and the shipped
+// worlds (config/sim/*.yaml) against the shipped demonstrations: one camera, one table, the authors'
+// intrinsics, and box residuals at the numbers their headers state.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <regex>
+#include <sstream>
 
+#include "config/camera_section.hpp"
+#include "demo/demo_task.hpp"
 #include "sim/scene_file.hpp"
+#include "sim/scene_fit.hpp"
 
 namespace ildvs::sim {
 namespace {
+
+const std::string kConfig = ILDVS_SOURCE_DIR "/config";
 
 SimWorld cup_world() {
   SimWorld w;
@@ -98,6 +108,90 @@ TEST(SimWorldFile, BadCupsAreErrorsNamingFileLineAndKey) {
   EXPECT_EQ(e.key(), "object.cup");
   e = error(replaced(good, "  cup:", "  mug:"));
   EXPECT_EQ(e.key(), "object.cup");  // missing for a cup (before the unknown 'mug' is reported)
+}
+
+struct Residuals {
+  double rms_px = 0.0;
+  double max_px = 0.0;
+};
+
+Residuals residuals(const SimWorld& world, const std::string& demos_csv) {
+  const auto views = demo::view_samples(node::load_demo_csv(demos_csv), 640, 480, 5);
+  const ObjectSilhouette object(world.scene);
+  Residuals r;
+  double sq = 0.0;
+  for (const auto& v : views) {
+    const Eigen::Vector4d e = box_residual(object, world.camera.intrinsics, world.camera.ee_T_cam, v);
+    sq += e.squaredNorm();
+    r.max_px = std::max(r.max_px, e.cwiseAbs().maxCoeff());
+  }
+  r.rms_px = std::sqrt(sq / (4.0 * static_cast<double>(views.size())));
+  return r;
+}
+
+// "Box residuals over 404 views (every 5-th sample): rms 3.60 px, worst 12.3 px." from a world's header.
+Residuals stated(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::smatch m;
+  const std::string s = text.str();
+  if (!std::regex_search(
+          s, m,
+          std::regex(
+              R"(# Box residuals over \d+ views \(every 5-th sample\): rms ([0-9.]+) px, worst ([0-9.]+) px)")))
+    return {-1.0, -1.0};
+  return {std::stod(m[1]), std::stod(m[2])};
+}
+
+TEST(ShippedSimWorlds, OneCameraWithTheAuthorsIntrinsicsAndOneTable) {
+  const SimWorld mouse = load_sim_world(kConfig + "/sim/mouse.yaml");
+  const SimWorld cup = load_sim_world(kConfig + "/sim/cup.yaml");
+  for (const SimWorld* w : {&mouse, &cup}) {
+    const auto& k = w->camera.intrinsics;
+    EXPECT_EQ(k.fx, 609.18);
+    EXPECT_EQ(k.fy, 611.49);
+    EXPECT_EQ(k.cx, 315.01);
+    EXPECT_EQ(k.cy, 246.18);
+    EXPECT_EQ(k.width, 640);
+    EXPECT_EQ(k.height, 480);
+  }
+  EXPECT_EQ(mouse.camera.ee_T_cam.position, cup.camera.ee_T_cam.position);
+  EXPECT_EQ(mouse.camera.ee_T_cam.orientation.coeffs(), cup.camera.ee_T_cam.orientation.coeffs());
+  EXPECT_EQ(mouse.scene.table.height_m, cup.scene.table.height_m);
+  EXPECT_EQ(mouse.scene.object.shape, ObjectShape::box);
+  EXPECT_EQ(cup.scene.object.shape, ObjectShape::cup);
+  EXPECT_TRUE(cup.scene.object.cup.handle);
+  // The controller's camera is the same camera.
+  const config::CameraSection controld =
+      config::read_camera_section(config::Node::load_file(kConfig + "/controld.yaml").child("camera"));
+  EXPECT_EQ(controld.intrinsics.fx, 609.18);
+  EXPECT_EQ(controld.intrinsics.cy, 246.18);
+  EXPECT_LT((controld.ee_T_cam.position - mouse.camera.ee_T_cam.position).norm(), 1e-9);
+  EXPECT_LT(controld.ee_T_cam.orientation.angularDistance(mouse.camera.ee_T_cam.orientation), 1e-9);
+}
+
+// The issue's target is rms ≤ 5 px and worst ≤ 20 px for both tasks. The mouse meets it. The cup does not:
+// its recorded boxes are not those of any rigid object (the best convex hull of 80 free points under the
+// fitted hand-eye leaves 17 px rms on the box edges inside the image, tools/sim-box-bound, and at the fixed
+// final poses of demonstrations 1 and 3 the box still moves by 70 and 45 px), see docs/sim.md. These bounds
+// are the numbers reached (cup rms 17.98, worst 92.4), so a regression of the world files or the fit shows
+// here.
+TEST(ShippedSimWorlds, FitTheShippedDemonstrationsAtTheNumbersTheirHeadersState) {
+  const Residuals mouse =
+      residuals(load_sim_world(kConfig + "/sim/mouse.yaml"), ILDVS_SOURCE_DIR "/data/demos/mouse_train.csv");
+  const Residuals cup =
+      residuals(load_sim_world(kConfig + "/sim/cup.yaml"), ILDVS_SOURCE_DIR "/data/demos/cup_train.csv");
+  EXPECT_LE(mouse.rms_px, 5.0);
+  EXPECT_LE(mouse.max_px, 20.0);
+  EXPECT_LE(cup.rms_px, 18.5);
+  EXPECT_LE(cup.max_px, 95.0);
+  const Residuals mouse_header = stated(kConfig + "/sim/mouse.yaml");
+  const Residuals cup_header = stated(kConfig + "/sim/cup.yaml");
+  EXPECT_NEAR(mouse_header.rms_px, mouse.rms_px, 0.006);
+  EXPECT_NEAR(mouse_header.max_px, mouse.max_px, 0.06);
+  EXPECT_NEAR(cup_header.rms_px, cup.rms_px, 0.006);
+  EXPECT_NEAR(cup_header.max_px, cup.max_px, 0.06);
 }
 
 }  // namespace
