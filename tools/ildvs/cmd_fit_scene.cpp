@@ -114,7 +114,7 @@ int fit_scene_main(int argc, char** argv) {
   std::string output, out_dir, intrinsics_from = std::string(ILDVS_SOURCE_DIR) + "/config/controld.yaml";
   std::string shapes, object_heights = "0.04", colour = "40,40,200", table_mode = "auto";
   double table_height = 0.0, table_size = 1.2, rim_width = 0.004, floor = 0.008, handle_thickness = 0.012;
-  bool no_handle = false;
+  bool no_handle = false, equal_weights = false;
   int stride = 5, yaw_starts = 8, pose_lag = 0;
   std::string residuals_csv;
   cli::ArgParser args(
@@ -143,6 +143,8 @@ int fit_scene_main(int argc, char** argv) {
       .option("--floor", floor, "a cup's inner floor above the table, m (a prior)")
       .option("--handle-thickness", handle_thickness, "a cup handle's thickness, m (a prior)")
       .flag("--no-handle", no_handle, "a cup without a handle")
+      .flag("--equal-weights", equal_weights,
+            "every box coordinate of every task counts the same (default: each task weighted by 1/its rms)")
       .option("--stride", stride, "use every n-th sample of each demonstration (and its last)")
       .option(
           "--pose-lag", pose_lag,
@@ -233,6 +235,7 @@ int fit_scene_main(int argc, char** argv) {
                                      : sim::TableFit::per_task;
   o.table_height_m = table_height;
   o.yaw_starts = yaw_starts;
+  o.weigh_tasks = !equal_weights;
   std::size_t total_views = 0;
   for (const auto& t : tasks)
     total_views += t.views.size();
