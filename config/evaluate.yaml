@@ -3,7 +3,10 @@
 # prints the effective values. Command-line options (--trials, --horizon-s, --positions ...) override the
 # defaults here.
 
-goal_demo: 0                  # the demonstration whose final box is the desired features (the authors': 0)
+goal_demo: 0                  # the demonstration whose final view is the goal (the authors': 0)
+goal_box: rendered            # rendered: the box the sim camera sees from that demonstration's final pose (the goal
+                              # consistent with the simulated world); recorded: its last recorded detector box, as
+                              # the authors (differs from the world by the fit: cup 31 px, mouse 2 px)
 trials: 3                     # per object position (the paper: 3 trials at each of 5 positions)
 horizon_s: 17.5               # the paper's 700 steps at 40 Hz, run at the controller's 1 kHz, no early stop
 positions: "trained;paper"    # trained | paper (the four novel ones, 15 cm along x and y) | dx,dy[,dyaw_deg]; ...
@@ -22,7 +25,7 @@ inprocess:
   perception_latency_s: 0.025  # capture → controller (the real processes: 20–30 ms with the sim camera)
   workers: 2                   # runs in parallel (one per core)
 
-drop:                         # the cup task's success (Table 1): the object falls from the release point
+drop:                         # the cup task's success (Table 1): the object falls from the release point onto the
+                              # cup's opening (its centre, radius and rim: config/sim/cup.yaml, object.opening)
   object_radius_m: 0.012      # the dropped object's footprint (a 2.4 cm cube or ball)
   tool_offset_m: [0.0, 0.0, 0.0]   # the release point in the end-effector frame (panda EE: between the fingers)
-  rim_width_m: 0.004          # the cup's wall at the rim; its radius and height come from config/sim/cup.yaml

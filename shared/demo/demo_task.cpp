@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "core/frames.hpp"
+
 namespace ildvs::demo {
 namespace {
 
@@ -47,6 +49,12 @@ DemoTask make_demo_task(const node::DemoSet& demos, int index, double w, double 
     t.paths.push_back(std::move(path));
   }
   return t;
+}
+
+std::optional<Box> rendered_goal_box(const DemoTask& t, const sim::SimWorld& world) {
+  const auto box = sim::visible_box(world.scene, world.camera.intrinsics, compose(t.goal, world.camera.ee_T_cam));
+  if (!box) return std::nullopt;
+  return square(*box);
 }
 
 double goal_margin_px(const DemoTask& t, double w, double h) {

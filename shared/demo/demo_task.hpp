@@ -3,11 +3,13 @@
 // scene fit uses. Pure functions over the demonstration file's contents (node_train/demo_csv.hpp reads it).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/box_features.hpp"
 #include "node_train/demo_csv.hpp"
+#include "sim/scene_file.hpp"
 #include "sim/scene_fit.hpp"
 
 namespace ildvs::demo {
@@ -26,6 +28,13 @@ struct DemoTask {
 // Throws std::invalid_argument naming the index or step when it is out of range.
 DemoTask make_demo_task(const node::DemoSet& demos, int demo_index, double image_width, double image_height,
                         int start_step = 0);
+
+// The desired box as the simulated camera sees it from the demonstrated final pose: the visible part of the
+// object's silhouette, squared. In the simulation this is the goal consistent with the demonstrated pose (a
+// detector there reports it), whereas the recorded box differs from it by the world's fit to the recorded boxes
+// (the cup's: 31 px for demonstration 0), and servoing to the recorded box would land that much away from the
+// demonstrated pose. nullopt when the object is not in view from there.
+std::optional<Box> rendered_goal_box(const DemoTask& task, const sim::SimWorld& world);
 
 // How far the desired box lies inside the image: the smallest distance from its edges to the image's (px),
 // negative when it reaches outside (a squared box of an object the border clips).

@@ -57,7 +57,16 @@ std::string format_summary(const RunSummary& s) {
   row("hold / fault events", v);
   std::snprintf(v, sizeof v, "%.2f s", s.duration_s);
   row("servoing time recorded", v);
-  for (const auto& e : s.events) {
+  // The first and last events in full; a run that flapped between hold and servoing (a stalled perception on
+  // a loaded machine) would otherwise print hundreds of lines.
+  constexpr std::size_t kShown = 12;
+  for (std::size_t i = 0; i < s.events.size(); ++i) {
+    if (s.events.size() > kShown && i == kShown - 2) {
+      std::snprintf(line, sizeof line, "  ... %zu more events (status.jsonl has them all)\n", s.events.size() - kShown);
+      out += line;
+      i = s.events.size() - 2;
+    }
+    const auto& e = s.events[i];
     std::snprintf(line, sizeof line, "  t = %7.2f s  -> %-9s %s\n", e.t_s,
                   std::string(control::to_string(e.state)).c_str(), e.reason.c_str());
     out += line;

@@ -53,12 +53,20 @@ code=$?
 [ "$code" -eq 2 ] || fail "--demo 9 exited $code, expected 2"
 grep -q "\-\-demo" "$dir/bad.log" || fail "--demo 9: the error does not name the option: $(cat "$dir/bad.log")"
 
-# The cup task is refused before anything starts: its demonstrations end with the cup cut by the image border,
-# a goal the controller's out-of-image rejection makes unreachable. The message says so.
-"$B/tools/ildvs" demo --task cup --source-dir "$S" --out "$dir/bad" >"$dir/bad.log" 2>&1
+# The cup task, the paper's main one, end to end: its goal is cut by the image border (a truncated goal, said so),
+# IL-DVS converges with the paper's split, and the summary says where a dropped object would land.
+if ! "$B/tools/ildvs" train "$S/data/demos/cup_train.csv" --iterations 3000 --out "$dir/cup.node" --quiet \
+  >"$dir/train_cup.log" 2>&1; then
+  fail "cup training: $(tail -5 "$dir/train_cup.log")"
+fi
+"$B/tools/ildvs" demo --task cup --timeout 60 --settle 0.5 --model "$dir/cup.node" --out "$dir/cup" \
+  --domain "$domain" --source-dir "$S" >"$dir/cup.log" 2>&1
 code=$?
-[ "$code" -eq 2 ] || fail "--task cup exited $code, expected 2"
-grep -q "cut off by the image border" "$dir/bad.log" || fail "--task cup: the refusal does not say why: $(cat "$dir/bad.log")"
+cat "$dir/cup.log"
+[ "$code" -eq 0 ] || fail "ildvs demo --task cup exited $code"
+grep -q "converged  *yes" "$dir/cup.log" || fail "the cup summary does not say converged"
+grep -q "a truncated goal" "$dir/cup.log" || fail "the cup's truncated goal is not reported"
+grep -q "a dropped object would land .* cm from the cup's axis" "$dir/cup.log" || fail "no drop landing in the cup summary"
 
 [ "$failures" -eq 0 ] && echo "demo test: all checks passed"
 exit "$failures"

@@ -19,6 +19,8 @@
 #include "demo/run_summary.hpp"
 #include "demo_configs.hpp"
 #include "demo_report.hpp"
+#include "eval/drop_model.hpp"
+#include "evaluate_config.hpp"
 #include "live_run.hpp"
 #include "model_cache.hpp"
 #include "node_train/demo_csv.hpp"
@@ -54,6 +56,7 @@ struct Options {
   std::string scheme = "ildvs";
   std::string sigma_split = "paper";
   std::string depth = "object-size";
+  std::string goal = "rendered";
   std::string model;
   std::string out = "out/demo";
   std::string source_dir = ILDVS_SOURCE_DIR;
@@ -85,6 +88,15 @@ int run(const Options& o, const topic::DdsOptions& dds_options) {
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "ildvs demo: --demo/--start-step: %s\n", e.what());
     return 2;
+  }
+  if (o.goal == "rendered") {
+    const auto box = demo::rendered_goal_box(task, world);
+    if (!box) {
+      std::fprintf(stderr, "ildvs demo: --goal rendered: the object is not in view from demonstration %d's final pose\n",
+                   o.demo);
+      return 2;
+    }
+    task.desired_box_px = *box;
   }
   // A goal cut by the image border is the shipped cup task's (every demonstration ends with the cup at the
   // right and bottom edges): accepted, and said, since its squared box reaches beyond the image.
@@ -158,6 +170,23 @@ int run(const Options& o, const topic::DdsOptions& dds_options) {
     points.push_back(to_point(received.status, run.start_stamp_ns));
   const demo::RunSummary summary = demo::summarise_run(points, task.goal);
   std::printf("\n%s", demo::format_summary(summary).c_str());
+  // The cup task's measure: where the held object would fall if the gripper opened now (ildvs evaluate's drop
+  // model, config/evaluate.yaml).
+  if (const auto opening = sim::cup_opening(world.scene); opening && !points.empty()) {
+    try {
+      const auto ec = evaluate::load_evaluate_config(o.source_dir + "/config/evaluate.yaml");
+      const eval::DropModel m{opening->radius_m, opening->rim_width_m,
+                              opening->centre_m.z() - world.scene.table.height_m, ec.object_radius_m,
+                              ec.tool_offset_m};
+      const eval::DropResult d =
+          eval::score_drop(points.back().measured, opening->centre_m.head<2>(), world.scene.table.height_m, m);
+      std::printf("  a dropped object would land %.1f cm from the cup's axis (opening radius %.1f cm): %s, %g %%\n",
+                  100.0 * d.distance_m, 100.0 * m.cup_inner_radius_m, std::string(eval::to_string(d.outcome)).c_str(),
+                  d.score_pct);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "ildvs demo: no drop score: %s\n", e.what());
+    }
+  }
 
   DemoPlotInputs plot;
   plot.title = "ildvs demo: " + o.task + " task, demonstration " + std::to_string(o.demo) + ", " + o.scheme;
@@ -191,6 +220,9 @@ int demo_main(int argc, char** argv) {
       .choice("--sigma-split", o.sigma_split, {"paper", "full"},
               "paper: the orientation is the NODE's, the primary task moves the camera's translation and "
               "sigma's linear part is projected; full: the 6-D NODE twist is projected into the 6-D law")
+      .choice("--goal", o.goal, {"rendered", "recorded"},
+              "the desired box: as the sim camera sees it from the demonstration's final pose (consistent with the "
+              "simulated world), or the demonstration's last recorded detector box (the authors')")
       .choice("--depth", o.depth, {"object-size", "constant"},
               "the corners' depth in the interaction matrix: from the object's size and the box, or the "
               "authors' constant 0.17 m")

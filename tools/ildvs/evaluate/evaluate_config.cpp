@@ -18,6 +18,7 @@ EvaluateConfig load_evaluate_config(const std::string& path) {
     return v;
   };
   c.goal_demo = whole("goal_demo", c.goal_demo, 0, 1000);
+  c.goal_box = root.choice_or("goal_box", c.goal_box, {"rendered", "recorded"});
   c.trials = whole("trials", c.trials, 1, 1000);
   c.horizon_s = root.number_or("horizon_s", c.horizon_s, 0.1, 600.0);
   c.positions = root.get_or<std::string>("positions", c.positions);
@@ -48,7 +49,6 @@ EvaluateConfig load_evaluate_config(const std::string& path) {
       const auto t = d->numbers("tool_offset_m", 3);
       c.tool_offset_m = {t[0], t[1], t[2]};
     }
-    c.rim_width_m = d->number_or("rim_width_m", c.rim_width_m, 0.0, 0.1);
   }
   root.reject_unknown_keys();
   return c;
@@ -57,7 +57,7 @@ EvaluateConfig load_evaluate_config(const std::string& path) {
 std::string describe(const EvaluateConfig& c) {
   std::ostringstream s;
   s << "# effective configuration of ildvs evaluate, from " << c.file << "\n"
-    << "goal_demo: " << c.goal_demo << "\ntrials: " << c.trials << "\nhorizon_s: " << c.horizon_s
+    << "goal_demo: " << c.goal_demo << "\ngoal_box: " << c.goal_box << "\ntrials: " << c.trials << "\nhorizon_s: " << c.horizon_s
     << "\npositions: \"" << c.positions << "\"\nstart:\n  rule: " << c.start_rule
     << "\n  position_m: " << c.perturbation.position_m << "\n  angle_deg: " << c.perturbation.angle_deg
     << "\ndetector_faults:\n  corner_jitter_px: " << c.faults.corner_jitter_px
@@ -66,8 +66,7 @@ std::string describe(const EvaluateConfig& c) {
     << "\n  false_positive_probability: " << c.faults.false_positive_probability
     << "\ninprocess:\n  perception_latency_s: " << c.perception_latency_s << "\n  workers: " << c.workers
     << "\ndrop:\n  object_radius_m: " << c.object_radius_m << "\n  tool_offset_m: [" << c.tool_offset_m.x()
-    << ", " << c.tool_offset_m.y() << ", " << c.tool_offset_m.z() << "]\n  rim_width_m: " << c.rim_width_m
-    << "\n";
+    << ", " << c.tool_offset_m.y() << ", " << c.tool_offset_m.z() << "]\n";
   return s.str();
 }
 

@@ -14,6 +14,7 @@ namespace ildvs::tools::evaluate {
 struct EvaluateConfig {
   std::string file;
   int goal_demo = 0;
+  std::string goal_box = "rendered";  // rendered: the sim camera's view from the demonstrated final pose | recorded
   int trials = 3;
   double horizon_s = 17.5;
   std::string positions = "trained;paper";
@@ -25,7 +26,6 @@ struct EvaluateConfig {
   int workers = 2;
   double object_radius_m = 0.012;
   Eigen::Vector3d tool_offset_m = Eigen::Vector3d::Zero();
-  double rim_width_m = 0.004;
 };
 
 // Throws config::ConfigError naming the file, line and key.

@@ -32,12 +32,22 @@ TaskSetup load_task(const PlanOptions& o) {
   t.world = sim::load_sim_world(t.world_file);
   const auto& cam = t.world.camera.intrinsics;
   t.goal_demo = demo::make_demo_task(t.demos, o.config.goal_demo, cam.width, cam.height);
+  if (o.config.goal_box == "rendered") {
+    const auto box = demo::rendered_goal_box(t.goal_demo, t.world);
+    if (!box) throw std::runtime_error(t.world_file + ": the object is not in view from demonstration " +
+                                       std::to_string(o.config.goal_demo) + "'s final pose");
+    t.goal_demo.desired_box_px = *box;
+  }
   t.model_file = o.model_file;
-  t.scores_drops = o.task == "cup";
-  const auto& size = t.world.scene.object.size_m;
-  t.drop.cup_inner_radius_m = 0.5 * size.x() - o.config.rim_width_m;
-  t.drop.rim_width_m = o.config.rim_width_m;
-  t.drop.cup_height_m = size.z();
+  // The cup task is scored by the drop: the opening comes from the world the cup was fitted into, the object
+  // and the tool from config/evaluate.yaml.
+  const auto opening = sim::cup_opening(t.world.scene);
+  t.scores_drops = opening.has_value();
+  if (opening) {
+    t.drop.cup_inner_radius_m = opening->radius_m;
+    t.drop.rim_width_m = opening->rim_width_m;
+    t.drop.cup_height_m = opening->centre_m.z() - t.world.scene.table.height_m;
+  }
   t.drop.object_radius_m = o.config.object_radius_m;
   t.drop.tool_offset_m = o.config.tool_offset_m;
   if (t.scores_drops && !eval::is_valid(t.drop))
