@@ -1,7 +1,7 @@
 # NODE inference (DESIGN §3.5): the network, the state map, the model file codec and the run-time integrator. Eigen
 # and the core only, so the control daemon links this without the trainer.
 ildvs_library(ildvs_node
-  SOURCES dense.cpp mlp.cpp state_map.cpp model.cpp node_integrator.cpp
+  SOURCES dense.cpp mlp.cpp state_map.cpp envelope.cpp model.cpp node_integrator.cpp
   DEPS ildvs_core)
 # Fused multiply-add in the kernels' x86-64-v3 clones (ISO C++ mode turns contraction off by default); the kernels
 # pass 32-byte vectors only between always-inlined helpers, so the psabi note does not apply.

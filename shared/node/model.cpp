@@ -6,6 +6,7 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <sstream>
 
 namespace ildvs::node {
@@ -73,6 +74,12 @@ class Reader {
       fail(std::string(what) + " is not a unit quaternion (norm " + std::to_string(q.norm()) + ")");
     return q;
   }
+  // A bound: finite or ±infinity (unbounded), never NaN.
+  double bound(const char* what) {
+    const double v = get<double>(what);
+    if (std::isnan(v)) fail(std::string(what) + " is NaN");
+    return v;
+  }
   double positive(const char* what) {
     const double v = f64(what);
     if (!(v > 0.0)) fail(std::string(what) + " must be positive, got " + std::to_string(v));
@@ -113,6 +120,39 @@ void check_encodable(const NodeModel& m) {
   if (m.demo_samples < 2) throw std::invalid_argument("model needs at least 2 demonstration samples");
   if (m.training.dataset.size() > kMaxDatasetName) throw std::invalid_argument("dataset name too long");
   if (m.training.demo_goals.size() > kMaxDemoGoals) throw std::invalid_argument("too many demo goals");
+  const StateEnvelope& e = m.envelope;
+  for (int i = 0; i < kStateSize; ++i) {
+    if (std::isnan(e.lower[i]) || std::isnan(e.upper[i]) || !(e.lower[i] <= e.upper[i]) ||
+        !std::isfinite(e.margin[i]) || !(e.margin[i] > 0.0)) {
+      throw std::invalid_argument("model envelope dimension " + std::to_string(i) +
+                                  ": needs lower <= upper and a positive finite margin");
+    }
+  }
+}
+
+void write_envelope(Writer& w, const StateEnvelope& e) {
+  for (const StateVector* v : {&e.lower, &e.upper, &e.margin}) {
+    for (int i = 0; i < kStateSize; ++i)
+      w.f64((*v)[i]);
+  }
+}
+
+StateEnvelope read_envelope(Reader& r) {
+  StateEnvelope e;
+  for (int i = 0; i < kStateSize; ++i)
+    e.lower[i] = r.bound("envelope lower bound");
+  for (int i = 0; i < kStateSize; ++i)
+    e.upper[i] = r.bound("envelope upper bound");
+  for (int i = 0; i < kStateSize; ++i)
+    e.margin[i] = r.positive("envelope margin");
+  for (int i = 0; i < kStateSize; ++i) {
+    if (!(e.lower[i] <= e.upper[i]) || e.lower[i] == std::numeric_limits<double>::infinity() ||
+        e.upper[i] == -std::numeric_limits<double>::infinity()) {
+      r.fail("envelope dimension " + std::to_string(i) + ": lower bound " + std::to_string(e.lower[i]) +
+             " is not below upper bound " + std::to_string(e.upper[i]));
+    }
+  }
+  return e;
 }
 
 }  // namespace
@@ -155,6 +195,7 @@ std::vector<std::uint8_t> encode_model(const NodeModel& m) {
   w.quat(m.state.goal);
   w.f64(m.desired_box_px.u_min), w.f64(m.desired_box_px.v_min), w.f64(m.desired_box_px.u_max),
       w.f64(m.desired_box_px.v_max);
+  write_envelope(w, m.envelope);
   const auto& t = m.training;
   w.u32(static_cast<std::uint32_t>(t.goal_mode));
   w.u32(static_cast<std::uint32_t>(t.demo_goals.size()));
@@ -165,6 +206,11 @@ std::vector<std::uint8_t> encode_model(const NodeModel& m) {
   w.u32(t.segment_length);
   w.u32(t.threads);
   w.f64(t.learning_rate);
+  w.f64(t.lr_decay);
+  w.f64(t.noise_features);
+  w.f64(t.noise_position_cm);
+  w.f64(t.noise_orientation_deg);
+  w.u32(t.goal_hold);
   w.f64(t.initial_loss);
   w.f64(t.final_loss);
   w.u32(static_cast<std::uint32_t>(t.dataset.size()));
@@ -192,6 +238,11 @@ NodeModel decode_model(std::span<const std::uint8_t> bytes, const std::string& s
   for (std::size_t i = 0; i < kMagic.size(); ++i)
     r.get<char>("magic");
   const std::uint32_t version = r.u32("version");
+  if (version == 1) {
+    r.fail(
+        "version 1 model file: it has no demonstration envelope (added in version 2, which this build "
+        "reads); retrain it with `ildvs train` to get a version 2 file");
+  }
   if (version != kModelFormatVersion) {
     r.fail("unsupported version " + std::to_string(version) + " (this build reads version " +
            std::to_string(kModelFormatVersion) + ")");
@@ -259,6 +310,7 @@ NodeModel decode_model(std::span<const std::uint8_t> bytes, const std::string& s
                v1 = r.f64("desired box");
   m.desired_box_px = {u0, v0, u1, v1};
   if (!is_valid(m.desired_box_px)) r.fail("desired box is empty or inverted");
+  m.envelope = read_envelope(r);
 
   auto& t = m.training;
   const std::uint32_t goal_mode = r.u32("goal mode");
@@ -273,6 +325,14 @@ NodeModel decode_model(std::span<const std::uint8_t> bytes, const std::string& s
   t.segment_length = r.u32("segment length");
   t.threads = r.u32("threads");
   t.learning_rate = r.f64("learning rate");
+  t.lr_decay = r.f64("learning rate decay");
+  if (t.lr_decay < 0.0 || t.lr_decay > 1.0) r.fail("learning rate decay share must be in [0, 1]");
+  t.noise_features = r.f64("feature noise");
+  t.noise_position_cm = r.f64("position noise");
+  t.noise_orientation_deg = r.f64("orientation noise");
+  if (t.noise_features < 0.0 || t.noise_position_cm < 0.0 || t.noise_orientation_deg < 0.0)
+    r.fail("start noise amplitudes must not be negative");
+  t.goal_hold = r.u32("goal hold");
   t.initial_loss = r.f64("initial loss");
   t.final_loss = r.f64("final loss");
   t.dataset = r.text("dataset name", kMaxDatasetName);
@@ -312,6 +372,29 @@ NodeModel load_model(const std::string& path) {
   return decode_model(bytes, path);
 }
 
+std::string describe_envelope(const StateEnvelope& e) {
+  if (!e.bounded()) return "envelope: unbounded (no demonstrations behind this model)";
+  std::ostringstream s;
+  s.precision(3);
+  s << "envelope (demonstrations' range, then margin):";
+  const char* names[] = {"f", "p [cm]", "r"};
+  const int offsets[] = {kFeatureOffset, kPositionOffset, kOrientationOffset, kStateSize};
+  for (int b = 0; b < 3; ++b) {
+    s << (b ? ";" : "") << " " << names[b];
+    for (int i = offsets[b]; i < offsets[b + 1]; ++i)
+      s << " [" << e.lower[i] << ", " << e.upper[i] << "]";
+    // Margins are set per block by the trainer; list them one by one only if they differ.
+    const auto margins = e.margin.segment(offsets[b], offsets[b + 1] - offsets[b]);
+    if (margins.minCoeff() == margins.maxCoeff()) {
+      s << " +" << margins[0];
+    } else {
+      for (Eigen::Index i = 0; i < margins.size(); ++i)
+        s << (i ? "/" : " +") << margins[i];
+    }
+  }
+  return s.str();
+}
+
 std::string describe(const NodeModel& m) {
   std::ostringstream s;
   const auto& t = m.training;
@@ -325,8 +408,11 @@ std::string describe(const NodeModel& m) {
     << to_string(t.goal_mode) << "); desired box [" << m.desired_box_px.u_min << ", "
     << m.desired_box_px.v_min << ", " << m.desired_box_px.u_max << ", " << m.desired_box_px.v_max << "] px\n"
     << "trained on '" << t.dataset << "': " << t.iterations << " iterations, segment " << t.segment_length
-    << ", lr " << t.learning_rate << ", seed " << t.seed << ", " << t.threads
-    << " thread(s); mean segment loss " << t.initial_loss << " -> " << t.final_loss;
+    << ", lr " << t.learning_rate << " (decay over the last " << t.lr_decay << "), start noise "
+    << t.noise_features << " f, " << t.noise_position_cm << " cm, " << t.noise_orientation_deg
+    << " deg, goal hold " << t.goal_hold << ", seed " << t.seed << ", " << t.threads
+    << " thread(s); mean segment loss " << t.initial_loss << " -> " << t.final_loss << "\n"
+    << describe_envelope(m.envelope);
   return s.str();
 }
 

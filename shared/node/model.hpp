@@ -2,9 +2,10 @@
 // size, demonstration rate and length (the time scaling), goal orientation q_g, desired box s*, and how it
 // was trained.
 //
-// File format (version 1, little-endian, described in docs/node.md): magic "ILDVSNOD", version, total byte
-// count, header fields, training metadata, the float32 parameters in MlpParams order, CRC-32 of everything
-// before it.
+// File format (version 2, little-endian, described in docs/node.md): magic "ILDVSNOD", version, total byte
+// count, header fields, the demonstrations' state envelope, training metadata, the float32 parameters in
+// MlpParams order, CRC-32 of everything before it. Version 1 files (no envelope) are refused with a message
+// saying to retrain.
 #pragma once
 
 #include <cstdint>
@@ -14,6 +15,7 @@
 #include <vector>
 
 #include "core/box_features.hpp"
+#include "node/envelope.hpp"
 #include "node/mlp.hpp"
 #include "node/state_map.hpp"
 
@@ -40,6 +42,13 @@ struct NodeTrainingInfo {
   std::uint32_t segment_length = 0;
   std::uint32_t threads = 0;
   double learning_rate = 0.0;
+  double lr_decay = 0.0;  // share of the iterations over which the learning rate fell to 0 at the end
+  // Noise augmentation of the segment starts (amplitudes: feature units, cm, degrees) and the samples of
+  // the final state appended to each demonstration; all zero for the authors' recipe.
+  double noise_features = 0.0;
+  double noise_position_cm = 0.0;
+  double noise_orientation_deg = 0.0;
+  std::uint32_t goal_hold = 0;
   double initial_loss = 0.0;  // mean segment loss over all starts, untrained network
   double final_loss = 0.0;    // the same after training
 };
@@ -54,6 +63,9 @@ struct NodeModel {
   double demo_rate_hz = 40.0;        // f_demo
   std::uint32_t demo_samples = 500;  // T
   Box desired_box_px;                // s*: the mean squared final box of the demonstrations
+  // The states the demonstrations cover, with margins, in this model's state map (goal q_g): for fading σ
+  // out when the belief leaves them (check_envelope). Default: unbounded.
+  StateEnvelope envelope;
   NodeTrainingInfo training;
 
   double tau_step() const { return 1.0 / (demo_samples - 1.0); }                 // training Δτ
@@ -67,7 +79,7 @@ class ModelFormatError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-inline constexpr std::uint32_t kModelFormatVersion = 1;
+inline constexpr std::uint32_t kModelFormatVersion = 2;
 
 // Serialises the model. Throws std::invalid_argument when the model itself is inconsistent (it could not be
 // read back).
@@ -79,8 +91,10 @@ void save_model(const NodeModel& model,
                 const std::string& path);       // throws std::runtime_error naming the path
 NodeModel load_model(const std::string& path);  // throws ModelFormatError
 
-// A few human-readable lines: sizes, method, goal, time scaling, training metadata.
+// A few human-readable lines: sizes, method, goal, time scaling, training metadata, envelope.
 std::string describe(const NodeModel& model);
+// One line: the envelope's bounds per block and its margins (or "unbounded").
+std::string describe_envelope(const StateEnvelope& envelope);
 
 // CRC-32 (IEEE 802.3, as zlib's crc32) of the bytes.
 std::uint32_t crc32(std::span<const std::uint8_t> bytes);

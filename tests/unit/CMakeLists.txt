@@ -22,7 +22,7 @@ target_include_directories(test_dds_json PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 ildvs_test(test_dds_files SOURCES test_dds_files.cpp DEPS ildvs_dds LABELS unit)
 target_compile_definitions(test_dds_files PRIVATE ILDVS_TEST_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 # NODE inference: model file, state map and integrator; the allocation test has its own binary (it interposes malloc).
-ildvs_test(test_node SOURCES test_node_model.cpp test_node_integrator.cpp DEPS ildvs_node LABELS unit)
+ildvs_test(test_node SOURCES test_node_model.cpp test_node_integrator.cpp test_node_envelope.cpp DEPS ildvs_node LABELS unit)
 ildvs_test(test_node_alloc SOURCES test_node_alloc.cpp alloc_counter.cpp DEPS ildvs_node LABELS unit)
 ildvs_test(test_controld_shell SOURCES test_controld_rt.cpp alloc_counter.cpp DEPS ildvs_controld_shell ildvs_sim LABELS unit)
 add_subdirectory(vision)

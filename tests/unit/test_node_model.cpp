@@ -5,6 +5,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 #include "node/model.hpp"
 #include "node_test_model.hpp"
@@ -42,7 +43,22 @@ NodeModel sample_model() {
   m.training.threads = 2;
   m.demo_rate_hz = 40.0;
   m.demo_samples = 500;
+  m.training.noise_features = 4.0;
+  m.training.noise_position_cm = 1.5;
+  m.training.noise_orientation_deg = 3.0;
+  m.training.goal_hold = 20;
+  m.envelope.lower << 10, 20, 30, 40, 30.0, -50.0, 5.0, -20, -10, -5;
+  m.envelope.upper << 60, 70, 90, 95, 60.0, -0.5, 55.0, 10, 75, 20;
+  m.envelope.margin << 25, 25, 25, 25, 10, 10, 10, 17.45, 17.45, 17.45;
+  m.envelope.upper[9] += 0.1 + 0.2;  // not exactly representable either
   return m;
+}
+
+// Offset of the envelope in the file: everything before it has a fixed size for a given network depth
+// (docs/node.md, version 2 layout).
+std::size_t envelope_offset(const NodeModel& m) {
+  const std::size_t widths = m.network.sizes().size();
+  return 8 + 4 + 8 + 4 + 4 + 4 * widths + 4 + 4 + 3 * 8 + 2 * 8 + 8 + 4 + 4 * 8 + 4 * 8;
 }
 
 TEST(NodeModelFile, RoundTripIsBitExact) {
@@ -61,6 +77,65 @@ TEST(NodeModelFile, RoundTripIsBitExact) {
   EXPECT_EQ(back.desired_box_px.u_max, m.desired_box_px.u_max);
   EXPECT_EQ(back.training.dataset, "synthetic");
   EXPECT_EQ(back.tau_per_second(), 40.0 / 499.0);
+  EXPECT_EQ(back.envelope.lower, m.envelope.lower);
+  EXPECT_EQ(back.envelope.upper, m.envelope.upper);
+  EXPECT_EQ(back.envelope.margin, m.envelope.margin);
+  EXPECT_EQ(back.training.noise_position_cm, 1.5);
+  EXPECT_EQ(back.training.noise_orientation_deg, 3.0);
+  EXPECT_EQ(back.training.goal_hold, 20u);
+}
+
+TEST(NodeModelFile, EnvelopeSitsWhereTheLayoutSaysAndIsChecked) {
+  const NodeModel m = sample_model();
+  const Bytes good = encode_model(m);
+  const std::size_t at = envelope_offset(m);
+  double first_lower, last_margin;
+  std::memcpy(&first_lower, good.data() + at, 8);
+  std::memcpy(&last_margin, good.data() + at + 29 * 8, 8);
+  EXPECT_EQ(first_lower, 10.0);
+  EXPECT_EQ(last_margin, 17.45);
+  auto with = [&](std::size_t index, double v) {  // envelope value `index` of 30 (lower, upper, margin)
+    Bytes b = good;
+    std::memcpy(b.data() + at + 8 * index, &v, 8);
+    reseal(b);
+    return decode_error(b);
+  };
+  EXPECT_NE(with(3, 96.0).find("envelope dimension 3: lower bound"), std::string::npos) << with(3, 96.0);
+  EXPECT_NE(with(25, 0.0).find("envelope margin must be positive"), std::string::npos) << with(25, 0.0);
+  EXPECT_NE(with(12, std::numeric_limits<double>::quiet_NaN()).find("envelope upper bound is NaN"),
+            std::string::npos);
+  EXPECT_NE(with(29, std::numeric_limits<double>::infinity()).find("envelope margin is not finite"),
+            std::string::npos);
+  // Unbounded dimensions (hand-built models) travel as infinities.
+  const double inf = std::numeric_limits<double>::infinity();
+  Bytes b = good;
+  const double lower_inf = -inf, upper_inf = inf;
+  std::memcpy(b.data() + at, &lower_inf, 8);
+  std::memcpy(b.data() + at + 8 * 10, &upper_inf, 8);
+  reseal(b);
+  const NodeModel back = decode_model(b, "m.node");
+  EXPECT_EQ(back.envelope.lower[0], -inf);
+  EXPECT_EQ(back.envelope.upper[0], inf);
+  EXPECT_FALSE(back.envelope.bounded());
+  EXPECT_NE(with(0, inf).find("envelope dimension 0"), std::string::npos) << with(0, inf);
+}
+
+TEST(NodeModelFile, UnboundedEnvelopeOfAHandBuiltModelRoundTrips) {
+  NodeModel m = sample_model();
+  m.envelope = StateEnvelope{};
+  const NodeModel back = decode_model(encode_model(m), "memory");
+  EXPECT_FALSE(back.envelope.bounded());
+  EXPECT_EQ(check_envelope(back.envelope, StateVector::Constant(1e9)).weight, 1.0);
+  EXPECT_NE(describe(back).find("envelope: unbounded"), std::string::npos) << describe(back);
+}
+
+TEST(NodeModelFile, InvalidEnvelopeIsNotEncoded) {
+  NodeModel m = sample_model();
+  m.envelope.margin[4] = 0.0;
+  EXPECT_THROW(encode_model(m), std::invalid_argument);
+  m = sample_model();
+  m.envelope.lower[2] = m.envelope.upper[2] + 1.0;
+  EXPECT_THROW(encode_model(m), std::invalid_argument);
 }
 
 TEST(NodeModelFile, FileRoundTrip) {
@@ -101,8 +176,20 @@ TEST(NodeModelFile, WrongMagicIsRejected) {
 
 TEST(NodeModelFile, WrongVersionIsRejected) {
   Bytes b = encode_model(sample_model());
-  b[8] = 2;
-  EXPECT_NE(decode_error(b).find("unsupported version 2"), std::string::npos) << decode_error(b);
+  b[8] = 3;
+  EXPECT_NE(decode_error(b).find("unsupported version 3 (this build reads version 2)"), std::string::npos)
+      << decode_error(b);
+}
+
+// A version 1 file (issue 3's format, before the envelope) is refused with what to do about it. The bytes
+// after the preamble do not matter: the version is checked first.
+TEST(NodeModelFile, VersionOneFilesAreRefusedWithTheAdviceToRetrain) {
+  Bytes b = encode_model(sample_model());
+  b[8] = 1;
+  const std::string msg = decode_error(b);
+  EXPECT_EQ(msg.rfind("m.node: version 1 model file", 0), 0u) << msg;
+  EXPECT_NE(msg.find("no demonstration envelope"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("retrain it with `ildvs train`"), std::string::npos) << msg;
 }
 
 TEST(NodeModelFile, ChecksumMismatchIsRejected) {
