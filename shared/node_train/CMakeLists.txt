@@ -3,4 +3,5 @@ find_package(Threads REQUIRED)
 # the multi-threaded trainer and rollout evaluation. Tools link this; the daemon links only ildvs_node.
 ildvs_library(ildvs_node_train
   SOURCES demo_csv.cpp preprocess.cpp segment_loss.cpp adam.cpp fork_join.cpp trainer.cpp evaluation.cpp
+          demo_envelope.cpp
   DEPS ildvs_node Threads::Threads)

@@ -7,11 +7,11 @@ namespace ildvs::node {
 
 Adam::Adam(std::size_t n, AdamOptions options) : o_(options), m_(n, 0.0f), v_(n, 0.0f) {}
 
-void Adam::begin_step() {
+void Adam::begin_step(double learning_rate_scale) {
   ++t_;
   const double bias1 = 1.0 - std::pow(o_.beta1, static_cast<double>(t_));
   const double bias2 = 1.0 - std::pow(o_.beta2, static_cast<double>(t_));
-  step_size_ = static_cast<float>(o_.learning_rate / bias1);
+  step_size_ = static_cast<float>(o_.learning_rate * learning_rate_scale / bias1);
   bias2_sqrt_ = static_cast<float>(std::sqrt(bias2));
 }
 

@@ -18,8 +18,9 @@ class Adam {
  public:
   Adam(std::size_t parameter_count, AdamOptions options);
 
-  // Advances the step counter; call once per iteration before update().
-  void begin_step();
+  // Advances the step counter; call once per iteration before update(). The step uses the options' learning
+  // rate times `learning_rate_scale` (a schedule; 1 in PyTorch's plain Adam).
+  void begin_step(double learning_rate_scale = 1.0);
   // Updates parameters [begin, end) from their gradients; disjoint ranges may be updated from different
   // threads.
   void update(float* params, const float* gradient, std::size_t begin, std::size_t end);

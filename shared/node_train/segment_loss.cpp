@@ -71,7 +71,8 @@ void SegmentLoss<Scalar>::backward(const MlpParams<Scalar>& p, int e, const Matr
 
 template <typename Scalar>
 Scalar SegmentLoss<Scalar>::evaluate(const MlpParams<Scalar>& p, std::span<const Trajectory* const> demos,
-                                     int t0, Scalar h, MlpParams<Scalar>* gradient) {
+                                     int t0, Scalar h, MlpParams<Scalar>* gradient,
+                                     const Matrix* start_offset) {
   if (static_cast<int>(demos.size()) != batch_) throw std::invalid_argument("segment loss: wrong batch size");
   if (p.sizes() != sizes_) {
     throw std::invalid_argument("segment loss: network does not match the buffers");
@@ -81,6 +82,11 @@ Scalar SegmentLoss<Scalar>::evaluate(const MlpParams<Scalar>& p, std::span<const
     if (t0 < 0 || t0 + segment_ > demos[b]->cols())
       throw std::invalid_argument("segment loss: t0 out of range");
     states_.col(b) = demos[b]->col(t0);
+  }
+  if (start_offset) {
+    if (start_offset->rows() != kStateSize || start_offset->cols() != batch_)
+      throw std::invalid_argument("segment loss: start offset must be one state per demonstration");
+    states_.leftCols(batch_) += *start_offset;
   }
   const int steps = segment_ - 1;
   auto state = [&](int k) { return states_.middleCols(static_cast<Eigen::Index>(k) * batch_, batch_); };

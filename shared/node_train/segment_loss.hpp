@@ -29,9 +29,10 @@ class SegmentLoss {
 
   // The loss of the segments starting at t0 of each trajectory in `demos` (exactly `batch` of them, each with
   // at least t0 + segment_length samples). When `gradient` is given (same widths as `params`) it is
-  // overwritten with dL/dθ.
+  // overwritten with dL/dθ. When `start_offset` is given (kStateSize × batch), the integration starts from
+  // x_{t0} + offset instead of x_{t0}, the targets stay the demonstrations' samples (noise augmentation).
   Scalar evaluate(const MlpParams<Scalar>& params, std::span<const Trajectory* const> demos, int t0, Scalar h,
-                  MlpParams<Scalar>* gradient);
+                  MlpParams<Scalar>* gradient, const Matrix* start_offset = nullptr);
 
   int batch() const { return batch_; }
   int segment_length() const { return segment_; }

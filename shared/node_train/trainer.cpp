@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <numbers>
 #include <stdexcept>
 
 #include "node_train/adam.hpp"
@@ -30,6 +31,12 @@ void check_options(const TrainingData& data, const TrainOptions& o) {
                                 std::to_string(data.samples()) + "]");
   }
   if (o.threads < 1) throw std::invalid_argument("threads must be at least 1");
+  for (const double a : {o.start_noise.features, o.start_noise.position_cm, o.start_noise.orientation_deg}) {
+    if (!(a >= 0.0) || !std::isfinite(a)) throw std::invalid_argument("start noise must be finite and >= 0");
+  }
+  if (!(o.lr_decay >= 0.0) || !(o.lr_decay <= 1.0)) throw std::invalid_argument("lr decay must be in [0, 1]");
+  if (o.goal_hold < 0 || o.goal_hold > 100000)
+    throw std::invalid_argument("goal hold must be in [0, 100000]");
   if (!(o.learning_rate > 0) || !std::isfinite(o.learning_rate)) {
     throw std::invalid_argument("learning rate must be positive");
   }
@@ -43,11 +50,37 @@ int first_demo(int i, int n, int demos) {
   return i * demos / n;
 }
 
-std::vector<Trajectory> float_demos(const TrainingData& data) {
+// The demonstrations in float, each followed by `hold` copies of its final sample.
+std::vector<Trajectory> float_demos(const TrainingData& data, int hold = 0) {
   std::vector<Trajectory> out;
-  for (const auto& d : data.demos)
-    out.emplace_back(d.cast<float>());
+  for (const auto& d : data.demos) {
+    Trajectory t(kStateSize, d.cols() + hold);
+    t.leftCols(d.cols()) = d.cast<float>();
+    for (int k = 0; k < hold; ++k)
+      t.col(d.cols() + k) = d.col(d.cols() - 1).cast<float>();
+    out.push_back(std::move(t));
+  }
   return out;
+}
+
+// The largest offset of each state dimension (state units) for the start noise.
+Eigen::Matrix<float, kStateSize, 1> noise_amplitudes(const StartNoise& n, const StateMap& map) {
+  Eigen::Matrix<float, kStateSize, 1> a;
+  a.segment<4>(kFeatureOffset).setConstant(static_cast<float>(n.features));
+  a.segment<3>(kPositionOffset).setConstant(static_cast<float>(map.position_scale * n.position_cm / 100.0));
+  a.segment<3>(kOrientationOffset)
+      .setConstant(
+          static_cast<float>(map.orientation_scale * 0.5 * n.orientation_deg * std::numbers::pi / 180.0));
+  return a;
+}
+
+// 1, then linearly down to 0 over the last lr_decay share of the iterations (iteration `it` counts from 0).
+double learning_rate_scale(const TrainOptions& o, std::uint64_t it) {
+  const double n = static_cast<double>(o.iterations);
+  const double decay_start = n * (1.0 - o.lr_decay);
+  const double at = static_cast<double>(it);
+  if (o.lr_decay <= 0.0 || at < decay_start) return 1.0;
+  return (n - at) / (n - decay_start);
 }
 
 }  // namespace
@@ -101,6 +134,7 @@ NodeModel make_model(const MlpParams<float>& network, const TrainingData& data, 
   m.demo_rate_hz = data.options.rate_hz;
   m.demo_samples = static_cast<std::uint32_t>(data.samples());
   m.desired_box_px = data.desired_box_px;
+  m.envelope = demo_envelope(data, o.envelope);
   auto& t = m.training;
   t.dataset = std::filesystem::path(data.source).filename().string();
   t.goal_mode = data.options.goal_mode;
@@ -113,6 +147,11 @@ NodeModel make_model(const MlpParams<float>& network, const TrainingData& data, 
   t.segment_length = static_cast<std::uint32_t>(o.segment_length);
   t.threads = static_cast<std::uint32_t>(std::min(o.threads, data.demo_count()));
   t.learning_rate = o.learning_rate;
+  t.lr_decay = o.lr_decay;
+  t.noise_features = o.start_noise.features;
+  t.noise_position_cm = o.start_noise.position_cm;
+  t.noise_orientation_deg = o.start_noise.orientation_deg;
+  t.goal_hold = static_cast<std::uint32_t>(o.goal_hold);
   return m;
 }
 
@@ -120,13 +159,14 @@ TrainResult train(const TrainingData& data, const TrainOptions& o, const TrainPr
   check_options(data, o);
   const int threads = std::min(o.threads, data.demo_count());
   const int demo_count = data.demo_count();
-  const std::vector<Trajectory> demos = float_demos(data);
+  const std::vector<Trajectory> demos = float_demos(data, o.goal_hold);
   MlpParams<float> params = initial_network(o);
 
   struct Worker {
     SegmentLoss<float> loss;
     MlpParams<float> gradient;
     std::vector<const Trajectory*> demos;
+    SegmentLoss<float>::Matrix offsets;  // start noise of its demonstrations
     float value = 0.0f;
   };
   std::vector<Worker> workers;
@@ -135,6 +175,7 @@ TrainResult train(const TrainingData& data, const TrainOptions& o, const TrainPr
     Worker w{SegmentLoss<float>(params.sizes(), hi - lo, o.segment_length, o.method),
              MlpParams<float>(params.sizes()),
              {},
+             SegmentLoss<float>::Matrix::Zero(kStateSize, hi - lo),
              0.0f};
     for (int d = lo; d < hi; ++d)
       w.demos.push_back(&demos[static_cast<std::size_t>(d)]);
@@ -149,18 +190,30 @@ TrainResult train(const TrainingData& data, const TrainOptions& o, const TrainPr
   ForkJoin pool(threads);
   Adam adam(params.size(), AdamOptions{o.learning_rate});
   Rng rng(o.seed ^ 0x5EED5EED5EED5EEDULL);  // starts: a stream apart from the initial weights
-  const int starts = data.samples() - o.segment_length + 1;
+  // Start noise: a third stream, so the starts (and with zero noise, the whole run) are as without it.
+  Rng noise_rng(o.seed ^ 0x0A15E0A15E0A15EULL);
+  const bool noisy = o.start_noise.any();
+  const Eigen::Matrix<float, kStateSize, 1> amplitude = noise_amplitudes(o.start_noise, data.map);
+  const int starts = data.samples() + o.goal_hold - o.segment_length + 1;
   const float h = static_cast<float>(1.0 / (data.samples() - 1));
   const std::size_t n = params.size();
   float* const theta = params.data();
   const auto t_start = std::chrono::steady_clock::now();
   for (std::uint64_t it = 0; it < o.iterations; ++it) {
     const int t0 = static_cast<int>(rng.below(static_cast<std::uint64_t>(starts)));
+    if (noisy) {  // drawn here, demonstration by demonstration, so the draws do not depend on the threads
+      for (auto& w : workers) {
+        for (Eigen::Index b = 0; b < w.offsets.cols(); ++b) {
+          for (int j = 0; j < kStateSize; ++j)
+            w.offsets(j, b) = amplitude[j] * static_cast<float>(noise_rng.uniform(-1.0, 1.0));
+        }
+      }
+    }
     pool.run([&](int i) {
       Worker& w = workers[static_cast<std::size_t>(i)];
-      w.value = w.loss.evaluate(params, w.demos, t0, h, &w.gradient);
+      w.value = w.loss.evaluate(params, w.demos, t0, h, &w.gradient, noisy ? &w.offsets : nullptr);
     });
-    adam.begin_step();
+    adam.begin_step(learning_rate_scale(o, it));
     // Sum the gradients in thread order and step, each thread on its own slice of the parameters.
     pool.run([&](int i) {
       const std::size_t lo = n * static_cast<std::size_t>(i) / static_cast<std::size_t>(threads);

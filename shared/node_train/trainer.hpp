@@ -12,9 +12,20 @@
 #include <vector>
 
 #include "node/model.hpp"
+#include "node_train/demo_envelope.hpp"
 #include "node_train/preprocess.hpp"
 
 namespace ildvs::node {
+
+// Noise augmentation (issue 11): every segment starts off its demonstration by an offset drawn uniformly in
+// [−a, a] for each state dimension, a per block as given here; the targets stay the demonstration's samples,
+// so the network learns to bring a perturbed state back. All zero: the authors' recipe.
+struct StartNoise {
+  double features = 0.0;         // NODE feature units
+  double position_cm = 0.0;      // per axis
+  double orientation_deg = 0.0;  // per component of r, as the angle of a rotation about that axis
+  bool any() const { return features > 0.0 || position_cm > 0.0 || orientation_deg > 0.0; }
+};
 
 struct TrainOptions {
   std::vector<int> hidden{256, 256};  // hidden widths; the network is 10 → hidden… → 10
@@ -22,8 +33,17 @@ struct TrainOptions {
   int segment_length = 30;  // T_s samples per segment (≥ 2, ≤ T)
   std::uint64_t iterations = 20000;
   double learning_rate = 5e-4;
+  // The learning rate falls linearly to zero over this share of the iterations at the end (0: constant, the
+  // authors' recipe): the model is then the end of a settling descent rather than one sample of Adam's
+  // jitter.
+  double lr_decay = 0.5;
   std::uint64_t seed = 200;
   int threads = 2;  // capped at the number of demonstrations
+  StartNoise start_noise{5.0, 1.25, 3.75};
+  // Samples of each demonstration's final state appended to it for training: segments that reach past the
+  // end then teach that the goal is at rest (with noise: that it attracts). 0: the authors' recipe.
+  int goal_hold = 100;
+  EnvelopeMargins envelope;  // margins of the model's state envelope beyond the demonstrations' range
 };
 
 struct TrainResult {
@@ -49,7 +69,8 @@ MlpParams<float> initial_network(const TrainOptions& options);
 double mean_segment_loss(const MlpParams<float>& network, const TrainingData& data, int segment_length,
                          OdeMethod method, int threads = 1);
 
-// Wraps a trained network with everything the run time needs from the data (scales, goal, time, s*).
+// Wraps a trained network with everything the run time needs from the data (scales, goal, time, s*, the
+// state envelope).
 NodeModel make_model(const MlpParams<float>& network, const TrainingData& data, const TrainOptions& options);
 
 }  // namespace ildvs::node

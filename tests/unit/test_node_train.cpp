@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <numbers>
 
 #include "node_train/adam.hpp"
 #include "node_train/demo_csv.hpp"
@@ -127,6 +128,108 @@ TEST(Adam, TakesPyTorchsFirstSteps) {
   EXPECT_NEAR(p[0], 0.9 - step, 5e-6);  // float arithmetic; the step itself is 0.087
 }
 
+TEST(Adam, LearningRateScaleShortensTheStep) {
+  Adam full(1, AdamOptions{0.1}), half(1, AdamOptions{0.1});
+  float a = 1.0f, b = 1.0f;
+  const float g = 2.0f;
+  full.begin_step();
+  full.update(&a, &g, 0, 1);
+  half.begin_step(0.25);
+  half.update(&b, &g, 0, 1);
+  EXPECT_NEAR(1.0f - a, 0.1f, 1e-6f);
+  EXPECT_NEAR(1.0f - b, 0.025f, 1e-6f);
+}
+
+// The start offset moves only x̂_0: the loss equals that of the same segment cut from trajectories whose
+// sample t0 was moved by hand, and so does the gradient.
+TEST(SegmentLoss, StartOffsetIsTheSameAsAMovedFirstSample) {
+  TrainOptions o;
+  o.hidden = {16, 16};
+  const MlpParams<double> params = initial_network(o).cast<double>();
+  const int t0 = 200, segment = 10;
+  SegmentLoss<double>::Matrix offset(kStateSize, 4);
+  for (int b = 0; b < 4; ++b) {
+    for (int i = 0; i < kStateSize; ++i)
+      offset(i, b) = 0.5 * (i + 1) * (b % 2 ? 1.0 : -1.0);
+  }
+  std::vector<SegmentLoss<double>::Trajectory> moved;
+  std::vector<const SegmentLoss<double>::Trajectory*> plain, shifted;
+  for (int b = 0; b < 4; ++b) {
+    moved.push_back(cup().demos[static_cast<std::size_t>(b)]);
+    moved.back().col(t0) += offset.col(b);
+  }
+  for (int b = 0; b < 4; ++b)
+    plain.push_back(&cup().demos[static_cast<std::size_t>(b)]), shifted.push_back(&moved[b]);
+  SegmentLoss<double> loss(params.sizes(), 4, segment, OdeMethod::euler);
+  MlpParams<double> g_offset(params.sizes()), g_moved(params.sizes()), g_plain(params.sizes());
+  const double with_offset = loss.evaluate(params, plain, t0, 1.0 / 499.0, &g_offset, &offset);
+  const double with_moved = loss.evaluate(params, shifted, t0, 1.0 / 499.0, &g_moved);
+  const double without = loss.evaluate(params, plain, t0, 1.0 / 499.0, &g_plain);
+  EXPECT_DOUBLE_EQ(with_offset, with_moved);
+  EXPECT_NE(with_offset, without);
+  for (std::size_t i = 0; i < g_offset.size(); ++i)
+    ASSERT_DOUBLE_EQ(g_offset.data()[i], g_moved.data()[i]) << i;
+  const SegmentLoss<double>::Matrix wrong = SegmentLoss<double>::Matrix::Zero(kStateSize, 3);
+  EXPECT_THROW(loss.evaluate(params, plain, t0, 1.0 / 499.0, nullptr, &wrong), std::invalid_argument);
+}
+
+// The authors' recipe is the special case with no noise, no goal hold and a constant rate: it takes other
+// steps than the default, and each of the three changes the model.
+TEST(Trainer, RobustRecipeOptionsEachChangeTheModel) {
+  TrainOptions o;
+  o.hidden = {16, 16};
+  o.iterations = 40;
+  o.threads = 1;
+  const auto recipe = encode_model(train(cup(), o).model);
+  TrainOptions authors = o;
+  authors.start_noise = {};
+  authors.goal_hold = 0;
+  authors.lr_decay = 0.0;
+  const NodeModel plain = train(cup(), authors).model;
+  EXPECT_EQ(plain.training.goal_hold, 0u);
+  EXPECT_EQ(plain.training.noise_position_cm, 0.0);
+  TrainOptions a = authors, b = authors, c = authors;
+  a.start_noise = o.start_noise;
+  b.goal_hold = o.goal_hold;
+  c.lr_decay = o.lr_decay;
+  for (const TrainOptions* changed : {&a, &b, &c})
+    EXPECT_NE(encode_model(train(cup(), *changed).model), encode_model(plain));
+  EXPECT_NE(recipe, encode_model(plain));
+  const NodeModel m = decode_model(recipe, "memory");
+  EXPECT_EQ(m.training.noise_features, 5.0);
+  EXPECT_EQ(m.training.noise_position_cm, 1.25);
+  EXPECT_EQ(m.training.noise_orientation_deg, 3.75);
+  EXPECT_EQ(m.training.goal_hold, 100u);
+  EXPECT_EQ(m.training.lr_decay, 0.5);
+}
+
+TEST(Trainer, ModelCarriesTheDemonstrationsEnvelope) {
+  TrainOptions o;
+  o.hidden = {8};
+  o.iterations = 1;
+  o.envelope = {25.0, 10.0, 20.0};
+  const NodeModel m = train(cup(), o).model;
+  StateVector lo = StateVector::Constant(1e300), hi = StateVector::Constant(-1e300);
+  for (const auto& d : cup().demos) {
+    lo = lo.cwiseMin(d.rowwise().minCoeff());
+    hi = hi.cwiseMax(d.rowwise().maxCoeff());
+  }
+  EXPECT_EQ(m.envelope.lower, lo);
+  EXPECT_EQ(m.envelope.upper, hi);
+  for (int i = 0; i < 4; ++i)
+    EXPECT_EQ(m.envelope.margin[i], 25.0);
+  for (int i = 4; i < 7; ++i)
+    EXPECT_DOUBLE_EQ(m.envelope.margin[i], 10.0);  // cm are state units
+  for (int i = 7; i < 10; ++i)
+    EXPECT_NEAR(m.envelope.margin[i], 100.0 * 0.5 * 20.0 * std::numbers::pi / 180.0,
+                1e-12);  // 17.45: half-angle ×100
+  // Every demonstration sample is inside.
+  for (const auto& d : cup().demos) {
+    for (Eigen::Index k = 0; k < d.cols(); ++k)
+      ASSERT_TRUE(check_envelope(m.envelope, d.col(k)).inside) << k;
+  }
+}
+
 TEST(ForkJoin, RunsEveryIndexOnceAndRethrows) {
   ForkJoin pool(3);
   std::atomic<int> mask{0};
@@ -167,6 +270,18 @@ TEST(Trainer, RejectsOptionsThatDoNotFitTheData) {
   EXPECT_THROW(train(cup(), o), std::invalid_argument);
   o.segment_length = 30;
   o.threads = 0;
+  EXPECT_THROW(train(cup(), o), std::invalid_argument);
+  o.threads = 1;
+  o.start_noise.position_cm = -1.0;
+  EXPECT_THROW(train(cup(), o), std::invalid_argument);
+  o.start_noise.position_cm = 1.0;
+  o.lr_decay = 1.5;
+  EXPECT_THROW(train(cup(), o), std::invalid_argument);
+  o.lr_decay = 0.5;
+  o.goal_hold = -1;
+  EXPECT_THROW(train(cup(), o), std::invalid_argument);
+  o.goal_hold = 0;
+  o.envelope.position_cm = 0.0;
   EXPECT_THROW(train(cup(), o), std::invalid_argument);
 }
 

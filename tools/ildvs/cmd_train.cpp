@@ -20,14 +20,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// data/demos/cup_train.csv → "cup".
-std::string task_name(const std::string& csv) {
-  std::string stem = fs::path(csv).stem().string();
-  const std::string suffix = "_train";
-  if (stem.size() > suffix.size() && stem.ends_with(suffix)) stem.resize(stem.size() - suffix.size());
-  return stem;
-}
-
 // out/x.node → out/x<suffix>.
 std::string sibling(const std::string& model_path, const std::string& suffix) {
   fs::path p(model_path);
@@ -76,7 +68,19 @@ int train_main(int argc, char** argv) {
       "ildvs train",
       "Trains the NODE of IL-DVS on kinesthetic demonstrations (a CSV as in data/demos/) and writes\n"
       "the model file, the loss curve (CSV, PNG) and demonstrations against open-loop rollouts (PNG).");
+  const node::TrainOptions defaults;
+  auto triple = [](double a, double b, double c) {
+    char text[96];
+    std::snprintf(text, sizeof text, "%g,%g,%g", a, b, c);
+    return std::string(text);
+  };
   std::string csv, out, hidden = "256,256", method = "euler", goal = "mean";
+  std::string noise = triple(defaults.start_noise.features, defaults.start_noise.position_cm,
+                             defaults.start_noise.orientation_deg);
+  std::string margins =
+      triple(defaults.envelope.features, defaults.envelope.position_cm, defaults.envelope.orientation_deg);
+  int goal_hold = defaults.goal_hold;
+  double lr_decay = defaults.lr_decay;
   std::uint64_t iterations = 20000, seed = 200;
   int segment = 30, threads = 2;
   double lr = 5e-4, width = 640, height = 480, rate = 40;
@@ -92,6 +96,15 @@ int train_main(int argc, char** argv) {
       .choice("--method", method, {"euler", "rk4"}, "fixed-step integration scheme")
       .choice("--goal", goal, {"mean", "per-demo"},
               "orientation goal q_g: mean of the demos' final orientations, or each demo's own last one")
+      .option("--noise", noise,
+              "start noise F,CM,DEG: segment starts off the demonstration by up to F feature units, CM per "
+              "axis, DEG per orientation axis (0,0,0: the authors' recipe)")
+      .option(
+          "--lr-decay", lr_decay,
+          "share of the iterations at the end over which the learning rate falls linearly to 0 (0: constant)")
+      .option("--goal-hold", goal_hold, "samples of the final state appended to each demonstration")
+      .option("--envelope-margin", margins,
+              "F,CM,DEG: how far beyond the demonstrations' range the model's envelope fades to zero")
       .option("--image-width", width, "detector image width of the data, pixels")
       .option("--image-height", height, "detector image height, pixels")
       .option("--rate", rate, "demonstration sampling rate, Hz")
@@ -113,6 +126,18 @@ int train_main(int argc, char** argv) {
     options.seed = seed;
     options.threads = threads;
     if (iterations < 1) throw std::invalid_argument("--iterations must be at least 1");
+    const auto n = parse_numbers(noise, 3, "--noise");
+    if (n[0] < 0 || n[1] < 0 || n[2] < 0) throw std::invalid_argument("--noise: amplitudes must be >= 0");
+    options.start_noise = {n[0], n[1], n[2]};
+    if (goal_hold < 0 || goal_hold > 100000)
+      throw std::invalid_argument("--goal-hold must be in [0, 100000]");
+    options.goal_hold = goal_hold;
+    if (!(lr_decay >= 0.0) || !(lr_decay <= 1.0)) throw std::invalid_argument("--lr-decay must be in [0, 1]");
+    options.lr_decay = lr_decay;
+    const auto m = parse_numbers(margins, 3, "--envelope-margin");
+    if (!(m[0] > 0) || !(m[1] > 0) || !(m[2] > 0))
+      throw std::invalid_argument("--envelope-margin: margins must be positive");
+    options.envelope = {m[0], m[1], m[2]};
     node::PreprocessOptions pre;
     pre.image_width = width;
     pre.image_height = height;
@@ -145,6 +170,8 @@ int train_main(int argc, char** argv) {
               node::describe_sizes(network_sizes).c_str(), method.c_str(), segment,
               static_cast<unsigned long long>(iterations), lr, static_cast<unsigned long long>(seed),
               std::min(threads, data.demo_count()));
+  std::printf("start noise %s (features, cm, deg), goal hold %d samples; envelope margin %s\n", noise.c_str(),
+              goal_hold, margins.c_str());
   std::fflush(stdout);
 
   node::TrainResult result;

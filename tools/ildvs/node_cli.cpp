@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <sstream>
 #include <stdexcept>
 
@@ -28,6 +29,13 @@ std::vector<T> parse_list(const std::string& text, const std::string& what) {
 }
 
 }  // namespace
+
+std::string task_name(const std::string& csv) {
+  std::string stem = std::filesystem::path(csv).stem().string();
+  const std::string suffix = "_train";
+  if (stem.size() > suffix.size() && stem.ends_with(suffix)) stem.resize(stem.size() - suffix.size());
+  return stem;
+}
 
 std::vector<int> parse_widths(const std::string& text, const std::string& option) {
   const auto widths = parse_list<int>(text, option + " expects comma-separated widths, got ");

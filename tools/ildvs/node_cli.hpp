@@ -1,4 +1,4 @@
-// Small pieces shared by the NODE subcommands (`ildvs train`, `ildvs rollout`).
+// Small pieces shared by the NODE subcommands (`ildvs train`, `ildvs rollout`, `ildvs node-check`).
 #pragma once
 
 #include <string>
@@ -9,6 +9,9 @@
 #include "node_train/preprocess.hpp"
 
 namespace ildvs::tools {
+
+// data/demos/cup_train.csv → "cup" (the file's stem without a trailing "_train").
+std::string task_name(const std::string& csv);
 
 // "256,256" → {256, 256}; throws std::invalid_argument naming the option.
 std::vector<int> parse_widths(const std::string& text, const std::string& option);
