@@ -10,7 +10,7 @@ ildvs_executable(ildvs
   SOURCES ildvs/main.cpp ildvs/subcommands.cpp ildvs/cmd_sim.cpp ildvs/cmd_bus_check.cpp
           ildvs/cmd_topic.cpp ildvs/topic_common.cpp ildvs/topic_list.cpp ildvs/topic_echo.cpp ildvs/topic_hz.cpp
           ildvs/topic_record.cpp ildvs/topic_pub.cpp
-          ildvs/cmd_train.cpp ildvs/cmd_rollout.cpp ildvs/node_cli.cpp ildvs/node_plots.cpp
+          ildvs/cmd_train.cpp ildvs/cmd_rollout.cpp ildvs/cmd_node_check.cpp ildvs/node_cli.cpp ildvs/node_plots.cpp
           ildvs/cmd_demo.cpp ildvs/demo_configs.cpp ildvs/demo_operator.cpp ildvs/demo_report.cpp
           ildvs/supervised_process.cpp ildvs/cmd_fit_scene.cpp
   DEPS ildvs_sim ildvs_cli ildvs_plot ildvs_dds ildvs_command ildvs_tool_bus ildvs_node_train ildvs_demo

@@ -40,8 +40,9 @@ target_compile_definitions(ildvs_bus_config_tests PRIVATE ILDVS_SOURCE_DIR="${PR
 # The closed-loop demo's pure parts (run summary, task from demonstrations).
 ildvs_test(test_demo SOURCES test_demo_summary.cpp test_demo_task.cpp DEPS ildvs_demo LABELS unit)
 target_compile_definitions(test_demo PRIVATE ILDVS_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
-# NODE training: kernels, exact gradient, Adam, worker pool, reproducibility; demonstration loading.
-ildvs_test(test_node_train SOURCES test_node_dense.cpp test_node_train.cpp test_node_demos.cpp DEPS ildvs_node_train LABELS unit)
+# NODE training: kernels, exact gradient, Adam, worker pool, reproducibility, the robust recipe; demonstration
+# loading; perturbed starts and robustness rollouts (with hand-built models).
+ildvs_test(test_node_train SOURCES test_node_dense.cpp test_node_train.cpp test_node_demos.cpp test_node_robustness.cpp DEPS ildvs_node_train LABELS unit)
 target_compile_definitions(test_node_train PRIVATE ILDVS_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 # NODE training on the shipped demonstrations, reduced schedule (a few seconds each on 2 cores).
 # The reduced training schedule (2 × 3000 iterations) is excluded from the sanitizer stage, where it takes minutes;

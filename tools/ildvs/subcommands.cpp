@@ -13,6 +13,8 @@ std::span<const Subcommand> subcommands() {
       Subcommand{"train", "train the NODE on demonstrations and write a model file", train_main},
       Subcommand{"rollout", "roll a NODE model out from a demonstration or given values (CSV, PNG)",
                  rollout_main},
+      Subcommand{"node-check", "roll a NODE model out from perturbed starts: end errors, envelope exits",
+                 node_check_main},
       Subcommand{"topic", "inspect the DDS topics: list, echo, hz, record, replay, pub", topic_main},
       Subcommand{"bus-check", "drive the robot bus at the control rate: lost frames, faults, round trip",
                  bus_check_main},

@@ -22,6 +22,7 @@ int demo_main(int argc, char** argv);
 int fit_scene_main(int argc, char** argv);
 int train_main(int argc, char** argv);
 int rollout_main(int argc, char** argv);
+int node_check_main(int argc, char** argv);
 int topic_main(int argc, char** argv);
 int bus_check_main(int argc, char** argv);
 
