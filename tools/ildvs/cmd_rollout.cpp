@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "cli/args.hpp"
+#include "core/box_features.hpp"
 #include "core/so3.hpp"
 #include "node/model.hpp"
 #include "node/node_integrator.hpp"
@@ -80,25 +81,35 @@ int rollout_main(int argc, char** argv) {
                       {},
                       {}});
     } else {
-      node::PreprocessOptions pre{model.image_width, model.image_height, model.demo_rate_hz,
-                                  model.training.goal_mode};
-      const node::TrainingData data = node::preprocess(node::load_demo_csv(demos_csv), pre);
-      if (demo < -1 || demo >= data.demo_count()) {
-        throw std::invalid_argument("--demo must be -1 or in [0, " + std::to_string(data.demo_count() - 1) +
-                                    "]");
+      const node::DemoSet set = node::load_demo_csv(demos_csv);
+      const int count = static_cast<int>(set.demos.size());
+      if (demo < -1 || demo >= count) {
+        throw std::invalid_argument("--demo must be -1 or in [0, " + std::to_string(count - 1) + "]");
       }
-      for (int i = 0; i < data.demo_count(); ++i) {
+      // The state of a start is relative to the model's goal q_g, as at run time. Only a per-demo-goal model
+      // on its own training file uses each demonstration's stored goal (the rollouts of the training
+      // summary). Goals recomputed from another file would rotate every start: from the shipped mouse
+      // validation start, 5.7 degrees, enough to send a model 1.6 m away (docs/node.md, issue 11).
+      const auto& t = model.training;
+      const bool own_goals = t.goal_mode == node::GoalMode::per_demo &&
+                             fs::path(demos_csv).filename().string() == t.dataset &&
+                             t.demo_goals.size() == set.demos.size();
+      for (int i = 0; i < count; ++i) {
         if (demo != -1 && demo != i) continue;
-        const auto& d = data.demos[static_cast<std::size_t>(i)];
+        const auto& samples = set.demos[static_cast<std::size_t>(i)].samples;
+        node::StateMap map = model.state;
+        if (own_goals) map.goal = t.demo_goals[static_cast<std::size_t>(i)];
+        const Box box = node::squared_box_px(samples.front(), model.image_width, model.image_height);
+        const Pose start{samples.front().position_m, samples.front().orientation};
         Run r{"demo " + std::to_string(i),
-              data.demo_maps[static_cast<std::size_t>(i)],
-              d.col(0),
+              map,
+              map.to_state(node_features(box, model.image_width, model.image_height), start),
               {},
               {},
               {},
               {}};
-        for (Eigen::Index k = 0; k < d.cols(); ++k)
-          r.demonstrated.push_back(r.map.pose(d.col(k)));
+        for (const auto& s : samples)
+          r.demonstrated.push_back(Pose{s.position_m, s.orientation});
         r.demonstrated_end = r.demonstrated.back();
         runs.push_back(std::move(r));
       }
