@@ -44,8 +44,10 @@ target_compile_definitions(test_demo PRIVATE ILDVS_DATA_DIR="${PROJECT_SOURCE_DI
 # loading; perturbed starts and robustness rollouts (with hand-built models).
 ildvs_test(test_node_train SOURCES test_node_dense.cpp test_node_train.cpp test_node_demos.cpp test_node_robustness.cpp DEPS ildvs_node_train LABELS unit)
 target_compile_definitions(test_node_train PRIVATE ILDVS_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
-# NODE training on the shipped demonstrations, reduced schedule (a few seconds each on 2 cores).
-# The reduced training schedule (2 × 3000 iterations) is excluded from the sanitizer stage, where it takes minutes;
+# NODE training on the shipped demonstrations, reduced schedule (a few seconds each on 2 cores), and a reduced
+# robustness run from perturbed starts (boxes from the sim worlds in config/sim).
+# The reduced training schedule (2 × 5000 iterations) is excluded from the sanitizer stage, where it takes minutes;
 # the trainer's code paths run there through test_node_train's gradient and reproducibility cases.
-ildvs_test(test_node_training SOURCES test_node_training.cpp DEPS ildvs_node_train LABELS training)
-target_compile_definitions(test_node_training PRIVATE ILDVS_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+ildvs_test(test_node_training SOURCES test_node_training.cpp DEPS ildvs_node_train ildvs_sim_scene LABELS training)
+target_compile_definitions(test_node_training PRIVATE ILDVS_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+  ILDVS_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
