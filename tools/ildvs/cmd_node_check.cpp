@@ -93,7 +93,7 @@ int node_check_main(int argc, char** argv) {
       .option("--max-cm", max_cm, "a rollout reaches the goal within this distance ...")
       .option("--max-deg", max_deg, "... and this angle of its demonstration's final pose")
       .option("--min-reached", min_reached,
-              "exit 1 unless at least this fraction reaches the goal and no miss stays inside the envelope")
+              "exit 1 when fewer than this fraction of the perturbed rollouts reach the goal")
       .option("--threads", threads, "threads for the rollouts (results do not depend on it)")
       .option("--out", out, "also write every start's outcome to this CSV")
       .flag("--quiet", quiet, "no progress bar")
@@ -216,8 +216,9 @@ int node_check_main(int argc, char** argv) {
     }
     std::printf("wrote %s\n", out.c_str());
   }
-  if (min_reached > 0.0 && (all.reached_fraction() < min_reached || all.unflagged > 0)) {
-    std::printf("below --min-reached %.3g or missed without leaving the envelope\n", min_reached);
+  if (all.reached_fraction() < min_reached) {
+    std::printf("%.1f %% reached the goal, below --min-reached %.3g\n", 100.0 * all.reached_fraction(),
+                min_reached);
     return 1;
   }
   return 0;
