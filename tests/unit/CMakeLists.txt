@@ -28,7 +28,7 @@ target_include_directories(test_dds_json PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 ildvs_test(test_dds_files SOURCES test_dds_files.cpp DEPS ildvs_dds LABELS unit)
 target_compile_definitions(test_dds_files PRIVATE ILDVS_TEST_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 # NODE inference: model file, state map and integrator; the allocation test has its own binary (it interposes malloc).
-ildvs_test(test_node SOURCES test_node_model.cpp test_node_integrator.cpp DEPS ildvs_node LABELS unit)
+ildvs_test(test_node SOURCES test_node_model.cpp test_node_integrator.cpp test_node_envelope.cpp DEPS ildvs_node LABELS unit)
 ildvs_test(test_node_alloc SOURCES test_node_alloc.cpp alloc_counter.cpp DEPS ildvs_node LABELS unit)
 ildvs_test(test_controld_shell SOURCES test_controld_rt.cpp alloc_counter.cpp DEPS ildvs_controld_shell ildvs_sim LABELS unit)
 add_subdirectory(vision)
@@ -46,11 +46,14 @@ target_compile_definitions(ildvs_bus_config_tests PRIVATE ILDVS_SOURCE_DIR="${PR
 # The closed-loop demo's pure parts (run summary, task from demonstrations).
 ildvs_test(test_demo SOURCES test_demo_summary.cpp test_demo_task.cpp DEPS ildvs_demo LABELS unit)
 target_compile_definitions(test_demo PRIVATE ILDVS_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
-# NODE training: kernels, exact gradient, Adam, worker pool, reproducibility; demonstration loading.
-ildvs_test(test_node_train SOURCES test_node_dense.cpp test_node_train.cpp test_node_demos.cpp DEPS ildvs_node_train LABELS unit)
+# NODE training: kernels, exact gradient, Adam, worker pool, reproducibility, the robust recipe; demonstration
+# loading; perturbed starts and robustness rollouts (with hand-built models).
+ildvs_test(test_node_train SOURCES test_node_dense.cpp test_node_train.cpp test_node_demos.cpp test_node_robustness.cpp DEPS ildvs_node_train LABELS unit)
 target_compile_definitions(test_node_train PRIVATE ILDVS_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
-# NODE training on the shipped demonstrations, reduced schedule (a few seconds each on 2 cores).
-# The reduced training schedule (2 × 3000 iterations) is excluded from the sanitizer stage, where it takes minutes;
+# NODE training on the shipped demonstrations, reduced schedule (a few seconds each on 2 cores), and a reduced
+# robustness run from perturbed starts (boxes from the sim worlds in config/sim).
+# The reduced training schedule (2 × 5000 iterations) is excluded from the sanitizer stage, where it takes minutes;
 # the trainer's code paths run there through test_node_train's gradient and reproducibility cases.
-ildvs_test(test_node_training SOURCES test_node_training.cpp DEPS ildvs_node_train LABELS training)
-target_compile_definitions(test_node_training PRIVATE ILDVS_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+ildvs_test(test_node_training SOURCES test_node_training.cpp DEPS ildvs_node_train ildvs_sim_scene LABELS training)
+target_compile_definitions(test_node_training PRIVATE ILDVS_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+  ILDVS_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
