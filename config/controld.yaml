@@ -29,14 +29,23 @@ camera:                       # the calibrated end-effector camera (the authors'
 
 node:
   model_file: ""              # trained NODE (ildvs train); empty: none, only the dvs scheme can run
+  end_fade_s: 1.0             # once tau passes 1 (the demonstrated duration), sigma fades out over this long
 
 control:
   scheme: dvs                 # dvs | iil | ildvs (iil and ildvs need node.model_file)
-  sigma_split: paper          # paper: only σ's linear part is projected; full: the 6-D σ
+  sigma_split: paper          # paper: the orientation is the NODE's (tracked from its belief), the primary task moves
+                              # the translation and compensates the rotation, σ's linear part is projected;
+                              # full: the 6-D σ is projected into the 6-D law (lost near the goal) (docs/design.md §3.4)
   primary_law: switched       # switched (large projection far, classic near) | classic
+  interaction: corner_points  # corner_points: the squared box's corners as points (the paper) | squared_box: the
+                              # detector box's edges through the squaring, a border-clipped edge pinned (§3.2)
   lambda: 0.5                 # 1/s
   e0_px: 25.0                 # below: classic law
   e1_px: 50.0                 # above: large-projection law
+  belief_gain_per_s: 5.0      # paper split and IIL: how fast the commanded orientation (IIL: pose) is pulled onto the
+                              # NODE's belief, on top of σ, which already carries it along
+  belief_position_gain_per_s: 0.0   # paper split: near the goal, what the image cannot see (a border-clipped box
+                              # leaves a line of positions free) is pulled onto the belief's position; 0: off
   converge_eta_px: 2.0        # converged when η stays below this ...
   converge_dwell_s: 0.5       # ... for this long
   desired_from: config        # config: desired_box_px below; model: the model file's s*
@@ -46,7 +55,11 @@ features:
   timeout_s: 0.1              # no accepted features for this long while servoing: hold
   max_age_s: 0.2              # samples captured longer ago are rejected on arrival
   max_future_s: 0.005         # samples stamped further ahead are rejected (clock trouble)
-  margin_px: 2.0              # corners may lie this far outside the image
+  margin_px: 2.0              # the detector's raw box may lie this far outside the image (its squared and filtered
+                              # corners may reach one image size beyond: a box the border clips squares outside)
+  min_box_px: 4.0             # a raw box thinner than this is degenerate
+  predict: true               # move the filtered corners with the measured camera motion since the time they
+                              # describe (the moving average's lag; docs/design.md §3.1)
   auto_resume: false          # hold -> servoing by itself when features are fresh again
 
 robot:

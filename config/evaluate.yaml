@@ -3,7 +3,7 @@
 # prints the effective values. Command-line options (--trials, --horizon-s, --positions ...) override the
 # defaults here.
 
-goal_demo: 0                  # the demonstration whose final view is the goal (the authors': 0)
+goal_demo: 2                  # the demonstration whose final view is the goal (the authors used 0; see below)
 goal_box: rendered            # rendered: the box the sim camera sees from that demonstration's final pose (the goal
                               # consistent with the simulated world); recorded: its last recorded detector box, as
                               # the authors (differs from the world by the fit: cup 31 px, mouse 2 px)

@@ -121,10 +121,15 @@ void read_control(const Node& root, ControldConfig& c, const node::NodeModel* mo
   s.law.e1_px = n.number_or("e1_px", 50.0, 0.0, 1e4);
   if (!(s.law.e1_px > s.law.e0_px))
     n.fail("e1_px", "must be greater than e0_px (" + number_text(s.law.e0_px) + ")");
+  s.interaction = n.choice_or("interaction", "corner_points", {"corner_points", "squared_box"}) == "squared_box"
+                      ? InteractionModel::squared_box
+                      : InteractionModel::corner_points;
   s.law.primary = n.choice_or("primary_law", "switched", {"switched", "classic"}) == "switched"
                       ? PrimaryLaw::switched
                       : PrimaryLaw::classic;
   c.control.belief_gain_per_s = n.number_or("belief_gain_per_s", c.control.belief_gain_per_s, 0.0, 100.0);
+  c.control.belief_position_gain_per_s =
+      n.number_or("belief_position_gain_per_s", c.control.belief_position_gain_per_s, 0.0, 100.0);
   c.control.converge_eta_px = n.number_or("converge_eta_px", 2.0, 1e-6, 1e4);
   c.control.converge_dwell_s = n.number_or("converge_dwell_s", 0.5, 0.0, 60.0);
   c.desired_source = n.choice("desired_from", {"config", "model"});
@@ -286,9 +291,12 @@ std::string effective_config_yaml(const ControldConfig& c) {
   out << YAML::Key << "scheme" << YAML::Value << std::string(to_string(s.scheme)) << YAML::Key
       << "sigma_split" << YAML::Value << std::string(to_string(s.split)) << YAML::Key << "primary_law"
       << YAML::Value << (s.law.primary == PrimaryLaw::switched ? "switched" : "classic") << YAML::Key
+      << "interaction" << YAML::Value
+      << (s.interaction == InteractionModel::squared_box ? "squared_box" : "corner_points") << YAML::Key
       << "lambda" << YAML::Value << s.law.lambda << YAML::Key << "e0_px" << YAML::Value << s.law.e0_px
       << YAML::Key << "e1_px" << YAML::Value << s.law.e1_px << YAML::Key << "belief_gain_per_s" << YAML::Value
-      << c.control.belief_gain_per_s << YAML::Key << "converge_eta_px" << YAML::Value
+      << c.control.belief_gain_per_s << YAML::Key << "belief_position_gain_per_s" << YAML::Value
+      << c.control.belief_position_gain_per_s << YAML::Key << "converge_eta_px" << YAML::Value
       << c.control.converge_eta_px << YAML::Key << "converge_dwell_s" << YAML::Value
       << c.control.converge_dwell_s;
   out << YAML::Key << "desired_from" << YAML::Value << "config";

@@ -257,6 +257,7 @@ Twist Controller::servo() {
   params.split = status_.split;
   SchemeInput si;
   si.features = uses_features() ? predicted_features() : features_.corners;
+  si.raw_box = features_.raw_box;
   si.desired = config_.desired;
   si.base_R_ee = feedback_.measured.orientation;
   status_.belief_valid = false;
@@ -279,6 +280,8 @@ Twist Controller::servo() {
     si.sigma_base = sigma.sigma_base;
     const bool node_orientation = status_.scheme == Scheme::iil || status_.split == SigmaSplit::paper;
     if (node_orientation) si.sigma_base += belief_tracking(sigma.belief, status_.scheme == Scheme::iil);
+    if (status_.scheme == Scheme::ildvs && status_.split == SigmaSplit::paper)
+      si.hidden_base = config_.belief_position_gain_per_s * (sigma.belief.position - gate_.target().position);
     if (status_.scheme == Scheme::iil) {
       // σ is all IIL has: leaving the envelope holds the robot, the end of the imitation is its convergence.
       if (sigma.outside_envelope) {

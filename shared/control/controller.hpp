@@ -60,6 +60,9 @@ struct ControllerConfig {
   // Where the orientation is the NODE's: the commanded orientation (IIL: pose) is pulled towards the belief's
   // at this rate, on top of σ's own velocity, which already carries it along.
   double belief_gain_per_s = 5.0;
+  // IL-DVS, paper split: near the goal, what the image cannot tell (a box the border clips leaves translation
+  // free along a line) is pulled towards the belief's position at this rate; 0: left alone.
+  double belief_position_gain_per_s = 0.0;
   safety::GateLimits gate;
 
   double period_s() const { return 1.0 / rate_hz; }

@@ -8,18 +8,19 @@
 
 #include "control/sigma_source.hpp"
 #include "control/sigma_weight.hpp"
+#include "node/envelope.hpp"
 #include "node/node_integrator.hpp"
 
 namespace ildvs::control {
 
 struct NodeSigmaParams {
-  double end_fade_s = 1.0;  // how long σ takes to fade out once τ passes 1, seconds
+  double end_fade_s = 1.0;  // how long σ takes to fade out (once τ passes 1, or the belief leaves the envelope)
 };
 
 class NodeSigma final : public SigmaSource {
  public:
   NodeSigma(const node::NodeModel& model, const NodeSigmaParams& params = {})
-      : integrator_(model), weight_(params.end_fade_s) {}
+      : integrator_(model), envelope_(model.envelope), weight_(params.end_fade_s) {}
 
   bool reset(const NodeFeatures& f0, const Pose& base_T_ee) noexcept override {
     weight_.reset();
@@ -28,9 +29,12 @@ class NodeSigma final : public SigmaSource {
 
   SigmaSample step(double dt) noexcept override {
     SigmaSample out;
-    const double target = integrator_.tau() >= 1.0 ? 0.0 : 1.0;
-    out.weight = weight_.step(target, dt);
-    out.finished = target == 0.0 && out.weight == 0.0;
+    const node::EnvelopeCheck where = node::check_envelope(envelope_, integrator_.state());
+    out.outside_envelope = where.weight <= 0.0;  // beyond the range and its margin
+    if (out.outside_envelope) describe(where, out.envelope_detail);
+    const bool over = integrator_.tau() >= 1.0;
+    out.weight = weight_.step(over || out.outside_envelope ? 0.0 : 1.0, dt);
+    out.finished = over && out.weight == 0.0;
     if (out.weight > 0.0) {
       const node::NodeStep s = integrator_.step(out.weight * dt);
       out.ok = s.status == Status::ok;
@@ -48,7 +52,19 @@ class NodeSigma final : public SigmaSource {
   }
 
  private:
+  // "position z 71.3, 4.2 beyond [12.0, 67.1]": the value furthest out, its excess over the range and the
+  // range, in state units (cm for positions).
+  void describe(const node::EnvelopeCheck& c, FixedText<128>& text) const noexcept {
+    static constexpr const char* kNames[node::kStateSize] = {"u_min", "v_min", "u_max", "v_max", "x", "y",
+                                                            "z",     "r_x",   "r_y",   "r_z"};
+    const int i = c.dimension;
+    text.append(node::to_string(c.block)).append(" ").append(kNames[i]).append(" ");
+    text.append(integrator_.state()[i], 1).append(", ").append(c.excess, 1).append(" beyond [");
+    text.append(envelope_.lower[i], 1).append(", ").append(envelope_.upper[i], 1).append("]");
+  }
+
   node::NodeIntegrator integrator_;
+  node::StateEnvelope envelope_;
   SigmaWeight weight_;
 };
 

@@ -55,4 +55,60 @@ InteractionResult corner_interaction(const CornerFeatures& s, const CameraIntrin
   return out;
 }
 
+InteractionResult squared_box_interaction(const Box& raw, const CameraIntrinsics& c, const DepthPolicy& policy,
+                                          double tolerance) {
+  InteractionResult out;
+  if (!is_valid(c) || !std::isfinite(policy.min_depth_m) || !(policy.min_depth_m > 0.0) ||
+      !std::isfinite(tolerance)) {
+    out.status = Status::invalid_parameters;
+    return out;
+  }
+  if (!std::isfinite(raw.u_min) || !std::isfinite(raw.v_min) || !std::isfinite(raw.u_max) ||
+      !std::isfinite(raw.v_max)) {
+    out.status = Status::non_finite_input;
+    return out;
+  }
+  if (!is_valid(raw)) {
+    out.status = Status::bad_depth;  // a degenerate box has no depth and no edges
+    return out;
+  }
+  const Box sq = square(raw);
+  const DepthEstimate depth = estimate_depth(corner_features(sq), c, policy);
+  if (depth.status != Status::ok) {
+    out.status = depth.status;
+    return out;
+  }
+  const double z = depth.depth_m;
+  const double um = 0.5 * (raw.u_min + raw.u_max), vm = 0.5 * (raw.v_min + raw.v_max);
+  using Row = Eigen::Matrix<double, 1, 6>;
+  // Each edge's rate: the u (or v) row of the point at the middle of that edge; zero where the border clips it.
+  const auto u_row = [&](double u, bool clipped) -> Row {
+    return clipped ? Row::Zero() : Row(point_interaction_pixels(c, {u, vm}, z).row(0));
+  };
+  const auto v_row = [&](double v, bool clipped) -> Row {
+    return clipped ? Row::Zero() : Row(point_interaction_pixels(c, {um, v}, z).row(1));
+  };
+  const Row du_min = u_row(raw.u_min, raw.u_min <= tolerance);
+  const Row du_max = u_row(raw.u_max, raw.u_max >= c.width - tolerance);
+  const Row dv_min = v_row(raw.v_min, raw.v_min <= tolerance);
+  const Row dv_max = v_row(raw.v_max, raw.v_max >= c.height - tolerance);
+  // Squaring: the longer side stays, the shorter one becomes its length about the same centre.
+  Row su_min = du_min, su_max = du_max, sv_min = dv_min, sv_max = dv_max;
+  if (raw.width() >= raw.height()) {
+    const Row centre = 0.5 * (dv_min + dv_max), half_side = 0.5 * (du_max - du_min);
+    sv_min = centre - half_side;
+    sv_max = centre + half_side;
+  } else {
+    const Row centre = 0.5 * (du_min + du_max), half_side = 0.5 * (dv_max - dv_min);
+    su_min = centre - half_side;
+    su_max = centre + half_side;
+  }
+  out.L << su_min, sv_min,  // C1
+      su_min, sv_max,       // C2
+      su_max, sv_max,       // C3
+      su_max, sv_min;       // C4
+  out.depth_m = z;
+  return out;
+}
+
 }  // namespace ildvs

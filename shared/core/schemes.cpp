@@ -25,6 +25,7 @@ SchemeOutput failed(Status status, SchemeOutput out = {}) {
 SchemeOutput compute_scheme(const SchemeInput& in, const SchemeParams& p) {
   SchemeOutput out;
   if (!in.features.allFinite() || !in.desired.allFinite() || !in.sigma_base.allFinite() ||
+      !in.hidden_base.allFinite() ||
       !quaternion_ok(in.base_R_ee)) {
     return failed(Status::non_finite_input);
   }
@@ -40,7 +41,9 @@ SchemeOutput compute_scheme(const SchemeInput& in, const SchemeParams& p) {
     return out;
   }
 
-  const InteractionResult L = corner_interaction(in.features, p.camera, p.depth);
+  const InteractionResult L = p.interaction == InteractionModel::squared_box
+                                  ? squared_box_interaction(in.raw_box, p.camera, p.depth)
+                                  : corner_interaction(in.features, p.camera, p.depth);
   if (L.status != Status::ok) return failed(L.status, out);
   out.depth_m = L.depth_m;
 
@@ -48,7 +51,10 @@ SchemeOutput compute_scheme(const SchemeInput& in, const SchemeParams& p) {
     // The orientation is σ's (the NODE's): the law moves the camera's origin only and compensates the image
     // motion σ's rotation causes.
     out.sigma_camera = base_to_camera(in.sigma_base, p.ee_T_cam, in.base_R_ee);
-    out.law = translation_law(out.error, L.L, out.sigma_camera.head<3>(), out.sigma_camera.tail<3>(), p.law);
+    // A pure translation of the end effector moves the camera's origin by the same vector.
+    const Eigen::Vector3d hidden_cam = (in.base_R_ee * p.ee_T_cam.orientation).conjugate() * in.hidden_base;
+    out.law = translation_law(out.error, L.L, out.sigma_camera.head<3>(), out.sigma_camera.tail<3>(), p.law,
+                              hidden_cam);
   } else {
     if (p.scheme == Scheme::ildvs) out.sigma_camera = base_to_camera(in.sigma_base, p.ee_T_cam, in.base_R_ee);
     out.law = primary_law(out.error, L.L, out.sigma_camera, p.law);

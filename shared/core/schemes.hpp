@@ -28,6 +28,7 @@ struct SchemeParams {
   LawParams law;
   CameraIntrinsics camera;
   DepthPolicy depth;
+  InteractionModel interaction = InteractionModel::corner_points;
   Pose ee_T_cam;  // hand-eye extrinsics
 };
 
@@ -35,7 +36,12 @@ struct SchemeInput {
   CornerFeatures features = CornerFeatures::Zero();  // s, pixels
   CornerFeatures desired = CornerFeatures::Zero();   // s*, pixels
   Twist sigma_base = Twist::Zero();                  // secondary task: end-effector base twist (NODE)
+  // Paper split only: an end-effector linear velocity (base frame) for what the features cannot see near the
+  // goal (translation_law's hidden_v): the pull towards the NODE's belief position.
+  Eigen::Vector3d hidden_base = Eigen::Vector3d::Zero();
   Eigen::Quaterniond base_R_ee = Eigen::Quaterniond::Identity();  // measured end-effector orientation
+  // The detector's box the features came from (the squared_box interaction model needs it; ignored otherwise).
+  Box raw_box;
 };
 
 struct SchemeOutput {

@@ -69,9 +69,12 @@ LawResult primary_law(const CornerFeatures& error, const InteractionMatrix& L, c
 //   classic:          v_e = −L_v⁺ (λe + L_ω ω) + (I₃ − L_v⁺L_v) σ_v      ⇒ ė = −λe in L_v's range;
 // blended by α(η) and guarded (g_v → 0) like primary_law. The result's velocity is the 6-D camera twist
 // (v, ω); `g` reports g_v. sigma_v and omega are camera-frame.
+// hidden_v: a linear velocity (camera frame) that acts only where the classic branch leaves translation free,
+// through (1 − α)(I₃ − L_v⁺L_v): the directions the features cannot see (a box the border clips, with the
+// squared_box model) near the goal. It never touches the large projection or what the features can see.
 LawResult translation_law(const CornerFeatures& error, const InteractionMatrix& L,
                           const Eigen::Vector3d& sigma_v, const Eigen::Vector3d& omega,
-                          const LawParams& params);
+                          const LawParams& params, const Eigen::Vector3d& hidden_v = Eigen::Vector3d::Zero());
 
 constexpr std::string_view to_string(LawBranch b) {
   switch (b) {

@@ -84,3 +84,79 @@ TEST(InteractionMatrix, RejectsBadIntrinsicsAndNonFiniteFeatures) {
 
 }  // namespace
 }  // namespace ildvs
+
+namespace ildvs {
+namespace {
+
+const CameraIntrinsics kCam{609.18, 611.49, 315.01, 246.18, 640, 480};
+
+// The squared box a camera at `cam` sees of a 6 × 4 cm rectangle 30 cm ahead, clipped to the image as a
+// detector's would be.
+Box seen_raw(const Pose& cam, const Eigen::Vector3d& centre) {
+  Box b{1e9, 1e9, -1e9, -1e9};
+  for (const double dx : {-0.03, 0.03}) {
+    for (const double dy : {-0.02, 0.02}) {
+      const auto px = project(kCam, inverse(cam).orientation * (centre + Eigen::Vector3d(dx, dy, 0) - cam.position));
+      b = {std::min(b.u_min, px->x()), std::min(b.v_min, px->y()), std::max(b.u_max, px->x()), std::max(b.v_max, px->y())};
+    }
+  }
+  return {std::clamp(b.u_min, 0.0, 640.0), std::clamp(b.v_min, 0.0, 480.0), std::clamp(b.u_max, 0.0, 640.0),
+          std::clamp(b.v_max, 0.0, 480.0)};
+}
+
+// Predicted against finite-difference rates of the squared corners, for each camera translation direction
+// (the translations are what the paper split's primary task moves; under a rotation the extreme points of a
+// rectangle's edges are its corners, which either model only averages).
+double model_error(const Eigen::Vector3d& centre, InteractionModel model) {
+  const Box raw = seen_raw(Pose::identity(), centre);
+  const DepthPolicy depth = DepthPolicy::constant(centre.z());
+  const InteractionMatrix L = model == InteractionModel::squared_box
+                                  ? squared_box_interaction(raw, kCam, depth).L
+                                  : corner_interaction(corner_features(square(raw)), kCam, depth).L;
+  double worst = 0.0;
+  const double h = 1e-5;
+  for (int k = 0; k < 3; ++k) {
+    Twist v = Twist::Zero();
+    v[k] = 1.0;
+    Pose moved;
+    moved.position = h * v.head<3>();
+    moved.orientation = from_rotation_vector(h * v.tail<3>());
+    const CornerFeatures rate =
+        (corner_features(square(seen_raw(moved, centre))) - corner_features(square(raw))) / h;
+    worst = std::max(worst, (L * v - rate).norm() / std::max(1.0, rate.norm()));
+  }
+  return worst;
+}
+
+TEST(SquaredBoxInteraction, InsideTheImageBothModelsAgreeWithTheBox) {
+  // A 6 × 4 cm patch seen whole: a translation scales and shifts its image, which both models capture.
+  const Eigen::Vector3d centre(0.01, 0.02, 0.3);
+  EXPECT_LT(model_error(centre, InteractionModel::squared_box), 0.01);
+  EXPECT_LT(model_error(centre, InteractionModel::corner_points), 0.01);
+}
+
+TEST(SquaredBoxInteraction, AnEdgeTheBorderClipsStaysPut) {
+  // The patch reaching beyond the right and bottom borders, as the cup task ends: two edges pinned.
+  const Eigen::Vector3d centre(0.16, 0.11, 0.3);
+  const Box raw = seen_raw(Pose::identity(), centre);
+  ASSERT_EQ(raw.u_max, 640.0);
+  ASSERT_EQ(raw.v_max, 480.0);
+  EXPECT_LT(model_error(centre, InteractionModel::squared_box), 0.05);
+  EXPECT_GT(model_error(centre, InteractionModel::corner_points), 0.5);
+  // Only two edges carry information: translation has a direction the box cannot see.
+  const InteractionMatrix L = squared_box_interaction(raw, kCam, DepthPolicy::constant(0.3)).L;
+  const Eigen::JacobiSVD<Eigen::Matrix<double, 8, 3>> svd(L.leftCols<3>());
+  EXPECT_LT(svd.singularValues()(2), 1e-9 * svd.singularValues()(0));
+  EXPECT_GT(svd.singularValues()(1), 1e-3 * svd.singularValues()(0));
+}
+
+TEST(SquaredBoxInteraction, RefusesBadInput) {
+  EXPECT_EQ(squared_box_interaction({10, 10, 10, 50}, kCam, DepthPolicy::constant(0.3)).status, Status::bad_depth);
+  EXPECT_EQ(squared_box_interaction({10, NAN, 40, 50}, kCam, DepthPolicy::constant(0.3)).status,
+            Status::non_finite_input);
+  EXPECT_EQ(squared_box_interaction({10, 10, 40, 50}, CameraIntrinsics{}, DepthPolicy::constant(0.3)).status,
+            Status::invalid_parameters);
+}
+
+}  // namespace
+}  // namespace ildvs

@@ -108,3 +108,50 @@ TEST(NodeSigma, FadesOutOncePastTauOneAndTheBeliefStopsWithIt) {
 
 }  // namespace
 }  // namespace ildvs::control
+
+namespace ildvs::control {
+namespace {
+
+TEST(NodeSigma, LeavingTheEnvelopeFadesSigmaWithoutAStepAndSaysWhich) {
+  node::NodeModel model = node::testing::make_test_model(3);
+  NodeSigmaParams params;
+  params.end_fade_s = 0.5;
+  const Pose start = node::testing::test_start_pose();
+  const NodeFeatures f0(40, 50, 70, 90);
+  // An envelope around the start's own state, 2 cm wide in position: the test model's motion leaves it soon.
+  const node::StateVector x0 = model.state.to_state(f0, start);
+  model.envelope.lower = x0 - node::StateVector::Constant(1e6);
+  model.envelope.upper = x0 + node::StateVector::Constant(1e6);
+  model.envelope.lower.segment<3>(node::kPositionOffset) = x0.segment<3>(node::kPositionOffset).array() - 2.0;
+  model.envelope.upper.segment<3>(node::kPositionOffset) = x0.segment<3>(node::kPositionOffset).array() + 2.0;
+  model.envelope.margin = node::StateVector::Constant(1.0);
+  NodeSigma sigma(model, params);
+  ASSERT_TRUE(sigma.reset(f0, start));
+  SigmaSample s;
+  Twist previous = Twist::Zero();
+  double largest_step = 0.0;
+  bool left = false;
+  for (int i = 0; i < 8000; ++i) {
+    s = sigma.step(1e-3);
+    if (i > 0) largest_step = std::max(largest_step, (s.sigma_base - previous).norm());
+    previous = s.sigma_base;
+    if (s.outside_envelope && !left) {
+      left = true;
+      EXPECT_NE(s.envelope_detail.view().find("position"), std::string_view::npos) << s.envelope_detail.view();
+      EXPECT_NE(s.envelope_detail.view().find("beyond ["), std::string_view::npos) << s.envelope_detail.view();
+    }
+  }
+  ASSERT_TRUE(left);
+  EXPECT_EQ(s.weight, 0.0);  // stopped outside, within bounds + margin
+  EXPECT_TRUE(s.sigma_base.isZero());
+  EXPECT_FALSE(s.finished);  // stopped by the envelope, not by the end of the imitation
+  EXPECT_LT(largest_step, 1e-3);
+  const node::StateVector x = model.state.to_state(s.belief_state.segment<4>(0), s.belief);
+  // It crossed range + margin (3 cm) and stopped within the fade (0.5 s) after that.
+  const double reach = (x.segment<3>(node::kPositionOffset) - x0.segment<3>(node::kPositionOffset)).cwiseAbs().maxCoeff();
+  EXPECT_GT(reach, 3.0);
+  EXPECT_LT(reach, 5.0);
+}
+
+}  // namespace
+}  // namespace ildvs::control

@@ -303,3 +303,35 @@ TEST(TranslationLaw, RejectsNonFiniteInputsWithAZeroVelocity) {
 
 }  // namespace
 }  // namespace ildvs
+
+namespace ildvs {
+namespace {
+
+TEST(TranslationLaw, TheHiddenVelocityActsOnlyWhereTheClassicLawLeavesTranslationFree) {
+  test::Random rng(25);
+  InteractionMatrix L = rng.matrix<8, 6>(-800, 800);
+  // Two translation columns' worth of information: the third direction is invisible to the features.
+  const Eigen::Vector3d invisible = Eigen::Vector3d(1, 2, -1).normalized();
+  for (int i = 0; i < 8; ++i) {
+    const Eigen::Vector3d row = L.block<1, 3>(i, 0).transpose();
+    L.block<1, 3>(i, 0) = (row - row.dot(invisible) * invisible).transpose();
+  }
+  const Eigen::Vector3d hidden(0.05, -0.02, 0.04), omega(0.0, 0.1, 0.0);
+  const LawParams p;
+  // Near the goal: the hidden velocity moves the camera along the invisible direction, and nothing the
+  // features see changes.
+  const CornerFeatures small = rng.matrix<8, 1>(-2, 2);
+  const LawResult a = translation_law(small, L, Eigen::Vector3d::Zero(), omega, p);
+  const LawResult b = translation_law(small, L, Eigen::Vector3d::Zero(), omega, p, hidden);
+  EXPECT_NEAR((b.velocity - a.velocity).head<3>().dot(invisible), hidden.dot(invisible), 1e-9);
+  EXPECT_LT((L * (b.velocity - a.velocity)).norm(), 1e-6);
+  // Far from it, the large projection ignores it.
+  const CornerFeatures large = rng.matrix<8, 1>(-300, 300);
+  EXPECT_LT((translation_law(large, L, Eigen::Vector3d::Zero(), omega, p, hidden).velocity -
+             translation_law(large, L, Eigen::Vector3d::Zero(), omega, p).velocity)
+                .norm(),
+            1e-12);
+}
+
+}  // namespace
+}  // namespace ildvs

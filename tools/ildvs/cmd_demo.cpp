@@ -57,6 +57,7 @@ struct Options {
   std::string sigma_split = "paper";
   std::string depth = "object-size";
   std::string goal = "rendered";
+  std::string interaction = "corner_points";
   std::string model;
   std::string out = "out/demo";
   std::string source_dir = ILDVS_SOURCE_DIR;
@@ -130,6 +131,7 @@ int run(const Options& o, const topic::DdsOptions& dds_options) {
   in.scheme = o.scheme;
   in.sigma_split = o.sigma_split;
   in.constant_depth = o.depth == "constant";
+  in.interaction = o.interaction;
   in.model_file = model;
   const DemoConfigFiles files = write_demo_configs(in);
   std::printf(
@@ -220,6 +222,9 @@ int demo_main(int argc, char** argv) {
       .choice("--sigma-split", o.sigma_split, {"paper", "full"},
               "paper: the orientation is the NODE's, the primary task moves the camera's translation and "
               "sigma's linear part is projected; full: the 6-D NODE twist is projected into the 6-D law")
+      .choice("--interaction", o.interaction, {"corner_points", "squared_box"},
+              "corner_points: the squared box's corners move like points on the object (the paper); squared_box: "
+              "the detector box's edges do, a border-clipped edge stays put, and the corners follow the squaring")
       .choice("--goal", o.goal, {"rendered", "recorded"},
               "the desired box: as the sim camera sees it from the demonstration's final pose (consistent with the "
               "simulated world), or the demonstration's last recorded detector box (the authors')")

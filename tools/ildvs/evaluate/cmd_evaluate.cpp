@@ -12,6 +12,7 @@
 #include "cli/args.hpp"
 #include "cli/progress.hpp"
 #include "config/yaml_config.hpp"
+#include "control/feature_screen.hpp"
 #include "hil_run.hpp"
 #include "inprocess_run.hpp"
 #include "model_cache.hpp"
@@ -88,7 +89,7 @@ std::vector<RunResult> run_all(std::vector<RunSpec>& runs, const TaskSetup& setu
 int evaluate_main(int argc, char** argv) {
   std::string task = "cup", schemes = "dvs,iil,ildvs", positions, mode = "inprocess", out = "out/evaluate";
   std::string config_file = std::string(ILDVS_SOURCE_DIR) + "/config/evaluate.yaml", model;
-  std::string sigma_split = "paper", depth = "object-size";
+  std::string sigma_split = "paper", depth = "object-size", interaction = "corner_points";
   std::string source_dir = ILDVS_SOURCE_DIR;
   int trials = -1, workers = -1;
   std::uint64_t seed = 1;
@@ -117,6 +118,8 @@ int evaluate_main(int argc, char** argv) {
       .option("--model", model, "NODE model (default models/<task>.node; trained when missing)")
       .choice("--sigma-split", sigma_split, {"paper", "full"},
               "how IL-DVS uses the NODE's twist (ildvs demo --help)")
+      .choice("--interaction", interaction, {"corner_points", "squared_box"},
+              "the interaction model (ildvs demo --help)")
       .choice("--depth", depth, {"object-size", "constant"},
               "the interaction matrix's depth (ildvs demo --help)")
       .option("--workers", workers, "in-process runs in parallel (default: the config's, 2)")
@@ -157,6 +160,7 @@ int evaluate_main(int argc, char** argv) {
   plan.seed = seed;
   plan.sigma_split = sigma_split;
   plan.constant_depth = depth == "constant";
+  plan.interaction = interaction;
   plan.source_dir = source_dir;
   plan.out_dir = fs::absolute(out).lexically_normal().string();
   plan.model_file = fs::absolute(model.empty() ? "models/" + task + ".node" : model).string();
@@ -183,6 +187,13 @@ int evaluate_main(int argc, char** argv) {
       return 1;
     }
   }
+  const Box& goal = setup.goal_demo.desired_box_px;
+  const auto& cam = setup.world.camera.intrinsics;
+  const std::uint8_t borders = control::borders_touched(goal, cam.width, cam.height, 0.5);
+  std::printf("ildvs evaluate: goal: demonstration %d's final view (%s), squared box [%.1f, %.1f, %.1f, %.1f] px%s%s\n",
+              plan.config.goal_demo, plan.config.goal_box.c_str(), goal.u_min, goal.v_min, goal.u_max, goal.v_max,
+              borders ? ", at or beyond the image border: " : "",
+              borders ? control::border_names(borders).c_str() : "");
   std::printf(
       "ildvs evaluate: task %s, %zu runs (%zu schemes x %zu positions x %d trials), %s, horizon %.1f s, "
       "seed %llu\n",

@@ -109,6 +109,8 @@ RunResult run_in_process(const RunSpec& spec, const TaskSetup& setup, const InPr
   const std::int64_t start_earliest_ns = g_now_ns + 1'000'000'000;
   const std::int64_t give_up_ns = g_now_ns + 10'000'000'000;  // no start in 10 s: the run failed
   bool armed = false;
+  std::int64_t start_sent_ns = 0;
+  std::uint64_t command_id = 1;
   const CornerFeatures desired = corner_features(setup.goal_demo.desired_box_px);
 
   for (;; g_now_ns += period_ns) {
@@ -140,11 +142,15 @@ RunResult run_in_process(const RunSpec& spec, const TaskSetup& setup, const InPr
       armed = true;
     }
     if (started_ns == 0 && c.state() == State::armed && g_now_ns >= start_earliest_ns &&
-        c.status().feature_age_s >= 0.0 && c.status().feature_age_s < cc.control.feature_timeout_s) {
-      channels->commands.try_push(command_slot(command::Start{}, command::Verb::start, 2));
+        g_now_ns - start_sent_ns >= 100'000'000 && c.status().feature_age_s >= 0.0 &&
+        c.status().feature_age_s < cc.control.feature_timeout_s) {
+      channels->commands.try_push(command_slot(command::Start{}, command::Verb::start, ++command_id));
+      start_sent_ns = g_now_ns;
     }
     loop.cycle({g_now_ns, g_now_ns, 0, false});
-    if (started_ns == 0 && c.state() == State::servoing) {
+    // Started once the start command took the controller out of `armed` (into servoing, or straight into a
+    // hold: an IIL start outside the NODE's envelope).
+    if (started_ns == 0 && start_sent_ns != 0 && c.state() != State::armed && c.state() != State::fault) {
       started_ns = g_now_ns;
       next_trace_ns = g_now_ns;
     }

@@ -134,6 +134,7 @@ void write_run_files(RunSpec& s, const TaskSetup& setup, const PlanOptions& o, c
   in.scheme = s.scheme;
   in.sigma_split = o.sigma_split;
   in.constant_depth = o.constant_depth;
+  in.interaction = o.interaction;
   in.model_file = s.scheme == "dvs" ? "" : setup.model_file;
   in.start = s.start;
   in.bus_backend = bus;
