@@ -39,7 +39,7 @@ struct TrainOptions {
   double lr_decay = 0.5;
   std::uint64_t seed = 200;
   int threads = 2;  // capped at the number of demonstrations
-  StartNoise start_noise{5.0, 1.25, 3.75};
+  StartNoise start_noise{5.0, 2.0, 3.75};
   // Samples of each demonstration's final state appended to it for training: segments that reach past the
   // end then teach that the goal is at rest (with noise: that it attracts). 0: the authors' recipe.
   int goal_hold = 100;

@@ -197,7 +197,7 @@ TEST(Trainer, RobustRecipeOptionsEachChangeTheModel) {
   EXPECT_NE(recipe, encode_model(plain));
   const NodeModel m = decode_model(recipe, "memory");
   EXPECT_EQ(m.training.noise_features, 5.0);
-  EXPECT_EQ(m.training.noise_position_cm, 1.25);
+  EXPECT_EQ(m.training.noise_position_cm, 2.0);
   EXPECT_EQ(m.training.noise_orientation_deg, 3.75);
   EXPECT_EQ(m.training.goal_hold, 100u);
   EXPECT_EQ(m.training.lr_decay, 0.5);
