@@ -5,12 +5,12 @@
 // from each demonstration's first sample must end within 10 cm of its final position and 10° of the task's
 // goal orientation q_g. The demos move 20–35 cm and turn 80–106°, so a broken gradient, a units mistake or a
 // wrong time scale fails here. (Orientation against q_g, not each demo's own: the cup demos end up to 23°
-// apart and a model trained with start noise ends them all near the mean; measured 0.5–4.8° from q_g.)
+// apart and a model trained with start noise ends them all near the mean; measured 0.5–5.0° from q_g.)
 //
 // Robustness (issue 11, a reduced `ildvs node-check`): 20 perturbed starts per demonstration (5 cm ball,
-// 15° ball, the box from config/sim/<task>.yaml). Measured with this schedule: 72 % (mouse, each demo's final
-// pose) and 84 % (cup, the task goal) of rollouts end within 5 cm and 10°; the authors' recipe (no start
-// noise) reaches 20–30 %, at 3000 iterations as at 20000. At least 50 % must, and a rollout that reaches the
+// 15° ball, the box from config/sim/<task>.yaml). Measured with this schedule: 91 % (mouse, each demo's final
+// pose) and 90 % (cup, the task goal) of rollouts end within 5 cm and 10°; the authors' recipe (no start
+// noise) reaches 20–30 %, at 3000 iterations as at 20000. At least 70 % must, and a rollout that reaches the
 // goal may have left the envelope only at its start (a box at the image border, beyond the margin).
 #include <gtest/gtest.h>
 
@@ -89,7 +89,7 @@ void check_robustness(const std::string& task, bool against_task_goal) {
   if (against_task_goal) ro.common_goal = task_goal(t.set);
   const auto outcomes = run_starts(model, t.set, starts.starts, ro);
   const RobustnessSummary all = summarise(outcomes);
-  EXPECT_GE(all.reached_fraction(), 0.5) << task;
+  EXPECT_GE(all.reached_fraction(), 0.7) << task;
   EXPECT_EQ(all.failed, 0);
   for (std::size_t i = 0; i < outcomes.size(); ++i) {
     const auto& o = outcomes[i];
