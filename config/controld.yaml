@@ -37,15 +37,15 @@ control:
                               # the translation and compensates the rotation, σ's linear part is projected;
                               # full: the 6-D σ is projected into the 6-D law (lost near the goal) (docs/design.md §3.4)
   primary_law: switched       # switched (large projection far, classic near) | classic
-  interaction: corner_points  # corner_points: the squared box's corners as points (the paper) | squared_box: the
+  interaction: squared_box    # corner_points: the squared box's corners as points (the paper) | squared_box: the
                               # detector box's edges through the squaring, a border-clipped edge pinned (§3.2)
   lambda: 0.5                 # 1/s
   e0_px: 25.0                 # below: classic law
   e1_px: 50.0                 # above: large-projection law
   belief_gain_per_s: 5.0      # paper split and IIL: how fast the commanded orientation (IIL: pose) is pulled onto the
                               # NODE's belief, on top of σ, which already carries it along
-  belief_position_gain_per_s: 0.0   # paper split: near the goal, what the image cannot see (a border-clipped box
-                              # leaves a line of positions free) is pulled onto the belief's position; 0: off
+  belief_position_gain_per_s: 2.0   # paper split: near the goal, what the image cannot see (a border-clipped box
+                              # leaves a line of positions free) is pulled onto the belief's height; 0: off
   converge_eta_px: 2.0        # converged when η stays below this ...
   converge_dwell_s: 0.5       # ... for this long
   desired_from: config        # config: desired_box_px below; model: the model file's s*

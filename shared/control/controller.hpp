@@ -61,7 +61,8 @@ struct ControllerConfig {
   // at this rate, on top of σ's own velocity, which already carries it along.
   double belief_gain_per_s = 5.0;
   // IL-DVS, paper split: near the goal, what the image cannot tell (a box the border clips leaves translation
-  // free along a line) is pulled towards the belief's position at this rate; 0: left alone.
+  // free along a line) is pulled towards the belief's height (base z) at this rate; 0: left alone. Only the
+  // height, because the belief's horizontal position is where the object was demonstrated, not where it is.
   double belief_position_gain_per_s = 0.0;
   safety::GateLimits gate;
 

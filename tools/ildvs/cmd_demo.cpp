@@ -57,7 +57,7 @@ struct Options {
   std::string sigma_split = "paper";
   std::string depth = "object-size";
   std::string goal = "rendered";
-  std::string interaction = "corner_points";
+  std::string interaction;  // empty: the controld template's
   std::string model;
   std::string out = "out/demo";
   std::string source_dir = ILDVS_SOURCE_DIR;

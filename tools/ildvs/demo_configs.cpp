@@ -103,7 +103,7 @@ DemoConfigFiles write_demo_configs(const DemoConfigInputs& in) {
   const Box& g = in.task.desired_box_px;
   c["control"]["scheme"] = in.scheme;
   c["control"]["sigma_split"] = in.sigma_split;
-  c["control"]["interaction"] = in.interaction;
+  if (!in.interaction.empty()) c["control"]["interaction"] = in.interaction;
   c["control"]["desired_from"] = "config";
   c["control"]["desired_box_px"] = seq({g.u_min, g.v_min, g.u_max, g.v_max});
   if (in.model_file.empty()) {

@@ -89,7 +89,7 @@ std::vector<RunResult> run_all(std::vector<RunSpec>& runs, const TaskSetup& setu
 int evaluate_main(int argc, char** argv) {
   std::string task = "cup", schemes = "dvs,iil,ildvs", positions, mode = "inprocess", out = "out/evaluate";
   std::string config_file = std::string(ILDVS_SOURCE_DIR) + "/config/evaluate.yaml", model;
-  std::string sigma_split = "paper", depth = "object-size", interaction = "corner_points";
+  std::string sigma_split = "paper", depth = "object-size", interaction;
   std::string source_dir = ILDVS_SOURCE_DIR;
   int trials = -1, workers = -1;
   std::uint64_t seed = 1;
@@ -119,7 +119,7 @@ int evaluate_main(int argc, char** argv) {
       .choice("--sigma-split", sigma_split, {"paper", "full"},
               "how IL-DVS uses the NODE's twist (ildvs demo --help)")
       .choice("--interaction", interaction, {"corner_points", "squared_box"},
-              "the interaction model (ildvs demo --help)")
+              "the interaction model (default: config/controld.yaml's control.interaction; ildvs demo --help)")
       .choice("--depth", depth, {"object-size", "constant"},
               "the interaction matrix's depth (ildvs demo --help)")
       .option("--workers", workers, "in-process runs in parallel (default: the config's, 2)")

@@ -20,7 +20,7 @@ struct PlanOptions {
   double horizon_s = 17.5;
   std::string sigma_split = "paper";
   bool constant_depth = false;
-  std::string interaction = "corner_points";
+  std::string interaction;  // empty: the controld template's
   std::string out_dir;     // absolute
   std::string source_dir;  // the checkout: data/demos, config/
   std::string model_file;  // absolute
