@@ -121,9 +121,10 @@ void read_control(const Node& root, ControldConfig& c, const node::NodeModel* mo
   s.law.e1_px = n.number_or("e1_px", 50.0, 0.0, 1e4);
   if (!(s.law.e1_px > s.law.e0_px))
     n.fail("e1_px", "must be greater than e0_px (" + number_text(s.law.e0_px) + ")");
-  s.interaction = n.choice_or("interaction", "corner_points", {"corner_points", "squared_box"}) == "squared_box"
-                      ? InteractionModel::squared_box
-                      : InteractionModel::corner_points;
+  s.interaction =
+      n.choice_or("interaction", "corner_points", {"corner_points", "squared_box"}) == "squared_box"
+          ? InteractionModel::squared_box
+          : InteractionModel::corner_points;
   s.law.primary = n.choice_or("primary_law", "switched", {"switched", "classic"}) == "switched"
                       ? PrimaryLaw::switched
                       : PrimaryLaw::classic;

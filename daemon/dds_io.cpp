@@ -167,7 +167,8 @@ void StatusPublisher::publish(const StatusSlot& s) {
   }
   if (c.imitation_finished != last_imitation_finished_) {
     last_imitation_finished_ = c.imitation_finished;
-    if (c.imitation_finished) log_("NODE imitation finished (tau " + std::to_string(c.belief_phase) + "): sigma is zero");
+    if (c.imitation_finished)
+      log_("NODE imitation finished (tau " + std::to_string(c.belief_phase) + "): sigma is zero");
   }
   char line[160];
   std::snprintf(line, sizeof line, "%s, eta %.1f px, overruns %llu%s",

@@ -281,9 +281,10 @@ Twist Controller::servo() {
     const bool node_orientation = status_.scheme == Scheme::iil || status_.split == SigmaSplit::paper;
     if (node_orientation) si.sigma_base += belief_tracking(sigma.belief, status_.scheme == Scheme::iil);
     if (status_.scheme == Scheme::ildvs && status_.split == SigmaSplit::paper)
-      // Only the height: objects are moved on the table, which stays where it was, so the belief's height above
-      // it is still the demonstrated one where its horizontal position (the old object place) is not.
-      si.hidden_base.z() = config_.belief_position_gain_per_s * (sigma.belief.position.z() - gate_.target().position.z());
+      // Only the height: objects are moved on the table, which stays where it was, so the belief's height
+      // above it is still the demonstrated one where its horizontal position (the old object place) is not.
+      si.hidden_base.z() =
+          config_.belief_position_gain_per_s * (sigma.belief.position.z() - gate_.target().position.z());
     if (status_.scheme == Scheme::iil) {
       // σ is all IIL has: leaving the envelope holds the robot, the end of the imitation is its convergence.
       if (sigma.outside_envelope) {

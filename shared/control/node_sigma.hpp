@@ -14,7 +14,8 @@
 namespace ildvs::control {
 
 struct NodeSigmaParams {
-  double end_fade_s = 1.0;  // how long σ takes to fade out (once τ passes 1, or the belief leaves the envelope)
+  double end_fade_s =
+      1.0;  // how long σ takes to fade out (once τ passes 1, or the belief leaves the envelope)
 };
 
 class NodeSigma final : public SigmaSource {
@@ -55,8 +56,8 @@ class NodeSigma final : public SigmaSource {
   // "position z 71.3, 4.2 beyond [12.0, 67.1]": the value furthest out, its excess over the range and the
   // range, in state units (cm for positions).
   void describe(const node::EnvelopeCheck& c, FixedText<128>& text) const noexcept {
-    static constexpr const char* kNames[node::kStateSize] = {"u_min", "v_min", "u_max", "v_max", "x", "y",
-                                                            "z",     "r_x",   "r_y",   "r_z"};
+    static constexpr const char* kNames[node::kStateSize] = {"u_min", "v_min", "u_max", "v_max", "x",
+                                                             "y",     "z",     "r_x",   "r_y",   "r_z"};
     const int i = c.dimension;
     text.append(node::to_string(c.block)).append(" ").append(kNames[i]).append(" ");
     text.append(integrator_.state()[i], 1).append(", ").append(c.excess, 1).append(" beyond [");

@@ -55,8 +55,8 @@ InteractionResult corner_interaction(const CornerFeatures& s, const CameraIntrin
   return out;
 }
 
-InteractionResult squared_box_interaction(const Box& raw, const CameraIntrinsics& c, const DepthPolicy& policy,
-                                          double tolerance) {
+InteractionResult squared_box_interaction(const Box& raw, const CameraIntrinsics& c,
+                                          const DepthPolicy& policy, double tolerance) {
   InteractionResult out;
   if (!is_valid(c) || !std::isfinite(policy.min_depth_m) || !(policy.min_depth_m > 0.0) ||
       !std::isfinite(tolerance)) {
@@ -81,7 +81,8 @@ InteractionResult squared_box_interaction(const Box& raw, const CameraIntrinsics
   const double z = depth.depth_m;
   const double um = 0.5 * (raw.u_min + raw.u_max), vm = 0.5 * (raw.v_min + raw.v_max);
   using Row = Eigen::Matrix<double, 1, 6>;
-  // Each edge's rate: the u (or v) row of the point at the middle of that edge; zero where the border clips it.
+  // Each edge's rate: the u (or v) row of the point at the middle of that edge; zero where the border clips
+  // it.
   const auto u_row = [&](double u, bool clipped) -> Row {
     return clipped ? Row::Zero() : Row(point_interaction_pixels(c, {u, vm}, z).row(0));
   };

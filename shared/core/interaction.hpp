@@ -50,10 +50,12 @@ enum class InteractionModel : std::uint8_t {
   // The four corners of the squared box as points on the object (the paper's model).
   corner_points,
   // The squared box as what it is: the square of the detector's box, whose four edges move like the object's
-  // extreme points at the middle of each edge, except an edge the image border clips, which stays at the border
+  // extreme points at the middle of each edge, except an edge the image border clips, which stays at the
+  // border
   // while the object reaches beyond it. The squared corners follow through the squaring (side = the longer
   // side, same centre). For a box inside the image this differs from corner_points only by where each rate is
-  // evaluated; for a box the border clips (the cup task's goal: right and bottom edges pinned) it has the lower
+  // evaluated; for a box the border clips (the cup task's goal: right and bottom edges pinned) it has the
+  // lower
   // rank the features really have, so what the box cannot see is left to the secondary task instead of being
   // "corrected" by a model that believes the pinned corners move.
   squared_box,
@@ -61,7 +63,7 @@ enum class InteractionModel : std::uint8_t {
 
 // The squared_box model: `raw` the detector's box (pixels), an edge within `border_tolerance_px` of the image
 // border it faces counts as clipped. Depth from the policy applied to the squared box.
-InteractionResult squared_box_interaction(const Box& raw, const CameraIntrinsics& camera, const DepthPolicy& policy,
-                                          double border_tolerance_px = 1.0);
+InteractionResult squared_box_interaction(const Box& raw, const CameraIntrinsics& camera,
+                                          const DepthPolicy& policy, double border_tolerance_px = 1.0);
 
 }  // namespace ildvs

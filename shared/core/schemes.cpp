@@ -25,8 +25,7 @@ SchemeOutput failed(Status status, SchemeOutput out = {}) {
 SchemeOutput compute_scheme(const SchemeInput& in, const SchemeParams& p) {
   SchemeOutput out;
   if (!in.features.allFinite() || !in.desired.allFinite() || !in.sigma_base.allFinite() ||
-      !in.hidden_base.allFinite() ||
-      !quaternion_ok(in.base_R_ee)) {
+      !in.hidden_base.allFinite() || !quaternion_ok(in.base_R_ee)) {
     return failed(Status::non_finite_input);
   }
   if (!quaternion_ok(p.ee_T_cam.orientation) || !p.ee_T_cam.position.allFinite()) {

@@ -40,7 +40,8 @@ struct SchemeInput {
   // goal (translation_law's hidden_v): the pull towards the NODE's belief position.
   Eigen::Vector3d hidden_base = Eigen::Vector3d::Zero();
   Eigen::Quaterniond base_R_ee = Eigen::Quaterniond::Identity();  // measured end-effector orientation
-  // The detector's box the features came from (the squared_box interaction model needs it; ignored otherwise).
+  // The detector's box the features came from (the squared_box interaction model needs it; ignored
+  // otherwise).
   Box raw_box;
 };
 

@@ -120,13 +120,15 @@ LawResult primary_law(const CornerFeatures& e, const InteractionMatrix& L, const
 }
 
 LawResult translation_law(const CornerFeatures& e, const InteractionMatrix& L, const Eigen::Vector3d& sigma_v,
-                          const Eigen::Vector3d& omega, const LawParams& params, const Eigen::Vector3d& hidden_v) {
+                          const Eigen::Vector3d& omega, const LawParams& params,
+                          const Eigen::Vector3d& hidden_v) {
   LawResult r;
   if (!is_valid(params)) {
     r.status = Status::invalid_parameters;
     return r;
   }
-  if (!e.allFinite() || !L.allFinite() || !sigma_v.allFinite() || !omega.allFinite() || !hidden_v.allFinite()) {
+  if (!e.allFinite() || !L.allFinite() || !sigma_v.allFinite() || !omega.allFinite() ||
+      !hidden_v.allFinite()) {
     r.status = Status::non_finite_input;
     return r;
   }
@@ -146,7 +148,8 @@ LawResult translation_law(const CornerFeatures& e, const InteractionMatrix& L, c
   }
   if (b.use_classic) {
     const PseudoInverse<3> p = pseudo_inverse<3>(Lv, params.pinv_tolerance);
-    v += b.w_classic * (-(p.pinv * (params.lambda * e + rotation_rate)) + p.null_projector * (sigma_v + hidden_v));
+    v += b.w_classic *
+         (-(p.pinv * (params.lambda * e + rotation_rate)) + p.null_projector * (sigma_v + hidden_v));
   }
   r.branch = b.branch;
   if (!v.allFinite()) {

@@ -52,7 +52,8 @@ DemoTask make_demo_task(const node::DemoSet& demos, int index, double w, double 
 }
 
 std::optional<Box> rendered_goal_box(const DemoTask& t, const sim::SimWorld& world) {
-  const auto box = sim::visible_box(world.scene, world.camera.intrinsics, compose(t.goal, world.camera.ee_T_cam));
+  const auto box =
+      sim::visible_box(world.scene, world.camera.intrinsics, compose(t.goal, world.camera.ee_T_cam));
   if (!box) return std::nullopt;
   return square(*box);
 }

@@ -31,9 +31,9 @@ DemoTask make_demo_task(const node::DemoSet& demos, int demo_index, double image
 
 // The desired box as the simulated camera sees it from the demonstrated final pose: the visible part of the
 // object's silhouette, squared. In the simulation this is the goal consistent with the demonstrated pose (a
-// detector there reports it), whereas the recorded box differs from it by the world's fit to the recorded boxes
-// (the cup's: 31 px for demonstration 0), and servoing to the recorded box would land that much away from the
-// demonstrated pose. nullopt when the object is not in view from there.
+// detector there reports it), whereas the recorded box differs from it by the world's fit to the recorded
+// boxes (the cup's: 31 px for demonstration 0), and servoing to the recorded box would land that much away
+// from the demonstrated pose. nullopt when the object is not in view from there.
 std::optional<Box> rendered_goal_box(const DemoTask& task, const sim::SimWorld& world);
 
 // How far the desired box lies inside the image: the smallest distance from its edges to the image's (px),

@@ -62,7 +62,8 @@ std::string format_summary(const RunSummary& s) {
   constexpr std::size_t kShown = 12;
   for (std::size_t i = 0; i < s.events.size(); ++i) {
     if (s.events.size() > kShown && i == kShown - 2) {
-      std::snprintf(line, sizeof line, "  ... %zu more events (status.jsonl has them all)\n", s.events.size() - kShown);
+      std::snprintf(line, sizeof line, "  ... %zu more events (status.jsonl has them all)\n",
+                    s.events.size() - kShown);
       out += line;
       i = s.events.size() - 2;
     }

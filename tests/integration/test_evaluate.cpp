@@ -1,5 +1,5 @@
-// `ildvs evaluate`'s claims, checked on the rendered sim: the large-projection phase decays at the rate the law
-// promises, the paper's ordering of the three schemes holds on the cup task (reduced: fewer trials and
+// `ildvs evaluate`'s claims, checked on the rendered sim: the large-projection phase decays at the rate the
+// law promises, the paper's ordering of the three schemes holds on the cup task (reduced: fewer trials and
 // positions), and the real processes (hil) reach the same verdict as the in-process loop on the same trials.
 // One process runs every case: the NODE models (the default recipe) are trained once, at the start.
 #include <gtest/gtest.h>
@@ -38,13 +38,15 @@ std::string model_for(const std::string& task) {
   } catch (const node::ModelFormatError&) {
     // a model of an older format from an earlier build: train again
   }
-  const node::DemoSet demos = node::load_demo_csv(std::string(ILDVS_SOURCE_DIR) + "/data/demos/" + task + "_train.csv");
+  const node::DemoSet demos =
+      node::load_demo_csv(std::string(ILDVS_SOURCE_DIR) + "/data/demos/" + task + "_train.csv");
   const node::TrainResult r = node::train(node::preprocess(demos, {}), node::TrainOptions{});
   node::save_model(r.model, path);
   return path;
 }
 
-PlanOptions options(const std::string& task, const std::string& positions, int trials, const std::string& out) {
+PlanOptions options(const std::string& task, const std::string& positions, int trials,
+                    const std::string& out) {
   PlanOptions o;
   o.task = task;
   o.config = load_evaluate_config(std::string(ILDVS_SOURCE_DIR) + "/config/evaluate.yaml");
@@ -59,7 +61,8 @@ PlanOptions options(const std::string& task, const std::string& positions, int t
   return o;
 }
 
-std::vector<RunResult> run_in_process_all(std::vector<RunSpec>& runs, const TaskSetup& setup, const PlanOptions& o) {
+std::vector<RunResult> run_in_process_all(std::vector<RunSpec>& runs, const TaskSetup& setup,
+                                          const PlanOptions& o) {
   std::vector<RunResult> out;
   for (auto& s : runs) {
     write_run_files(s, setup, o, "loopback");
@@ -78,7 +81,8 @@ double large_projection_rate(const RunResult& r) {
     l.push_back(std::log(s.eta_px));
   }
   const double n = static_cast<double>(t.size());
-  const double mt = std::accumulate(t.begin(), t.end(), 0.0) / n, ml = std::accumulate(l.begin(), l.end(), 0.0) / n;
+  const double mt = std::accumulate(t.begin(), t.end(), 0.0) / n,
+               ml = std::accumulate(l.begin(), l.end(), 0.0) / n;
   double stl = 0, stt = 0;
   for (std::size_t i = 0; i < t.size(); ++i) {
     stl += (t[i] - mt) * (l[i] - ml);

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <cstdint>
 #include <deque>
-#include <optional>
 #include <functional>
+#include <optional>
 
 #include "bus/loopback_robot.hpp"
 #include "control/controller.hpp"
@@ -77,10 +77,11 @@ class ControlRig {
       s.received_ns = g_sim_now_ns;
       s.image_width = 640;
       s.image_height = 480;
-      // With a lag, the corners describe the view of `features_lag_s` ago, as perception's moving average does,
-      // and say so in reference_ns.
+      // With a lag, the corners describe the view of `features_lag_s` ago, as perception's moving average
+      // does, and say so in reference_ns.
       const Pose seen_from = pose_ago(features_lag_s);
-      if (features_lag_s > 0.0) s.reference_ns = g_sim_now_ns - static_cast<std::int64_t>(features_lag_s * 1e9);
+      if (features_lag_s > 0.0)
+        s.reference_ns = g_sim_now_ns - static_cast<std::int64_t>(features_lag_s * 1e9);
       const auto corners = sim::observe_box(scene, controller_.config().scheme.camera,
                                             compose(seen_from, controller_.config().scheme.ee_T_cam));
       s.valid = corners.has_value() && !target_lost;

@@ -100,7 +100,8 @@ TEST(Command, SetDesiredErrorsNameTheArgument) {
   limits.image_width = 640;
   limits.image_height = 480;
   expect_error(run("set_desired", "100 50 1281 250", kNow, limits), "more than an image width (640) beyond");
-  expect_error(run("set_desired", "100 -481 300 250", kNow, limits), "more than an image height (480) beyond");
+  expect_error(run("set_desired", "100 -481 300 250", kNow, limits),
+               "more than an image height (480) beyond");
   EXPECT_TRUE(run("set_desired", "0 0 640 480", kNow, limits).ok());
   // The cup task's goal: the square of a box cut by the right and bottom borders.
   EXPECT_TRUE(run("set_desired", "403.6 240.6 641.5 478.5", kNow, limits).ok());

@@ -376,7 +376,8 @@ TEST(Controller, PredictionKeepsTheDecayAtLambdaWhenTheFeaturesLag) {
   // Features describing the view of 0.8 s ago, as the paper's 50-frame average at 30 fps does.
   auto cfg = test::rig_config();
   cfg.scheme.law.lambda = 1.0;
-  const Pose far_start{Eigen::Vector3d(0.12, -0.09, -0.55), from_rotation_vector(Eigen::Vector3d(0.0, 0.0, 0.3))};
+  const Pose far_start{Eigen::Vector3d(0.12, -0.09, -0.55),
+                       from_rotation_vector(Eigen::Vector3d(0.0, 0.0, 0.3))};
   double rate[2] = {0, 0};
   for (const bool predict : {true, false}) {
     cfg.predict_features = predict;
@@ -390,7 +391,8 @@ TEST(Controller, PredictionKeepsTheDecayAtLambdaWhenTheFeaturesLag) {
   }
   // Measured here: 1.02/s with the prediction, 0.22/s without (lambda = 1).
   EXPECT_NEAR(rate[0], 1.0, 0.3) << "with prediction";
-  EXPECT_GT(std::abs(rate[1] - 1.0), 0.3) << "without prediction the lag alone spoils it (" << rate[1] << "/s)";
+  EXPECT_GT(std::abs(rate[1] - 1.0), 0.3)
+      << "without prediction the lag alone spoils it (" << rate[1] << "/s)";
 }
 
 TEST(Controller, ShutdownDeceleratesToRest) {

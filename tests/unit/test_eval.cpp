@@ -38,13 +38,14 @@ TEST(DropModel, ScoresCleanRimAndMissByWhereTheFootprintLands) {
   EXPECT_EQ(centre.score_pct, 100.0);
   EXPECT_NEAR(centre.release.z(), 0.10, 1e-12);
   EXPECT_EQ(score_drop(gripper_above(0.479, 0.0, 0.15), axis, 0.0, cup()).score_pct, 100.0);  // 2.9 + 1 < 4
-  const DropResult rim = score_drop(gripper_above(0.45, 0.035, 0.15), axis, 0.0, cup());  // 3.5 + 1 > 4
+  const DropResult rim = score_drop(gripper_above(0.45, 0.035, 0.15), axis, 0.0, cup());      // 3.5 + 1 > 4
   EXPECT_EQ(rim.outcome, DropOutcome::rim);
   EXPECT_EQ(rim.score_pct, 50.0);
   EXPECT_NEAR(rim.distance_m, 0.035, 1e-12);
   EXPECT_EQ(score_drop(gripper_above(0.45, -0.041, 0.15), axis, 0.0, cup()).outcome, DropOutcome::miss);
   EXPECT_EQ(score_drop(gripper_above(0.45, 0.0, 0.13), axis, 0.0, cup()).outcome, DropOutcome::too_low);
-  EXPECT_EQ(score_drop(gripper_above(0.45, 0.0, 0.23), axis, 0.08, cup()).outcome, DropOutcome::clean);  // table
+  EXPECT_EQ(score_drop(gripper_above(0.45, 0.0, 0.23), axis, 0.08, cup()).outcome,
+            DropOutcome::clean);  // table
 }
 
 TEST(DropModel, TheToolOffsetTurnsWithTheGripper) {
@@ -53,7 +54,8 @@ TEST(DropModel, TheToolOffsetTurnsWithTheGripper) {
   tilted.orientation = Eigen::AngleAxisd(20.0 * kPi / 180.0, Eigen::Vector3d::UnitX()) * tilted.orientation;
   const DropResult r = score_drop(tilted, Eigen::Vector2d(0.45, 0.0), 0.0, cup());
   EXPECT_NEAR(r.distance_m, 0.05 * std::sin(20.0 * kPi / 180.0), 1e-12);
-  EXPECT_FALSE(is_valid(DropModel{0.01, 0.0, 0.09, 0.02, Eigen::Vector3d::Zero()}));  // object wider than the cup
+  EXPECT_FALSE(
+      is_valid(DropModel{0.01, 0.0, 0.09, 0.02, Eigen::Vector3d::Zero()}));  // object wider than the cup
 }
 
 TEST(Metrics, RelativeOrientationIsInvariantToMovingTheObjectWithTheCamera) {
@@ -62,18 +64,21 @@ TEST(Metrics, RelativeOrientationIsInvariantToMovingTheObjectWithTheCamera) {
   // The object turned by 30° about z and the end effector with it: the same relative view, ε = 0.
   const Pose turn{Eigen::Vector3d(0.1, 0.05, 0.0),
                   Eigen::Quaterniond(Eigen::AngleAxisd(30.0 * kPi / 180.0, Eigen::Vector3d::UnitZ()))};
-  EXPECT_NEAR(relative_orientation_error_deg(compose(turn, demo_ee), compose(turn, object), demo_ee, object), 0.0,
-              1e-9);
+  EXPECT_NEAR(relative_orientation_error_deg(compose(turn, demo_ee), compose(turn, object), demo_ee, object),
+              0.0, 1e-9);
   // The object turned, the end effector not: ε is the turn.
   EXPECT_NEAR(relative_orientation_error_deg(demo_ee, compose(turn, object), demo_ee, object), 30.0, 1e-9);
-  EXPECT_NEAR(position_error_cm(compose(turn, demo_ee), demo_ee), 100.0 * (compose(turn, demo_ee).position - demo_ee.position).norm(), 1e-12);
+  EXPECT_NEAR(position_error_cm(compose(turn, demo_ee), demo_ee),
+              100.0 * (compose(turn, demo_ee).position - demo_ee.position).norm(), 1e-12);
 }
 
 TEST(Metrics, TimeToConvergeIsWhenTheErrorStaysBelowTheThreshold) {
   const std::vector<double> t{0, 1, 2, 3, 4, 5};
-  EXPECT_EQ(time_to_converge_s(t, std::vector<double>{9, 1, 3, 1.5, 1, 0.5}, 2.0), 3.0);  // dips at 1, back up
-  EXPECT_FALSE(time_to_converge_s(t, std::vector<double>{9, 1, 1, 1, 1, 3}, 2.0));       // ends above
-  EXPECT_EQ(time_to_converge_s(t, std::vector<double>{9, 1, 1, 1, NAN, 1}, 2.0), 5.0);  // lost counts as above
+  EXPECT_EQ(time_to_converge_s(t, std::vector<double>{9, 1, 3, 1.5, 1, 0.5}, 2.0),
+            3.0);                                                                   // dips at 1, back up
+  EXPECT_FALSE(time_to_converge_s(t, std::vector<double>{9, 1, 1, 1, 1, 3}, 2.0));  // ends above
+  EXPECT_EQ(time_to_converge_s(t, std::vector<double>{9, 1, 1, 1, NAN, 1}, 2.0),
+            5.0);  // lost counts as above
 }
 
 TEST(Metrics, MeanAndStudentInterval) {

@@ -13,12 +13,14 @@ namespace {
 
 const CameraIntrinsics kCamera{609.18, 611.49, 315.01, 246.18, 640, 480};
 
-// The squared box of a square patch of side `side` at depth z in front of a camera pose (camera frame = base).
+// The squared box of a square patch of side `side` at depth z in front of a camera pose (camera frame =
+// base).
 CornerFeatures seen_box(const Pose& base_T_cam, const Eigen::Vector3d& centre, double side) {
   Box b{1e9, 1e9, -1e9, -1e9};
   for (const double dx : {-side / 2, side / 2}) {
     for (const double dy : {-side / 2, side / 2}) {
-      const auto px = project(kCamera, transform_point(inverse(base_T_cam), centre + Eigen::Vector3d(dx, dy, 0.0)));
+      const auto px =
+          project(kCamera, transform_point(inverse(base_T_cam), centre + Eigen::Vector3d(dx, dy, 0.0)));
       b = {std::min(b.u_min, px->x()), std::min(b.v_min, px->y()), std::max(b.u_max, px->x()),
            std::max(b.v_max, px->y())};
     }

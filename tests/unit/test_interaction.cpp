@@ -96,8 +96,10 @@ Box seen_raw(const Pose& cam, const Eigen::Vector3d& centre) {
   Box b{1e9, 1e9, -1e9, -1e9};
   for (const double dx : {-0.03, 0.03}) {
     for (const double dy : {-0.02, 0.02}) {
-      const auto px = project(kCam, inverse(cam).orientation * (centre + Eigen::Vector3d(dx, dy, 0) - cam.position));
-      b = {std::min(b.u_min, px->x()), std::min(b.v_min, px->y()), std::max(b.u_max, px->x()), std::max(b.v_max, px->y())};
+      const auto px =
+          project(kCam, inverse(cam).orientation * (centre + Eigen::Vector3d(dx, dy, 0) - cam.position));
+      b = {std::min(b.u_min, px->x()), std::min(b.v_min, px->y()), std::max(b.u_max, px->x()),
+           std::max(b.v_max, px->y())};
     }
   }
   return {std::clamp(b.u_min, 0.0, 640.0), std::clamp(b.v_min, 0.0, 480.0), std::clamp(b.u_max, 0.0, 640.0),
@@ -151,7 +153,8 @@ TEST(SquaredBoxInteraction, AnEdgeTheBorderClipsStaysPut) {
 }
 
 TEST(SquaredBoxInteraction, RefusesBadInput) {
-  EXPECT_EQ(squared_box_interaction({10, 10, 10, 50}, kCam, DepthPolicy::constant(0.3)).status, Status::bad_depth);
+  EXPECT_EQ(squared_box_interaction({10, 10, 10, 50}, kCam, DepthPolicy::constant(0.3)).status,
+            Status::bad_depth);
   EXPECT_EQ(squared_box_interaction({10, NAN, 40, 50}, kCam, DepthPolicy::constant(0.3)).status,
             Status::non_finite_input);
   EXPECT_EQ(squared_box_interaction({10, 10, 40, 50}, CameraIntrinsics{}, DepthPolicy::constant(0.3)).status,

@@ -65,9 +65,9 @@ TEST(SigmaWeight, FadesOverItsTimeWithZeroSlopeAtBothEnds) {
     previous = now;
     ++steps;
   }
-  EXPECT_EQ(steps, 500);                // exactly fade_s
+  EXPECT_EQ(steps, 500);                   // exactly fade_s
   EXPECT_NEAR(steepest, 1.5 / 0.5, 0.01);  // smoothstep's peak slope 3/2 per fade time
-  const double up = w.step(1.0, dt);  // and it comes back as gently
+  const double up = w.step(1.0, dt);       // and it comes back as gently
   EXPECT_GT(up, 0.0);
   EXPECT_LT(up, 1e-4);
 }
@@ -137,8 +137,10 @@ TEST(NodeSigma, LeavingTheEnvelopeFadesSigmaWithoutAStepAndSaysWhich) {
     previous = s.sigma_base;
     if (s.outside_envelope && !left) {
       left = true;
-      EXPECT_NE(s.envelope_detail.view().find("position"), std::string_view::npos) << s.envelope_detail.view();
-      EXPECT_NE(s.envelope_detail.view().find("beyond ["), std::string_view::npos) << s.envelope_detail.view();
+      EXPECT_NE(s.envelope_detail.view().find("position"), std::string_view::npos)
+          << s.envelope_detail.view();
+      EXPECT_NE(s.envelope_detail.view().find("beyond ["), std::string_view::npos)
+          << s.envelope_detail.view();
     }
   }
   ASSERT_TRUE(left);
@@ -148,7 +150,8 @@ TEST(NodeSigma, LeavingTheEnvelopeFadesSigmaWithoutAStepAndSaysWhich) {
   EXPECT_LT(largest_step, 1e-3);
   const node::StateVector x = model.state.to_state(s.belief_state.segment<4>(0), s.belief);
   // It crossed range + margin (3 cm) and stopped within the fade (0.5 s) after that.
-  const double reach = (x.segment<3>(node::kPositionOffset) - x0.segment<3>(node::kPositionOffset)).cwiseAbs().maxCoeff();
+  const double reach =
+      (x.segment<3>(node::kPositionOffset) - x0.segment<3>(node::kPositionOffset)).cwiseAbs().maxCoeff();
   EXPECT_GT(reach, 3.0);
   EXPECT_LT(reach, 5.0);
 }

@@ -235,7 +235,8 @@ TEST(TranslationLaw, LargeProjectionDecaysTheNormAtLambdaWhateverTheImposedRotat
     ASSERT_EQ(r.status, Status::ok);
     ASSERT_EQ(r.branch, LawBranch::large_projection);
     EXPECT_EQ(r.velocity.tail<3>(), omega);  // the rotation goes through untouched
-    EXPECT_NEAR(e.dot(feature_rate(L, r.velocity)) / e.norm(), -p.lambda * e.norm(), 1e-9 * e.norm()) << trial;
+    EXPECT_NEAR(e.dot(feature_rate(L, r.velocity)) / e.norm(), -p.lambda * e.norm(), 1e-9 * e.norm())
+        << trial;
   }
 }
 
@@ -263,7 +264,8 @@ TEST(TranslationLaw, ClassicBranchDrivesTheErrorWithinTheTranslationsRange) {
     ASSERT_EQ(r.branch, LawBranch::classic);
     const Eigen::Matrix<double, 8, 3> Lv = L.leftCols<3>();
     const Eigen::Matrix<double, 8, 8> range = Lv * (Lv.transpose() * Lv).inverse() * Lv.transpose();
-    EXPECT_LT((range * (feature_rate(L, r.velocity) + p.lambda * e)).norm(), 1e-8 * (1.0 + e.norm())) << trial;
+    EXPECT_LT((range * (feature_rate(L, r.velocity) + p.lambda * e)).norm(), 1e-8 * (1.0 + e.norm()))
+        << trial;
   }
 }
 
@@ -276,9 +278,10 @@ TEST(TranslationLaw, IsContinuousThroughTheSwitchAndGuardedAtTheGoal) {
   for (const double eta : {p.e0_px, p.e1_px}) {
     const LawResult below = translation_law((eta - 1e-7) * dir, L, sigma_v, omega, p);
     const LawResult above = translation_law((eta + 1e-7) * dir, L, sigma_v, omega, p);
-    // The paper's logistic is 1/(1 + e⁶) ≈ 0.25 % rather than 0 at e0 (and as far from 1 at e1): the law steps
-    // by that share of the difference between its branches, no more.
-    EXPECT_LT((below.velocity - above.velocity).norm(), 0.005 * (below.velocity.norm() + 1e-3)) << eta << " px";
+    // The paper's logistic is 1/(1 + e⁶) ≈ 0.25 % rather than 0 at e0 (and as far from 1 at e1): the law
+    // steps by that share of the difference between its branches, no more.
+    EXPECT_LT((below.velocity - above.velocity).norm(), 0.005 * (below.velocity.norm() + 1e-3))
+        << eta << " px";
   }
   const LawResult zero = translation_law(CornerFeatures::Zero(), L, sigma_v, omega, p);
   EXPECT_EQ(zero.status, Status::ok);

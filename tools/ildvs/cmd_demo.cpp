@@ -93,8 +93,10 @@ int run(const Options& o, const topic::DdsOptions& dds_options) {
   if (o.goal == "rendered") {
     const auto box = demo::rendered_goal_box(task, world);
     if (!box) {
-      std::fprintf(stderr, "ildvs demo: --goal rendered: the object is not in view from demonstration %d's final pose\n",
-                   o.demo);
+      std::fprintf(
+          stderr,
+          "ildvs demo: --goal rendered: the object is not in view from demonstration %d's final pose\n",
+          o.demo);
       return 2;
     }
     task.desired_box_px = *box;
@@ -180,11 +182,12 @@ int run(const Options& o, const topic::DdsOptions& dds_options) {
       const eval::DropModel m{opening->radius_m, opening->rim_width_m,
                               opening->centre_m.z() - world.scene.table.height_m, ec.object_radius_m,
                               ec.tool_offset_m};
-      const eval::DropResult d =
-          eval::score_drop(points.back().measured, opening->centre_m.head<2>(), world.scene.table.height_m, m);
-      std::printf("  a dropped object would land %.1f cm from the cup's axis (opening radius %.1f cm): %s, %g %%\n",
-                  100.0 * d.distance_m, 100.0 * m.cup_inner_radius_m, std::string(eval::to_string(d.outcome)).c_str(),
-                  d.score_pct);
+      const eval::DropResult d = eval::score_drop(points.back().measured, opening->centre_m.head<2>(),
+                                                  world.scene.table.height_m, m);
+      std::printf(
+          "  a dropped object would land %.1f cm from the cup's axis (opening radius %.1f cm): %s, %g %%\n",
+          100.0 * d.distance_m, 100.0 * m.cup_inner_radius_m, std::string(eval::to_string(d.outcome)).c_str(),
+          d.score_pct);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "ildvs demo: no drop score: %s\n", e.what());
     }
@@ -222,11 +225,13 @@ int demo_main(int argc, char** argv) {
       .choice("--sigma-split", o.sigma_split, {"paper", "full"},
               "paper: the orientation is the NODE's, the primary task moves the camera's translation and "
               "sigma's linear part is projected; full: the 6-D NODE twist is projected into the 6-D law")
-      .choice("--interaction", o.interaction, {"corner_points", "squared_box"},
-              "corner_points: the squared box's corners move like points on the object (the paper); squared_box: "
-              "the detector box's edges do, a border-clipped edge stays put, and the corners follow the squaring")
+      .choice(
+          "--interaction", o.interaction, {"corner_points", "squared_box"},
+          "corner_points: the squared box's corners move like points on the object (the paper); squared_box: "
+          "the detector box's edges do, a border-clipped edge stays put, and the corners follow the squaring")
       .choice("--goal", o.goal, {"rendered", "recorded"},
-              "the desired box: as the sim camera sees it from the demonstration's final pose (consistent with the "
+              "the desired box: as the sim camera sees it from the demonstration's final pose (consistent "
+              "with the "
               "simulated world), or the demonstration's last recorded detector box (the authors')")
       .choice("--depth", o.depth, {"object-size", "constant"},
               "the corners' depth in the interaction matrix: from the object's size and the box, or the "

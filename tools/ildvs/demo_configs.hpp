@@ -26,7 +26,7 @@ struct DemoConfigInputs {
   std::string scheme;           // dvs | iil | ildvs
   std::string sigma_split;      // full | paper
   bool constant_depth = false;  // the authors' constant Z = 0.17 m instead of the object-size depth
-  std::string interaction;  // corner_points | squared_box (docs/design.md §3.2); empty: the template's
+  std::string interaction;      // corner_points | squared_box (docs/design.md §3.2); empty: the template's
   std::optional<Pose> start;    // where the robot starts, when not the demonstration's start
   // The robot: the in-process loopback robot, or ildvs-simrobot on the UDP bus (the controller's and the
   // robot's ports).

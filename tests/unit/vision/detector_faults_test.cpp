@@ -62,7 +62,8 @@ TEST(DetectorFaults, DropoutsAndFalsePositivesHappenAtTheirRates) {
   for (int i = 0; i < n; ++i) {
     auto d = one_box();
     f.apply(d, 41, 640, 480);
-    const bool has_true = std::any_of(d.begin(), d.end(), [](const Detection& x) { return x.box.u_min == 200.0; });
+    const bool has_true =
+        std::any_of(d.begin(), d.end(), [](const Detection& x) { return x.box.u_min == 200.0; });
     dropped += has_true ? 0 : 1;
     for (const auto& x : d) {
       if (x.box.u_min == 200.0) continue;

@@ -118,8 +118,9 @@ int evaluate_main(int argc, char** argv) {
       .option("--model", model, "NODE model (default models/<task>.node; trained when missing)")
       .choice("--sigma-split", sigma_split, {"paper", "full"},
               "how IL-DVS uses the NODE's twist (ildvs demo --help)")
-      .choice("--interaction", interaction, {"corner_points", "squared_box"},
-              "the interaction model (default: config/controld.yaml's control.interaction; ildvs demo --help)")
+      .choice(
+          "--interaction", interaction, {"corner_points", "squared_box"},
+          "the interaction model (default: config/controld.yaml's control.interaction; ildvs demo --help)")
       .choice("--depth", depth, {"object-size", "constant"},
               "the interaction matrix's depth (ildvs demo --help)")
       .option("--workers", workers, "in-process runs in parallel (default: the config's, 2)")
@@ -190,10 +191,12 @@ int evaluate_main(int argc, char** argv) {
   const Box& goal = setup.goal_demo.desired_box_px;
   const auto& cam = setup.world.camera.intrinsics;
   const std::uint8_t borders = control::borders_touched(goal, cam.width, cam.height, 0.5);
-  std::printf("ildvs evaluate: goal: demonstration %d's final view (%s), squared box [%.1f, %.1f, %.1f, %.1f] px%s%s\n",
-              plan.config.goal_demo, plan.config.goal_box.c_str(), goal.u_min, goal.v_min, goal.u_max, goal.v_max,
-              borders ? ", at or beyond the image border: " : "",
-              borders ? control::border_names(borders).c_str() : "");
+  std::printf(
+      "ildvs evaluate: goal: demonstration %d's final view (%s), squared box [%.1f, %.1f, %.1f, %.1f] "
+      "px%s%s\n",
+      plan.config.goal_demo, plan.config.goal_box.c_str(), goal.u_min, goal.v_min, goal.u_max, goal.v_max,
+      borders ? ", at or beyond the image border: " : "",
+      borders ? control::border_names(borders).c_str() : "");
   std::printf(
       "ildvs evaluate: task %s, %zu runs (%zu schemes x %zu positions x %d trials), %s, horizon %.1f s, "
       "seed %llu\n",

@@ -57,9 +57,10 @@ EvaluateConfig load_evaluate_config(const std::string& path) {
 std::string describe(const EvaluateConfig& c) {
   std::ostringstream s;
   s << "# effective configuration of ildvs evaluate, from " << c.file << "\n"
-    << "goal_demo: " << c.goal_demo << "\ngoal_box: " << c.goal_box << "\ntrials: " << c.trials << "\nhorizon_s: " << c.horizon_s
-    << "\npositions: \"" << c.positions << "\"\nstart:\n  rule: " << c.start_rule
-    << "\n  position_m: " << c.perturbation.position_m << "\n  angle_deg: " << c.perturbation.angle_deg
+    << "goal_demo: " << c.goal_demo << "\ngoal_box: " << c.goal_box << "\ntrials: " << c.trials
+    << "\nhorizon_s: " << c.horizon_s << "\npositions: \"" << c.positions
+    << "\"\nstart:\n  rule: " << c.start_rule << "\n  position_m: " << c.perturbation.position_m
+    << "\n  angle_deg: " << c.perturbation.angle_deg
     << "\ndetector_faults:\n  corner_jitter_px: " << c.faults.corner_jitter_px
     << "\n  aspect_jitter: " << c.faults.aspect_jitter
     << "\n  dropout_probability: " << c.faults.dropout_probability

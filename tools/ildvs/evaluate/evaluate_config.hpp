@@ -14,7 +14,8 @@ namespace ildvs::tools::evaluate {
 struct EvaluateConfig {
   std::string file;
   int goal_demo = 0;
-  std::string goal_box = "rendered";  // rendered: the sim camera's view from the demonstrated final pose | recorded
+  std::string goal_box =
+      "rendered";  // rendered: the sim camera's view from the demonstrated final pose | recorded
   int trials = 3;
   double horizon_s = 17.5;
   std::string positions = "trained;paper";

@@ -34,8 +34,9 @@ TaskSetup load_task(const PlanOptions& o) {
   t.goal_demo = demo::make_demo_task(t.demos, o.config.goal_demo, cam.width, cam.height);
   if (o.config.goal_box == "rendered") {
     const auto box = demo::rendered_goal_box(t.goal_demo, t.world);
-    if (!box) throw std::runtime_error(t.world_file + ": the object is not in view from demonstration " +
-                                       std::to_string(o.config.goal_demo) + "'s final pose");
+    if (!box)
+      throw std::runtime_error(t.world_file + ": the object is not in view from demonstration " +
+                               std::to_string(o.config.goal_demo) + "'s final pose");
     t.goal_demo.desired_box_px = *box;
   }
   t.model_file = o.model_file;

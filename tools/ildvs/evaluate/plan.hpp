@@ -21,9 +21,9 @@ struct PlanOptions {
   std::string sigma_split = "paper";
   bool constant_depth = false;
   std::string interaction;  // empty: the controld template's
-  std::string out_dir;     // absolute
-  std::string source_dir;  // the checkout: data/demos, config/
-  std::string model_file;  // absolute
+  std::string out_dir;      // absolute
+  std::string source_dir;   // the checkout: data/demos, config/
+  std::string model_file;   // absolute
   std::string dds_settings;
   int domain = -1;
   EvaluateConfig config;
