@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-# idlc generates C, so the project needs both languages (DESIGN §4.1).
+# idlc generates C, so the project needs both languages (docs/design.md §4.1).
 project(ildvs VERSION 0.1.0 LANGUAGES C CXX)
 
 option(ILDVS_BUILD_TESTS "Build the gtest suite" ON)

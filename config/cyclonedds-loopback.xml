@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!--
   Cyclone DDS configuration for ildvs, the default: everything stays on this host (loopback only), so a robot PC
-  never talks DDS to the plant network by accident. Facts measured with Cyclone 0.10.2 (DESIGN §4.1):
+  never talks DDS to the plant network by accident. Facts measured with Cyclone 0.10.2 (docs/design.md §4.1):
   - with multicast off, loopback discovery needs unicast peers and automatic participant indices, or it fails;
   - the shared-memory transport (iceoryx) is compiled into Debian's build but blocks participant creation when
     RouDi is not running: keep it off.

@@ -1,4 +1,4 @@
-// Bus-load arithmetic (DESIGN §4.2): how long each frame occupies the bus, and whether one control cycle's
+// Bus-load arithmetic (docs/design.md §4.2): how long each frame occupies the bus, and whether one control cycle's
 // frames fit the cycle at the configured bitrates. Worst-case bit stuffing throughout (a configuration that
 // fits only with lucky payloads does not fit).
 //

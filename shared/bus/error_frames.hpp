@@ -1,6 +1,6 @@
 // What a SocketCAN error frame (CAN_ERR_FLAG, subscribed with CAN_RAW_ERR_FILTER) means for the robot bus:
 // the fault bits it raises. Warnings and single protocol errors are only counted; bus-off and error-passive
-// are faults (DESIGN §4.2), as is a controller overflow, which loses frames.
+// are faults (docs/design.md §4.2), as is a controller overflow, which loses frames.
 #pragma once
 
 #include <cstdint>

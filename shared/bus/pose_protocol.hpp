@@ -1,4 +1,4 @@
-// Pose mode (DESIGN §4.2): the controller sends the end-effector target (base frame) every cycle, then a
+// Pose mode (docs/design.md §4.2): the controller sends the end-effector target (base frame) every cycle, then a
 // SYNC; the robot applies the target on the SYNC and answers with its measured pose and a status frame; it
 // produces a heartbeat. Every pose and status frame carries the E2E CRC and rolling counter (bus/e2e.hpp);
 // the frames of one cycle share one counter value. config/ildvs.dbc is the byte-level description; tests

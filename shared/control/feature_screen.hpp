@@ -1,4 +1,4 @@
-// Screening of received features before the control loop may use them (DESIGN §3.1, §5). What is checked
+// Screening of received features before the control loop may use them (docs/design.md §3.1, §5). What is checked
 // against the image is what the detector saw, the raw box: a detector cannot report a box outside the image,
 // so a raw box beyond it (by more than a margin), non-finite, degenerate or of implausible size is a broken
 // sample. The squared and filtered corners are the law's features and may lie outside the image: the squared

@@ -12,7 +12,7 @@ struct SigmaSample {
   Twist sigma_base = Twist::Zero();  // end-effector base twist, m/s and rad/s, weight already applied
   Pose belief;                       // where the source believes the end effector is
   Eigen::Matrix<double, 10, 1> belief_state =
-      Eigen::Matrix<double, 10, 1>::Zero();  // NODE state x (DESIGN §3.5)
+      Eigen::Matrix<double, 10, 1>::Zero();  // NODE state x (docs/design.md §3.5)
   double phase = 0.0;                        // normalised time τ of the belief
   // How much of the imitation is let through, in [0, 1]: 1 while the belief follows the demonstrations; it
   // fades smoothly to 0 once τ passes 1 (the imitation is over) and while the belief is outside what the

@@ -1,4 +1,4 @@
-// The controller's states, the reasons it changes state and the latched fault bits (DESIGN §5).
+// The controller's states, the reasons it changes state and the latched fault bits (docs/design.md §5).
 #pragma once
 
 #include <cstdint>

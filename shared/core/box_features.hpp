@@ -1,4 +1,4 @@
-// Detector box -> squared box -> the 8 corner VS features and the 4 NODE features (DESIGN §3.1).
+// Detector box -> squared box -> the 8 corner VS features and the 4 NODE features (docs/design.md §3.1).
 #pragma once
 
 #include "core/types.hpp"
@@ -21,7 +21,7 @@ bool is_valid(const Box& box);
 
 // Side = max(width, height), same centre. Boxes carry no orientation; squaring makes the feature independent
 // of the object's aspect in the image, and training data is squared the same way so the goal stays reachable
-// (DESIGN §7).
+// (docs/design.md §7).
 Box square(const Box& box);
 
 // Corners in the order C1=(u_min,v_min), C2=(u_min,v_max), C3=(u_max,v_max), C4=(u_max,v_min).

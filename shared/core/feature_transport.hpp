@@ -1,4 +1,4 @@
-// Box corners carried from the camera pose they were seen from to another camera pose (DESIGN §3.1, the
+// Box corners carried from the camera pose they were seen from to another camera pose (docs/design.md §3.1, the
 // features' lag). The perception pipeline averages the squared box over the last N detections, so the corners
 // the controller receives describe the object as seen at the window's mean capture time, up to a second ago
 // at the paper's 50 frames: while the camera moves, that lag alone stalls the primary task (the law corrects

@@ -4,7 +4,7 @@
 // in itself. The robot is commanded with the end effector's *base twist*: the linear velocity of the
 // end-effector origin and the angular velocity, both expressed in base axes (libfranka's Cartesian velocity
 // convention). It is not the spatial twist, whose linear part is the velocity of the point at the base origin
-// (DESIGN §7).
+// (docs/design.md §7).
 #pragma once
 
 #include "core/types.hpp"

@@ -1,4 +1,4 @@
-// Point-feature interaction matrix in pixels (DESIGN §3.2) and the depth policies that feed it.
+// Point-feature interaction matrix in pixels (docs/design.md §3.2) and the depth policies that feed it.
 #pragma once
 
 #include "core/box_features.hpp"

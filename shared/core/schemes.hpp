@@ -1,4 +1,4 @@
-// The three control schemes of the paper (DESIGN §3.4) as one function that the daemon, the simulators and
+// The three control schemes of the paper (docs/design.md §3.4) as one function that the daemon, the simulators and
 // the offline tools all call: features + desired features + σ + parameters in, end-effector base twist out.
 #pragma once
 
@@ -14,7 +14,7 @@ enum class Scheme : std::uint8_t {
   ildvs,  // the switched law with the NODE's σ as secondary task
 };
 
-// How σ enters the IL-DVS law (DESIGN §3.4). A box carries no orientation, so in the paper the orientation is
+// How σ enters the IL-DVS law (docs/design.md §3.4). A box carries no orientation, so in the paper the orientation is
 // the NODE's alone: `paper` solves the primary task over the camera's translation with σ's rotation imposed
 // (core translation_law: σ's angular part goes to the robot untouched and its image motion is compensated, so
 // η still decays at λ), and projects σ's linear part into that task's null space. `full` projects the whole

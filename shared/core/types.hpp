@@ -15,11 +15,11 @@ using Matrix6d = Eigen::Matrix<double, 6, 6>;
 // that holds one (twist_camera, velocity_base, ...).
 using Twist = Vector6d;
 
-// The 8 VS features: the box corners C1..C4 in pixels, (u1, v1, ..., u4, v4) (DESIGN §3.1).
+// The 8 VS features: the box corners C1..C4 in pixels, (u1, v1, ..., u4, v4) (docs/design.md §3.1).
 using CornerFeatures = Eigen::Matrix<double, 8, 1>;
-// The 4 NODE features 100·(u_min/W, v_min/H, u_max/W, v_max/H) (DESIGN §3.1).
+// The 4 NODE features 100·(u_min/W, v_min/H, u_max/W, v_max/H) (docs/design.md §3.1).
 using NodeFeatures = Eigen::Vector4d;
-// Interaction matrix of the four corners, pixels per (m/s, rad/s) of camera twist (DESIGN §3.2).
+// Interaction matrix of the four corners, pixels per (m/s, rad/s) of camera twist (docs/design.md §3.2).
 using InteractionMatrix = Eigen::Matrix<double, 8, 6>;
 
 // A rigid transform a_T_b: the pose of frame b in frame a.

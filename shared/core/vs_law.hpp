@@ -1,5 +1,5 @@
 // The primary visual-servoing task: the classic law, the large-projection law on the error norm
-// (Marey & Chaumette, ICRA 2010) and the smooth switch between them (DESIGN §3.3). All twists are
+// (Marey & Chaumette, ICRA 2010) and the smooth switch between them (docs/design.md §3.3). All twists are
 // camera-frame.
 #pragma once
 

@@ -3,7 +3,7 @@
 find_package(CycloneDDS REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
-# idlc emits C (DESIGN §4.1): ildvs_msgs.h/.c in this build folder.
+# idlc emits C (docs/design.md §4.1): ildvs_msgs.h/.c in this build folder.
 idlc_generate(TARGET ildvs_msgs_idl FILES ${CMAKE_CURRENT_SOURCE_DIR}/idl/ildvs_msgs.idl)
 
 ildvs_library(ildvs_dds

@@ -1,4 +1,4 @@
-// QoS per topic as plain values (DESIGN §4.1), the conversion to Cyclone's dds_qos_t and back (for `ildvs
+// QoS per topic as plain values (docs/design.md §4.1), the conversion to Cyclone's dds_qos_t and back (for `ildvs
 // topic list`, which reads the QoS of remote endpoints from the built-in discovery topics).
 #pragma once
 

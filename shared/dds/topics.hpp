@@ -1,4 +1,4 @@
-// The three ildvs topics: ROS 2 names, wire types and QoS, in one table (DESIGN §4.1).
+// The three ildvs topics: ROS 2 names, wire types and QoS, in one table (docs/design.md §4.1).
 #pragma once
 
 #include <dds/dds.h>

@@ -20,7 +20,7 @@ struct DemoTask {
   int start_step = 0;    // the sample the robot starts at (0: the demonstration's start)
   Pose start;            // that sample's pose: where the robot starts
   Pose goal;             // its last pose: the demonstrated final pose
-  Box desired_box_px;    // its last detector box, squared (DESIGN §3.1): the desired features s*
+  Box desired_box_px;    // its last detector box, squared (docs/design.md §3.1): the desired features s*
   Box final_raw_box_px;  // that detector box as recorded (clipped to the image, not squared)
   std::vector<std::vector<Pose>> paths;  // every demonstration's poses, for plots
 };

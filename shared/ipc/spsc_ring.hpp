@@ -1,4 +1,4 @@
-// A bounded single-producer single-consumer ring (DESIGN §6): the RT thread pushes, a non-RT thread pops.
+// A bounded single-producer single-consumer ring (docs/design.md §6): the RT thread pushes, a non-RT thread pops.
 // Both sides are wait-free; a full ring refuses the push and counts it rather than blocking the producer.
 // Storage is inline: construct it once at start-up (it can be large), nothing allocates afterwards.
 #pragma once

@@ -1,4 +1,4 @@
-// A wait-free latest-value buffer between exactly one writer thread and exactly one reader thread (DESIGN
+// A wait-free latest-value buffer between exactly one writer thread and exactly one reader thread (docs/design.md
 // §6).
 //
 // Three slots: the writer owns one (back), the reader owns one (front), and the third (middle) is handed over

@@ -1,4 +1,4 @@
-# NODE inference (DESIGN §3.5): the network, the state map, the model file codec and the run-time integrator. Eigen
+# NODE inference (docs/design.md §3.5): the network, the state map, the model file codec and the run-time integrator. Eigen
 # and the core only, so the control daemon links this without the trainer.
 ildvs_library(ildvs_node
   SOURCES dense.cpp mlp.cpp state_map.cpp envelope.cpp model.cpp node_integrator.cpp

@@ -1,5 +1,5 @@
 // The NODE's network n_θ: a multilayer perceptron with ReLU on the hidden layers and a linear output layer
-// (DESIGN §3.5: 10→256→256→10 by default, widths configurable).
+// (docs/design.md §3.5: 10→256→256→10 by default, widths configurable).
 //
 // Parameters live in one contiguous buffer in a fixed order, layer by layer: W_l (out × in, row-major, the
 // layout of PyTorch's Linear.weight) then b_l. The model file, the optimiser and the PyTorch comparison all

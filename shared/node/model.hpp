@@ -1,4 +1,4 @@
-// A trained NODE: the network plus everything needed to use it without guessing (DESIGN §4.3): scales, image
+// A trained NODE: the network plus everything needed to use it without guessing (docs/design.md §4.3): scales, image
 // size, demonstration rate and length (the time scaling), goal orientation q_g, desired box s*, and how it
 // was trained.
 //

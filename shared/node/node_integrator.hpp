@@ -1,4 +1,4 @@
-// Run-time NODE inference: the open-loop belief of IL-DVS (DESIGN §3.5). Initialised from the measured
+// Run-time NODE inference: the open-loop belief of IL-DVS (docs/design.md §3.5). Initialised from the measured
 // features and end-effector pose, it integrates dx/dτ = n_θ(x) with the model's method and returns, every
 // control period, the secondary task σ as an end-effector base twist in SI units together with the belief it
 // leads to.

@@ -1,4 +1,4 @@
-// The NODE's state x = (f, p, r) ∈ R¹⁰ and its link to SI poses and twists (DESIGN §3.5). One place for the
+// The NODE's state x = (f, p, r) ∈ R¹⁰ and its link to SI poses and twists (docs/design.md §3.5). One place for the
 // scales, the goal-relative orientation and the time scaling, used by the preprocessing of demonstrations, by
 // training evaluation and by the run-time integrator.
 //

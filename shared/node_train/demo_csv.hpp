@@ -1,4 +1,4 @@
-// Demonstration files (DESIGN §4.3): CSV with a header naming the columns
+// Demonstration files (docs/design.md §4.3): CSV with a header naming the columns
 //   demo, step, bbox_xmin, bbox_ymin, bbox_xmax, bbox_ymax, px_cm, py_cm, pz_cm, qw, qx, qy, qz
 // in any order (other columns are ignored). Boxes are normalised to [0, 1] of the image, positions are
 // centimetres in the robot base frame, quaternions (w, x, y, z) unit. Rows of one demonstration are

@@ -1,4 +1,4 @@
-// The NODE trainer (DESIGN §3.5, issue 3): each iteration one random start t₀ shared by all demonstrations, a
+// The NODE trainer (docs/design.md §3.5, issue 3): each iteration one random start t₀ shared by all demonstrations, a
 // segment of T_s samples, fixed-step Euler or RK4 over Δτ = 1/(T − 1), loss ½Σ‖x − x̂‖², its exact gradient,
 // Adam. float32 like the paper. Reproducible: the same data, options, seed and thread count give the same
 // model bytes.

@@ -1,4 +1,4 @@
-// The one safety gate (DESIGN §5): the last stage before the robot bus, through which every command
+// The one safety gate (docs/design.md §5): the last stage before the robot bus, through which every command
 // passes.
 //
 //  1. NaN/Inf in the requested twist → the gate reports a fault and brings the robot to a controlled stop.

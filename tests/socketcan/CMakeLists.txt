@@ -1,4 +1,4 @@
-# Real SocketCAN tests. This VM's kernel has no AF_CAN, so they run inside user-mode Linux (DESIGN §4.2): one
+# Real SocketCAN tests. This VM's kernel has no AF_CAN, so they run inside user-mode Linux (docs/design.md §4.2): one
 # ctest test boots the guest once and runs socketcan_stage.sh there (the gtest binary below, the 1 kHz exchange
 # of ildvs-controld and of ildvs bus-check with ildvs-simrobot, error frames from cansend).
 ildvs_executable(ildvs_socketcan_tests SOURCES socketcan_test.cpp DEPS ildvs_bus_io ildvs_test_headers

@@ -1,6 +1,6 @@
 #!/bin/sh
 # Boots user-mode Linux once and runs a stage script inside it with vcan0 (CAN FD) and vcan1 (classic) up
-# (DESIGN §4.2). Usage: run_uml.sh STAGE_SCRIPT OUT_DIR [ARGS...]. The stage's output goes to this script's
+# (docs/design.md §4.2). Usage: run_uml.sh STAGE_SCRIPT OUT_DIR [ARGS...]. The stage's output goes to this script's
 # stdout; the exit code is the stage's, read from the marker line the guest prints.
 set -eu
 if [ $# -lt 2 ]; then
@@ -24,7 +24,7 @@ case "$stage$out$here$build$source" in
   *" "*) echo "run_uml.sh: paths must not contain spaces (kernel command line)" >&2; exit 1 ;;
 esac
 log="$out/uml-console.log"
-# UML keeps its memory image in TMPDIR; /dev/shm is a tmpfs here (DESIGN §4.2). A unique umid per run so two
+# UML keeps its memory image in TMPDIR; /dev/shm is a tmpfs here (docs/design.md §4.2). A unique umid per run so two
 # stages never share the guest's control directory.
 umid="ildvs-$$"
 TMPDIR=/dev/shm timeout 300 linux.uml umid="$umid" mem=512M root=/dev/root rootfstype=hostfs rootflags=/ ro \

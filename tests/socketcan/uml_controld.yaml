@@ -51,7 +51,7 @@ robot:
   feedback_timeout_s: 0.02    # no robot feedback for this long while active: fault
   max_tracking_error_m: 0.05  # commanded vs measured position beyond this: fault
 
-limits:                       # the safety gate (DESIGN §5); far below the Panda's own limits
+limits:                       # the safety gate (docs/design.md §5); far below the Panda's own limits
   linear:
     velocity_m_s: 0.25
     velocity_axis_m_s: [0.2, 0.2, 0.2]

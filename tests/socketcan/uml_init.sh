@@ -1,5 +1,5 @@
 #!/bin/sh
-# PID 1 of the user-mode Linux guest (DESIGN §4.2): the host's root is mounted read-only through hostfs, so the
+# PID 1 of the user-mode Linux guest (docs/design.md §4.2): the host's root is mounted read-only through hostfs, so the
 # guest runs the host's own binaries. Loads the CAN modules, brings up the virtual CAN interfaces, runs the stage
 # script named by ILDVS_UML_STAGE (passed on the kernel command line, which becomes init's environment) and
 # prints a marker with its exit code: UML's own exit code does not carry it.

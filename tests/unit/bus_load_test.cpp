@@ -1,4 +1,4 @@
-// Bus-load arithmetic and the start-up check (DESIGN §4.2).
+// Bus-load arithmetic and the start-up check (docs/design.md §4.2).
 #include <gtest/gtest.h>
 
 #include "bus/bus_settings.hpp"
@@ -18,7 +18,7 @@ BusSettings joint_settings(int joints) {
 }
 
 TEST(BusLoad, ClassicFrameBitsWorstCase) {
-  EXPECT_EQ(classic_frame_bits(8, false), 135u);  // DESIGN: 111 (no stuffing) to 135 bits
+  EXPECT_EQ(classic_frame_bits(8, false), 135u);  // docs/design.md §4.2: 111 (no stuffing) to 135 bits
   EXPECT_EQ(classic_frame_bits(0, false), 55u);
   EXPECT_EQ(classic_frame_bits(8, true), 160u);
   EXPECT_DOUBLE_EQ(frame_time_s({8, false, false, false, 1}, {1e6, 0}), 135e-6);

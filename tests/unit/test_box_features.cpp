@@ -1,4 +1,4 @@
-// Box squaring, corner and NODE features (DESIGN §3.1) and the moving-average filter.
+// Box squaring, corner and NODE features (docs/design.md §3.1) and the moving-average filter.
 #include <gtest/gtest.h>
 
 #include "core/box_features.hpp"

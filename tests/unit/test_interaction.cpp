@@ -1,4 +1,4 @@
-// The point-feature interaction matrix against finite differences of real projections (DESIGN §3.2).
+// The point-feature interaction matrix against finite differences of real projections (docs/design.md §3.2).
 #include <gtest/gtest.h>
 
 #include "core/box_features.hpp"

@@ -57,7 +57,7 @@ TEST(NodeStateMap, BaseTwistMatchesPoseDerivative) {
     EXPECT_NEAR((twist.head<3>() - v_fd).norm(), 0.0, 1e-8) << trial;
     EXPECT_NEAR((twist.tail<3>() - w_fd).norm(), 0.0, 1e-6 * w_fd.norm()) << trial;
     EXPECT_GT(w_fd.norm(), 0.5);  // the case is not trivial
-    // The naive ω = 2ρ̇ (log-map derivative, DESIGN §7) is measurably wrong here.
+    // The naive ω = 2ρ̇ (log-map derivative, docs/design.md §7) is measurably wrong here.
     const Eigen::Vector3d naive =
         map.pose(x).orientation * (2.0 * rate.segment<3>(kOrientationOffset) / 100.0);
     EXPECT_GT((naive - w_fd).norm(), 0.02 * w_fd.norm()) << trial;

@@ -1,4 +1,4 @@
-// DVS, IIL and IL-DVS with the paper and full split of σ (DESIGN §3.4), through compute_scheme.
+// DVS, IIL and IL-DVS with the paper and full split of σ (docs/design.md §3.4), through compute_scheme.
 #include <gtest/gtest.h>
 
 #include "core/box_features.hpp"
