@@ -18,7 +18,8 @@ namespace {
 namespace fs = std::filesystem;
 using config::Node;
 
-// libfranka's Cartesian limits of the Panda (docs/design.md §5): nothing above them is ever a sensible configuration.
+// libfranka's Cartesian limits of the Panda (docs/design.md §5): nothing above them is ever a sensible
+// configuration.
 constexpr double max_linear_velocity = 1.7, max_linear_acceleration = 13.0, max_linear_jerk = 6500.0;
 constexpr double max_angular_velocity = 2.5, max_angular_acceleration = 25.0, max_angular_jerk = 12500.0;
 

@@ -1,6 +1,6 @@
-// ildvs-controld: the 1 kHz real-time control process (docs/design.md §3, §5, §6). This file only wires the pieces:
-// config → RT set-up → robot bus → DDS threads → RT thread → supervisor, then waits for SIGTERM/SIGINT, lets
-// the RT thread decelerate to rest and exits 0.
+// ildvs-controld: the 1 kHz real-time control process (docs/design.md §3, §5, §6). This file only wires the
+// pieces: config → RT set-up → robot bus → DDS threads → RT thread → supervisor, then waits for
+// SIGTERM/SIGINT, lets the RT thread decelerate to rest and exits 0.
 #include <pthread.h>
 #include <signal.h>
 #include <systemd/sd-daemon.h>

@@ -1,6 +1,6 @@
-// Real-time set-up of the control thread (docs/design.md §6): memory locking for the process, then SCHED_FIFO, CPU
-// affinity and a pre-faulted stack for the calling thread. Without the privileges it carries on with
-// SCHED_OTHER and says so once (CI, a laptop); the report goes to the log and to status.
+// Real-time set-up of the control thread (docs/design.md §6): memory locking for the process, then
+// SCHED_FIFO, CPU affinity and a pre-faulted stack for the calling thread. Without the privileges it carries
+// on with SCHED_OTHER and says so once (CI, a laptop); the report goes to the log and to status.
 #pragma once
 
 #include <string>

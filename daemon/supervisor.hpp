@@ -1,6 +1,6 @@
-// The systemd side of the watchdog (docs/design.md §5): WATCHDOG=1 is sent only while the RT thread's heartbeat
-// advances, so a stuck control loop makes systemd restart the service even though the process is alive. The
-// notifier is sd_notify in the daemon and a recording function in tests.
+// The systemd side of the watchdog (docs/design.md §5): WATCHDOG=1 is sent only while the RT thread's
+// heartbeat advances, so a stuck control loop makes systemd restart the service even though the process is
+// alive. The notifier is sd_notify in the daemon and a recording function in tests.
 #pragma once
 
 #include <cstdint>

@@ -1,6 +1,6 @@
-// ildvs-perception: camera frames in, robust box features out (docs/design.md §1, §3.1). Thin shell: reads the
-// config, builds source, detector and sinks, and runs PerceptionLoop until the source ends, a frame limit is
-// reached or SIGINT/SIGTERM arrives.
+// ildvs-perception: camera frames in, robust box features out (docs/design.md §1, §3.1). Thin shell: reads
+// the config, builds source, detector and sinks, and runs PerceptionLoop until the source ends, a frame limit
+// is reached or SIGINT/SIGTERM arrives.
 #include <atomic>
 #include <csignal>
 #include <cstdio>

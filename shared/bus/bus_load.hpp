@@ -1,6 +1,6 @@
-// Bus-load arithmetic (docs/design.md §4.2): how long each frame occupies the bus, and whether one control cycle's
-// frames fit the cycle at the configured bitrates. Worst-case bit stuffing throughout (a configuration that
-// fits only with lucky payloads does not fit).
+// Bus-load arithmetic (docs/design.md §4.2): how long each frame occupies the bus, and whether one control
+// cycle's frames fit the cycle at the configured bitrates. Worst-case bit stuffing throughout (a
+// configuration that fits only with lucky payloads does not fit).
 //
 // Classic CAN (Davis et al., "CAN schedulability analysis refuted, revisited and revised", 2007):
 //   bits = 8n + g + 13 + ⌊(g + 8n − 1)/4⌋, g = 34 (11-bit id) or 54 (29-bit id); 111..135 bits for 8 bytes.

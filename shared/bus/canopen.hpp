@@ -1,8 +1,8 @@
-// CANopen frames (CiA 301) and the cyclic-synchronous-position profile of CiA 402 as ildvs uses them (docs/design.md
-// §4.2): NMT (0x000), SYNC (0x080, with a counter), RPDO1 0x200+node (controlword, target position 0x607A),
-// TPDO1 0x180+node (statusword, position actual 0x6064), heartbeat 0x700+node, EMCY 0x080+node. The drives'
-// PDO mapping is assumed to be configured to this layout (config/ildvs.dbc documents it). Pure codecs: no
-// I/O, no allocation.
+// CANopen frames (CiA 301) and the cyclic-synchronous-position profile of CiA 402 as ildvs uses them
+// (docs/design.md §4.2): NMT (0x000), SYNC (0x080, with a counter), RPDO1 0x200+node (controlword, target
+// position 0x607A), TPDO1 0x180+node (statusword, position actual 0x6064), heartbeat 0x700+node, EMCY
+// 0x080+node. The drives' PDO mapping is assumed to be configured to this layout (config/ildvs.dbc documents
+// it). Pure codecs: no I/O, no allocation.
 #pragma once
 
 #include <cstdint>

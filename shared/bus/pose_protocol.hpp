@@ -1,8 +1,8 @@
-// Pose mode (docs/design.md §4.2): the controller sends the end-effector target (base frame) every cycle, then a
-// SYNC; the robot applies the target on the SYNC and answers with its measured pose and a status frame; it
-// produces a heartbeat. Every pose and status frame carries the E2E CRC and rolling counter (bus/e2e.hpp);
-// the frames of one cycle share one counter value. config/ildvs.dbc is the byte-level description; tests
-// check the two agree.
+// Pose mode (docs/design.md §4.2): the controller sends the end-effector target (base frame) every cycle,
+// then a SYNC; the robot applies the target on the SYNC and answers with its measured pose and a status
+// frame; it produces a heartbeat. Every pose and status frame carries the E2E CRC and rolling counter
+// (bus/e2e.hpp); the frames of one cycle share one counter value. config/ildvs.dbc is the byte-level
+// description; tests check the two agree.
 //
 // Classic CAN: position and orientation need two 8-byte frames each (17-bit fields: 20 µm and 50 µrad
 // resolution, ±1.31 m and ±3.28 rad). CAN FD: one 32-byte frame (32-bit fields: 1 µm and 1 µrad).

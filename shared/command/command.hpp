@@ -7,8 +7,8 @@
 //   start         -                               armed -> servoing
 //   stop          -                               decelerate to zero, -> idle
 //   reset         -                               clear a latched fault, -> idle
-//   set_scheme    dvs|iil|ildvs [paper|full]      control scheme and how sigma enters the law (docs/design.md §3.4)
-//   set_target    LABEL                           detector class to track, e.g. cup or "cell phone"
+//   set_scheme    dvs|iil|ildvs [paper|full]      control scheme and how sigma enters the law (docs/design.md
+//   §3.4) set_target    LABEL                           detector class to track, e.g. cup or "cell phone"
 //   set_desired   U_MIN V_MIN U_MAX V_MAX         desired box s* in pixels
 //                 | U1 V1 U2 V2 U3 V3 U4 V4        or its corners C1..C4 (must form that box)
 #pragma once

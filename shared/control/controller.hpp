@@ -1,7 +1,7 @@
 // The per-cycle controller of ildvs-controld as a pure object: inputs of one cycle (clock, latest features,
 // robot feedback, bus health, overrun streak) in, the robot command and the status of the cycle out. It holds
-// the state machine (docs/design.md §5) and the one safety gate; the daemon shell only moves data between threads and
-// the bus.
+// the state machine (docs/design.md §5) and the one safety gate; the daemon shell only moves data between
+// threads and the bus.
 //
 //   idle ──arm──> armed ──start──> servoing ──η < threshold for dwell, imitation over──> converged
 //                   ^                 │ features stale / target lost          │  (IIL: imitation done)
@@ -12,9 +12,9 @@
 // Every state that does not servo commands a zero twist through the gate, so stopping always respects the
 // acceleration and jerk limits; idle and fault disable the robot only once the gate is at rest.
 //
-// The schemes (docs/design.md §3.4): DVS and IL-DVS servo on the features and hold when they go stale; IIL is the
-// NODE's motion alone, open loop, so after its start (which needs features for the NODE's initial state) it
-// neither uses features nor holds for them, and holds instead when the NODE's belief leaves the
+// The schemes (docs/design.md §3.4): DVS and IL-DVS servo on the features and hold when they go stale; IIL is
+// the NODE's motion alone, open loop, so after its start (which needs features for the NODE's initial state)
+// it neither uses features nor holds for them, and holds instead when the NODE's belief leaves the
 // demonstrations' envelope (σ is all it has). Where the orientation is the NODE's (IL-DVS with the paper
 // split, and IIL), the commanded orientation tracks the NODE's integrated belief, as the authors command the
 // belief's orientation rather than add an angular velocity to the measured pose: it follows the belief to its

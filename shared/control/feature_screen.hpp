@@ -1,9 +1,9 @@
-// Screening of received features before the control loop may use them (docs/design.md §3.1, §5). What is checked
-// against the image is what the detector saw, the raw box: a detector cannot report a box outside the image,
-// so a raw box beyond it (by more than a margin), non-finite, degenerate or of implausible size is a broken
-// sample. The squared and filtered corners are the law's features and may lie outside the image: the squared
-// box of an object the border clips always does (the shipped cup demonstrations end so), so they are only
-// held to a loose sanity bound, one image size beyond each border, and to being a box. Stale and
+// Screening of received features before the control loop may use them (docs/design.md §3.1, §5). What is
+// checked against the image is what the detector saw, the raw box: a detector cannot report a box outside the
+// image, so a raw box beyond it (by more than a margin), non-finite, degenerate or of implausible size is a
+// broken sample. The squared and filtered corners are the law's features and may lie outside the image: the
+// squared box of an object the border clips always does (the shipped cup demonstrations end so), so they are
+// only held to a loose sanity bound, one image size beyond each border, and to being a box. Stale and
 // future-stamped samples and sequence numbers that go backwards are rejected too. Every rejection is counted
 // by its reason. Pure: the caller passes the clock.
 #pragma once

@@ -1,9 +1,9 @@
 // σ from a trained NODE: the controller's SigmaSource over node::NodeIntegrator (shared/node), with the end
-// of the imitation handled (docs/design.md §3.5): the network is trained on τ ∈ [0, 1] and only extrapolates past it,
-// so once τ reaches 1 the weight fades to zero over `end_fade_s` and the belief stops with it. The belief
-// advances by weight·dt each period (a time warp), so σ = weight · (the NODE's rate) is exactly the belief's
-// own motion and the orientation a controller tracks from the belief never drifts. Allocation-free after
-// construction.
+// of the imitation handled (docs/design.md §3.5): the network is trained on τ ∈ [0, 1] and only extrapolates
+// past it, so once τ reaches 1 the weight fades to zero over `end_fade_s` and the belief stops with it. The
+// belief advances by weight·dt each period (a time warp), so σ = weight · (the NODE's rate) is exactly the
+// belief's own motion and the orientation a controller tracks from the belief never drifts. Allocation-free
+// after construction.
 #pragma once
 
 #include "control/sigma_source.hpp"

@@ -1,5 +1,6 @@
-// The three control schemes of the paper (docs/design.md §3.4) as one function that the daemon, the simulators and
-// the offline tools all call: features + desired features + σ + parameters in, end-effector base twist out.
+// The three control schemes of the paper (docs/design.md §3.4) as one function that the daemon, the
+// simulators and the offline tools all call: features + desired features + σ + parameters in, end-effector
+// base twist out.
 #pragma once
 
 #include "core/camera.hpp"
@@ -14,12 +15,12 @@ enum class Scheme : std::uint8_t {
   ildvs,  // the switched law with the NODE's σ as secondary task
 };
 
-// How σ enters the IL-DVS law (docs/design.md §3.4). A box carries no orientation, so in the paper the orientation is
-// the NODE's alone: `paper` solves the primary task over the camera's translation with σ's rotation imposed
-// (core translation_law: σ's angular part goes to the robot untouched and its image motion is compensated, so
-// η still decays at λ), and projects σ's linear part into that task's null space. `full` projects the whole
-// 6-D σ into the 6-D law; the classic law's null space is empty for 4 corners and 6 DOF, so σ, orientation
-// included, is cut off once the law switches to classic near the goal.
+// How σ enters the IL-DVS law (docs/design.md §3.4). A box carries no orientation, so in the paper the
+// orientation is the NODE's alone: `paper` solves the primary task over the camera's translation with σ's
+// rotation imposed (core translation_law: σ's angular part goes to the robot untouched and its image motion
+// is compensated, so η still decays at λ), and projects σ's linear part into that task's null space. `full`
+// projects the whole 6-D σ into the 6-D law; the classic law's null space is empty for 4 corners and 6 DOF,
+// so σ, orientation included, is cut off once the law switches to classic near the goal.
 enum class SigmaSplit : std::uint8_t { paper, full };
 
 struct SchemeParams {

@@ -1,5 +1,6 @@
 // Quaternion / SO(3) maps. Two conventions meet here and both are named explicitly:
-//  - the half-angle logarithm of the paper and il-dvs: Log(q) = acos(w)·v/‖v‖, ‖Log(q)‖ = θ/2 (docs/design.md §3.5);
+//  - the half-angle logarithm of the paper and il-dvs: Log(q) = acos(w)·v/‖v‖, ‖Log(q)‖ = θ/2 (docs/design.md
+//  §3.5);
 //  - rotation vectors φ = θ·axis = 2·Log(q), the argument of the SO(3) Jacobians.
 // Quaternions are Hamilton (Eigen), unit, (w, x, y, z).
 #pragma once

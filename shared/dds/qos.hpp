@@ -1,5 +1,5 @@
-// QoS per topic as plain values (docs/design.md §4.1), the conversion to Cyclone's dds_qos_t and back (for `ildvs
-// topic list`, which reads the QoS of remote endpoints from the built-in discovery topics).
+// QoS per topic as plain values (docs/design.md §4.1), the conversion to Cyclone's dds_qos_t and back (for
+// `ildvs topic list`, which reads the QoS of remote endpoints from the built-in discovery topics).
 #pragma once
 
 #include <dds/dds.h>

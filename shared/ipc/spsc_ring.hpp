@@ -1,6 +1,6 @@
-// A bounded single-producer single-consumer ring (docs/design.md §6): the RT thread pushes, a non-RT thread pops.
-// Both sides are wait-free; a full ring refuses the push and counts it rather than blocking the producer.
-// Storage is inline: construct it once at start-up (it can be large), nothing allocates afterwards.
+// A bounded single-producer single-consumer ring (docs/design.md §6): the RT thread pushes, a non-RT thread
+// pops. Both sides are wait-free; a full ring refuses the push and counts it rather than blocking the
+// producer. Storage is inline: construct it once at start-up (it can be large), nothing allocates afterwards.
 #pragma once
 
 #include <array>

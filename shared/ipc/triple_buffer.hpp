@@ -1,5 +1,5 @@
-// A wait-free latest-value buffer between exactly one writer thread and exactly one reader thread (docs/design.md
-// §6).
+// A wait-free latest-value buffer between exactly one writer thread and exactly one reader thread
+// (docs/design.md §6).
 //
 // Three slots: the writer owns one (back), the reader owns one (front), and the third (middle) is handed over
 // with a single atomic exchange. Neither side ever waits for the other, and a writer preempted in the middle

@@ -1,6 +1,6 @@
-// A trained NODE: the network plus everything needed to use it without guessing (docs/design.md §4.3): scales, image
-// size, demonstration rate and length (the time scaling), goal orientation q_g, desired box s*, and how it
-// was trained.
+// A trained NODE: the network plus everything needed to use it without guessing (docs/design.md §4.3):
+// scales, image size, demonstration rate and length (the time scaling), goal orientation q_g, desired box s*,
+// and how it was trained.
 //
 // File format (version 2, little-endian, described in docs/node.md): magic "ILDVSNOD", version, total byte
 // count, header fields, the demonstrations' state envelope, training metadata, the float32 parameters in

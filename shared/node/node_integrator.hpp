@@ -1,7 +1,7 @@
-// Run-time NODE inference: the open-loop belief of IL-DVS (docs/design.md §3.5). Initialised from the measured
-// features and end-effector pose, it integrates dx/dτ = n_θ(x) with the model's method and returns, every
-// control period, the secondary task σ as an end-effector base twist in SI units together with the belief it
-// leads to.
+// Run-time NODE inference: the open-loop belief of IL-DVS (docs/design.md §3.5). Initialised from the
+// measured features and end-effector pose, it integrates dx/dτ = n_θ(x) with the model's method and returns,
+// every control period, the secondary task σ as an end-effector base twist in SI units together with the
+// belief it leads to.
 //
 // Real-time use: construct once (this allocates every buffer); reset() and step() allocate nothing, take no
 // lock, do no I/O and never throw. A NaN or Inf never leaves step(): such a step reports a Status and a zero

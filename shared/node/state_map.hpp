@@ -1,6 +1,6 @@
-// The NODE's state x = (f, p, r) ∈ R¹⁰ and its link to SI poses and twists (docs/design.md §3.5). One place for the
-// scales, the goal-relative orientation and the time scaling, used by the preprocessing of demonstrations, by
-// training evaluation and by the run-time integrator.
+// The NODE's state x = (f, p, r) ∈ R¹⁰ and its link to SI poses and twists (docs/design.md §3.5). One place
+// for the scales, the goal-relative orientation and the time scaling, used by the preprocessing of
+// demonstrations, by training evaluation and by the run-time integrator.
 //
 //   f = NodeFeatures 100·(u_min/W, v_min/H, u_max/W, v_max/H)   (core/box_features.hpp)
 //   p = position_scale · p_base [m]                            (100: centimetres)

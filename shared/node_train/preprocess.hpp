@@ -1,5 +1,6 @@
-// Demonstrations → NODE training states (docs/design.md §3.5, issue 3): boxes squared in pixel space (run-time boxes
-// are squared) and scaled to NODE features, positions to centimetres, orientations to r = 100·Log(q_g⁻¹ ⊗ q).
+// Demonstrations → NODE training states (docs/design.md §3.5, issue 3): boxes squared in pixel space
+// (run-time boxes are squared) and scaled to NODE features, positions to centimetres, orientations to r =
+// 100·Log(q_g⁻¹ ⊗ q).
 #pragma once
 
 #include <string>

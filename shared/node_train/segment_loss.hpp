@@ -1,5 +1,5 @@
-// The training objective of one iteration (docs/design.md §3.5): from each demonstration's sample t₀, integrate
-// dx/dτ = n_θ(x) with fixed steps h = Δτ over a segment of S samples and take
+// The training objective of one iteration (docs/design.md §3.5): from each demonstration's sample t₀,
+// integrate dx/dτ = n_θ(x) with fixed steps h = Δτ over a segment of S samples and take
 //     L = ½ Σ_demos Σ_{k=1}^{S−1} ‖x̂_k − x_{t₀+k}‖²,
 // and its exact gradient with respect to every network parameter: reverse-mode differentiation through the
 // Euler or RK4 steps (discretise-then-differentiate, so it is the gradient of exactly the loss computed).

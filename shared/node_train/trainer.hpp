@@ -1,7 +1,7 @@
-// The NODE trainer (docs/design.md §3.5, issue 3): each iteration one random start t₀ shared by all demonstrations, a
-// segment of T_s samples, fixed-step Euler or RK4 over Δτ = 1/(T − 1), loss ½Σ‖x − x̂‖², its exact gradient,
-// Adam. float32 like the paper. Reproducible: the same data, options, seed and thread count give the same
-// model bytes.
+// The NODE trainer (docs/design.md §3.5, issue 3): each iteration one random start t₀ shared by all
+// demonstrations, a segment of T_s samples, fixed-step Euler or RK4 over Δτ = 1/(T − 1), loss ½Σ‖x − x̂‖², its
+// exact gradient, Adam. float32 like the paper. Reproducible: the same data, options, seed and thread count
+// give the same model bytes.
 //
 // Threads split the demonstrations (thread i always takes the same ones) and their gradients are summed in
 // thread order, so results depend on the thread count but on nothing else.

@@ -1,7 +1,7 @@
-// The paper's feature processing (docs/design.md §3.1) over the tracker's output: square the target box, average the
-// squared corners over the last N detections, and derive the VS corners C1..C4 and the NODE features. The
-// filter restarts when the target is lost or a new one is acquired, so corners of two objects are never
-// averaged.
+// The paper's feature processing (docs/design.md §3.1) over the tracker's output: square the target box,
+// average the squared corners over the last N detections, and derive the VS corners C1..C4 and the NODE
+// features. The filter restarts when the target is lost or a new one is acquired, so corners of two objects
+// are never averaged.
 #pragma once
 
 #include <cstddef>

@@ -60,8 +60,8 @@ TEST(ControldConfig, ARobotBusSectionReadsBackTheSame) {
 }
 
 TEST(ControldConfig, ABusThatCannotCarryTheCycleExits2WithTheNumbers) {
-  // Seven CiA 402 drives on classic CAN at 1 kHz: commands, SYNC and feedback do not fit in 1 ms (docs/design.md
-  // §4.2).
+  // Seven CiA 402 drives on classic CAN at 1 kHz: commands, SYNC and feedback do not fit in 1 ms
+  // (docs/design.md §4.2).
   const auto r =
       check_config("bus-load", [](ConfigFiles& f) { f.set("bus", "{backend: udp, protocol: joint}"); });
   EXPECT_EQ(r.exit_code, 2);

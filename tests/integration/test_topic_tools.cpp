@@ -193,8 +193,8 @@ TEST(TopicTools, RecordThenReplayPreservesContentOrderAndTiming) {
   const double p50 = sorted[sorted.size() / 2], p95 = sorted[sorted.size() * 95 / 100], worst = sorted.back();
   std::printf("replay timing error over %zu samples: p50 %.3f ms, p95 %.3f ms, max %.3f ms\n", sorted.size(),
               p50, p95, worst);
-  // Within 1 ms. The scheduler of a shared 2-core VM can preempt the replayer now and then (docs/design.md §8:
-  // cyclictest max 13.6 ms here), so the bound is asserted on 95 % of the samples and the median, and the
+  // Within 1 ms. The scheduler of a shared 2-core VM can preempt the replayer now and then (docs/design.md
+  // §8: cyclictest max 13.6 ms here), so the bound is asserted on 95 % of the samples and the median, and the
   // maximum is printed.
   EXPECT_LT(p95, 1.0);
   EXPECT_LT(p50, 0.5);

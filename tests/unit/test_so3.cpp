@@ -1,4 +1,5 @@
-// Quaternion / SO(3) maps (docs/design.md §3.5): the half-angle Log/Exp, rotation vectors, the right Jacobian, ε.
+// Quaternion / SO(3) maps (docs/design.md §3.5): the half-angle Log/Exp, rotation vectors, the right
+// Jacobian, ε.
 #include <gtest/gtest.h>
 
 #include <numbers>

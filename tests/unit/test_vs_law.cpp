@@ -1,4 +1,5 @@
-// The primary-task laws of docs/design.md §3.3: the large-projection property, the projector, the switch, the guard.
+// The primary-task laws of docs/design.md §3.3: the large-projection property, the projector, the switch, the
+// guard.
 #include <gtest/gtest.h>
 
 #include <Eigen/SVD>
