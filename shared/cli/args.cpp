@@ -138,7 +138,9 @@ std::string ArgParser::help() const {
   s << "\noptions:\n  -h, --help\n      show this help and exit\n";
   for (const auto& o : options_) {
     s << "  " << o.name << (o.metavar.empty() ? "" : " " + o.metavar) << "\n      " << o.help;
-    if (!o.default_text.empty()) s << " (default: " << o.default_text << ")";
+    // A help text that states its own default (say "the config's") is not contradicted by the sentinel.
+    if (!o.default_text.empty() && o.help.find("(default:") == std::string::npos)
+      s << " (default: " << o.default_text << ")";
     s << "\n";
   }
   if (!epilog_.empty()) s << "\n" << epilog_ << "\n";

@@ -313,8 +313,8 @@ Twist Controller::servo() {
     return Twist::Zero();
   }
   if (!uses_features()) {
-    // IIL's η is informative only (the last features it saw, possibly old); it never ends the run.
-    if (!features_fresh()) status_.eta_px = 0.0;
+    // IIL's η is informative only (the last features it saw, possibly old: the status' feature age says);
+    // it never ends the run.
     return out.velocity_base;
   }
   // Converged means the whole task is done: the image error is small and, where the NODE drives, its
@@ -378,7 +378,12 @@ CycleOutput Controller::step(const CycleInput& in) {
   }
 
   Twist request = Twist::Zero();
-  if (status_.state == State::servoing) request = servo();
+  if (status_.state == State::servoing)
+    request = servo();
+  else if (fresh && features_.valid && config_.desired.allFinite())
+    // Not servoing (armed, hold, converged): η is still the image error the operator and the evaluation read,
+    // not the last servoing cycle's value (or zero when there was none).
+    status_.eta_px = (features_.corners - config_.desired).norm();
   status_.twist_requested = request;
 
   CycleOutput out;

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <numeric>
+#include <stdexcept>
 
 #include "eval/metrics.hpp"
 #include "hil_run.hpp"
@@ -104,6 +105,83 @@ TEST(Evaluate, TheRenderedLargeProjectionPhaseDecaysAtLambda) {
     EXPECT_NEAR(rate, 0.5, 0.15) << r.spec.scheme;
     std::printf("%s: large-projection decay rate %.3f /s (lambda 0.5)\n", r.spec.scheme.c_str(), rate);
   }
+}
+
+const SchemeSummary& summary_of(const std::vector<SchemeSummary>& all, const std::string& scheme) {
+  for (const auto& s : all)
+    if (s.scheme == scheme) return s;
+  throw std::runtime_error("no summary for " + scheme);
+}
+
+double mean_of(const std::vector<RunResult>& results, const std::string& scheme, bool trained,
+               double RunResult::*field) {
+  double sum = 0.0;
+  int n = 0;
+  for (const auto& r : results) {
+    if (r.spec.scheme != scheme || r.spec.position.trained() != trained) continue;
+    const double v = r.*field;
+    if (!std::isfinite(v)) continue;
+    sum += v;
+    ++n;
+  }
+  return n == 0 ? std::nan("") : sum / n;
+}
+
+// The paper's claim, reduced to one trial at the trained and the four novel cup positions (15 runs): DVS
+// reaches the image goal at the wrong pose and drops nothing into the cup, IIL imitates at the trained
+// position and misses every moved cup, IL-DVS does both. The bounds leave room for one failed novel trial of
+// IL-DVS (the full protocol, 3 trials, measures 83 %; docs/paper.md) and are far from what either baseline
+// reaches.
+TEST(Evaluate, ThePapersOrderingHoldsOnTheCup) {
+  PlanOptions o = options("cup", "trained;paper", 1, "ordering");
+  const TaskSetup setup = load_task(o);
+  auto runs = make_plan(setup, o);
+  ASSERT_EQ(runs.size(), 15u);
+  const auto results = run_in_process_all(runs, setup, o);
+  for (const auto& r : results)
+    ASSERT_TRUE(r.completed) << r.spec.scheme << " " << r.failure;
+  std::printf("%s", format_summary(results, setup).c_str());
+  const auto all = summarise(results);
+  const SchemeSummary &dvs = summary_of(all, "dvs"), &iil = summary_of(all, "iil"),
+                      &ildvs = summary_of(all, "ildvs");
+  EXPECT_EQ(ildvs.success_trained, 100.0);
+  EXPECT_GE(ildvs.success_novel, 75.0);
+  EXPECT_EQ(iil.success_trained, 100.0);
+  EXPECT_LE(iil.success_novel, 25.0);
+  EXPECT_LE(dvs.success_overall, 10.0);
+  // DVS: the right image (η small) at the wrong pose; IL-DVS: the right image and the demonstrated pose.
+  EXPECT_LT(mean_of(results, "dvs", true, &RunResult::eta_px), 5.0);
+  EXPECT_GT(mean_of(results, "dvs", true, &RunResult::delta_cm), 10.0);
+  EXPECT_LT(mean_of(results, "ildvs", true, &RunResult::delta_cm), 2.0);
+  EXPECT_LT(mean_of(results, "ildvs", true, &RunResult::eta_px), 5.0);
+  EXPECT_GT(mean_of(results, "dvs", false, &RunResult::epsilon_deg),
+            3.0 * mean_of(results, "ildvs", false, &RunResult::epsilon_deg));
+}
+
+// The same IL-DVS trial at a novel position over the real processes (ildvs-perception, ildvs-controld at 1
+// kHz, ildvs-simrobot on UDP, in real time) and in process: the same verdict, the final poses close.
+TEST(Evaluate, TheRealProcessesReachTheInProcessVerdict) {
+  PlanOptions o = options("cup", "-0.15,0", 1, "hil");
+  o.schemes = {"ildvs"};
+  const TaskSetup setup = load_task(o);
+  auto runs = make_plan(setup, o);
+  ASSERT_EQ(runs.size(), 1u);
+  const RunResult in_process = run_in_process_all(runs, setup, o).at(0);
+  ASSERT_TRUE(in_process.completed) << in_process.failure;
+  PlanOptions h = o;
+  h.out_dir = (kWork / "hil_real").string();
+  auto hil_runs = make_plan(setup, h);
+  const RunResult hil =
+      run_hil(hil_runs.at(0), setup, h, HilPrograms{ILDVS_CONTROLD, ILDVS_PERCEPTION, ILDVS_SIMROBOT});
+  ASSERT_TRUE(hil.completed) << hil.failure;
+  std::printf(
+      "in process: drop %.0f %% at %.1f cm, eps %.1f deg; hil: drop %.0f %% at %.1f cm, eps %.1f deg\n",
+      in_process.drop.score_pct, 100 * in_process.drop.distance_m, in_process.epsilon_deg, hil.drop.score_pct,
+      100 * hil.drop.distance_m, hil.epsilon_deg);
+  EXPECT_EQ(in_process.drop.score_pct, 100.0);
+  EXPECT_EQ(hil.drop.score_pct, 100.0);
+  EXPECT_LT((in_process.final_pose.position - hil.final_pose.position).norm(), 0.02);
+  EXPECT_LT(std::abs(in_process.epsilon_deg - hil.epsilon_deg), 5.0);
 }
 
 }  // namespace

@@ -59,6 +59,23 @@ TEST(Controller, ArmNeedsFreshFeedbackAndAStartNeedsFreshFeatures) {
   EXPECT_EQ(ack.text.view(), "no fresh features");
 }
 
+TEST(Controller, ReportsTheImageErrorWhileNotServoing) {
+  // Armed (and likewise hold or converged): the law does not run, yet η is the image error of the fresh
+  // features, not zero: the evaluation and the operator read it.
+  ControlRig rig;
+  rig.run_for(0.2);
+  ASSERT_TRUE(rig.controller().arm().accepted);
+  rig.run_for(0.1);
+  ASSERT_EQ(rig.controller().state(), State::armed);
+  const double expected = (*rig.view_now() - rig.controller().config().desired).norm();
+  ASSERT_GT(expected, 20.0);
+  EXPECT_NEAR(rig.status().eta_px, expected, 1e-6);
+  rig.camera_on = false;
+  rig.run_for(0.3);  // stale now: η keeps its last value, and the feature age says it is old
+  EXPECT_NEAR(rig.status().eta_px, expected, 1e-6);
+  EXPECT_GT(rig.status().feature_age_s, rig.controller().config().feature_timeout_s);
+}
+
 TEST(Controller, DvsConvergesBelowTwoPixelsAndStopsMoving) {
   ControlRig rig;
   arm_and_start(rig);

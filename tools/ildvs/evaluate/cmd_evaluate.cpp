@@ -2,6 +2,7 @@
 // IL-DVS, the same seeded trials for each, in process (faster than real time, both cores) or over the real
 // processes (hil). Writes runs.csv, table.md, bars.png, eta.png and paths.png into --out.
 #include <atomic>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <mutex>
@@ -63,10 +64,11 @@ std::vector<RunResult> run_all(std::vector<RunSpec>& runs, const TaskSetup& setu
       const std::lock_guard lock(report);
       const RunResult& r = results[i];
       char detail[160];
-      std::snprintf(detail, sizeof detail, "%s %s t%d: %s", s.scheme.c_str(), s.position.label.c_str(),
-                    s.trial,
-                    r.completed ? ("eta " + std::to_string(std::lround(r.eta_px)) + " px").c_str()
-                                : ("failed: " + r.failure.substr(0, 60)).c_str());
+      std::snprintf(
+          detail, sizeof detail, "%s %s t%d: %s", s.scheme.c_str(), s.position.label.c_str(), s.trial,
+          !r.completed              ? ("failed: " + r.failure.substr(0, 60)).c_str()
+          : std::isfinite(r.eta_px) ? ("eta " + std::to_string(std::lround(r.eta_px)) + " px").c_str()
+                                    : "no features at the end");
       bar.update(++done, detail);
     }
   };
