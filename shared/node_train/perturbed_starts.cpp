@@ -6,7 +6,7 @@
 #include <string>
 
 #include "core/so3.hpp"
-#include "node_train/rng.hpp"
+#include "core/rng.hpp"
 
 namespace ildvs::node {
 namespace {

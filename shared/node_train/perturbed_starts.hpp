@@ -2,7 +2,7 @@
 // around each demonstration's first sample, a seeded random pose offset and the box the camera would see from
 // there.
 //
-// Distribution (reproducible: a seed gives the same starts everywhere, node_train/rng.hpp):
+// Distribution (reproducible: a seed gives the same starts everywhere, core/rng.hpp):
 // - position: p' = p + δ, δ uniform in the ball of radius position_radius_m (base frame);
 // - orientation: q' = q ⊗ Exp_SO3(φ), φ uniform in the ball of radius angle_deg (a rotation about a uniformly
 //   random axis through the end effector, in its own axes; the angle's density grows as θ², median 0.79·max);

@@ -9,7 +9,7 @@
 
 #include "node_train/adam.hpp"
 #include "node_train/fork_join.hpp"
-#include "node_train/rng.hpp"
+#include "core/rng.hpp"
 #include "node_train/segment_loss.hpp"
 
 namespace ildvs::node {
