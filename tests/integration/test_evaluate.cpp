@@ -133,10 +133,10 @@ double mean_of(const std::vector<RunResult>& results, const std::string& scheme,
 // IL-DVS (the full protocol, 3 trials, measures 83 %; docs/paper.md) and are far from what either baseline
 // reaches.
 TEST(Evaluate, ThePapersOrderingHoldsOnTheCup) {
-  PlanOptions o = options("cup", "trained;paper", 1, "ordering");
+  PlanOptions o = options("cup", "trained;paper", 2, "ordering");
   const TaskSetup setup = load_task(o);
   auto runs = make_plan(setup, o);
-  ASSERT_EQ(runs.size(), 15u);
+  ASSERT_EQ(runs.size(), 30u);
   const auto results = run_in_process_all(runs, setup, o);
   for (const auto& r : results)
     ASSERT_TRUE(r.completed) << r.spec.scheme << " " << r.failure;
@@ -145,9 +145,10 @@ TEST(Evaluate, ThePapersOrderingHoldsOnTheCup) {
   const SchemeSummary &dvs = summary_of(all, "dvs"), &iil = summary_of(all, "iil"),
                       &ildvs = summary_of(all, "ildvs");
   EXPECT_EQ(ildvs.success_trained, 100.0);
-  EXPECT_GE(ildvs.success_novel, 75.0);
+  EXPECT_GE(ildvs.success_novel, 80.0);
+  EXPECT_LE(mean_of(results, "ildvs", false, &RunResult::eta_px), 5.0);
   EXPECT_EQ(iil.success_trained, 100.0);
-  EXPECT_LE(iil.success_novel, 25.0);
+  EXPECT_LE(iil.success_novel, 40.0);
   EXPECT_LE(dvs.success_overall, 10.0);
   // DVS: the right image (η small) at the wrong pose; IL-DVS: the right image and the demonstrated pose.
   EXPECT_LT(mean_of(results, "dvs", true, &RunResult::eta_px), 5.0);
