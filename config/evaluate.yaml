@@ -12,6 +12,8 @@ horizon_s: 17.5               # the paper's 700 steps at 40 Hz, run at the contr
 positions: "trained;paper"    # trained | paper (the four novel ones, 15 cm along x and y) | dx,dy[,dyaw_deg]; ...
 
 start:                        # trial k starts at demonstration (k mod 4)'s start, aimed at the object, perturbed
+  rule: aim                   # aim: turned about the camera centre so the moved object appears where the
+                              # demonstration's first frame showed it | carry: moved rigidly with the object
   position_m: 0.02            # radius of the uniform ball the start position is drawn from
   angle_deg: 3.0              # largest start rotation (uniform angle about a uniform axis)
 
