@@ -382,8 +382,9 @@ CycleOutput Controller::step(const CycleInput& in) {
     request = servo();
   else if (fresh && features_.valid && config_.desired.allFinite())
     // Not servoing (armed, hold, converged): η is still the image error the operator and the evaluation read,
-    // not the last servoing cycle's value (or zero when there was none).
-    status_.eta_px = (features_.corners - config_.desired).norm();
+    // not the last servoing cycle's value (or zero when there was none); predicted to the present as while
+    // servoing, so it does not jump by the filter's lag when the robot stops.
+    status_.eta_px = (predicted_features() - config_.desired).norm();
   status_.twist_requested = request;
 
   CycleOutput out;

@@ -198,6 +198,7 @@ int run(const Options& o, const topic::DdsOptions& dds_options) {
   plot.e0_px = files.e0_px;
   plot.e1_px = files.e1_px;
   plot.converge_eta_px = files.converge_eta_px;
+  plot.lambda_per_s = files.lambda_per_s;
   write_demo_png(out + "/demo.png", points, task, plot);
   const bool frames = write_frames_png(out + "/frames.png", files.frames_dir);
   std::printf("\nwrote %s/demo.png%s, %s/status.jsonl, logs in %s\n", out.c_str(),

@@ -125,8 +125,9 @@ DemoConfigFiles write_demo_configs(const DemoConfigInputs& in) {
   c["limits"]["workspace"]["min_m"] = seq({lo.x(), lo.y(), lo.z()});
   c["limits"]["workspace"]["max_m"] = seq({hi.x(), hi.y(), hi.z()});
   c["dds"]["settings"] = f.dds;
-  for (const auto& [key, value] : {std::pair{"e0_px", &f.e0_px}, std::pair{"e1_px", &f.e1_px},
-                                   std::pair{"converge_eta_px", &f.converge_eta_px}}) {
+  for (const auto& [key, value] :
+       {std::pair{"e0_px", &f.e0_px}, std::pair{"e1_px", &f.e1_px},
+        std::pair{"converge_eta_px", &f.converge_eta_px}, std::pair{"lambda", &f.lambda_per_s}}) {
     if (!c["control"][key]) throw std::runtime_error(controld_template + ": control." + key + " is missing");
     *value = c["control"][key].as<double>();
   }

@@ -44,7 +44,7 @@ struct DemoConfigFiles {
   std::string perception;
   std::string frames_dir;  // annotated frames (perception writes them)
   // The controller's switch thresholds and convergence threshold as written (for the plots).
-  double e0_px = 0.0, e1_px = 0.0, converge_eta_px = 0.0;
+  double e0_px = 0.0, e1_px = 0.0, converge_eta_px = 0.0, lambda_per_s = 0.0;
   double features_timeout_s = 0.0;  // features.timeout_s: older accepted features do not count as fresh
 };
 

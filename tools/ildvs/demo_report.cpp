@@ -1,6 +1,7 @@
 #include "demo_report.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -63,6 +64,15 @@ void write_demo_png(const std::string& path, const std::vector<demo::StatusPoint
     dst.x.push_back(p.t_s);
     dst.y.push_back((p.measured.position - task.goal.position).norm() * 100.0);
     run_path.push_back(p.measured);
+  }
+  if (!e.x.empty()) {
+    // What the large-projection law promises from the first sample on (η̇ = −λη while α = 1).
+    plot::Series law{"e^(-lambda t)", {}, {}, plot::Color{40, 40, 40}, true, 1};
+    for (double t = e.x.front(); t <= e.x.back(); t += 0.1) {
+      law.x.push_back(t);
+      law.y.push_back(e.y.front() * std::exp(-in.lambda_per_s * (t - e.x.front())));
+    }
+    eta.series.push_back(law);
   }
   for (std::size_t d = 0; d < task.paths.size(); ++d) {
     const bool chosen = static_cast<int>(d) == task.demo_index;

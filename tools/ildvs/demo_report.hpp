@@ -14,6 +14,7 @@ namespace ildvs::tools {
 struct DemoPlotInputs {
   std::string title;
   double e0_px = 25.0, e1_px = 50.0, converge_eta_px = 2.0;
+  double lambda_per_s = 0.5;   // the law's gain: the η panel draws η(0)·e^(−λt) beside the measured η
   double demo_rate_hz = 40.0;  // of the demonstrations, for their time axis
 };
 
