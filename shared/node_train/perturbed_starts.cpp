@@ -5,8 +5,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "core/so3.hpp"
 #include "core/rng.hpp"
+#include "core/so3.hpp"
 
 namespace ildvs::node {
 namespace {

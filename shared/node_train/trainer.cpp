@@ -7,9 +7,9 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "core/rng.hpp"
 #include "node_train/adam.hpp"
 #include "node_train/fork_join.hpp"
-#include "core/rng.hpp"
 #include "node_train/segment_loss.hpp"
 
 namespace ildvs::node {
