@@ -19,9 +19,12 @@ camera:                       # the calibrated end-effector camera (the authors'
   cy: 246.18
   width: 640
   height: 480
-  depth:
-    mode: object_size         # constant: Z = value_m; object_size: Z = fx * value_m / box side
-    value_m: 0.10
+  depth:                      # the corners' depth Z in the interaction matrix (docs/design.md §3.2)
+    mode: table_plane         # table_plane: Z where the ray through the box centre meets the plane z = value_m of
+                              # the base (the object's mid-height: calibrate it on the robot); unaffected by a box
+                              # the image border clips, which makes object_size overestimate Z about 2x at the cup's
+                              # goal (docs/paper.md) | object_size: Z = fx * value_m / box side | constant: Z = value_m
+    value_m: 0.031            # the cup task's: table at -0.015 m, cup 0.091 m tall (config/sim/cup.yaml)
   ee_T_cam:                   # hand-eye extrinsics: the camera frame in the end-effector frame; fitted to both tasks'
                               # demonstrations by `ildvs fit-scene` (the same as in config/sim/*.yaml)
     position_m: [0.07343300082, -0.0283112201, -0.08447394813]

@@ -78,10 +78,13 @@ void read_camera(const Node& root, ControldConfig& c) {
   k = section.intrinsics;
   c.control.scheme.ee_T_cam = section.ee_T_cam;
   const Node depth = cam.child("depth");
-  const std::string mode = depth.choice("mode", {"constant", "object_size"});
-  c.control.scheme.depth.kind =
-      mode == "constant" ? DepthPolicy::Kind::constant : DepthPolicy::Kind::object_size;
-  c.control.scheme.depth.value = depth.number("value_m", 1e-4, 100.0);
+  const std::string mode = depth.choice("mode", {"constant", "object_size", "table_plane"});
+  c.control.scheme.depth.kind = mode == "constant"      ? DepthPolicy::Kind::constant
+                                : mode == "object_size" ? DepthPolicy::Kind::object_size
+                                                        : DepthPolicy::Kind::table_plane;
+  // table_plane: a height in the base frame, which may be below its origin; the others: a length.
+  c.control.scheme.depth.value =
+      mode == "table_plane" ? depth.number("value_m", -10.0, 10.0) : depth.number("value_m", 1e-4, 100.0);
   c.control.scheme.depth.min_depth_m = depth.number_or("min_depth_m", 0.01, 1e-4, 10.0);
   c.features.image_width = k.width;
   c.features.image_height = k.height;
@@ -280,9 +283,11 @@ std::string effective_config_yaml(const ControldConfig& c) {
   out << YAML::Key << "camera" << YAML::Value << YAML::BeginMap;
   config::emit_camera_section(out, {k, s.ee_T_cam});
   out << YAML::Key << "depth" << YAML::Value << YAML::BeginMap << YAML::Key << "mode" << YAML::Value
-      << (s.depth.kind == DepthPolicy::Kind::constant ? "constant" : "object_size") << YAML::Key << "value_m"
-      << YAML::Value << s.depth.value << YAML::Key << "min_depth_m" << YAML::Value << s.depth.min_depth_m
-      << YAML::EndMap;
+      << (s.depth.kind == DepthPolicy::Kind::constant      ? "constant"
+          : s.depth.kind == DepthPolicy::Kind::object_size ? "object_size"
+                                                           : "table_plane")
+      << YAML::Key << "value_m" << YAML::Value << s.depth.value << YAML::Key << "min_depth_m" << YAML::Value
+      << s.depth.min_depth_m << YAML::EndMap;
   out << YAML::EndMap;
   if (!c.model_file.empty()) {
     out << YAML::Key << "node" << YAML::Value << YAML::BeginMap << YAML::Key << "model_file" << YAML::Value

@@ -228,9 +228,15 @@ CornerFeatures Controller::predicted_features() {
     return features_.corners;
   }
   const Pose& cam = config_.scheme.ee_T_cam;
-  const Pose now_T_then = compose(inverse(compose(feedback_.measured, cam)), compose(*then, cam));
+  const Pose base_T_then = compose(*then, cam);
+  const Pose now_T_then = compose(inverse(compose(feedback_.measured, cam)), base_T_then);
+  // The features' depth as seen from where they were captured.
+  const ResolvedDepth depth =
+      resolve_depth(config_.scheme.depth, features_.corners, config_.scheme.camera, base_T_then);
   const TransportResult moved =
-      transport_corners(features_.corners, now_T_then, config_.scheme.camera, config_.scheme.depth);
+      depth.status == Status::ok
+          ? transport_corners(features_.corners, now_T_then, config_.scheme.camera, depth.policy)
+          : TransportResult{features_.corners, depth.status};
   if (moved.status != Status::ok) {
     ++status_.prediction_misses;
     return features_.corners;
@@ -299,6 +305,17 @@ Twist Controller::servo() {
   } else {
     status_.sigma_base.setZero();
     status_.sigma_weight = 0.0;
+  }
+  if (uses_features()) {
+    // A table-plane depth becomes this cycle's constant; a ray that misses the table (the camera looking up)
+    // cannot see an object on it, so the law refuses like any other bad depth.
+    const ResolvedDepth depth =
+        resolve_depth(params.depth, si.features, params.camera, compose(feedback_.measured, params.ee_T_cam));
+    if (depth.status != Status::ok) {
+      latch_fault(Reason::law_failed, "table-plane depth: the ray through the box centre misses the table");
+      return Twist::Zero();
+    }
+    params.depth = depth.policy;
   }
   const SchemeOutput out = compute_scheme(si, params);
   status_.eta_px = out.law.eta;

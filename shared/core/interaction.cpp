@@ -21,7 +21,32 @@ Eigen::Matrix<double, 2, 6> point_interaction_pixels(const CameraIntrinsics& c, 
   return l;
 }
 
+DepthEstimate depth_on_plane(const Pose& base_T_cam, const CameraIntrinsics& c, const Eigen::Vector2d& pixel,
+                             double plane_z_m, double min_depth_m) {
+  if (!base_T_cam.position.allFinite() || !base_T_cam.orientation.coeffs().allFinite() ||
+      !pixel.allFinite() || !std::isfinite(plane_z_m))
+    return {0.0, Status::non_finite_input};
+  // The ray p + t·R·(x, y, 1): t is the camera-frame z of the point it reaches.
+  const Eigen::Vector2d xy = pixel_to_normalised(c, pixel);
+  const Eigen::Vector3d d = base_T_cam.orientation * Eigen::Vector3d(xy.x(), xy.y(), 1.0);
+  if (!(std::abs(d.z()) > 1e-9)) return {0.0, Status::bad_depth};
+  const double t = (plane_z_m - base_T_cam.position.z()) / d.z();
+  if (!std::isfinite(t) || !(t >= min_depth_m)) return {0.0, Status::bad_depth};
+  return {t, Status::ok};
+}
+
+ResolvedDepth resolve_depth(const DepthPolicy& policy, const CornerFeatures& s, const CameraIntrinsics& c,
+                            const Pose& base_T_cam) {
+  if (policy.kind != DepthPolicy::Kind::table_plane) return {policy, Status::ok};
+  const Eigen::Vector2d centre(0.5 * (s(0) + s(6)), 0.5 * (s(1) + s(3)));
+  const DepthEstimate z = depth_on_plane(base_T_cam, c, centre, policy.value, policy.min_depth_m);
+  DepthPolicy out = DepthPolicy::constant(z.depth_m);
+  out.min_depth_m = policy.min_depth_m;
+  return {out, z.status};
+}
+
 DepthEstimate estimate_depth(const CornerFeatures& s, const CameraIntrinsics& c, const DepthPolicy& policy) {
+  if (policy.kind == DepthPolicy::Kind::table_plane) return {0.0, Status::bad_depth};  // unresolved
   double z = policy.value;
   if (policy.kind == DepthPolicy::Kind::object_size) {
     // Mean side of the (squared) box: C1→C4 is the width, C1→C2 the height.

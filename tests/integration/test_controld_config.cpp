@@ -59,6 +59,25 @@ TEST(ControldConfig, ARobotBusSectionReadsBackTheSame) {
   EXPECT_EQ(body(second.out), body(first.out));
 }
 
+TEST(ControldConfig, ATablePlaneDepthTakesAHeightBelowTheBaseAndReadsBackTheSame) {
+  TempDir dir("config-plane");
+  ConfigFiles files(dir, 1);
+  files.set("camera.depth", "{mode: table_plane, value_m: -0.25}");
+  const RunResult first = run({ILDVS_CONTROLD, "--check-config", files.write()}, 30s);
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  EXPECT_NE(first.out.find("mode: table_plane"), std::string::npos) << first.out;
+  EXPECT_NE(first.out.find("value_m: -0.25"), std::string::npos) << first.out;
+  std::ofstream(dir.file("effective.yaml")) << first.out;
+  const RunResult second = run({ILDVS_CONTROLD, "--check-config", dir.file("effective.yaml")}, 30s);
+  ASSERT_EQ(second.exit_code, 0) << second.err;
+  // A length stays a length: the same value under object_size is refused, naming the key.
+  const auto r = check_config(
+      "size", [](ConfigFiles& f) { f.set("camera.depth", "{mode: object_size, value_m: -0.25}"); });
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.stderr_text.find("camera.depth.value_m: -0.25 is out of range"), std::string::npos)
+      << r.stderr_text;
+}
+
 TEST(ControldConfig, ABusThatCannotCarryTheCycleExits2WithTheNumbers) {
   // Seven CiA 402 drives on classic CAN at 1 kHz: commands, SYNC and feedback do not fit in 1 ms
   // (docs/design.md §4.2).

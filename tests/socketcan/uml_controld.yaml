@@ -19,7 +19,7 @@ camera:                       # the calibrated end-effector camera
   width: 640
   height: 480
   depth:
-    mode: object_size         # constant: Z = value_m; object_size: Z = fx * value_m / box side
+    mode: object_size         # constant: Z = value_m; object_size: Z = fx * value_m / box side; table_plane
     value_m: 0.10
   ee_T_cam:                   # hand-eye extrinsics: the camera frame in the end-effector frame
     position_m: [0.0, 0.0, 0.0]

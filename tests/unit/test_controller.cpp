@@ -87,6 +87,25 @@ TEST(Controller, DvsConvergesBelowTwoPixelsAndStopsMoving) {
   EXPECT_LT(rig.last_command.velocity_base.norm(), 1e-9);
 }
 
+TEST(Controller, ATablePlaneDepthConvergesLikeTheTrueDepthAndFaultsWhenTheRayMissesThePlane) {
+  // The rig's target lies in the base plane z = 0, the camera below it looking up (+z): the plane's depth is
+  // the true one.
+  control::ControllerConfig c = test::rig_config();
+  c.scheme.depth = DepthPolicy::on_table_plane(0.0);
+  ControlRig rig(c);
+  arm_and_start(rig);
+  ASSERT_TRUE(rig.run_until_state(State::converged, 20.0)) << "eta " << rig.status().eta_px;
+  EXPECT_LT(rig.status().eta_px, 2.0);
+  // The plane behind the camera: no depth, so the law is refused (a fault, latched, the robot stopped).
+  c.scheme.depth = DepthPolicy::on_table_plane(-1.0);
+  ControlRig behind(c);
+  arm_and_start(behind);
+  behind.cycle();
+  EXPECT_EQ(behind.controller().state(), State::fault);
+  EXPECT_EQ(behind.status().transition.reason, Reason::law_failed);
+  EXPECT_LT(behind.last_command.velocity_base.norm(), 1e-9);
+}
+
 TEST(Controller, StaleFeaturesHoldWithinTimeoutPlusOnePeriodAndStopWithinHoldDecel) {
   ControlRig rig;
   arm_and_start(rig);

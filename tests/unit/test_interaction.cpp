@@ -1,6 +1,8 @@
 // The point-feature interaction matrix against finite differences of real projections (docs/design.md §3.2).
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/box_features.hpp"
 #include "core/frames.hpp"
 #include "core/interaction.hpp"
@@ -159,6 +161,70 @@ TEST(SquaredBoxInteraction, RefusesBadInput) {
             Status::non_finite_input);
   EXPECT_EQ(squared_box_interaction({10, 10, 40, 50}, CameraIntrinsics{}, DepthPolicy::constant(0.3)).status,
             Status::invalid_parameters);
+}
+
+// The table-plane depth is the camera-frame z of a real point on the plane seen at that pixel: random camera
+// poses above the plane, random points on it, projected, and the depth recovered from the pixel alone.
+TEST(TablePlaneDepth, RecoversTheDepthOfProjectedPointsOnThePlane) {
+  test::Random rng(31);
+  const CameraIntrinsics cam = test::test_camera();
+  const double plane_z = 0.03;
+  int checked = 0;
+  for (int trial = 0; trial < 1000; ++trial) {
+    Pose base_T_cam;
+    base_T_cam.position =
+        Eigen::Vector3d(rng.uniform(0.3, 0.6), rng.uniform(-0.3, 0.3), rng.uniform(0.15, 0.6));
+    // Looking roughly down (the camera's z towards −z of the base) at any heading, tilted up to about 40°.
+    base_T_cam.orientation =
+        from_rotation_vector(Eigen::Vector3d(0.0, 0.0, rng.uniform(-3.0, 3.0))) *
+        from_rotation_vector(Eigen::Vector3d(M_PI, 0.0, 0.0)) *
+        from_rotation_vector(Eigen::Vector3d(rng.uniform(-0.7, 0.7), rng.uniform(-0.7, 0.7), 0.0));
+    const Eigen::Vector3d on_plane(rng.uniform(0.2, 0.7), rng.uniform(-0.4, 0.4), plane_z);
+    const Eigen::Vector3d in_cam = base_T_cam.orientation.conjugate() * (on_plane - base_T_cam.position);
+    const auto px = project(cam, in_cam, 0.02);
+    if (!px || px->x() < 0 || px->y() < 0 || px->x() > cam.width || px->y() > cam.height)
+      continue;  // not seen
+    const DepthEstimate z = depth_on_plane(base_T_cam, cam, *px, plane_z, 0.01);
+    ASSERT_EQ(z.status, Status::ok) << "trial " << trial;
+    EXPECT_NEAR(z.depth_m, in_cam.z(), 1e-9) << "trial " << trial;
+    ++checked;
+  }
+  EXPECT_GT(checked, 150);  // about a fifth of the points are in view
+}
+
+TEST(TablePlaneDepth, RefusesRaysThatMissThePlaneAndNonFiniteInput) {
+  const CameraIntrinsics cam = test::test_camera();
+  const Eigen::Vector2d centre(cam.cx, cam.cy);
+  Pose up;  // identity: the optical axis is +z of the base, away from a plane below
+  up.position = Eigen::Vector3d(0.0, 0.0, 0.5);
+  EXPECT_EQ(depth_on_plane(up, cam, centre, 0.0, 0.01).status, Status::bad_depth);
+  Pose level = up;  // the optical axis along +x: parallel to the plane
+  level.orientation = from_rotation_vector(Eigen::Vector3d(0.0, M_PI / 2, 0.0));
+  EXPECT_EQ(depth_on_plane(level, cam, centre, 0.0, 0.01).status, Status::bad_depth);
+  Pose down = up;
+  down.orientation = from_rotation_vector(Eigen::Vector3d(M_PI, 0.0, 0.0));
+  EXPECT_NEAR(depth_on_plane(down, cam, centre, 0.0, 0.01).depth_m, 0.5, 1e-12);
+  EXPECT_EQ(depth_on_plane(down, cam, centre, 0.495, 0.01).status, Status::bad_depth);  // nearer than 1 cm
+  EXPECT_EQ(depth_on_plane(down, cam, Eigen::Vector2d(NAN, 0.0), 0.0, 0.01).status, Status::non_finite_input);
+  down.position.x() = NAN;
+  EXPECT_EQ(depth_on_plane(down, cam, centre, 0.0, 0.01).status, Status::non_finite_input);
+}
+
+TEST(TablePlaneDepth, ResolvesIntoAConstantAtTheBoxCentreAndLeavesOtherPoliciesAlone) {
+  const CameraIntrinsics cam = test::test_camera();
+  Pose down;
+  down.position = Eigen::Vector3d(0.0, 0.0, 0.4);
+  down.orientation = from_rotation_vector(Eigen::Vector3d(M_PI, 0.0, 0.0));
+  const CornerFeatures s = corner_features(Box{cam.cx - 50, cam.cy - 40, cam.cx + 50, cam.cy + 40});
+  const ResolvedDepth r = resolve_depth(DepthPolicy::on_table_plane(0.1), s, cam, down);
+  ASSERT_EQ(r.status, Status::ok);
+  EXPECT_EQ(r.policy.kind, DepthPolicy::Kind::constant);
+  EXPECT_NEAR(r.policy.value, 0.3, 1e-12);
+  // Unresolved, the law refuses it rather than guess.
+  EXPECT_EQ(estimate_depth(s, cam, DepthPolicy::on_table_plane(0.1)).status, Status::bad_depth);
+  const ResolvedDepth same = resolve_depth(DepthPolicy::from_object_size(0.1), s, cam, down);
+  EXPECT_EQ(same.policy.kind, DepthPolicy::Kind::object_size);
+  EXPECT_EQ(same.policy.value, 0.1);
 }
 
 }  // namespace

@@ -55,7 +55,7 @@ struct Options {
   int start_step = 0;
   std::string scheme = "ildvs";
   std::string sigma_split = "paper";
-  std::string depth = "object-size";
+  std::string depth = "table-plane";
   std::string goal = "rendered";
   std::string interaction;  // empty: the controld template's
   std::string model;
@@ -132,7 +132,7 @@ int run(const Options& o, const topic::DdsOptions& dds_options) {
   in.class_name = o.task;
   in.scheme = o.scheme;
   in.sigma_split = o.sigma_split;
-  in.constant_depth = o.depth == "constant";
+  in.depth = o.depth;
   in.interaction = o.interaction;
   in.model_file = model;
   const DemoConfigFiles files = write_demo_configs(in);
@@ -234,9 +234,10 @@ int demo_main(int argc, char** argv) {
               "the desired box: as the sim camera sees it from the demonstration's final pose (consistent "
               "with the "
               "simulated world), or the demonstration's last recorded detector box (the authors')")
-      .choice("--depth", o.depth, {"object-size", "constant"},
-              "the corners' depth in the interaction matrix: from the object's size and the box, or the "
-              "authors' constant 0.17 m")
+      .choice("--depth", o.depth, {"object-size", "constant", "table-plane"},
+              "the corners' depth in the interaction matrix: from the object's size and the box, the "
+              "authors' constant 0.17 m, or where the ray through the box centre meets the object's "
+              "mid-height plane (needs the camera pose; unaffected by a border-clipped box)")
       .option("--model", o.model,
               "NODE model (default models/<task>.node; trained with ildvs train when missing)")
       .option("--timeout", o.timeout_s, "give up after this many seconds of servoing")

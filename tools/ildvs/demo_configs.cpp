@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 
 #include "core/box_features.hpp"
 #include "dds/settings.hpp"
@@ -75,10 +76,16 @@ DemoConfigFiles write_demo_configs(const DemoConfigInputs& in) {
   YAML::Node c = load(controld_template);
   c["camera"] = camera_node(in.world.camera, c["camera"]);
   const auto& size = in.world.scene.object.size_m;
-  if (in.constant_depth) {
+  if (in.depth == "constant") {
     // The authors' "distance between EE and top of cup measured at the goal pose".
     c["camera"]["depth"]["mode"] = "constant";
     c["camera"]["depth"]["value_m"] = 0.17;
+  } else if (in.depth == "table-plane") {
+    // The object's mid-height above the world's table: what the box centre's ray aims at.
+    c["camera"]["depth"]["mode"] = "table_plane";
+    c["camera"]["depth"]["value_m"] = in.world.scene.table.height_m + 0.5 * size.z();
+  } else if (in.depth != "object-size") {
+    throw std::invalid_argument("depth '" + in.depth + "': expected object-size, constant or table-plane");
   } else {
     c["camera"]["depth"]["mode"] = "object_size";
     c["camera"]["depth"]["value_m"] =

@@ -22,12 +22,14 @@ struct DemoConfigInputs {
   std::string world_file;    // absolute
   sim::SimWorld world;       // read from world_file
   demo::DemoTask task;
-  std::string class_name;       // the object's detector class (the task's name)
-  std::string scheme;           // dvs | iil | ildvs
-  std::string sigma_split;      // full | paper
-  bool constant_depth = false;  // the authors' constant Z = 0.17 m instead of the object-size depth
-  std::string interaction;      // corner_points | squared_box (docs/design.md §3.2); empty: the template's
-  std::optional<Pose> start;    // where the robot starts, when not the demonstration's start
+  std::string class_name;   // the object's detector class (the task's name)
+  std::string scheme;       // dvs | iil | ildvs
+  std::string sigma_split;  // full | paper
+  // object-size (from the box and the object's size) | constant (the authors' Z = 0.17 m) | table-plane (the
+  // ray through the box centre to the object's mid-height plane; docs/design.md §3.2)
+  std::string depth = "table-plane";
+  std::string interaction;    // corner_points | squared_box (docs/design.md §3.2); empty: the template's
+  std::optional<Pose> start;  // where the robot starts, when not the demonstration's start
   // The robot: the in-process loopback robot, or ildvs-simrobot on the UDP bus (the controller's and the
   // robot's ports).
   std::string bus_backend = "loopback";

@@ -91,7 +91,7 @@ std::vector<RunResult> run_all(std::vector<RunSpec>& runs, const TaskSetup& setu
 int evaluate_main(int argc, char** argv) {
   std::string task = "cup", schemes = "dvs,iil,ildvs", positions, mode = "inprocess", out = "out/evaluate";
   std::string config_file = std::string(ILDVS_SOURCE_DIR) + "/config/evaluate.yaml", model;
-  std::string sigma_split = "paper", depth = "object-size", interaction;
+  std::string sigma_split = "paper", depth = "table-plane", interaction;
   std::string source_dir = ILDVS_SOURCE_DIR;
   int trials = -1, workers = -1;
   std::uint64_t seed = 1;
@@ -123,7 +123,7 @@ int evaluate_main(int argc, char** argv) {
       .choice(
           "--interaction", interaction, {"corner_points", "squared_box"},
           "the interaction model (default: config/controld.yaml's control.interaction; ildvs demo --help)")
-      .choice("--depth", depth, {"object-size", "constant"},
+      .choice("--depth", depth, {"object-size", "constant", "table-plane"},
               "the interaction matrix's depth (ildvs demo --help)")
       .option("--workers", workers, "in-process runs in parallel (default: the config's, 2)")
       .option("--source-dir", source_dir, "the checkout (data/demos, config/)")
@@ -162,7 +162,7 @@ int evaluate_main(int argc, char** argv) {
   plan.horizon_s = horizon_s > 0.0 ? horizon_s : plan.config.horizon_s;
   plan.seed = seed;
   plan.sigma_split = sigma_split;
-  plan.constant_depth = depth == "constant";
+  plan.depth = depth;
   plan.interaction = interaction;
   plan.source_dir = source_dir;
   plan.out_dir = fs::absolute(out).lexically_normal().string();

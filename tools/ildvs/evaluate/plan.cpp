@@ -134,7 +134,7 @@ void write_run_files(RunSpec& s, const TaskSetup& setup, const PlanOptions& o, c
   in.class_name = o.task;
   in.scheme = s.scheme;
   in.sigma_split = o.sigma_split;
-  in.constant_depth = o.constant_depth;
+  in.depth = o.depth;
   in.interaction = o.interaction;
   in.model_file = s.scheme == "dvs" ? "" : setup.model_file;
   in.start = s.start;

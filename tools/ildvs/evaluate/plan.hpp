@@ -19,11 +19,11 @@ struct PlanOptions {
   std::uint64_t seed = 1;
   double horizon_s = 17.5;
   std::string sigma_split = "paper";
-  bool constant_depth = false;
-  std::string interaction;  // empty: the controld template's
-  std::string out_dir;      // absolute
-  std::string source_dir;   // the checkout: data/demos, config/
-  std::string model_file;   // absolute
+  std::string depth = "table-plane";  // table-plane | object-size | constant (ildvs demo --help)
+  std::string interaction;            // empty: the controld template's
+  std::string out_dir;                // absolute
+  std::string source_dir;             // the checkout: data/demos, config/
+  std::string model_file;             // absolute
   std::string dds_settings;
   int domain = -1;
   EvaluateConfig config;
