@@ -127,11 +127,11 @@ double mean_of(const std::vector<RunResult>& results, const std::string& scheme,
   return n == 0 ? std::nan("") : sum / n;
 }
 
-// The paper's claim, reduced to one trial at the trained and the four novel cup positions (15 runs): DVS
-// reaches the image goal at the wrong pose and drops nothing into the cup, IIL imitates at the trained
-// position and misses every moved cup, IL-DVS does both. The bounds leave room for one failed novel trial of
-// IL-DVS (the full protocol, 3 trials, measures 83 %; docs/paper.md) and are far from what either baseline
-// reaches.
+// The paper's claim with the margins, reduced to two trials at the trained and the four novel cup
+// positions (30 runs): DVS reaches the image goal at the wrong pose and drops nothing into the cup, IIL
+// imitates at the trained position and misses the moved cups, IL-DVS does both. The full protocol (3 trials)
+// measures IL-DVS at 100 % novel with seeds 1 and 3 and at six other layouts with seed 7 (docs/paper.md); one
+// failed novel trial of eight would still pass.
 TEST(Evaluate, ThePapersOrderingHoldsOnTheCup) {
   PlanOptions o = options("cup", "trained;paper", 2, "ordering");
   const TaskSetup setup = load_task(o);
