@@ -5,7 +5,6 @@
 
 #include <cmath>
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 #include "config/camera_section.hpp"
@@ -130,18 +129,17 @@ Residuals residuals(const SimWorld& world, const std::string& demos_csv) {
 }
 
 // "Box residuals over 404 views (every 5-th sample): rms 3.60 px, worst 12.3 px." from a world's header.
+// (Plain string search: std::regex trips GCC 12's -Wmaybe-uninitialized in the sanitizer build.)
 Residuals stated(const std::string& path) {
   std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  std::smatch m;
-  const std::string s = text.str();
-  if (!std::regex_search(
-          s, m,
-          std::regex(
-              R"(# Box residuals over \d+ views \(every 5-th sample\): rms ([0-9.]+) px, worst ([0-9.]+) px)")))
-    return {-1.0, -1.0};
-  return {std::stod(m[1]), std::stod(m[2])};
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("# Box residuals over ", 0) != 0) continue;
+    const auto rms = line.find(": rms "), worst = line.find(" px, worst ");
+    if (rms == std::string::npos || worst == std::string::npos) return {-1.0, -1.0};
+    return {std::stod(line.substr(rms + 6)), std::stod(line.substr(worst + 11))};
+  }
+  return {-1.0, -1.0};
 }
 
 TEST(ShippedSimWorlds, OneCameraWithTheAuthorsIntrinsicsAndOneTable) {
