@@ -100,6 +100,9 @@ DemoConfigFiles write_demo_configs(const DemoConfigInputs& in) {
     bus["udp"]["peer_port"] = in.udp_peer_port;
     bus["protocol"] = "pose";
     c["bus"] = bus;
+    // Feedback crosses a process and a socket here, on whatever machine runs the evaluation; a shared VM
+    // without an RT kernel misses the robot PC's 20 ms now and then (config/evaluate.yaml, hil:).
+    if (in.udp_feedback_timeout_s > 0.0) c["robot"]["feedback_timeout_s"] = in.udp_feedback_timeout_s;
   } else {
     c["bus"]["backend"] = "loopback";
     c["bus"]["loopback"]["initial_position_m"] =

@@ -43,6 +43,8 @@ EvaluateConfig load_evaluate_config(const std::string& path) {
     c.workers = i->get_or<int>("workers", c.workers);
     if (c.workers < 1 || c.workers > 64) i->fail("workers", "must be in [1, 64]");
   }
+  if (const auto h = root.optional_child("hil"))
+    c.hil_feedback_timeout_s = h->number_or("feedback_timeout_s", c.hil_feedback_timeout_s, 0.0, 1.0);
   if (const auto d = root.optional_child("drop")) {
     c.object_radius_m = d->number_or("object_radius_m", c.object_radius_m, 1e-4, 0.5);
     if (d->has("tool_offset_m")) {
@@ -66,6 +68,7 @@ std::string describe(const EvaluateConfig& c) {
     << "\n  dropout_probability: " << c.faults.dropout_probability
     << "\n  false_positive_probability: " << c.faults.false_positive_probability
     << "\ninprocess:\n  perception_latency_s: " << c.perception_latency_s << "\n  workers: " << c.workers
+    << "\nhil:\n  feedback_timeout_s: " << c.hil_feedback_timeout_s
     << "\ndrop:\n  object_radius_m: " << c.object_radius_m << "\n  tool_offset_m: [" << c.tool_offset_m.x()
     << ", " << c.tool_offset_m.y() << ", " << c.tool_offset_m.z() << "]\n";
   return s.str();

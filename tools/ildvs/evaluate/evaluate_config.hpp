@@ -25,6 +25,8 @@ struct EvaluateConfig {
   vision::DetectorFaults faults;  // seed: set per trial
   double perception_latency_s = 0.025;
   int workers = 2;
+  // hil: the controller's robot-feedback watchdog over the UDP bus (0: config/controld.yaml's own).
+  double hil_feedback_timeout_s = 0.05;
   double object_radius_m = 0.012;
   Eigen::Vector3d tool_offset_m = Eigen::Vector3d::Zero();
 };
