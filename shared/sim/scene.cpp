@@ -125,22 +125,8 @@ ObjectSilhouette::ObjectSilhouette(const Scene& scene) : parts_base_(convex_part
   }
 }
 
-std::optional<Box> ObjectSilhouette::box(const CameraIntrinsics& camera, const Pose& base_T_cam,
-                                         double min_depth_m) const {
-  const Eigen::Matrix3d cam_R_base = base_T_cam.orientation.toRotationMatrix().transpose();
-  const Eigen::Vector3d cam_p_base = -(cam_R_base * base_T_cam.position);
-  Polygon2d projected;
-  std::optional<Box> out;
-  for (const auto& part : parts_base_) {
-    if (!project_part(part, camera, cam_R_base, cam_p_base, min_depth_m, projected)) return std::nullopt;
-    const Box b = *bounds(projected);
-    out = out ? box_union(*out, b) : b;
-  }
-  return out;
-}
-
-std::optional<Box> ObjectSilhouette::visible_box(const CameraIntrinsics& camera, const Pose& base_T_cam,
-                                                 double min_depth_m) const {
+std::optional<Box> ObjectSilhouette::parts_box(const CameraIntrinsics& camera, const Pose& base_T_cam,
+                                               double min_depth_m, bool clip_to_image) const {
   const Eigen::Matrix3d cam_R_base = base_T_cam.orientation.toRotationMatrix().transpose();
   const Eigen::Vector3d cam_p_base = -(cam_R_base * base_T_cam.position);
   Polygon2d projected;
@@ -149,10 +135,21 @@ std::optional<Box> ObjectSilhouette::visible_box(const CameraIntrinsics& camera,
     if (!project_part(part, camera, cam_R_base, cam_p_base, min_depth_m, projected)) return std::nullopt;
     std::optional<Box> seen = bounds(projected);
     // A part inside the image is seen whole; only one crossing the border needs its hull clipped.
-    if (!inside_image(*seen, camera))
+    if (clip_to_image && !inside_image(*seen, camera))
       seen = bounds(clip_to_rectangle(convex_hull(std::move(projected)), camera.width, camera.height));
     if (seen) out = out ? box_union(*out, *seen) : *seen;
   }
+  return out;
+}
+
+std::optional<Box> ObjectSilhouette::box(const CameraIntrinsics& camera, const Pose& base_T_cam,
+                                         double min_depth_m) const {
+  return parts_box(camera, base_T_cam, min_depth_m, false);
+}
+
+std::optional<Box> ObjectSilhouette::visible_box(const CameraIntrinsics& camera, const Pose& base_T_cam,
+                                                 double min_depth_m) const {
+  const std::optional<Box> out = parts_box(camera, base_T_cam, min_depth_m, true);
   if (!out || !(out->width() > 0.0 && out->height() > 0.0)) return std::nullopt;
   return out;
 }

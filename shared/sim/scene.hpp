@@ -131,6 +131,10 @@ class ObjectSilhouette {
                                  double min_depth_m) const;
 
  private:
+  // The union of the parts' boxes; with clip_to_image, each part crossing the border clipped to the image.
+  std::optional<Box> parts_box(const CameraIntrinsics& camera, const Pose& base_T_cam, double min_depth_m,
+                               bool clip_to_image) const;
+
   std::vector<std::vector<Eigen::Vector3d>> parts_base_;
 };
 
