@@ -70,6 +70,7 @@ std::string describe_health(const bus::BusHealth& h) {
   std::ostringstream o;
   o << h.frames_sent << " frames sent, " << h.frames_received << " received, " << h.errors << " errors, "
     << (h.faults == bus::bus_fault_none ? "no faults" : "faults " + bus::fault_names(h.faults));
+  if (h.foreign_dropped > 0) o << ", " << h.foreign_dropped << " foreign datagrams dropped";
   return o.str();
 }
 

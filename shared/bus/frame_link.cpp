@@ -46,6 +46,7 @@ bool FrameLink::receive(CanFrame& out) noexcept {
 
 BusHealth FrameLink::health() const noexcept {
   BusHealth h = health_;
+  h.foreign_dropped = transport_.foreign_dropped();
   // Frames the kernel dropped before we read them were lost feedback: an I/O fault, reported until reset.
   if (transport_.receive_drops() > drops_at_reset_) h.faults |= bus_fault_io_error;
   return h;

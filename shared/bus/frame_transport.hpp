@@ -27,6 +27,9 @@ class FrameTransport {
   virtual bool wait_readable(int timeout_ms) noexcept = 0;
   // Frames the OS dropped because the receive queue was full (SocketCAN's SO_RXQ_OVFL), since construction.
   virtual std::uint64_t receive_drops() const noexcept { return 0; }
+  // Datagrams from anyone but the configured peer, dropped unread (UDP only: a CAN bus has no sender
+  // address).
+  virtual std::uint64_t foreign_dropped() const noexcept { return 0; }
   virtual bool fd_capable() const noexcept = 0;
 };
 

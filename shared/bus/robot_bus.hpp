@@ -52,9 +52,10 @@ struct BusHealth {
   std::uint32_t faults = bus_fault_none;  // BusFault bits, latched by the backend until reset()
   std::uint64_t frames_sent = 0;
   std::uint64_t frames_received = 0;
-  std::uint64_t errors = 0;          // error frames and failed writes
-  std::uint16_t emergency_code = 0;  // last CANopen EMCY error code received (bus/emcy.hpp describes it)
-  std::uint8_t emergency_node = 0;   // the node that sent it (0: none)
+  std::uint64_t errors = 0;           // error frames and failed writes
+  std::uint64_t foreign_dropped = 0;  // UDP datagrams from anyone but the robot, dropped unread
+  std::uint16_t emergency_code = 0;   // last CANopen EMCY error code received (bus/emcy.hpp describes it)
+  std::uint8_t emergency_node = 0;    // the node that sent it (0: none)
 };
 
 class RobotBus {

@@ -44,7 +44,8 @@ std::int64_t StampMapper::to_monotonic(std::int64_t realtime_ns) noexcept {
   return realtime_ns - offset_ns_;
 }
 
-Received receive_with_metadata(int fd, void* buffer, std::size_t size, StampMapper& stamps) {
+Received receive_with_metadata(int fd, void* buffer, std::size_t size, StampMapper& stamps, void* source,
+                               std::size_t source_size) {
   iovec iov{buffer, size};
   alignas(cmsghdr) char control[CMSG_SPACE(sizeof(timespec)) + CMSG_SPACE(sizeof(std::uint32_t))];
   msghdr msg{};
@@ -52,6 +53,8 @@ Received receive_with_metadata(int fd, void* buffer, std::size_t size, StampMapp
   msg.msg_iovlen = 1;
   msg.msg_control = control;
   msg.msg_controllen = sizeof control;
+  msg.msg_name = source;
+  msg.msg_namelen = static_cast<socklen_t>(source_size);
   Received r;
   r.bytes = recvmsg(fd, &msg, MSG_DONTWAIT);
   if (r.bytes < 0) return r;

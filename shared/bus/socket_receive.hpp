@@ -35,7 +35,9 @@ class StampMapper {
   bool valid_ = false;
 };
 
-Received receive_with_metadata(int fd, void* buffer, std::size_t size, StampMapper& stamps);
+// `source` (optional, e.g. a sockaddr_in) receives the sender's address; `source_size` is its capacity.
+Received receive_with_metadata(int fd, void* buffer, std::size_t size, StampMapper& stamps,
+                               void* source = nullptr, std::size_t source_size = 0);
 
 // poll() for readability, for non-RT callers.
 bool wait_readable(int fd, int timeout_ms);

@@ -98,11 +98,18 @@ RxResult UdpTransport::receive(CanFrame& out) noexcept {
   std::uint8_t buf[kUdpHeaderBytes + kFdMaxLen + 1];
   // Skips frames the filters reject; bounded so a flood cannot keep the caller here.
   for (int i = 0; i < 1024; ++i) {
-    const detail::Received r = detail::receive_with_metadata(fd_, buf, sizeof buf, stamps_);
+    sockaddr_in source{};
+    const detail::Received r =
+        detail::receive_with_metadata(fd_, buf, sizeof buf, stamps_, &source, sizeof source);
     if (r.bytes < 0) {
       if (errno == EAGAIN || errno == EWOULDBLOCK) return RxResult::empty;
       if (errno == ECONNREFUSED) continue;
       return RxResult::error;
+    }
+    if (source.sin_family != AF_INET || source.sin_port != htons(options_.peer_port) ||
+        source.sin_addr.s_addr != htonl(INADDR_LOOPBACK)) {
+      ++foreign_;
+      continue;
     }
     if (r.has_drops) drops_ = r.drops;
     if (!decode_datagram(buf, static_cast<std::size_t>(r.bytes), out)) return RxResult::error;

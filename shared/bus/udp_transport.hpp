@@ -1,6 +1,8 @@
 // FrameTransport over UDP on loopback, for machines with no CAN at all (a laptop demo): the same frames, one
 // per datagram, between two ports on 127.0.0.1. Receive filters are applied here in user space, as the kernel
-// does for SocketCAN. Datagram layout (little endian): u32 id (bit 31: extended id, bit 30: error frame), u8
+// does for SocketCAN. Only datagrams from the peer's port on 127.0.0.1 are frames; anything else (a stray
+// packet from a process that had the port before, a second sender) is counted and dropped, never decoded.
+// Datagram layout (little endian): u32 id (bit 31: extended id, bit 30: error frame), u8
 // length, u8 flags (bit 0: FD, bit 1: bit-rate switch), u16 reserved (0), then `length` payload bytes.
 #pragma once
 
@@ -39,12 +41,14 @@ class UdpTransport final : public FrameTransport {
   RxResult receive(CanFrame& out) noexcept override;
   bool wait_readable(int timeout_ms) noexcept override;
   std::uint64_t receive_drops() const noexcept override { return drops_; }
+  std::uint64_t foreign_dropped() const noexcept override { return foreign_; }
   bool fd_capable() const noexcept override { return true; }
 
  private:
   int fd_ = -1;
   UdpOptions options_;
   std::uint64_t drops_ = 0;
+  std::uint64_t foreign_ = 0;
   detail::StampMapper stamps_;
 };
 

@@ -12,6 +12,7 @@
 #include <memory>
 
 #include "bus/canopen.hpp"
+#include "bus/free_udp_ports.hpp"
 #include "bus/joint_bus.hpp"
 #include "bus/pose_bus.hpp"
 #include "bus/pose_protocol.hpp"
@@ -102,8 +103,9 @@ void BM_BusSend_NoIo(benchmark::State& state) {
 std::unique_ptr<FrameTransport> udp_pair_end() {
   // The peer is a bound socket with a small buffer nobody reads: the kernel drops the overflow, sends never
   // fail.
-  static UdpTransport sink({47301, 47300, {}, false, 65536});
-  return std::make_unique<UdpTransport>(UdpOptions{47300, 47301, {}, false, 65536});
+  static const auto ports = free_loopback_udp_ports();
+  static UdpTransport sink({ports.second, ports.first, {}, false, 65536});
+  return std::make_unique<UdpTransport>(UdpOptions{ports.first, ports.second, {}, false, 65536});
 }
 
 void BM_BusSend_Udp(benchmark::State& state) {

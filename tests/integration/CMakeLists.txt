@@ -30,6 +30,7 @@ endfunction()
 ildvs_controld_test(test_controld_config test_controld_config.cpp)
 ildvs_controld_test(test_controld_loop test_controld_loop.cpp)
 ildvs_controld_test(test_controld_bus test_controld_bus.cpp)
+target_link_libraries(test_controld_bus PRIVATE ildvs_bus_io)
 
 # Real processes talking over the user-space UDP bus transport (the SocketCAN equivalent is tests/socketcan).
 add_test(NAME bus_udp_exchange_and_faults

@@ -7,11 +7,12 @@ B=$1
 S=$2
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
-# Ports of their own (not the defaults), so a developer's running demo cannot collide with the test.
+# Ports of their own (not the defaults), so a developer's running demo cannot collide with the test, and above
+# Linux's ephemeral range (32768-60999), so no socket bound to port 0 (DDS binds many) can hold one.
 cat >"$dir/bus.yaml" <<YAML
 bus:
   backend: udp
-  udp: {local_port: 47210, peer_port: 47211}
+  udp: {local_port: 61210, peer_port: 61211}
   protocol: pose
   can_fd: true
   data_bitrate: 5000000

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <vector>
 
+#include "bus/free_udp_ports.hpp"
 #include "controld_harness.hpp"
 #include "support/dds_test_domain.hpp"
 
@@ -35,11 +36,15 @@ struct Exchange {
 
 // ildvs-controld against ildvs-simrobot (with `robot_args`) on the UDP bus `bus_section` for `seconds`; both
 // must exit 0.
-void run_exchange(const std::string& name, const std::string& bus_section, const std::string& seconds,
+// `bus_fields` is the bus: section without its braces and ports: each run gets two ports the kernel says are
+// free, so parallel tests (and the ephemeral ports DDS binds) never share one.
+void run_exchange(const std::string& name, const std::string& bus_fields, const std::string& seconds,
                   const std::vector<std::string>& robot_args, Exchange& out) {
   TempDir dir("controld-" + name);
   ConfigFiles files(dir, test_domain_id());
-  files.set("bus", bus_section);
+  const auto [controller_port, robot_port] = bus::free_loopback_udp_ports();
+  files.set("bus", "{backend: udp, udp: {local_port: " + std::to_string(controller_port) +
+                       ", peer_port: " + std::to_string(robot_port) + "}, " + bus_fields + "}");
   const std::string config = files.write();
 
   // The robot reads the daemon file's bus: section. It runs SCHED_FIFO like the daemon (when permitted): a
@@ -58,9 +63,14 @@ void run_exchange(const std::string& name, const std::string& bus_section, const
   out.robot_err = robot.stderr_text();
 }
 
-void exchange(const std::string& name, const std::string& bus_section) {
+// The exchange over 3 s must lose nothing. It counts frames, not deadlines: the feedback watchdog here is
+// 250 ms, not the robot PC's 20 ms, because on a shared 2-core CI machine a SCHED_FIFO robot stand-in was
+// still starved past 20 ms (seen: "faults feedback_timeout" with every command received in sequence). The
+// 20 ms watchdog itself is the silent-robot test's subject.
+void exchange(const std::string& name, const std::string& bus_fields) {
   Exchange x;
-  ASSERT_NO_FATAL_FAILURE(run_exchange(name, bus_section, "3", {}, x));
+  ASSERT_NO_FATAL_FAILURE(
+      run_exchange(name, bus_fields + ", feedback_timeout_ms: 250, heartbeat_timeout_ms: 1000", "3", {}, x));
   const RunResult& daemon = x.daemon;
 
   const auto stats = fields_after(x.robot_out, "simrobot: stats");
@@ -80,22 +90,18 @@ void exchange(const std::string& name, const std::string& bus_section) {
 }
 
 TEST(ControldOnTheUdpBus, PoseModeClassicCanLosesNothing) {
-  exchange("udp-pose", "{backend: udp, udp: {local_port: 47220, peer_port: 47221}, protocol: pose}");
+  exchange("udp-pose", "protocol: pose");
 }
 
 TEST(ControldOnTheUdpBus, JointModeCanFdLosesNothing) {
-  exchange("udp-joint",
-           "{backend: udp, udp: {local_port: 47222, peer_port: 47223}, protocol: joint, can_fd: true,"
-           " data_bitrate: 5000000}");
+  exchange("udp-joint", "protocol: joint, can_fd: true, data_bitrate: 5000000");
 }
 
 // The robot goes silent one second into the exchange: the daemon latches feedback_timeout (20 ms without
 // feedback) then heartbeat_lost, says so in its log when each happens, and still shuts down cleanly.
 TEST(ControldOnTheUdpBus, ASilentRobotLatchesFeedbackTimeoutAndTheLogSaysWhen) {
   Exchange x;
-  ASSERT_NO_FATAL_FAILURE(
-      run_exchange("udp-silent", "{backend: udp, udp: {local_port: 47224, peer_port: 47225}, protocol: pose}",
-                   "2", {"--silent-after", "1"}, x));
+  ASSERT_NO_FATAL_FAILURE(run_exchange("udp-silent", "protocol: pose", "2", {"--silent-after", "1"}, x));
   const RunResult& daemon = x.daemon;
 
   const auto logged = daemon.err.find("ildvs-controld: bus fault: ");

@@ -42,6 +42,7 @@ ildvs_test(ildvs_bus_engine_tests SOURCES bus_engine_test.cpp DEPS ildvs_bus ild
   LABELS unit)
 ildvs_test(ildvs_bus_alloc_tests SOURCES bus_alloc_test.cpp DEPS ildvs_bus ildvs_robot_sim LABELS unit)
 ildvs_test(ildvs_bus_config_tests SOURCES bus_config_test.cpp DEPS ildvs_bus_io LABELS unit)
+ildvs_test(ildvs_bus_udp_tests SOURCES bus_udp_transport_test.cpp DEPS ildvs_bus_io LABELS unit)
 target_compile_definitions(ildvs_bus_config_tests PRIVATE ILDVS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The closed-loop demo's pure parts (run summary, task from demonstrations).
 ildvs_test(test_demo SOURCES test_demo_summary.cpp test_demo_task.cpp DEPS ildvs_demo LABELS unit)

@@ -1,14 +1,10 @@
 #include "hil_run.hpp"
 
-#include <arpa/inet.h>
-#include <netinet/in.h>
-#include <sys/socket.h>
-#include <unistd.h>
-
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 
+#include "bus/free_udp_ports.hpp"
 #include "control/state.hpp"
 #include "core/box_features.hpp"
 #include "live_run.hpp"
@@ -16,30 +12,6 @@
 
 namespace ildvs::tools::evaluate {
 namespace {
-
-// Two UDP ports the kernel says are free now (bound to port 0 and released): the controller's and the
-// robot's. Another process could take one in between; then the run fails at start-up and says so.
-std::pair<int, int> free_udp_ports() {
-  int fds[2] = {-1, -1};
-  int ports[2] = {0, 0};
-  for (int i = 0; i < 2; ++i) {
-    fds[i] = ::socket(AF_INET, SOCK_DGRAM, 0);
-    sockaddr_in a{};
-    a.sin_family = AF_INET;
-    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    socklen_t len = sizeof a;
-    if (fds[i] < 0 || ::bind(fds[i], reinterpret_cast<sockaddr*>(&a), sizeof a) != 0 ||
-        ::getsockname(fds[i], reinterpret_cast<sockaddr*>(&a), &len) != 0) {
-      for (const int fd : fds)
-        if (fd >= 0) ::close(fd);
-      throw std::runtime_error("cannot find a free UDP port on 127.0.0.1");
-    }
-    ports[i] = ntohs(a.sin_port);
-  }
-  for (const int fd : fds)
-    ::close(fd);
-  return {ports[0], ports[1]};
-}
 
 Pose measured(const msg::Status& s) {
   return {Eigen::Vector3d(s.pose_measured[0], s.pose_measured[1], s.pose_measured[2]),
@@ -52,7 +24,7 @@ Pose measured(const msg::Status& s) {
 RunResult run_hil(RunSpec spec, const TaskSetup& setup, const PlanOptions& options,
                   const HilPrograms& programs) {
   RunResult r;
-  const auto [controller_port, robot_port] = free_udp_ports();
+  const auto [controller_port, robot_port] = bus::free_loopback_udp_ports();
   write_run_files(spec, setup, options, "udp", controller_port, robot_port);
   r.spec = spec;
   std::ostringstream start;
