@@ -47,6 +47,7 @@ struct AckRecord {
 struct InputCounters {
   std::atomic<std::uint64_t> features_received{0};
   std::atomic<std::uint64_t> features_rejected{0};
+  std::atomic<std::uint64_t> features_source_changes{0};  // a new writer took over from a silent one
   std::array<std::atomic<std::uint64_t>, control::verdict_count> features_by_verdict{};
   std::atomic<std::uint64_t> commands_received{0};
   std::atomic<std::uint64_t> commands_rejected{0};

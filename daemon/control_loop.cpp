@@ -90,9 +90,13 @@ bool ControlLoop::cycle(const Tick& tick) noexcept {
     controller_.shutdown();
     shutdown_started_ = true;
   }
+  // Each command's acknowledgement leaves in a status record of its own: status carries one ack, and with
+  // several commands in one cycle all but the last would be lost.
   CommandSlot command;
-  for (int i = 0; i < max_commands_per_cycle && channels_.commands.try_pop(command); ++i)
+  for (int i = 0; i < max_commands_per_cycle && channels_.commands.try_pop(command); ++i) {
     apply(command);
+    push_status();
+  }
   if (channels_.features.update()) features_ = channels_.features.front();
 
   control::CycleInput in;

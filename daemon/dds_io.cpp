@@ -19,7 +19,9 @@ DdsInput::DdsInput(const dds::Participant& participant, Channels& channels,
       // counts) every sample that arrived; only the newest accepted one goes on to the RT thread.
       features_(participant, dds::with_history_depth(dds::features_qos(participant.qos_timings()), 16)),
       commands_(participant),
-      waitset_(participant) {
+      waitset_(participant),
+      // The source may change once it has been silent for the liveliness lease: when DDS would call it dead.
+      source_(participant.qos_timings().features_lease_ns) {
   waitset_.attach(features_.data_condition(), 1);
   waitset_.attach(commands_.data_condition(), 2);
   waitset_.attach(features_.handle(), 3);  // liveliness and deadline statuses
@@ -45,8 +47,18 @@ void DdsInput::take_features() {
   while (features_.take(wire, &info)) {
     channels_.counters.features_received.fetch_add(1, std::memory_order_relaxed);
     const control::FeatureSample s = features_from_wire(wire, info.received_mono_ns);
+    const auto admission = source_.admit(info.writer, info.received_mono_ns);
+    if (admission == control::FeatureSourceArbiter::Admission::new_source && source_.source_changes() > 0) {
+      channels_.counters.features_source_changes.store(source_.source_changes(), std::memory_order_relaxed);
+      std::fprintf(stderr,
+                   "ildvs-controld: features from a new writer from sequence %llu on: the previous one fell "
+                   "silent (a restarted perception)\n",
+                   static_cast<unsigned long long>(s.sequence));
+    }
     const control::Verdict v =
-        control::screen_features(s, info.received_mono_ns, last_accepted_seq_, limits_);
+        admission == control::FeatureSourceArbiter::Admission::second_writer
+            ? control::Verdict::second_writer
+            : control::screen_features(s, info.received_mono_ns, source_.source_last_sequence(), limits_);
     channels_.counters.features_by_verdict[static_cast<std::size_t>(v)].fetch_add(1,
                                                                                   std::memory_order_relaxed);
     if (control::is_rejection(v)) {
@@ -67,7 +79,7 @@ void DdsInput::take_features() {
       rejecting_ = control::Verdict::accepted;
       run_rejected_ = 0;
     }
-    last_accepted_seq_ = s.sequence;
+    source_.accepted(s.sequence);
     FeatureSlot& slot = channels_.features.back();
     slot.present = true;
     slot.sample = s;

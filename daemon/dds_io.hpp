@@ -13,6 +13,7 @@
 #include "channels.hpp"
 #include "command/command.hpp"
 #include "control/feature_screen.hpp"
+#include "control/feature_source.hpp"
 #include "dds/entity.hpp"
 
 namespace ildvs::controld {
@@ -39,7 +40,7 @@ class DdsInput {
   dds::WaitSet waitset_;
   std::atomic<bool> stop_{false};
   std::thread thread_;
-  std::uint64_t last_accepted_seq_ = 0;
+  control::FeatureSourceArbiter source_;
   // The reason of the current run of rejected samples (accepted when there is none): the log says why once
   // per run, since status carries only the count.
   control::Verdict rejecting_ = control::Verdict::accepted;

@@ -156,8 +156,13 @@ void status_to_wire(const StatusSlot& slot, const InputCounters& counters, std::
   out.feature_deadline_misses = counters.feature_deadline_misses.load(std::memory_order_relaxed);
   out.features_received = counters.features_received.load(std::memory_order_relaxed);
   out.features_rejected = counters.features_rejected.load(std::memory_order_relaxed);
+  out.features_second_writer =
+      counters.features_by_verdict[static_cast<std::size_t>(control::Verdict::second_writer)].load(
+          std::memory_order_relaxed);
+  out.features_source_changes = counters.features_source_changes.load(std::memory_order_relaxed);
   out.commands_received = counters.commands_received.load(std::memory_order_relaxed);
   out.commands_rejected = counters.commands_rejected.load(std::memory_order_relaxed);
+  out.command_ring_drops = counters.command_ring_drops.load(std::memory_order_relaxed);
   out.robot_commands_sent = c.robot_commands_sent;
   out.bus_errors = slot.bus.errors;
   out.last_feature_seq = c.last_feature_seq;

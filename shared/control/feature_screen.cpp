@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "clock/clock.hpp"
+
 namespace ildvs::control {
 
 std::string_view to_string(Verdict v) {
@@ -28,6 +30,8 @@ std::string_view to_string(Verdict v) {
       return "stamped in the future";
     case Verdict::sequence_regressed:
       return "sequence number regressed";
+    case Verdict::second_writer:
+      return "from a second features writer while the source is alive";
   }
   return "unknown";
 }
@@ -35,7 +39,7 @@ std::string_view to_string(Verdict v) {
 Verdict screen_features(const FeatureSample& s, std::int64_t now_ns, std::uint64_t last_sequence,
                         const FeatureLimits& limits) {
   if (s.sequence <= last_sequence) return Verdict::sequence_regressed;
-  const double age_s = static_cast<double>(now_ns - s.capture_ns) * 1e-9;
+  const double age_s = static_cast<double>(elapsed_ns(now_ns, s.capture_ns)) * 1e-9;
   if (age_s < -limits.max_future_s) return Verdict::future_stamped;
   if (age_s > limits.max_age_s) return Verdict::too_old;
   if (!s.valid) return s.frames_in_filter > 0 ? Verdict::missed : Verdict::target_lost;

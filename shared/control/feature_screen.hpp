@@ -59,8 +59,9 @@ enum class Verdict : std::uint8_t {
   too_old,              // capture time older than max_age_s
   future_stamped,       // capture time in the future
   sequence_regressed,   // sequence number not above the last accepted one (replayed or duplicated sample)
+  second_writer,  // from a writer other than the source while the source is alive (control/feature_source)
 };
-constexpr std::size_t verdict_count = 11;
+constexpr std::size_t verdict_count = 12;
 
 constexpr bool is_rejection(Verdict v) {
   return v != Verdict::accepted && v != Verdict::target_lost && v != Verdict::missed;
@@ -72,7 +73,7 @@ constexpr bool hands_over(Verdict v) {
 
 std::string_view to_string(Verdict v);
 
-// last_sequence: the sequence of the last accepted sample (0 before the first).
+// last_sequence: the sequence of the last accepted sample of the same writer (0 before its first).
 Verdict screen_features(const FeatureSample& sample, std::int64_t now_ns, std::uint64_t last_sequence,
                         const FeatureLimits& limits);
 

@@ -135,6 +135,7 @@ bool RawReader::take_raw(void* sample, SampleInfo* info) {
     if (info) {
       info->source_stamp_ns = si.source_timestamp;
       info->received_mono_ns = monotonic_ns();
+      info->writer = si.publication_handle;
     }
     return true;
   }

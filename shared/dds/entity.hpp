@@ -76,6 +76,7 @@ class Participant {
 struct SampleInfo {
   std::int64_t source_stamp_ns = 0;   // the writer's source timestamp (CLOCK_REALTIME)
   std::int64_t received_mono_ns = 0;  // CLOCK_MONOTONIC when take() returned it
+  std::uint64_t writer = 0;           // the writer's publication handle (nonzero, unique per writer)
 };
 
 struct LivelinessState {

@@ -51,6 +51,7 @@ int main(int argc, char** argv) {
   int inject_count = 3;
   double wobble_m = 0.0;
   double wobble_period_s = 4.0;
+  std::uint64_t first_seq = 1;
   cli::ArgParser args("scripted_perception",
                       "Scripted features publisher for the ildvs-controld integration tests.");
   args.option("--config", config_path, "the controller's config (camera, hand-eye, DDS settings)");
@@ -67,6 +68,7 @@ int main(int argc, char** argv) {
   args.option("--wobble-m", wobble_m,
               "move the object sinusoidally along base x by this amplitude (a moving target)");
   args.option("--wobble-period-s", wobble_period_s, "period of that motion");
+  args.option("--first-seq", first_seq, "the first sample's sequence number (a second writer's, say)");
   if (auto code = args.parse(argc, argv)) return *code;
 
   try {
@@ -96,7 +98,7 @@ int main(int argc, char** argv) {
     auto next = start;
     bool have_pose = false;
     Pose measured;
-    std::uint64_t seq = 0;
+    std::uint64_t seq = first_seq - 1;  // the first sample is numbered first_seq (wraps after 2⁶⁴−1)
     bool injected = false;
     msg::Status st{};
     for (;;) {

@@ -104,6 +104,12 @@ class ControldRig {
   Operator& op() { return *op_; }
   ChildProcess& daemon() { return *daemon_; }
   ChildProcess& perception() { return *perception_; }
+  // A second perception process beside the first (the first stays perception()).
+  std::unique_ptr<ChildProcess> start_other_perception(const std::vector<std::string>& extra) {
+    auto p = std::make_unique<ChildProcess>(perception_argv(config_, extra));
+    EXPECT_TRUE(p->wait_for_line("publishing", 20s)) << p->stderr_text();
+    return p;
+  }
   // The daemon's log so far (for failure messages).
   std::string daemon_log() {
     daemon_->wait_for_stderr("\x01", 100ms);  // pumps what is there
@@ -219,6 +225,55 @@ TEST(ControldProcess, SigkillOfThePublisherReportsLivelinessLostAndResetClearsTh
       rig.op().wait_for([](const msg::Status& st) { return st.state == IDLE && st.fault_bits == 0; }, 2s);
   ASSERT_TRUE(idle);
   EXPECT_NE(std::string(idle->state_reason).find("reset command"), std::string::npos) << idle->state_reason;
+}
+
+// systemd restarts a dead perception; the new process counts from 1 again. The daemon takes its features
+// once the old writer has been silent for the liveliness lease (500 ms), instead of rejecting them as
+// "regressed" until the new count passes the old one (issue 13: 178 samples after 6 s, an hour after an
+// hour).
+TEST(ControldProcess, ARestartedPerceptionIsAcceptedWithItsOwnCount) {
+  ControldRig rig("restart");
+  rig.start_daemon();
+  rig.start_perception({"--first-seq", "5000"});  // as if it had run for almost three minutes
+  ASSERT_TRUE(rig.op().command("arm"));
+  ASSERT_TRUE(rig.op().wait_for([](const msg::Status& s) { return s.last_feature_seq > 5010; }, 10s));
+  rig.perception().signal(SIGKILL);
+  rig.perception().wait(5s);
+  auto restarted = rig.start_other_perception({});
+  const auto back = rig.op().wait_for(
+      [](const msg::Status& s) {
+        return s.features_source_changes == 1 && s.last_feature_seq > 0 && s.last_feature_seq < 1000 &&
+               s.feature_age_s >= 0 && s.feature_age_s < 0.1;
+      },
+      10s);
+  ASSERT_TRUE(back) << rig.daemon_log();
+  EXPECT_TRUE(rig.daemon().wait_for_stderr("features from a new writer", 2s)) << rig.daemon_log();
+  // Its samples were refused only while the old one could still have been alive (counted as a second
+  // writer's): at 30 Hz for at most the 500 ms lease after the kill, not for the 5000 samples of the old count.
+  EXPECT_LE(back->features_second_writer, 20u) << rig.daemon_log();
+  EXPECT_LT(back->last_feature_seq, 30u) << rig.daemon_log();
+}
+
+// A second features writer beside a live perception, one that numbers its first sample 2⁶⁴−1: refused and
+// counted as a second writer, never merged, and the real perception's samples keep being taken.
+TEST(ControldProcess, ASecondFeaturesWriterIsRefusedAndCannotLockPerceptionOut) {
+  ControldRig rig("second-writer");
+  rig.start_daemon();
+  rig.start_perception();
+  ASSERT_TRUE(rig.op().command("arm"));
+  ASSERT_TRUE(rig.op().wait_for([](const msg::Status& s) { return s.last_feature_seq > 5; }, 10s));
+  auto intruder = rig.start_other_perception({"--first-seq", "18446744073709551615"});
+  const auto refused =
+      rig.op().wait_for([](const msg::Status& s) { return s.features_second_writer >= 10; }, 10s);
+  ASSERT_TRUE(refused) << rig.daemon_log();
+  const std::uint64_t seq_then = refused->last_feature_seq;
+  const auto later =
+      rig.op().wait_for([&](const msg::Status& s) { return s.last_feature_seq >= seq_then + 10; }, 5s);
+  ASSERT_TRUE(later) << "the real perception was locked out\n" << rig.daemon_log();
+  EXPECT_LT(later->last_feature_seq, 100000u);
+  EXPECT_LT(later->feature_age_s, 0.1);
+  EXPECT_EQ(later->features_source_changes, 0u);
+  EXPECT_TRUE(rig.daemon().wait_for_stderr("from a second features writer", 2s)) << rig.daemon_log();
 }
 
 TEST(ControldProcess, NanOutOfRangeOldAndFutureFeaturesAreRejectedAndCounted) {

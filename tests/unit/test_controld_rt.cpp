@@ -117,6 +117,36 @@ TEST(ControlLoopAllocation, HundredThousandCyclesThroughEveryStateAllocateNothin
   EXPECT_GT(loop->stats().step.total().count(), static_cast<std::uint64_t>(cycles - 1));
 }
 
+TEST(ControlLoop, EveryCommandOfACycleIsAcknowledgedInAStatusOfItsOwn) {
+  auto channels = std::make_unique<Channels>();
+  bus::LoopbackRobotConfig robot_config;
+  robot_config.initial = test::start_pose();
+  bus::LoopbackRobot robot(robot_config, &test::sim_clock);
+  ControlLoop loop(test::rig_config(), nullptr, robot, *channels, 1000);
+  CommandSlot bad;
+  bad.request_id = 2;
+  bad.verb_text.append("fly");
+  bad.error.append("unknown verb 'fly'");
+  ASSERT_TRUE(channels->commands.try_push(command(command::Arm{}, command::Verb::arm, 1)));
+  ASSERT_TRUE(channels->commands.try_push(bad));
+  ASSERT_TRUE(channels->commands.try_push(command(command::Reset{}, command::Verb::reset, 3)));
+  ASSERT_TRUE(channels->commands.try_push(command(command::Stop{}, command::Verb::stop, 4)));
+  test::g_sim_now_ns += 1'000'000;
+  loop.cycle(Tick{test::g_sim_now_ns, test::g_sim_now_ns, 0, false});
+
+  std::vector<std::uint64_t> acked;
+  std::vector<std::uint8_t> results;
+  StatusSlot status;
+  while (channels->status.try_pop(status)) {
+    if (!acked.empty() && acked.back() == status.ack.request_id) continue;  // a later record, same ack
+    acked.push_back(status.ack.request_id);
+    results.push_back(status.ack.result);
+  }
+  EXPECT_EQ(acked, (std::vector<std::uint64_t>{1, 2, 3, 4}));
+  ASSERT_EQ(results.size(), 4u);
+  EXPECT_EQ(results[1], 2u);  // the unknown verb, rejected with the validator's reason
+}
+
 TEST(PeriodicWakeup, LateWakeUpsAreOverrunsAndMissedDeadlinesAreSkipped) {
   PeriodicWakeup w(1'000'000, 10'000'000);
   Tick t = w.account(10'000'050);  // 50 ns late
@@ -196,6 +226,9 @@ TEST(Wire, FeaturesAndStatusCarryWhatTheControllerUses) {
   slot.ack.reason.append("unknown verb 'fly'");
   InputCounters counters;
   counters.features_rejected = 12;
+  counters.features_by_verdict[static_cast<std::size_t>(control::Verdict::second_writer)] = 3;
+  counters.features_source_changes = 1;
+  counters.command_ring_drops = 2;
   msg::Status out{};
   status_to_wire(slot, counters, 5, 1000, out);
   EXPECT_EQ(out.seq, 5u);
@@ -204,6 +237,9 @@ TEST(Wire, FeaturesAndStatusCarryWhatTheControllerUses) {
   EXPECT_EQ(out.fault_bits, ildvs_msgs_msg_Status_Constants_FAULT_BUS_ERROR);
   EXPECT_EQ(out.pose_measured[2], 0.3);
   EXPECT_EQ(out.features_rejected, 12u);
+  EXPECT_EQ(out.features_second_writer, 3u);
+  EXPECT_EQ(out.features_source_changes, 1u);
+  EXPECT_EQ(out.command_ring_drops, 2u);
   EXPECT_EQ(out.ack_request_id, 99u);
   EXPECT_STREQ(out.ack_verb, "fly");
 }

@@ -230,7 +230,8 @@ TEST(DdsSchema, ComparisonCatchesADriftedField) {
   ASSERT_EQ(diff.size(), 4u) << joined(diff);
   EXPECT_EQ(diff[0], "Command_ field 4: IDL 'string<31> verb', ROS 'string<31> action'");
   EXPECT_EQ(diff[1], "Features_ field 8: IDL 'string<63> class_label', ROS 'string<64> class_label'");
-  EXPECT_EQ(diff[2], "Status_ field 46: IDL 'string<255> ack_reason', ROS '(none)'");
+  EXPECT_EQ(diff[2], "Status_ field " + std::to_string(idl.structs.at("Status_").size()) +
+                         ": IDL 'string<255> ack_reason', ROS '(none)'");
   EXPECT_EQ(diff[3], "Status_ constant 1: IDL 'uint8 STATE_IDLE=0', ROS 'uint8 STATE_IDLE=7'");
 }
 

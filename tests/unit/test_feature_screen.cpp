@@ -2,7 +2,9 @@
 
 #include <limits>
 
+#include "clock/clock.hpp"
 #include "control/feature_screen.hpp"
+#include "control/feature_source.hpp"
 #include "core/box_features.hpp"
 
 namespace ildvs::control {
@@ -31,6 +33,70 @@ FeatureSample good() {
   s.image_width = 640;
   s.image_height = 480;
   return s;
+}
+
+// Stamps at the ends of the int64 range (a hostile or broken writer): the age saturates instead of wrapping,
+// so they are too old or future-stamped, never fresh.
+TEST(FeatureScreen, StampsAtTheEndsOfTheRangeAreTooOldOrFutureNotWrapped) {
+  constexpr auto lowest = std::numeric_limits<std::int64_t>::min();
+  constexpr auto highest = std::numeric_limits<std::int64_t>::max();
+  EXPECT_EQ(elapsed_ns(now, lowest), highest);
+  EXPECT_EQ(elapsed_ns(lowest, now), lowest);
+  EXPECT_EQ(elapsed_ns(now, now - 5), 5);
+  FeatureSample s = good();
+  s.capture_ns = lowest;
+  EXPECT_EQ(screen_features(s, now, 4, limits()), Verdict::too_old);
+  s.capture_ns = highest;
+  EXPECT_EQ(screen_features(s, now, 4, limits()), Verdict::future_stamped);
+  EXPECT_EQ(screen_features(s, lowest, 4, limits()), Verdict::future_stamped);
+}
+
+using Admission = FeatureSourceArbiter::Admission;
+constexpr std::int64_t lease = 500'000'000;
+
+// A restarted perception is a new writer counting from 1: once the old one has been silent for the lease,
+// it becomes the source and its count starts afresh, so its first sample is accepted, not "regressed".
+TEST(FeatureSource, ARestartedWriterTakesOverAfterTheLeaseWithItsOwnCount) {
+  FeatureSourceArbiter a(lease);
+  std::int64_t t = now;
+  ASSERT_EQ(a.admit(11, t), Admission::new_source);
+  EXPECT_EQ(a.source_changes(), 0u);
+  a.accepted(5000);
+  t += 30'000'000;
+  EXPECT_EQ(a.admit(11, t), Admission::source);
+  EXPECT_EQ(a.source_last_sequence(), 5000u);
+  // Writer 11 is killed; writer 12 (the restarted perception) starts publishing 100 ms later: refused while
+  // the old one could still be alive, taken once it has been silent for the lease.
+  EXPECT_EQ(a.admit(12, t + 100'000'000), Admission::second_writer);
+  EXPECT_EQ(a.source(), 11u);
+  EXPECT_EQ(a.admit(12, t + lease), Admission::new_source);
+  EXPECT_EQ(a.source(), 12u);
+  EXPECT_EQ(a.source_changes(), 1u);
+  EXPECT_EQ(a.source_last_sequence(), 0u);
+  FeatureSample s = good();
+  s.sequence = 1;
+  EXPECT_EQ(screen_features(s, now, a.source_last_sequence(), limits()), Verdict::accepted);
+}
+
+// A second writer next to a live source is refused, whatever its numbers: one sample numbered 2⁶⁴−1 cannot
+// push the source's count out of reach, and the source keeps its place.
+TEST(FeatureSource, ASecondLiveWriterIsRefusedAndCannotTouchTheSourcesCount) {
+  FeatureSourceArbiter a(lease);
+  std::int64_t t = now;
+  ASSERT_EQ(a.admit(1, t), Admission::new_source);
+  a.accepted(40);
+  for (int i = 0; i < 100; ++i) {
+    t += 33'000'000;  // the source publishes at 30 Hz; the intruder in between, for 3.3 s (past the lease)
+    EXPECT_EQ(a.admit(2, t - 10'000'000), Admission::second_writer) << i;
+    ASSERT_EQ(a.admit(1, t), Admission::source);
+    a.accepted(41 + static_cast<std::uint64_t>(i));
+  }
+  EXPECT_EQ(a.source(), 1u);
+  EXPECT_EQ(a.source_last_sequence(), 140u);
+  EXPECT_EQ(a.source_changes(), 0u);
+  // A rejected sample of the source is still a sign of life: the intruder does not take over.
+  EXPECT_EQ(a.admit(1, t + 400'000'000), Admission::source);
+  EXPECT_EQ(a.admit(2, t + 800'000'000), Admission::second_writer);
 }
 
 TEST(FeatureScreen, GoodSampleIsAccepted) {

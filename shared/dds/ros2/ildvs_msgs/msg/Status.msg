@@ -57,8 +57,11 @@ bool perception_alive
 uint64 feature_deadline_misses
 uint64 features_received
 uint64 features_rejected
+uint64 features_second_writer
+uint64 features_source_changes
 uint64 commands_received
 uint64 commands_rejected
+uint64 command_ring_drops
 uint64 robot_commands_sent
 uint64 bus_errors
 uint64 last_feature_seq
