@@ -26,7 +26,8 @@ std::pair<std::uint16_t, std::uint16_t> free_loopback_udp_ports() {
       const int err = errno;
       for (const int fd : fds)
         if (fd >= 0) ::close(fd);
-      throw std::runtime_error(std::string("cannot find a free UDP port on 127.0.0.1: ") + std::strerror(err));
+      throw std::runtime_error(std::string("cannot find a free UDP port on 127.0.0.1: ") +
+                               std::strerror(err));
     }
     ports[i] = ntohs(a.sin_port);
   }

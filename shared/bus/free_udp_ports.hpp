@@ -1,5 +1,5 @@
-// Two UDP ports on 127.0.0.1 that the kernel says are free now, for runs and tests that start a controller and
-// a robot side by side: fixed ports collide between parallel runs and with the ephemeral ports DDS binds.
+// Two UDP ports on 127.0.0.1 that the kernel says are free now, for runs and tests that start a controller
+// and a robot side by side: fixed ports collide between parallel runs and with the ephemeral ports DDS binds.
 #pragma once
 
 #include <cstdint>

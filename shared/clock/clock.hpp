@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <ctime>
+#include <limits>
 
 namespace ildvs {
 
@@ -17,6 +18,16 @@ inline std::int64_t clock_ns(clockid_t clock) noexcept {
   return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
 }
 }  // namespace detail
+
+// later − earlier, saturated to the int64 range instead of wrapping: stamps from the wire can be anything
+// (INT64_MIN included), and a wrapped difference would make an ancient sample look fresh. Pure arithmetic.
+constexpr std::int64_t elapsed_ns(std::int64_t later, std::int64_t earlier) noexcept {
+  std::int64_t d = 0;
+  if (__builtin_sub_overflow(later, earlier, &d))
+    return later > earlier ? std::numeric_limits<std::int64_t>::max()
+                           : std::numeric_limits<std::int64_t>::min();
+  return d;
+}
 
 // CLOCK_MONOTONIC: every stamp compared across threads and processes on this host (capture, reception,
 // deadlines).

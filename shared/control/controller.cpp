@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "bus/fault_names.hpp"
+#include "clock/clock.hpp"
 #include "core/box_features.hpp"
 #include "core/feature_transport.hpp"
 #include "core/frames.hpp"
@@ -64,7 +65,7 @@ void Controller::latch_fault(Reason reason, std::string_view detail) {
 
 bool Controller::features_fresh() const {
   return features_present_ && features_.valid &&
-         seconds(now_ns_ - features_.capture_ns) <= config_.feature_timeout_s;
+         seconds(elapsed_ns(now_ns_, features_.capture_ns)) <= config_.feature_timeout_s;
 }
 
 Ack Controller::refuse(std::string_view why) const {
@@ -88,7 +89,7 @@ Ack Controller::arm() {
     return refuse(status_.state == State::fault ? "in fault: reset first" : "not idle");
   }
   if (!gate_.at_rest()) return refuse("still decelerating");
-  if (!have_feedback_ || seconds(now_ns_ - feedback_.stamp_ns) > config_.feedback_timeout_s) {
+  if (!have_feedback_ || seconds(elapsed_ns(now_ns_, feedback_.stamp_ns)) > config_.feedback_timeout_s) {
     return refuse("no fresh robot feedback");
   }
   if (bus_faults_ != bus::bus_fault_none) return refuse("robot bus reports a fault: reset first");
@@ -175,7 +176,7 @@ void Controller::watchdogs(const CycleInput& in) {
     latch_fault(Reason::non_finite, "robot feedback pose");
     return;
   }
-  const double feedback_age = have_feedback_ ? seconds(now_ns_ - feedback_.stamp_ns) : INFINITY;
+  const double feedback_age = have_feedback_ ? seconds(elapsed_ns(now_ns_, feedback_.stamp_ns)) : INFINITY;
   if (feedback_age > config_.feedback_timeout_s) {
     detail.append("feedback age ")
         .append(feedback_age, 3)
@@ -380,7 +381,7 @@ CycleOutput Controller::step(const CycleInput& in) {
       transition(State::hold, Reason::target_lost);
     } else {
       detail.append("feature age ")
-          .append(features_present_ ? seconds(now_ns_ - features_.capture_ns) : INFINITY, 4)
+          .append(features_present_ ? seconds(elapsed_ns(now_ns_, features_.capture_ns)) : INFINITY, 4)
           .append(" s > ")
           .append(config_.feature_timeout_s, 3)
           .append(" s");
@@ -433,9 +434,9 @@ CycleOutput Controller::step(const CycleInput& in) {
   status_.twist_cmd = out.command.velocity_base;
   status_.commanded = gate_.target();
   status_.measured = feedback_.measured;
-  status_.feature_age_s = features_present_ ? seconds(now_ns_ - features_.capture_ns) : -1.0;
+  status_.feature_age_s = features_present_ ? seconds(elapsed_ns(now_ns_, features_.capture_ns)) : -1.0;
   status_.features_valid = features_present_ && features_.valid;
-  status_.feedback_age_s = have_feedback_ ? seconds(now_ns_ - feedback_.stamp_ns) : -1.0;
+  status_.feedback_age_s = have_feedback_ ? seconds(elapsed_ns(now_ns_, feedback_.stamp_ns)) : -1.0;
   status_.last_feature_seq = features_present_ ? features_.sequence : 0;
   ++status_.robot_commands_sent;
   return out;

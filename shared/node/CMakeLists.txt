@@ -2,7 +2,7 @@
 # and the core only, so the control daemon links this without the trainer.
 ildvs_library(ildvs_node
   SOURCES dense.cpp mlp.cpp state_map.cpp envelope.cpp model.cpp node_integrator.cpp
-  DEPS ildvs_core)
+  DEPS ildvs_core ildvs_fileio)
 # Fused multiply-add in the kernels' x86-64-v3 clones (ISO C++ mode turns contraction off by default); the kernels
 # pass 32-byte vectors only between always-inlined helpers, so the psabi note does not apply.
 set_source_files_properties(dense.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=fast;-Wno-psabi")

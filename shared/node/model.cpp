@@ -9,6 +9,8 @@
 #include <limits>
 #include <sstream>
 
+#include "fileio/atomic_file.hpp"
+
 namespace ildvs::node {
 namespace {
 
@@ -337,16 +339,22 @@ NodeModel decode_model(std::span<const std::uint8_t> bytes, const std::string& s
   t.final_loss = r.f64("final loss");
   t.dataset = r.text("dataset name", kMaxDatasetName);
 
-  m.network = MlpParams<float>(sizes);
+  // Sizes are checked against the file before the network is allocated: the widths alone could ask for
+  // 16 x 4096² floats (1 GiB) from a file of a few bytes.
+  std::uint64_t expected = 0;
+  for (std::size_t l = 0; l + 1 < sizes.size(); ++l)
+    expected += static_cast<std::uint64_t>(sizes[l]) * static_cast<std::uint64_t>(sizes[l + 1]) +
+                static_cast<std::uint64_t>(sizes[l + 1]);
   const std::uint64_t count = r.u64("parameter count");
-  if (count != m.network.size()) {
+  if (count != expected) {
     r.fail("sizes: " + std::to_string(count) + " parameters stored, network " + describe_sizes(sizes) +
-           " has " + std::to_string(m.network.size()));
+           " has " + std::to_string(expected));
   }
   if (r.remaining() != count * sizeof(float) + sizeof(std::uint32_t)) {
     r.fail("sizes: " + std::to_string(r.remaining()) + " bytes left for " + std::to_string(count) +
            " float32 parameters and the checksum");
   }
+  m.network = MlpParams<float>(sizes);
   for (std::uint64_t i = 0; i < count; ++i) {
     const float v = r.get<float>("parameters");
     if (!std::isfinite(v)) r.fail("parameter " + std::to_string(i) + " is not finite");
@@ -357,10 +365,13 @@ NodeModel decode_model(std::span<const std::uint8_t> bytes, const std::string& s
 
 void save_model(const NodeModel& model, const std::string& path) {
   const auto bytes = encode_model(model);
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw std::runtime_error("cannot write model file '" + path + "'");
-  out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-  if (!out) throw std::runtime_error("error writing model file '" + path + "'");
+  // Whole or not at all: a crash or a full disk mid-write must leave the previous model loadable.
+  try {
+    fileio::write_file_atomically(
+        path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(std::string("cannot write model file: ") + e.what());
+  }
 }
 
 NodeModel load_model(const std::string& path) {

@@ -2,6 +2,9 @@
 // name what is wrong.
 #include <gtest/gtest.h>
 
+#include <cstdint>
+#include <limits>
+
 #include "command/command.hpp"
 
 namespace ildvs::command {
@@ -114,6 +117,14 @@ TEST(Command, StaleAndFutureCommandsAreNotApplied) {
   expect_error(run("start", "", kNow + 1'000'000'000), "stamped 1 s in the future");
   EXPECT_TRUE(run("start", "", kNow - 1'999'000'000).ok());
   EXPECT_TRUE(run("start", "", kNow + 400'000'000).ok());
+}
+
+// Stamps at the ends of the int64 range: their age does not fit in an int64 (UBSan reports the wrap in the
+// old arithmetic); saturated, they are simply very old or very far ahead.
+TEST(Command, StampsAtTheEndsOfTheRangeAreOldOrFutureNotWrapped) {
+  expect_error(run("stop", "", std::numeric_limits<std::int64_t>::min()), "stop: command is ");
+  expect_error(run("stop", "", std::numeric_limits<std::int64_t>::min()), "s old");
+  expect_error(run("stop", "", std::numeric_limits<std::int64_t>::max()), "in the future");
 }
 
 TEST(Command, VerbNamesRoundTrip) {

@@ -1,7 +1,10 @@
 // The NODE model file: a bit-exact round trip, and every kind of damage rejected with a message that says
 // which.
 #include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <unistd.h>
 
+#include <csignal>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -231,6 +234,51 @@ TEST(NodeModelFile, WrongSizesAreRejectedEvenWithAValidChecksum) {
     reseal(b);
     EXPECT_NE(decode_error(b).find("sizes: 200 layer widths"), std::string::npos) << decode_error(b);
   }
+}
+
+// Widths of 4096 declared by a small file: the sizes are compared with the file before the network is
+// allocated (for 16 layers of 4096 that would be 1 GiB of floats for a few hundred bytes).
+TEST(NodeModelFile, HugeDeclaredWidthsAreRejectedFromTheSizesAlone) {
+  Bytes b = encode_model(sample_model());
+  const std::uint32_t widths = b[24];
+  for (std::uint32_t i = 1; i + 1 < widths; ++i) {
+    const std::uint32_t wide = 4096;
+    std::memcpy(b.data() + 28 + 4 * i, &wide, 4);
+  }
+  reseal(b);
+  const std::string msg = decode_error(b);
+  EXPECT_NE(msg.find("parameters stored, network 10-4096-"), std::string::npos) << msg;
+}
+
+// A write that fails half-way (here the file-size limit, as a full disk would) leaves the previous model
+// whole and loadable, and no temporary behind.
+TEST(NodeModelFile, AFailedSaveLeavesThePreviousModelWhole) {
+  const auto dir = std::filesystem::temp_directory_path() / ("ildvs_model_save_" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "model.node").string();
+  const NodeModel old_model = sample_model();
+  save_model(old_model, path);
+  NodeModel bigger = testing::make_test_model(3, 64, 0.3);
+  rlimit before{};
+  ASSERT_EQ(getrlimit(RLIMIT_FSIZE, &before), 0);
+  std::signal(SIGXFSZ, SIG_IGN);  // write() then fails with EFBIG instead of killing the process
+  rlimit small = before;
+  small.rlim_cur = 1024;
+  ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &small), 0);
+  std::string error;
+  try {
+    save_model(bigger, path);
+  } catch (const std::runtime_error& e) {
+    error = e.what();
+  }
+  ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &before), 0);
+  EXPECT_NE(error.find("cannot write model file: " + path + ": cannot write"), std::string::npos) << error;
+  EXPECT_EQ(encode_model(load_model(path)), encode_model(old_model));
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator()),
+            1);
+  save_model(bigger, path);  // and with room it replaces the old one
+  EXPECT_EQ(encode_model(load_model(path)), encode_model(bigger));
+  std::filesystem::remove_all(dir);
 }
 
 TEST(NodeModelFile, NonFiniteParameterIsRejected) {

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <limits>
@@ -14,12 +13,12 @@
 
 #include "control/state.hpp"
 #include "eval/metrics.hpp"
+#include "fileio/atomic_file.hpp"
 #include "plot/plot.hpp"
 
 namespace ildvs::tools::evaluate {
 namespace {
 
-namespace fs = std::filesystem;
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 const std::vector<std::string> kSchemeOrder{"dvs", "iil", "ildvs"};
 
@@ -31,16 +30,6 @@ plot::Color scheme_colour(const std::string& s) {
   return s == "dvs"   ? plot::Color{127, 127, 127}
          : s == "iil" ? plot::Color{255, 127, 14}
                       : plot::Color{31, 119, 180};
-}
-
-// Writes `text` to path whole: a temporary file beside it, then rename.
-void write_file(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!(out << text) || !out.flush()) throw std::runtime_error(path + ": cannot write");
-  }
-  fs::rename(tmp, path);
 }
 
 std::string number(double v, int decimals) {
@@ -146,7 +135,7 @@ void write_runs_csv(const std::string& path, const std::vector<RunResult>& rs, c
       << (cup ? std::string(eval::to_string(r.drop.outcome)) : "") << ','
       << (cup ? number(100.0 * r.drop.distance_m, 2) : "") << ',' << csv_text(r.failure) << '\n';
   }
-  write_file(path, o.str());
+  fileio::write_file_atomically(path, o.str());
 }
 
 void write_trace_csv(const RunResult& r) {
@@ -161,7 +150,7 @@ void write_trace_csv(const RunResult& r) {
       << number(t.eta_seen_px, 3) << ',' << control::to_string(static_cast<control::State>(t.state)) << ','
       << number(t.alpha, 3) << ',' << number(t.sigma_weight, 3) << '\n';
   }
-  write_file(r.spec.run_dir + "/trace.csv", o.str());
+  fileio::write_file_atomically(r.spec.run_dir + "/trace.csv", o.str());
 }
 
 void write_table_md(const std::string& path, const std::vector<RunResult>& rs, const TaskSetup& setup,
@@ -235,7 +224,7 @@ void write_table_md(const std::string& path, const std::vector<RunResult>& rs, c
         << ci_text(stat(sel, [](const RunResult& r) { return r.epsilon_deg; }), 1) << " |\n";
     }
   }
-  write_file(path, o.str());
+  fileio::write_file_atomically(path, o.str());
 }
 
 std::string format_summary(const std::vector<RunResult>& rs, const TaskSetup& setup) {
