@@ -1,8 +1,8 @@
-// Which features writer the controller listens to: one at a time (docs/design.md §3.1). The first writer heard
-// becomes the source, and sequence numbers are screened against that writer's own last one, so a restarted
-// perception (a new writer counting from 1 again) is not locked out by its predecessor's count, and a second
-// writer cannot push the source's count out of reach with one sample numbered 2⁶⁴−1. Another writer becomes
-// the source only once the current one has been silent for the takeover time (the features liveliness
+// Which features writer the controller listens to: one at a time (docs/design.md §3.1). The first writer
+// heard becomes the source, and sequence numbers are screened against that writer's own last one, so a
+// restarted perception (a new writer counting from 1 again) is not locked out by its predecessor's count, and
+// a second writer cannot push the source's count out of reach with one sample numbered 2⁶⁴−1. Another writer
+// becomes the source only once the current one has been silent for the takeover time (the features liveliness
 // lease: a perception publishes every frame, even without a detection, so silence that long is a dead or
 // stalled one). Until then the other writer's samples are rejected and counted, never merged. Pure: the
 // caller passes the writer's identity and the time.

@@ -249,7 +249,8 @@ TEST(ControldProcess, ARestartedPerceptionIsAcceptedWithItsOwnCount) {
   ASSERT_TRUE(back) << rig.daemon_log();
   EXPECT_TRUE(rig.daemon().wait_for_stderr("features from a new writer", 2s)) << rig.daemon_log();
   // Its samples were refused only while the old one could still have been alive (counted as a second
-  // writer's): at 30 Hz for at most the 500 ms lease after the kill, not for the 5000 samples of the old count.
+  // writer's): at 30 Hz for at most the 500 ms lease after the kill, not for the 5000 samples of the old
+  // count.
   EXPECT_LE(back->features_second_writer, 20u) << rig.daemon_log();
   EXPECT_LT(back->last_feature_seq, 30u) << rig.daemon_log();
 }
