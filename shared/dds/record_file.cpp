@@ -63,10 +63,15 @@ Recording parse_recording(const std::string& text, const std::string& source) {
   while (std::getline(in, line)) {
     ++number;
     if (line.empty()) continue;
+    const bool unterminated = in.eof();  // getline reached the end without a newline
     Json j;
     try {
       j = Json::parse(line);
     } catch (const nlohmann::json::parse_error& e) {
+      if (unterminated && have_header) {
+        rec.torn_line = number;
+        break;
+      }
       fail(source, number, std::string("not JSON: ") + e.what());
     }
     if (!j.is_object()) fail(source, number, "expects a JSON object");

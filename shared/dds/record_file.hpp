@@ -31,6 +31,9 @@ struct Recording {
   std::vector<const TopicSpec*> topics;
   std::int64_t started_realtime_ns = 0;
   std::vector<RecordEntry> entries;
+  // A last line cut short without its newline (the recorder was killed mid-write, or the disk filled up):
+  // skipped, and its number kept here so that readers can say so. 0: none.
+  std::size_t torn_line = 0;
 };
 
 std::string record_header_line(const std::vector<const TopicSpec*>& topics, std::int64_t started_realtime_ns);
@@ -38,7 +41,8 @@ std::string record_entry_line(std::int64_t t_ns, const TopicSpec& topic, std::in
                               const void* sample);
 
 // Reads and validates a whole recording before anything is published: header, known topics, times that never
-// go back, samples that decode. Errors name the file, the line and the field.
+// go back, samples that decode. Errors name the file, the line and the field. Only an unterminated last line
+// that does not parse is forgiven (Recording::torn_line): everything before it was written whole.
 Recording read_recording(const std::string& path);
 Recording parse_recording(const std::string& text, const std::string& source_name);
 

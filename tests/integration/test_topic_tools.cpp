@@ -368,6 +368,40 @@ TEST(TopicTools, BadArgumentsAndFilesGiveClearErrors) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("/nonexistent/dds.yaml: cannot open file"), std::string::npos) << r.err;
 
+  // The recorder never costs an existing recording: not with bad DDS settings (checked before the file is
+  // touched), not by overwriting it (refused without --force).
+  const std::string kept = temp_path("kept.jsonl");
+  { std::ofstream(kept) << "an earlier recording\n"; }
+  r = test::run({kTool, "topic", "record", "status", "-o", kept, "--dds-config", "/nonexistent/dds.yaml"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(std::filesystem::file_size(kept), 21u);
+  r = test::run(
+      {kTool, "topic", "record", "status", "-o", kept, "--force", "--dds-config", "/nonexistent/dds.yaml"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(std::filesystem::file_size(kept), 21u);
+  r = test::run(tool({"record", "status", "-o", kept, "--count", "1"}));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("'" + kept + "' exists: not overwritten (--force replaces it)"), std::string::npos)
+      << r.err;
+  EXPECT_EQ(std::filesystem::file_size(kept), 21u);
+  std::filesystem::remove(kept);
+
+  // A recording whose recorder died mid-line replays what was written whole, and says so.
+  const std::string torn = temp_path("torn.jsonl");
+  {
+    std::ofstream out(torn);
+    msg::Features f{};
+    out << dds::record_header_line({&dds::topic_spec(dds::TopicId::features)}, 0) << '\n';
+    for (int i = 0; i < 2; ++i)
+      out << dds::record_entry_line(i * 1000, dds::topic_spec(dds::TopicId::features), 0, &f) << '\n';
+    out << dds::record_entry_line(2000, dds::topic_spec(dds::TopicId::features), 0, &f).substr(0, 40);
+  }
+  r = test::run(tool({"replay", torn, "--wait", "0", "--settle", "0"}));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find(torn + ":4: the last line is cut short"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("skipped, 2 whole samples replayed"), std::string::npos) << r.err;
+  std::filesystem::remove(torn);
+
   const std::string bad = temp_path("bad.jsonl");
   {
     std::ofstream out(bad);

@@ -101,6 +101,20 @@ std::string parse_error(const std::string& text) {
   return "(no error)";
 }
 
+// A recorder killed mid-write leaves an unterminated last line: skipped and reported, everything before kept.
+// A broken line that was terminated is damage, not a torn tail, and stays an error.
+TEST(RecordFile, ATornLastLineIsSkippedAndReported) {
+  const std::string whole = header() + "\n" + entry(0, TopicId::features, 1) + "\n";
+  const std::string next = entry(5'000'000, TopicId::features, 2);
+  const Recording r = parse_recording(whole + next.substr(0, next.size() / 2), "rec.jsonl");
+  ASSERT_EQ(r.entries.size(), 1u);
+  EXPECT_EQ(r.torn_line, 3u);
+  EXPECT_EQ(parse_recording(whole, "rec.jsonl").torn_line, 0u);
+  EXPECT_NE(parse_error(whole + next.substr(0, next.size() / 2) + "\n").find("rec.jsonl:3: not JSON"),
+            std::string::npos);
+  EXPECT_NE(parse_error(header().substr(0, 20)).find("rec.jsonl:1: not JSON"), std::string::npos);
+}
+
 TEST(RecordFile, ErrorsNameTheLineAndTheProblem) {
   EXPECT_EQ(parse_error(""), "rec.jsonl:0: empty file: not an ildvs recording");
   EXPECT_EQ(parse_error(entry(0, TopicId::features, 1)),
@@ -120,7 +134,8 @@ TEST(RecordFile, ErrorsNameTheLineAndTheProblem) {
   bad.replace(bad.find("\"alpha\":0.0"), 11, "\"alpha\":[]");
   EXPECT_EQ(parse_error(header() + "\n" + bad),
             "rec.jsonl:2: sample.alpha: expects a number (or \"nan\", \"inf\", \"-inf\"), got array");
-  EXPECT_EQ(parse_error(header() + "\n{\"t_ns\":").rfind("rec.jsonl:2: not JSON:", 0), 0u);
+  // (terminated: an unterminated last line is a torn tail, skipped; see ATornLastLineIsSkippedAndReported)
+  EXPECT_EQ(parse_error(header() + "\n{\"t_ns\":\n").rfind("rec.jsonl:2: not JSON:", 0), 0u);
 }
 
 TEST(RecordFile, RestampMovesFeatureAndStatusStampsButNotCommands) {

@@ -2,17 +2,20 @@
 // reports, in the JSON Lines format of dds/record_file.hpp. Times come from the DDS source timestamps (the
 // writers' clocks, free of the recorder's wake-up latency); replay writes each sample at its recorded offset
 // on an absolute CLOCK_MONOTONIC schedule, so errors do not accumulate.
+#include <fcntl.h>
 #include <sched.h>
 #include <sys/prctl.h>
 #include <time.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
 #include <memory>
+#include <stdexcept>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -22,6 +25,50 @@
 #include "topic_common.hpp"
 
 namespace ildvs::tools::topic {
+namespace {
+
+// The recording's file: created only once everything else is ready (a bad --dds-config must not cost an
+// existing recording), never over an existing file unless --force, and synced to disk every second and at the
+// end, so a power cut loses at most a second and a crash at most a torn last line (which replay skips).
+class RecordingFile {
+ public:
+  RecordingFile(const std::string& path, bool force) : path_(path) {
+    const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC | (force ? O_TRUNC : O_EXCL), 0644);
+    if (fd < 0 && errno == EEXIST) {
+      throw std::invalid_argument("'" + path + "' exists: not overwritten (--force replaces it)");
+    }
+    if (fd < 0) throw std::invalid_argument("cannot create '" + path + "': " + std::strerror(errno));
+    file_ = ::fdopen(fd, "w");
+    if (!file_) {
+      ::close(fd);
+      throw std::runtime_error("cannot open '" + path + "'");
+    }
+  }
+  ~RecordingFile() {
+    if (file_) std::fclose(file_);
+  }
+  RecordingFile(const RecordingFile&) = delete;
+  RecordingFile& operator=(const RecordingFile&) = delete;
+
+  void line(const std::string& text) {
+    if (std::fputs(text.c_str(), file_) < 0 || std::fputc('\n', file_) < 0) failed("write");
+  }
+  // Hands the lines to the kernel; with `to_disk`, waits until they are on the disk.
+  void flush(bool to_disk) {
+    if (std::fflush(file_) != 0) failed("write");
+    if (to_disk && ::fsync(::fileno(file_)) != 0) failed("sync");
+  }
+
+ private:
+  [[noreturn]] void failed(const char* what) {
+    throw std::runtime_error(std::string(what) + " '" + path_ + "' failed: " + std::strerror(errno) +
+                             " (the lines before are whole; a torn last one is skipped by replay)");
+  }
+  std::string path_;
+  std::FILE* file_ = nullptr;
+};
+
+}  // namespace
 
 int record_main(int argc, char** argv) {
   cli::ArgParser args("ildvs topic record",
@@ -30,9 +77,11 @@ int record_main(int argc, char** argv) {
   std::string out_path;
   double duration = 0.0;
   std::uint64_t count = 0;
+  bool force = false;
   DdsOptions dds_options;
   args.rest("TOPIC", topic_names, "topics to record: features, command, status (or 'all')", 1)
-      .option("-o", out_path, "output file (required)")
+      .option("-o", out_path, "output file (required; an existing file is not overwritten)")
+      .flag("--force", force, "replace an existing output file")
       .option("--duration", duration, "stop after this many seconds (0: until Ctrl-C)")
       .option("--count", count, "stop after this many samples in total (0: no limit)");
   add_dds_options(args, dds_options);
@@ -51,8 +100,7 @@ int record_main(int argc, char** argv) {
     if (std::find(topics.begin(), topics.end(), t) == topics.end()) topics.push_back(t);
   }
 
-  std::ofstream out(out_path, std::ios::trunc);
-  if (!out) throw std::invalid_argument("cannot write '" + out_path + "'");
+  // Everything that can fail on bad input comes before the output file is touched.
   install_stop_handlers();
   dds::Participant participant(load_settings(dds_options), participant_name("record"));
   dds::WaitSet ws(participant);
@@ -62,7 +110,10 @@ int record_main(int argc, char** argv) {
         participant, *t, dds::with_history_depth(dds::topic_qos(t->id, participant.qos_timings()), 4096)));
     ws.attach(readers.back()->data_condition(), static_cast<dds_attach_t>(readers.size()));
   }
-  out << dds::record_header_line(topics, ildvs::realtime_ns()) << '\n' << std::flush;
+  RecordingFile out(out_path, force);
+  out.line(dds::record_header_line(topics, ildvs::realtime_ns()));
+  out.flush(true);
+  auto next_sync = std::chrono::steady_clock::now() + std::chrono::seconds(1);
   std::fprintf(stderr, "ildvs topic record: recording %zu topic(s) to %s\n", topics.size(), out_path.c_str());
 
   struct Taken {
@@ -95,12 +146,14 @@ int record_main(int argc, char** argv) {
       if (written == 0) first_stamp = s.stamp;
       // A sample from a slower path may carry an earlier stamp than one already written: keep time monotonic.
       last_t = std::max(last_t, s.stamp - first_stamp);
-      out << dds::record_entry_line(last_t, *s.topic, s.stamp, s.sample.data()) << '\n';
+      out.line(dds::record_entry_line(last_t, *s.topic, s.stamp, s.sample.data()));
       ++written;
     }
-    out.flush();
-    if (!out) throw std::runtime_error("writing '" + out_path + "' failed");
+    const bool sync = std::chrono::steady_clock::now() >= next_sync;
+    out.flush(sync);
+    if (sync) next_sync += std::chrono::seconds(1);
   }
+  out.flush(true);
   std::fprintf(stderr, "ildvs topic record: %llu samples over %.3f s written to %s\n",
                static_cast<unsigned long long>(written), static_cast<double>(last_t) * 1e-9,
                out_path.c_str());
@@ -139,6 +192,12 @@ int replay_main(int argc, char** argv) {
   } catch (const dds::RecordError& e) {
     std::fprintf(stderr, "ildvs topic replay: %s\n", e.what());
     return 2;
+  }
+  if (rec.torn_line != 0) {
+    std::fprintf(stderr,
+                 "ildvs topic replay: warning: %s:%zu: the last line is cut short (the recorder stopped "
+                 "mid-write): skipped, %zu whole samples replayed\n",
+                 path.c_str(), rec.torn_line, rec.entries.size());
   }
 
   install_stop_handlers();
