@@ -21,6 +21,31 @@ constexpr std::uint32_t kExtendedFlag = 0x80000000u;
   throw DbcError(source + ":" + std::to_string(line) + ": " + problem);
 }
 
+// A decimal field that must fit `max`: the unchecked std::stoul cast to unsigned wrapped (a signal starting
+// at bit 2³²−1 then "fitted" any frame), and std::stoul/stod throw without the line on numbers out of range.
+unsigned bounded(const std::string& digits, unsigned max, const std::string& what, const std::string& source,
+                 int line) {
+  unsigned long v = 0;
+  try {
+    v = std::stoul(digits);
+  } catch (const std::logic_error&) {
+    v = static_cast<unsigned long>(max) + 1;
+  }
+  if (v > max)
+    fail(source, line, what + " " + digits + " out of range (at most " + std::to_string(max) + ")");
+  return static_cast<unsigned>(v);
+}
+
+double real(const std::string& text, const std::string& what, const std::string& source, int line) {
+  try {
+    std::size_t used = 0;
+    const double v = std::stod(text, &used);
+    if (used == text.size()) return v;
+  } catch (const std::logic_error&) {
+  }
+  fail(source, line, what + " '" + text + "' is not a finite number");
+}
+
 std::string trim(const std::string& s) {
   const auto b = s.find_first_not_of(" \t\r");
   if (b == std::string::npos) return {};
@@ -69,11 +94,11 @@ Database parse(const std::string& text, const std::string& source) {
     if (l.rfind("BO_ ", 0) == 0) {
       if (!std::regex_match(l, m, bo)) fail(source, line, "malformed message (BO_) line");
       Message msg;
-      const std::uint64_t id = std::stoull(m[1]);
+      const std::uint32_t id = bounded(m[1], 0xFFFFFFFFu, "message id", source, line);
       msg.extended = (id & kExtendedFlag) != 0;
-      msg.id = static_cast<std::uint32_t>(id & ~std::uint64_t{kExtendedFlag});
+      msg.id = id & ~kExtendedFlag;
       msg.name = m[2];
-      msg.length = static_cast<unsigned>(std::stoul(m[3]));
+      msg.length = bounded(m[3], kFdMaxLen + 1, "message length", source, line);
       msg.sender = m[4];
       msg.line = line;
       if (msg.length > kFdMaxLen || !valid_fd_length(msg.length)) {
@@ -87,18 +112,18 @@ Database parse(const std::string& text, const std::string& source) {
       if (!std::regex_match(l, m, sg)) fail(source, line, "malformed signal (SG_) line");
       Signal s;
       s.name = m[1];
-      s.start = static_cast<unsigned>(std::stoul(m[2]));
-      s.length = static_cast<unsigned>(std::stoul(m[3]));
+      s.start = bounded(m[2], 8 * kFdMaxLen, "start bit", source, line);
+      s.length = bounded(m[3], 64, "length", source, line);
       s.little_endian = m[4] == "1";
       s.is_signed = m[5] == "-";
-      s.factor = std::stod(m[6]);
-      s.offset = std::stod(m[7]);
-      s.min = std::stod(m[8]);
-      s.max = std::stod(m[9]);
+      s.factor = real(m[6], "factor", source, line);
+      s.offset = real(m[7], "offset", source, line);
+      s.min = real(m[8], "minimum", source, line);
+      s.max = real(m[9], "maximum", source, line);
       s.unit = m[10];
       s.line = line;
       if (!s.little_endian) fail(source, line, "signal " + s.name + ": Motorola byte order is not supported");
-      if (s.length == 0 || s.length > 64 || s.start + s.length > 8 * current->length) {
+      if (s.length == 0 || s.start + s.length > 8 * current->length) {  // both bounded: no wrap
         fail(source, line,
              "signal " + s.name + " does not fit in " + std::to_string(current->length) + " bytes");
       }
@@ -107,9 +132,9 @@ Database parse(const std::string& text, const std::string& source) {
       current->signals.push_back(s);
     } else if (l.rfind("BA_ \"VFrameFormat\"", 0) == 0) {
       if (!std::regex_match(l, m, fd_attr)) fail(source, line, "malformed VFrameFormat attribute");
-      const auto format = std::stoul(m[2]);
+      const unsigned format = bounded(m[2], 0xFFFFFFFFu, "frame format", source, line);
       if (format == 14 || format == 15)
-        fd_ids.emplace_back(static_cast<std::uint32_t>(std::stoull(m[1])), line);
+        fd_ids.emplace_back(bounded(m[1], 0xFFFFFFFFu, "message id", source, line), line);
     } else {
       current = l.empty() ? nullptr : current;
     }

@@ -157,5 +157,35 @@ TEST(Dbc, ParseErrorsNameTheLine) {
   EXPECT_THROW(dbc::parse("BO_ 1 A: 9 X\n"), dbc::DbcError);
 }
 
+std::string parse_error(const std::string& text) {
+  try {
+    dbc::parse(text, "x.dbc");
+  } catch (const dbc::DbcError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+// Numbers a hand-edited or hostile file can hold: a start bit of 2³²−1 used to wrap start + length to 0 and
+// "fit" (then the codec read far outside the frame); numbers beyond the integer or double range threw
+// std::out_of_range without a line. Each is now a DbcError naming the line and the field.
+TEST(Dbc, NumbersOutOfRangeAreErrorsNotWrapsOrStrayExceptions) {
+  const std::string bo = "BO_ 256 M: 8 Controller\n";
+  EXPECT_EQ(parse_error(bo + " SG_ A : 4294967295|1@1+ (1,0) [0|1] \"\" R\n"),
+            "x.dbc:2: start bit 4294967295 out of range (at most 512)");
+  EXPECT_EQ(parse_error(bo + " SG_ A : 0|99999999999999999999@1+ (1,0) [0|1] \"\" R\n"),
+            "x.dbc:2: length 99999999999999999999 out of range (at most 64)");
+  EXPECT_EQ(parse_error(bo + " SG_ A : 504|8@1+ (1,0) [0|1] \"\" R\n"),
+            "x.dbc:2: signal A does not fit in 8 bytes");
+  EXPECT_EQ(parse_error(bo + " SG_ A : 0|8@1+ (1e999,0) [0|1] \"\" R\n"),
+            "x.dbc:2: factor '1e999' is not a finite number");
+  EXPECT_EQ(parse_error(bo + " SG_ A : 0|8@1+ (e,0) [0|1] \"\" R\n"),
+            "x.dbc:2: factor 'e' is not a finite number");
+  EXPECT_EQ(parse_error("BO_ 99999999999 M: 8 C\n"),
+            "x.dbc:1: message id 99999999999 out of range (at most 4294967295)");
+  EXPECT_EQ(parse_error(bo + "BA_ \"VFrameFormat\" BO_ 256 99999999999;\n"),
+            "x.dbc:2: frame format 99999999999 out of range (at most 4294967295)");
+}
+
 }  // namespace
 }  // namespace ildvs::bus
