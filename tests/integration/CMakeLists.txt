@@ -57,6 +57,7 @@ target_compile_definitions(test_evaluate PRIVATE
   ILDVS_CONTROLD="$<TARGET_FILE:ildvs-controld>"
   ILDVS_PERCEPTION="$<TARGET_FILE:ildvs-perception>"
   ILDVS_SIMROBOT="$<TARGET_FILE:ildvs-simrobot>")
+target_include_directories(test_evaluate PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 add_dependencies(test_evaluate ildvs-controld ildvs-perception ildvs-simrobot)
 add_test(NAME evaluate_claims COMMAND test_evaluate)
 set_tests_properties(evaluate_claims PROPERTIES LABELS "integration;no_sanitizer" TIMEOUT 1200)

@@ -19,6 +19,7 @@
 #include "node_train/trainer.hpp"
 #include "plan.hpp"
 #include "report.hpp"
+#include "support/test_domain.hpp"
 
 namespace ildvs::tools::evaluate {
 namespace {
@@ -58,7 +59,7 @@ PlanOptions options(const std::string& task, const std::string& positions, int t
   o.out_dir = (kWork / out).string();
   o.model_file = model_for(task);
   o.dds_settings = std::string(ILDVS_SOURCE_DIR) + "/config/dds.yaml";
-  o.domain = 1 + static_cast<int>(::getpid() % 200);
+  o.domain = test::test_domain_id();
   return o;
 }
 

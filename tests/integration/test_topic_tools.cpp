@@ -243,8 +243,7 @@ TEST(TopicTools, ListShowsParticipantsTopicsAndQos) {
 
 TEST(TopicTools, AnotherDomainSeesNothing) {
   const int domain = test::test_domain_id();
-  const int other =
-      (domain + 114) % 230 + 1;  // far from the pid-derived domains of tests running beside this one
+  const int other = test::acquire_test_domain();  // a second one of its own: nobody else publishes there
   dds::Participant p(test::test_dds_settings(domain), "test publisher");
   dds::Writer<msg::Features> writer(p);
   const auto list = test::run(tool({"list", "--json", "--duration", "1.5"}, other));
