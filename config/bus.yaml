@@ -3,9 +3,9 @@
 bus:
   backend: socketcan          # socketcan (CAN_RAW) | udp (the same frames over UDP on 127.0.0.1, no CAN needed)
   interface: vcan0            # socketcan: the CAN interface
-  udp:                        # udp: the controller's port and the robot's port
-    local_port: 47100
-    peer_port: 47101
+  udp:                        # udp: the controller's port and the robot's port, above the ephemeral range 32768-60999
+    local_port: 61100
+    peer_port: 61101
   receive_buffer_bytes: 1048576   # socket receive buffer: frames that arrive while the process is descheduled
   protocol: pose              # pose: Cartesian target per cycle | joint: CiA 402 cyclic synchronous position
   can_fd: false               # CAN FD frames (the interface must have MTU 72)

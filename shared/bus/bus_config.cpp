@@ -122,8 +122,10 @@ BusSettings parse_bus_config(const config::Node& b, double cycle_rate_hz) {
       b.choice("backend", {"socketcan", "udp"}) == "udp" ? TransportKind::udp : TransportKind::socketcan;
   s.transport.interface = b.get_or<std::string>("interface", s.transport.interface);
   if (const auto udp = b.optional_child("udp")) {
-    s.transport.udp_local_port = static_cast<std::uint16_t>(udp->number_or("local_port", 47100, 1024, 65535));
-    s.transport.udp_peer_port = static_cast<std::uint16_t>(udp->number_or("peer_port", 47101, 1024, 65535));
+    s.transport.udp_local_port =
+        static_cast<std::uint16_t>(udp->number_or("local_port", s.transport.udp_local_port, 1024, 65535));
+    s.transport.udp_peer_port =
+        static_cast<std::uint16_t>(udp->number_or("peer_port", s.transport.udp_peer_port, 1024, 65535));
     if (s.transport.udp_local_port == s.transport.udp_peer_port)
       udp->fail("peer_port", "must differ from local_port");
   }

@@ -18,9 +18,11 @@ enum class Protocol : std::uint8_t { pose, joint };
 
 struct TransportSettings {
   TransportKind kind = TransportKind::socketcan;
-  std::string interface = "vcan0";       // socketcan
-  std::uint16_t udp_local_port = 47100;  // udp: the controller's port on 127.0.0.1
-  std::uint16_t udp_peer_port = 47101;   // udp: the robot's port on 127.0.0.1
+  std::string interface = "vcan0";  // socketcan
+  // Above Linux's ephemeral range (32768-60999), so no socket bound to port 0 on the robot PC (DDS binds
+  // many) can hold one when the daemon starts.
+  std::uint16_t udp_local_port = 61100;  // udp: the controller's port on 127.0.0.1
+  std::uint16_t udp_peer_port = 61101;   // udp: the robot's port on 127.0.0.1
   int receive_buffer_bytes = 1 << 20;    // socket receive buffer: room for ~1000 frames of scheduling delay
 };
 
