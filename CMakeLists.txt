@@ -4,6 +4,7 @@ project(ildvs VERSION 0.1.0 LANGUAGES C CXX)
 
 option(ILDVS_BUILD_TESTS "Build the gtest suite" ON)
 option(ILDVS_BUILD_BENCHMARKS "Build the Google Benchmark executables" ON)
+option(ILDVS_FUZZ "Build the fuzz targets with libFuzzer (clang only; tools/fuzz)" OFF)
 set(ILDVS_SANITIZE "" CACHE STRING "Sanitizers for every project target: '', 'address,undefined' or 'thread'")
 # Where the installed processes and tools read their configuration (cmake/IldvsInstall.cmake installs the rest).
 set(ILDVS_CONFIG_DIR "/etc/ildvs" CACHE PATH "Configuration directory of an installed ildvs")

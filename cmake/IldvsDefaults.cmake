@@ -12,6 +12,14 @@ if(ILDVS_SANITIZE)
   add_link_options(-fsanitize=${ILDVS_SANITIZE})
 endif()
 
+# libFuzzer: coverage instrumentation on everything the fuzz targets link (tests/fuzz/CMakeLists.txt).
+if(ILDVS_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "ILDVS_FUZZ needs clang (e.g. CXX=clang++-14 CC=clang-14); this is ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 # Debug information: line tables only (-g1) unless asked for more. Backtraces, perf and sanitizer reports keep
 # file:line; full -g makes a clean build about 40 % slower on the 2-core machines, where CI builds the tree twice.
 # The later -g1 on the command line overrides the build type's -g.

@@ -76,7 +76,10 @@ Recording parse_recording(const std::string& text, const std::string& source) {
     }
     if (!j.is_object()) fail(source, number, "expects a JSON object");
     if (!have_header) {
-      if (j.value("format", "") != "ildvs-record")
+      // (not j.value(): a "format" that is not a string threw nlohmann's type_error out of replay; found by
+      // tests/fuzz/fuzz_recording)
+      const auto format = j.find("format");
+      if (format == j.end() || !format->is_string() || *format != "ildvs-record")
         fail(source, number, "not an ildvs recording (no header line)");
       if (integer(j, "version", source, number) != kVersion) {
         fail(source, number,

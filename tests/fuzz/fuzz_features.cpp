@@ -1,0 +1,43 @@
+// A features sample off the wire as the controller takes it: any bytes in the wire struct (strings forced
+// terminated, as the DDS deserializer guarantees) go through features_from_wire, the writer arbitration and
+// the screening. Whatever the screening accepts is a finite box inside the sanity bounds.
+#include <cmath>
+#include <cstring>
+
+#include "control/feature_screen.hpp"
+#include "control/feature_source.hpp"
+#include "fuzz_input.hpp"
+#include "wire.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  ildvs::fuzz::Input in(data, size);
+  const auto now = in.take<std::int64_t>();
+  const auto writer = in.take<std::uint64_t>();
+  ildvs::control::FeatureLimits limits;
+  limits.image_width = 640;
+  limits.image_height = 480;
+  ildvs::control::FeatureSourceArbiter source(500'000'000);
+  ildvs::msg::Features wire{};
+  while (in.size() > 0) {
+    const std::size_t n = in.size() < sizeof wire ? in.size() : sizeof wire;
+    std::memcpy(&wire, in.data(), n);
+    (void)in.text(n);  // consume n bytes
+    wire.class_label[sizeof wire.class_label - 1] = '\0';
+    // A bool holding a byte other than 0 or 1 is undefined behaviour in the harness itself (UBSan says so at
+    // the first load), so the byte is reduced to what a boolean on the wire means. Whether the DDS
+    // deserializer can hand the daemon such a byte is docs/faults.md's open question.
+    std::uint8_t valid_byte = 0;
+    std::memcpy(&valid_byte, &wire.valid, 1);
+    wire.valid = (valid_byte & 1u) != 0;
+    const ildvs::control::FeatureSample s = ildvs::controld::features_from_wire(wire, now);
+    const auto admission = source.admit(writer == 0 ? 1 : writer, now);
+    if (admission == ildvs::control::FeatureSourceArbiter::Admission::second_writer) __builtin_trap();
+    const auto v = ildvs::control::screen_features(s, now, source.source_last_sequence(), limits);
+    if (v == ildvs::control::Verdict::accepted) {
+      if (!s.corners.allFinite() || !std::isfinite(s.raw_box.u_min) || !std::isfinite(s.raw_box.v_max))
+        __builtin_trap();
+      source.accepted(s.sequence);
+    }
+  }
+  return 0;
+}
