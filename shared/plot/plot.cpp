@@ -270,7 +270,6 @@ void save_png(const Figure& f, const std::string& path) {
   const int title_h = f.title.empty() ? 0 : 32;
   cv::Mat img(title_h + rows * f.panel_height, cols * f.panel_width, CV_8UC3, cv::Scalar(255, 255, 255));
   if (!f.title.empty()) put_text(img, f.title, {img.cols / 2, 16}, 0.65, kInk);
-  std::size_t colour_index = 0;
   for (std::size_t i = 0; i < f.panels.size(); ++i) {
     const int r = static_cast<int>(i) / cols;
     const int c = static_cast<int>(i) % cols;
@@ -278,7 +277,6 @@ void save_png(const Figure& f, const std::string& path) {
         img(cv::Rect(c * f.panel_width, title_h + r * f.panel_height, f.panel_width, f.panel_height));
     std::size_t panel_colours = 0;
     draw_panel(roi, f.panels[i], panel_colours);
-    colour_index += panel_colours;
   }
   bool ok = false;
   try {

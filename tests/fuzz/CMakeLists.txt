@@ -16,7 +16,7 @@ function(ildvs_fuzz_target name)
     # the same executions on every run.
     add_test(NAME ${target}
              COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1
-                     sh -c "rm -rf new && mkdir -p new && exec \"$0\" new \"$1\" -seed=1 -runs=$2 -max_len=8192 -rss_limit_mb=1024 -timeout=10"
+                     sh -c "rm -rf new crash-* leak-* timeout-* oom-* && mkdir -p new && exec \"$0\" new \"$1\" -seed=1 -runs=$2 -max_len=8192 -rss_limit_mb=1024 -timeout=10"
                      $<TARGET_FILE:${target}> ${corpus} ${ILDVS_FUZZ_RUNS})
     set_tests_properties(${target} PROPERTIES LABELS fuzz WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/${target}.work)
     file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/${target}.work)

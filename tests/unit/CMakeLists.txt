@@ -22,7 +22,7 @@ target_compile_definitions(test_dds_layer PRIVATE ILDVS_TEST_CONFIG_DIR="${PROJE
 ildvs_test(test_dds_schema SOURCES test_dds_schema.cpp DEPS ildvs_dds LABELS unit)
 target_compile_definitions(test_dds_schema PRIVATE ILDVS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # GCC 12 reports a false -Wmaybe-uninitialized inside <regex> (std::function in _NFA) under -fsanitize=address.
-target_compile_options(test_dds_schema PRIVATE -Wno-maybe-uninitialized)
+target_compile_options(test_dds_schema PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 ildvs_test(test_dds_json SOURCES test_dds_json.cpp DEPS ildvs_dds LABELS unit)
 target_include_directories(test_dds_json PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 ildvs_test(test_dds_files SOURCES test_dds_files.cpp DEPS ildvs_dds LABELS unit)

@@ -4,8 +4,13 @@
 #include <cstdlib>
 #include <new>
 
+// GCC says so with __SANITIZE_*__, clang only through __has_feature.
 #if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
 #define ILDVS_ALLOC_COUNTER_NEW_ONLY 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+#define ILDVS_ALLOC_COUNTER_NEW_ONLY 1
+#endif
 #endif
 
 namespace {

@@ -64,7 +64,6 @@ class DemoOperator {
   std::string record_path_;
   std::vector<ReceivedStatus> history_;
   std::size_t checked_ = 0;
-  bool valid_features_ = false;
   std::optional<msg::Features> last_valid_features_;
   FeatureCounts feature_counts_;
   std::uint64_t seq_ = 0;
