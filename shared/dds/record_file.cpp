@@ -65,9 +65,11 @@ Recording parse_recording(const std::string& text, const std::string& source) {
     if (line.empty()) continue;
     const bool unterminated = in.eof();  // getline reached the end without a newline
     Json j;
+    // Any nlohmann exception: parse_error, and out_of_range for a number past a double's range (1e99999,
+    // found by tests/fuzz/fuzz_recording), which used to escape replay as std::terminate.
     try {
       j = Json::parse(line);
-    } catch (const nlohmann::json::parse_error& e) {
+    } catch (const nlohmann::json::exception& e) {
       if (unterminated && have_header) {
         rec.torn_line = number;
         break;
