@@ -37,13 +37,6 @@ Eigen::Vector3d vector3(const Node& n, std::string_view key) {
   return {v[0], v[1], v[2]};
 }
 
-// Without the error_code overload, a path the kernel refuses (longer than PATH_MAX, say) threw
-// std::filesystem_error instead of naming the key (found by tests/fuzz/fuzz_config_yaml).
-bool is_file(const std::string& path) {
-  std::error_code ec;
-  return fs::is_regular_file(path, ec);
-}
-
 std::string resolve(const Node& n, const std::string& path) {
   fs::path p(path);
   if (p.is_relative()) p = fs::path(n.file()).parent_path() / p;
@@ -104,7 +97,7 @@ void read_node(const Node& root, ControldConfig& c, std::shared_ptr<const node::
   c.node.end_fade_s = n->number_or("end_fade_s", c.node.end_fade_s, 1e-3, 60.0);
   if (file.empty()) return;
   c.model_file = resolve(*n, file);
-  if (!is_file(c.model_file)) n->fail("model_file", "no such file '" + c.model_file + "'");
+  if (!config::is_regular_file(c.model_file)) n->fail("model_file", "no such file '" + c.model_file + "'");
   try {
     model = std::make_shared<const node::NodeModel>(node::load_model(c.model_file));
   } catch (const node::ModelFormatError& e) {
@@ -201,10 +194,11 @@ void read_dds(const Node& root, ControldConfig& c) {
   if (const auto n = root.optional_child("dds")) {
     file = n->get_or<std::string>("settings", file);
     c.dds_settings_file = resolve(*n, file);
-    if (!is_file(c.dds_settings_file)) n->fail("settings", "no such file '" + c.dds_settings_file + "'");
+    if (!config::is_regular_file(c.dds_settings_file))
+      n->fail("settings", "no such file '" + c.dds_settings_file + "'");
   } else {
     c.dds_settings_file = resolve(root, file);
-    if (!is_file(c.dds_settings_file))
+    if (!config::is_regular_file(c.dds_settings_file))
       root.fail("dds", "no dds.settings and no '" + c.dds_settings_file + "'");
   }
   c.dds = dds::load_settings(c.dds_settings_file);  // its own errors name its own file and key

@@ -22,8 +22,8 @@ std::size_t encode_datagram(const CanFrame& frame, std::uint8_t* out, std::size_
 bool decode_datagram(const std::uint8_t* in, std::size_t size, CanFrame& out);
 
 struct UdpOptions {
-  std::uint16_t local_port = 61100;  // (bus_settings.hpp says why these numbers)
-  std::uint16_t peer_port = 61101;
+  std::uint16_t local_port = 0;  // both set by the caller (make_robot_bus: from BusSettings, its defaults)
+  std::uint16_t peer_port = 0;
   std::vector<IdFilter> filters;  // empty: every frame
   bool receive_errors = true;     // error frames (sent by fault injection) pass the filters
   int receive_buffer_bytes = 1 << 20;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -34,6 +35,11 @@ ConfigError::ConfigError(std::string file, int line, std::string key, const std:
 
 Node::Node(std::shared_ptr<Document> doc, YAML::Node node, std::string path)
     : doc_(std::move(doc)), node_(std::move(node)), path_(std::move(path)) {}
+
+bool is_regular_file(const std::string& path) {
+  std::error_code ec;
+  return std::filesystem::is_regular_file(path, ec);
+}
 
 Node Node::load_file(const std::string& path) {
   std::ifstream in(path);

@@ -30,6 +30,11 @@ class ConfigError : public std::runtime_error {
   std::string key_;
 };
 
+// Whether `path` names a regular file, for schemas whose keys name files. Never throws: a path the system
+// refuses (longer than PATH_MAX, no permission) is simply not a file, and the schema names the key (the
+// throwing std::filesystem overload escaped as filesystem_error: found by tests/fuzz/fuzz_config_yaml).
+bool is_regular_file(const std::string& path);
+
 class Node {
  public:
   // Throws ConfigError when the file cannot be read or is not valid YAML (with the parser's line).

@@ -20,10 +20,7 @@ Settings read_settings(const config::Node& root) {
   const auto xml = root.get<std::string>("cyclone_config");
   std::filesystem::path p(xml);
   if (p.is_relative()) p = std::filesystem::path(root.file()).parent_path() / p;
-  std::error_code
-      ec;  // (the throwing overload raised filesystem_error on a path past PATH_MAX: fuzz_config_yaml)
-  if (!std::filesystem::is_regular_file(p, ec))
-    root.fail("cyclone_config", "no such file '" + p.string() + "'");
+  if (!config::is_regular_file(p.string())) root.fail("cyclone_config", "no such file '" + p.string() + "'");
   s.cyclone_config = std::filesystem::absolute(p).lexically_normal().string();
   if (auto qos = root.optional_child("qos")) {
     s.qos.features_deadline_ns = ms_to_ns(qos->number_or("features_deadline_ms", 100, 1, 60'000));
