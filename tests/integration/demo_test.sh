@@ -7,20 +7,9 @@ B=$1
 S=$2
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
-# A DDS domain of the test's own (1..230, never the default 0), so parallel tests and a running demo never meet:
-# the first whose lock file this shell can flock, held on fd 9 until it exits (tests/support/dds_test_domain.hpp
-# takes the same locks).
-domain=""
-for i in $(seq 0 229); do
-  d=$((1 + ($$ + i) % 230))
-  exec 9>"/tmp/ildvs-test-dds-domain-$d.lock"
-  if flock -n 9; then
-    domain=$d
-    break
-  fi
-  exec 9>&-
-done
-[ -n "$domain" ] || { echo "FAIL: all 230 test DDS domains are in use"; exit 1; }
+# A DDS domain of the test's own, held until it exits.
+. "$S/tests/support/test_domain.sh"
+acquire_test_domain || { echo "FAIL: no DDS domain"; exit 1; }
 failures=0
 fail() {
   echo "FAIL $1"
