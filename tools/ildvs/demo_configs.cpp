@@ -102,7 +102,13 @@ DemoConfigFiles write_demo_configs(const DemoConfigInputs& in) {
     c["bus"] = bus;
     // Feedback crosses a process and a socket here, on whatever machine runs the evaluation; a shared VM
     // without an RT kernel misses the robot PC's 20 ms now and then (config/evaluate.yaml, hil:).
-    if (in.udp_feedback_timeout_s > 0.0) c["robot"]["feedback_timeout_s"] = in.udp_feedback_timeout_s;
+    // Both watchdogs on the robot's feedback take it: the controller's (robot.feedback_timeout_s) and the bus
+    // engine's (bus.feedback_timeout_ms), which latches feedback_timeout on its own; relaxing only the first
+    // left the HIL runs on the bus's 20 ms (found by `ildvs fault run`, docs/faults.md).
+    if (in.udp_feedback_timeout_s > 0.0) {
+      c["robot"]["feedback_timeout_s"] = in.udp_feedback_timeout_s;
+      c["bus"]["feedback_timeout_ms"] = in.udp_feedback_timeout_s * 1e3;
+    }
   } else {
     c["bus"]["backend"] = "loopback";
     c["bus"]["loopback"]["initial_position_m"] =

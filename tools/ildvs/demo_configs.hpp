@@ -34,11 +34,13 @@ struct DemoConfigInputs {
   // robot's ports).
   std::string bus_backend = "loopback";
   int udp_local_port = 0, udp_peer_port = 0;
-  double udp_feedback_timeout_s = 0.0;  // > 0: robot.feedback_timeout_s on the UDP bus (else the template's)
-  vision::DetectorFaults faults;        // injected by perception (off unless any() is true)
-  bool annotate = true;                 // perception writes annotated frames (frames_dir)
-  std::string model_file;               // absolute; empty for dvs
-  double workspace_margin_m = 0.15;     // the workspace: every demonstration's box grown by this
+  double udp_feedback_timeout_s =
+      0.0;  // > 0: the robot feedback watchdogs on the UDP bus (robot.feedback_timeout_s
+            // and bus.feedback_timeout_ms; else the template's)
+  vision::DetectorFaults faults;     // injected by perception (off unless any() is true)
+  bool annotate = true;              // perception writes annotated frames (frames_dir)
+  std::string model_file;            // absolute; empty for dvs
+  double workspace_margin_m = 0.15;  // the workspace: every demonstration's box grown by this
 };
 
 struct DemoConfigFiles {
