@@ -11,11 +11,15 @@ add_library(ildvs_closed_loop_runs STATIC
   ildvs/demo_configs.cpp ildvs/demo_operator.cpp ildvs/supervised_process.cpp ildvs/live_run.cpp
   ildvs/model_cache.cpp ildvs/topic_common.cpp
   ildvs/evaluate/evaluate_config.cpp ildvs/evaluate/plan.cpp ildvs/evaluate/inprocess_run.cpp
-  ildvs/evaluate/hil_run.cpp ildvs/evaluate/run_metrics.cpp ildvs/evaluate/report.cpp)
+  ildvs/evaluate/hil_run.cpp ildvs/evaluate/run_metrics.cpp ildvs/evaluate/report.cpp
+  ildvs/fault/scripted_features.cpp ildvs/fault/fault_rig.cpp ildvs/fault/motion_check.cpp
+  ildvs/fault/fault_catalog.cpp ildvs/fault/fault_report.cpp)
 target_include_directories(ildvs_closed_loop_runs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/ildvs
-                                                         ${CMAKE_CURRENT_SOURCE_DIR}/ildvs/evaluate)
+                                                         ${CMAKE_CURRENT_SOURCE_DIR}/ildvs/evaluate
+                                                         ${CMAKE_CURRENT_SOURCE_DIR}/ildvs/fault)
 target_link_libraries(ildvs_closed_loop_runs PUBLIC
   ildvs_eval ildvs_controld_shell ildvs_perception ildvs_demo ildvs_dds ildvs_node ildvs_sim_scene ildvs_plot ildvs_fileio
+  ildvs_safety
   ildvs_cli yaml-cpp opencv_core)
 ildvs_defaults(ildvs_closed_loop_runs)
 
@@ -27,6 +31,7 @@ ildvs_executable(ildvs
           ildvs/topic_record.cpp ildvs/topic_pub.cpp
           ildvs/cmd_train.cpp ildvs/cmd_rollout.cpp ildvs/cmd_node_check.cpp ildvs/node_cli.cpp ildvs/node_plots.cpp
           ildvs/cmd_demo.cpp ildvs/demo_report.cpp ildvs/cmd_fit_scene.cpp ildvs/evaluate/cmd_evaluate.cpp
+          ildvs/fault/cmd_fault.cpp
   DEPS ildvs_closed_loop_runs ildvs_sim ildvs_cli ildvs_plot ildvs_dds ildvs_command ildvs_tool_bus
        ildvs_node_train ildvs_demo ildvs_sim_scene ildvs_camera_config yaml-cpp opencv_core opencv_imgproc
        opencv_imgcodecs)

@@ -43,6 +43,12 @@ add_test(NAME demo_closed_loop COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/demo_test.sh 
 # features; every process in it has its own sanitizer-covered tests.
 set_tests_properties(demo_closed_loop PROPERTIES LABELS "integration;no_sanitizer" TIMEOUT 240)
 
+# `ildvs fault run --quick`: every quick fault against the real processes. Not under the sanitizers (LABELS
+# no_sanitizer), like the demo: perception's rendering under ASan starves the features the rigs wait for.
+add_test(NAME fault_suite COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fault_suite_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+# RUN_SERIAL: the rigs hold the robot to 100 ms watchdogs; a parallel training run must not be what trips them.
+set_tests_properties(fault_suite PROPERTIES LABELS "integration;no_sanitizer" TIMEOUT 600 RUN_SERIAL TRUE)
+
 # cmake --install into a staging root, then sysusers, tmpfiles, unit verification and the ExecStartPre checks there.
 add_test(NAME installed_system
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})

@@ -58,3 +58,5 @@ target_compile_definitions(test_node_train PRIVATE ILDVS_DATA_DIR="${PROJECT_SOU
 ildvs_test(test_node_training SOURCES test_node_training.cpp DEPS ildvs_node_train ildvs_sim_scene LABELS training)
 target_compile_definitions(test_node_training PRIVATE ILDVS_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
   ILDVS_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+# The fault suite's motion judge (a pure function of status samples; tools/ildvs/fault).
+ildvs_test(test_fault_motion SOURCES test_fault_motion.cpp DEPS ildvs_closed_loop_runs LABELS unit)

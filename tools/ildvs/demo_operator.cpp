@@ -80,13 +80,15 @@ std::optional<msg::Features> DemoOperator::wait_valid_features(std::chrono::mill
   }
 }
 
-std::optional<msg::Status> DemoOperator::command(const std::string& verb, std::chrono::milliseconds timeout) {
+std::optional<msg::Status> DemoOperator::command(const std::string& verb, std::chrono::milliseconds timeout,
+                                                 const std::string& args) {
   mark();
   msg::Command c{};
   c.seq = ++seq_;
   c.stamp_ns = ildvs::realtime_ns();
   c.request_id = (static_cast<std::uint64_t>(getpid()) << 20) + seq_;
   (void)msg::set_text(c.verb, verb);
+  (void)msg::set_text(c.args, args);
   (void)msg::set_text(c.sender, "ildvs demo");
   commands_.write(c);
   const std::uint64_t id = c.request_id;

@@ -32,8 +32,10 @@ class DemoOperator {
                                          std::chrono::milliseconds timeout);
   // A valid features sample (the target in view) received from now on; nullopt on timeout.
   std::optional<msg::Features> wait_valid_features(std::chrono::milliseconds timeout);
-  // Sends a command and returns the status that acknowledges it.
-  std::optional<msg::Status> command(const std::string& verb, std::chrono::milliseconds timeout);
+  // Sends a command (verb and its whitespace-separated arguments) and returns the status that acknowledges
+  // it.
+  std::optional<msg::Status> command(const std::string& verb, std::chrono::milliseconds timeout,
+                                     const std::string& args = "");
   // Later waits look only at status received after this point.
   void mark();
   // Receives whatever arrived, waiting at most `timeout` for something.

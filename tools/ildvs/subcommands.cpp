@@ -19,6 +19,8 @@ std::span<const Subcommand> subcommands() {
       Subcommand{"node-check", "roll a NODE model out from perturbed starts: end errors, envelope exits",
                  node_check_main},
       Subcommand{"topic", "inspect the DDS topics: list, echo, hz, record, replay, pub", topic_main},
+      Subcommand{"fault", "fault injection over the real processes: list, run (reactions, faults.md)",
+                 fault_main},
       Subcommand{"bus-check", "drive the robot bus at the control rate: lost frames, faults, round trip",
                  bus_check_main},
   };

@@ -26,5 +26,6 @@ int rollout_main(int argc, char** argv);
 int node_check_main(int argc, char** argv);
 int topic_main(int argc, char** argv);
 int bus_check_main(int argc, char** argv);
+int fault_main(int argc, char** argv);
 
 }  // namespace ildvs::tools

@@ -1,0 +1,44 @@
+#!/bin/sh
+# `ildvs fault run --quick`: every quick fault injected into its own set of real processes, each must meet its
+# expectation (docs/faults.md); then the command's bad-input paths. Usage: fault_suite_test.sh BUILD SOURCE.
+set -u
+B=$1
+S=$2
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+. "$S/tests/support/test_domain.sh"
+acquire_test_domain || { echo "FAIL: no DDS domain"; exit 1; }
+failures=0
+fail() {
+  echo "FAIL $1"
+  failures=$((failures + 1))
+}
+
+"$B/tools/ildvs" fault run --quick --out "$dir/run" --domain "$domain" --source-dir "$S" >"$dir/run.log" 2>&1
+code=$?
+cat "$dir/run.log"
+[ "$code" -eq 0 ] || fail "ildvs fault run --quick exited $code (0: every fault met its expectation)"
+quick=$("$B/tools/ildvs" fault list --quick | grep -c '^[a-z]')
+[ "$quick" -ge 20 ] || fail "only $quick quick faults listed"
+grep -q "^$quick of $quick faults met their expectation" "$dir/run/faults.md" ||
+  fail "faults.md does not say all $quick met their expectation"
+rows=$(tail -n +2 "$dir/run/faults.csv" | grep -c ',pass,')
+[ "$rows" -eq "$quick" ] || fail "faults.csv has $rows passing rows, expected $quick"
+# Every fault that ran with the robot moving judged the motion, and none exceeded a limit.
+if grep -q ',no,' "$dir/run/faults.csv"; then fail "a fault's motion exceeded the gate's limits or the controller died"; fi
+[ -s "$dir/run/features_nan/controld.log" ] || fail "no per-fault logs"
+
+# Bad input: exit 2, naming what is wrong.
+"$B/tools/ildvs" fault run --only no_such_fault --out "$dir/bad" >"$dir/bad.log" 2>&1
+code=$?
+[ "$code" -eq 2 ] || fail "an unknown fault exited $code, expected 2"
+grep -q "no_such_fault" "$dir/bad.log" || fail "the unknown fault is not named: $(cat "$dir/bad.log")"
+"$B/tools/ildvs" fault run --quick >"$dir/bad.log" 2>&1
+code=$?
+[ "$code" -eq 2 ] || fail "a run without --out exited $code, expected 2"
+grep -q "\-\-out" "$dir/bad.log" || fail "the missing --out is not named"
+"$B/tools/ildvs" fault jump >"$dir/bad.log" 2>&1
+[ $? -eq 2 ] || fail "an unknown verb did not exit 2"
+
+[ "$failures" -eq 0 ] && echo "fault suite: all checks passed"
+exit "$failures"

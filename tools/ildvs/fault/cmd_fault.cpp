@@ -1,0 +1,166 @@
+// `ildvs fault`: the fault-injection suite over the real processes. `list` prints the faults; `run` injects
+// them one at a time, each into a fresh rig (ildvs-controld, ildvs-perception or the scripted features
+// writer, ildvs-simrobot on UDP where the bus is the subject), and writes faults.md and faults.csv.
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <set>
+#include <sstream>
+
+#include "cli/args.hpp"
+#include "cli/progress.hpp"
+#include "fault_catalog.hpp"
+#include "fault_report.hpp"
+#include "fileio/atomic_file.hpp"
+#include "subcommands.hpp"
+#include "topic_common.hpp"
+
+namespace ildvs::tools {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string self_path() {
+  char buf[4096];
+  const ssize_t n = ::readlink("/proc/self/exe", buf, sizeof buf - 1);
+  return n > 0 ? std::string(buf, static_cast<std::size_t>(n)) : "ildvs";
+}
+
+int list_main(int argc, char** argv) {
+  bool quick = false;
+  cli::ArgParser args("ildvs fault list", "The faults `ildvs fault run` injects and what each must cause.");
+  args.flag("--quick", quick, "only those of `run --quick`");
+  if (auto code = args.parse(argc, argv)) return *code;
+  for (const auto& f : fault::all_faults()) {
+    if (quick && !f.quick) continue;
+    std::printf("%-24s %-10s %s%s\n%-24s %-10s -> %s\n", std::string(f.name).c_str(),
+                std::string(f.group).c_str(), std::string(f.injects).c_str(),
+                f.quick ? "" : "  (not in --quick)", "", "", std::string(f.expected).c_str());
+  }
+  return 0;
+}
+
+int run_main(int argc, char** argv) {
+  bool quick = false;
+  std::string only, out;
+  std::string source_dir = ILDVS_SOURCE_DIR;
+  topic::DdsOptions dds_options;
+  cli::ArgParser args("ildvs fault run",
+                      "Inject each fault into its own set of real processes, measure the reaction, write "
+                      "faults.md and faults.csv.");
+  args.flag("--quick", quick, "the faults CI runs (ildvs fault list --quick)")
+      .option("--only", only, "comma-separated fault names (ildvs fault list)")
+      .option("--out", out, "output folder (required): the report and every fault's configs and logs")
+      .option("--source-dir", source_dir, "the checkout (config/, data/demos)");
+  topic::add_dds_options(args, dds_options);
+  args.epilog(
+      "Exit codes: 0 every fault met its expectation, 1 one did not (or its rig failed), 2 bad arguments.");
+  if (auto code = args.parse(argc, argv)) return *code;
+  if (out.empty()) {
+    std::fprintf(stderr, "ildvs fault run: --out DIR is required\n");
+    return 2;
+  }
+  std::set<std::string> wanted;
+  for (std::stringstream s(only); std::getline(s, only, ',');)
+    if (!only.empty()) wanted.insert(only);
+  const bool by_name = !wanted.empty();
+  std::vector<const fault::Fault*> chosen;
+  for (const auto& f : fault::all_faults()) {
+    if (by_name ? wanted.erase(std::string(f.name)) > 0 : !quick || f.quick) chosen.push_back(&f);
+  }
+  if (!wanted.empty()) {
+    std::fprintf(stderr, "ildvs fault run: --only: unknown fault '%s' (ildvs fault list)\n",
+                 wanted.begin()->c_str());
+    return 2;
+  }
+
+  fault::FaultEnv env;
+  try {
+    env = fault::make_fault_env(source_dir, dds_options.settings_path, dds_options.domain);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ildvs fault run: %s\n", e.what());
+    return 2;
+  }
+  env.controld = ILDVS_CONTROLD_PATH;
+  env.perception = ILDVS_PERCEPTION_PATH;
+  env.simrobot = ILDVS_SIMROBOT_PATH;
+  env.ildvs = self_path();
+  fs::create_directories(out);
+  const std::string out_dir = fs::absolute(out).lexically_normal().string();
+  topic::install_stop_handlers();
+
+  std::vector<fault::FaultRun> runs;
+  cli::ProgressBar progress("faults", chosen.size());
+  for (const fault::Fault* f : chosen) {
+    if (topic::stop_requested()) break;
+    const std::string dir = out_dir + "/" + std::string(f->name);
+    fs::remove_all(dir);
+    const auto t0 = std::chrono::steady_clock::now();
+    fault::FaultRun run{f, f->run(env, dir), 0.0};
+    run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const fault::FaultResult& r = run.result;
+    if (!progress.interactive() || !r.pass) {
+      std::printf("%-24s %s  %s%s\n", std::string(f->name).c_str(),
+                  !r.error.empty() ? "ERROR"
+                  : r.pass         ? "pass "
+                                   : "FAIL ",
+                  r.error.empty() ? r.measured.c_str() : r.error.c_str(),
+                  r.motion_judged && !r.motion.within ? ("; motion: " + r.motion.exceeded).c_str() : "");
+      std::fflush(stdout);
+    }
+    runs.push_back(std::move(run));
+    progress.update(runs.size(), f->name);
+  }
+  progress.finish();
+
+  std::ostringstream header;
+  header << "`ildvs fault run" << (quick ? " --quick" : "") << "`, " << runs.size()
+         << " faults, the mouse task's "
+         << "configuration (DVS), every process real; each fault's configs and logs are in its folder.";
+  try {
+    fileio::write_file_atomically(out_dir + "/faults.md", fault::report_markdown(runs, header.str()));
+    fileio::write_file_atomically(out_dir + "/faults.csv", fault::report_csv(runs));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ildvs fault run: %s\n", e.what());
+    return 1;
+  }
+  int passed = 0;
+  for (const auto& r : runs)
+    passed += r.result.pass && r.result.error.empty();
+  std::printf("ildvs fault run: %d of %zu faults met their expectation; %s/faults.md\n", passed, runs.size(),
+              out_dir.c_str());
+  if (topic::stop_requested()) return 1;
+  return passed == static_cast<int>(runs.size()) ? 0 : 1;
+}
+
+void print_help(std::FILE* out) {
+  std::fprintf(out,
+               "usage: ildvs fault <verb> [options]   (ildvs fault <verb> --help for its options)\n\n"
+               "Fault injection over the real processes (docs/faults.md).\n\nverbs:\n"
+               "  list     the faults and what each must cause\n"
+               "  run      inject them, measure the reactions, write faults.md and faults.csv\n");
+}
+
+}  // namespace
+
+int fault_main(int argc, char** argv) {
+  if (argc < 2 || std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0) {
+    print_help(argc < 2 ? stderr : stdout);
+    return argc < 2 ? 2 : 0;
+  }
+  try {
+    if (std::strcmp(argv[1], "list") == 0) return list_main(argc - 1, argv + 1);
+    if (std::strcmp(argv[1], "run") == 0) return run_main(argc - 1, argv + 1);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ildvs fault %s: %s\n", argv[1], e.what());
+    return 1;
+  }
+  std::fprintf(stderr, "ildvs fault: unknown verb '%s'\n", argv[1]);
+  print_help(stderr);
+  return 2;
+}
+
+}  // namespace ildvs::tools

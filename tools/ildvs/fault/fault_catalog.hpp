@@ -1,0 +1,39 @@
+// The faults `ildvs fault` injects, one at a time, each into its own rig of real processes (fault_rig.hpp),
+// and what each must cause. A fault's run returns what was measured: the reaction (state and reason) and its
+// time from the injection, the commanded motion against the gate's limits, whether the controller was alive
+// after, and the recovery where one is safe. docs/faults.md explains every expectation.
+#pragma once
+
+#include <cmath>
+#include <span>
+#include <string>
+#include <string_view>
+
+#include "fault_rig.hpp"
+#include "motion_check.hpp"
+
+namespace ildvs::tools::fault {
+
+struct FaultResult {
+  bool pass = false;
+  std::string measured;               // what happened, in words
+  double reaction_ms = std::nan("");  // from the injection to the reaction; NaN: none to time
+  bool motion_judged = false;         // the fault ran while the robot moved
+  MotionVerdict motion;
+  bool alive_after = true;  // the controller still ran (or exited as expected)
+  std::string recovery;     // what a reset (or nothing) gave back; empty: not tried
+  std::string error;        // the rig could not be set up: not a verdict on the fault
+};
+
+struct Fault {
+  std::string_view name;
+  std::string_view group;     // features | perception | commands | robot | controller | files
+  std::string_view injects;   // what is done
+  std::string_view expected;  // what must follow
+  bool quick;                 // part of `--quick` (CI)
+  FaultResult (*run)(const FaultEnv& env, const std::string& dir);
+};
+
+std::span<const Fault> all_faults();
+
+}  // namespace ildvs::tools::fault

@@ -1,0 +1,99 @@
+#include "scripted_features.hpp"
+
+#include <chrono>
+#include <stdexcept>
+
+#include "clock/clock.hpp"
+#include "core/box_features.hpp"
+#include "core/frames.hpp"
+#include "sim/box_camera.hpp"
+
+namespace ildvs::tools::fault {
+
+using namespace std::chrono_literals;
+
+ScriptedFeatures::ScriptedFeatures(const dds::Settings& settings, const ScriptedScene& scene)
+    : scene_(scene),
+      participant_(settings, "ildvs fault: scripted features"),
+      writer_(participant_),
+      status_(participant_),
+      period_ns_(static_cast<std::int64_t>(1e9 / scene.rate_hz)) {
+  thread_ = std::thread([this] { run(); });
+}
+
+ScriptedFeatures::~ScriptedFeatures() {
+  stop_ = true;
+  thread_.join();
+}
+
+void ScriptedFeatures::inject(Mutation mutation, int count) {
+  std::lock_guard lock(mutex_);
+  mutation_ = std::move(mutation);
+  injected_at_ns_ = 0;
+  injection_left_ = count;
+}
+
+bool ScriptedFeatures::good_sample(msg::Features& f) {
+  msg::Status st{};
+  while (status_.take(st)) {
+    measured_.position = Eigen::Vector3d(st.pose_measured[0], st.pose_measured[1], st.pose_measured[2]);
+    measured_.orientation = Eigen::Quaterniond(st.pose_measured[3], st.pose_measured[4], st.pose_measured[5],
+                                               st.pose_measured[6]);
+    have_pose_ = measured_.orientation.norm() > 0.5;
+  }
+  if (!have_pose_) return false;
+  f = msg::Features{};
+  f.image_width = static_cast<std::uint32_t>(scene_.camera.width);
+  f.image_height = static_cast<std::uint32_t>(scene_.camera.height);
+  (void)msg::set_text(f.class_label, "scripted");
+  f.confidence = 0.9;
+  f.frames_in_filter = 1;
+  const auto corners = sim::observe_box(scene_.object, scene_.camera, compose(measured_, scene_.ee_T_cam));
+  f.valid = corners.has_value();
+  if (corners) {
+    const Box b = box_from_corners(*corners);
+    f.raw_box[0] = b.u_min;
+    f.raw_box[1] = b.v_min;
+    f.raw_box[2] = b.u_max;
+    f.raw_box[3] = b.v_max;
+    for (int i = 0; i < 8; ++i)
+      f.squared_corners[i] = f.filtered_corners[i] = (*corners)[i];
+  }
+  return true;
+}
+
+void ScriptedFeatures::run() {
+  auto next = std::chrono::steady_clock::now();
+  msg::Features previous{};
+  while (!stop_) {
+    next += std::chrono::nanoseconds(period_ns_.load());
+    std::this_thread::sleep_until(next);
+    msg::Features f;
+    if (silent_ || !good_sample(f)) continue;
+    const auto publish = [&](msg::Features& s) {
+      s.seq = ++seq_;
+      s.stamp_ns = realtime_ns();
+      s.capture_mono_ns = monotonic_ns();
+    };
+    publish(f);
+    if (injection_left_ > 0) {
+      msg::Features bad = f;
+      {
+        std::lock_guard lock(mutex_);
+        mutation_(bad, previous);
+      }
+      if (injected_at_ns_ == 0) injected_at_ns_ = realtime_ns();
+      writer_.write(bad);
+      ++published_;
+      --injection_left_;
+      // Keep-last-1 best effort: the reader gets this sample before the good one that follows.
+      std::this_thread::sleep_for(2ms);
+      publish(f);
+    }
+    writer_.write(f);
+    ++published_;
+    previous = f;
+  }
+}
+
+}  // namespace ildvs::tools::fault
