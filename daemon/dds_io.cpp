@@ -47,18 +47,22 @@ void DdsInput::take_features() {
   while (features_.take(wire, &info)) {
     channels_.counters.features_received.fetch_add(1, std::memory_order_relaxed);
     const control::FeatureSample s = features_from_wire(wire, info.received_mono_ns);
-    const auto admission = source_.admit(info.writer, info.received_mono_ns);
-    if (admission == control::FeatureSourceArbiter::Admission::new_source && source_.source_changes() > 0) {
+    const control::SourcedVerdict sv =
+        control::screen_from_source(source_, s, info.writer, info.received_mono_ns, limits_);
+    const control::Verdict v = sv.verdict;
+    if (sv.new_source && source_.source_changes() > 0) {
       channels_.counters.features_source_changes.store(source_.source_changes(), std::memory_order_relaxed);
       std::fprintf(stderr,
                    "ildvs-controld: features from a new writer from sequence %llu on: the previous one fell "
                    "silent (a restarted perception)\n",
                    static_cast<unsigned long long>(s.sequence));
     }
-    const control::Verdict v =
-        admission == control::FeatureSourceArbiter::Admission::second_writer
-            ? control::Verdict::second_writer
-            : control::screen_features(s, info.received_mono_ns, source_.source_last_sequence(), limits_);
+    if (sv.rebased) {
+      std::fprintf(stderr,
+                   "ildvs-controld: features sequence re-based at %llu: the source's samples were all "
+                   "\"regressed\" for the liveliness lease (its count had jumped ahead)\n",
+                   static_cast<unsigned long long>(s.sequence));
+    }
     channels_.counters.features_by_verdict[static_cast<std::size_t>(v)].fetch_add(1,
                                                                                   std::memory_order_relaxed);
     if (control::is_rejection(v)) {
@@ -79,7 +83,6 @@ void DdsInput::take_features() {
       rejecting_ = control::Verdict::accepted;
       run_rejected_ = 0;
     }
-    source_.accepted(s.sequence);
     FeatureSlot& slot = channels_.features.back();
     slot.present = true;
     slot.sample = s;

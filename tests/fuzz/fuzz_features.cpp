@@ -30,14 +30,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::memcpy(&valid_byte, &wire.valid, 1);
     wire.valid = (valid_byte & 1u) != 0;
     const ildvs::control::FeatureSample s = ildvs::controld::features_from_wire(wire, now);
-    const auto admission = source.admit(writer == 0 ? 1 : writer, now);
-    if (admission == ildvs::control::FeatureSourceArbiter::Admission::second_writer) __builtin_trap();
-    const auto v = ildvs::control::screen_features(s, now, source.source_last_sequence(), limits);
-    if (v == ildvs::control::Verdict::accepted) {
-      if (!s.corners.allFinite() || !std::isfinite(s.raw_box.u_min) || !std::isfinite(s.raw_box.v_max))
-        __builtin_trap();
-      source.accepted(s.sequence);
-    }
+    const auto v = ildvs::control::screen_from_source(source, s, writer == 0 ? 1 : writer, now, limits);
+    if (v.verdict == ildvs::control::Verdict::second_writer) __builtin_trap();  // one writer here
+    if (v.verdict == ildvs::control::Verdict::accepted &&
+        (!s.corners.allFinite() || !std::isfinite(s.raw_box.u_min) || !std::isfinite(s.raw_box.v_max)))
+      __builtin_trap();
   }
   return 0;
 }

@@ -61,7 +61,7 @@ TEST(FeatureSource, ARestartedWriterTakesOverAfterTheLeaseWithItsOwnCount) {
   std::int64_t t = now;
   ASSERT_EQ(a.admit(11, t), Admission::new_source);
   EXPECT_EQ(a.source_changes(), 0u);
-  a.accepted(5000);
+  a.accepted(5000, t);
   t += 30'000'000;
   EXPECT_EQ(a.admit(11, t), Admission::source);
   EXPECT_EQ(a.source_last_sequence(), 5000u);
@@ -84,12 +84,12 @@ TEST(FeatureSource, ASecondLiveWriterIsRefusedAndCannotTouchTheSourcesCount) {
   FeatureSourceArbiter a(lease);
   std::int64_t t = now;
   ASSERT_EQ(a.admit(1, t), Admission::new_source);
-  a.accepted(40);
+  a.accepted(40, t);
   for (int i = 0; i < 100; ++i) {
     t += 33'000'000;  // the source publishes at 30 Hz; the intruder in between, for 3.3 s (past the lease)
     EXPECT_EQ(a.admit(2, t - 10'000'000), Admission::second_writer) << i;
     ASSERT_EQ(a.admit(1, t), Admission::source);
-    a.accepted(41 + static_cast<std::uint64_t>(i));
+    a.accepted(41 + static_cast<std::uint64_t>(i), t);
   }
   EXPECT_EQ(a.source(), 1u);
   EXPECT_EQ(a.source_last_sequence(), 140u);
@@ -97,6 +97,54 @@ TEST(FeatureSource, ASecondLiveWriterIsRefusedAndCannotTouchTheSourcesCount) {
   // A rejected sample of the source is still a sign of life: the intruder does not take over.
   EXPECT_EQ(a.admit(1, t + 400'000'000), Admission::source);
   EXPECT_EQ(a.admit(2, t + 800'000'000), Admission::second_writer);
+}
+
+// The source's own count jumps ahead (one sample numbered 2^64 - 2: a corrupted or wrapped sequence
+// number): that sample is accepted, the next ones are regressed, and once nothing has been accepted for the
+// lease the count is re-based on the next sample. Before that, a duplicate is still refused.
+TEST(FeatureSource, ASourceWhoseCountJumpedAheadIsReBasedAfterTheLease) {
+  FeatureSourceArbiter a(lease);
+  std::int64_t t = now;
+  const auto at = [&](std::uint64_t seq, std::int64_t arrival) {
+    FeatureSample s = good();
+    s.sequence = seq;
+    s.capture_ns = arrival - 30'000'000;
+    return screen_from_source(a, s, 7, arrival, limits());
+  };
+  ASSERT_TRUE(at(10, t).new_source);
+  t += 33'000'000;
+  EXPECT_EQ(at(std::numeric_limits<std::uint64_t>::max() - 1, t).verdict, Verdict::accepted);
+  const std::int64_t jumped = t;
+  for (std::uint64_t seq = 11; t + 33'000'000 < jumped + lease; ++seq) {
+    t += 33'000'000;
+    const SourcedVerdict v = at(seq, t);
+    EXPECT_EQ(v.verdict, Verdict::sequence_regressed) << seq;
+    EXPECT_FALSE(v.rebased);
+  }
+  t = jumped + lease;
+  const SourcedVerdict v = at(30, t);
+  EXPECT_TRUE(v.rebased);
+  EXPECT_EQ(v.verdict, Verdict::accepted);
+  EXPECT_EQ(a.source_last_sequence(), 30u);
+  EXPECT_EQ(a.rebases(), 1u);
+  // Counting on from there; a repeat right after is refused again, without another re-base.
+  EXPECT_EQ(at(31, t + 1'000'000).verdict, Verdict::accepted);
+  EXPECT_EQ(at(31, t + 2'000'000).verdict, Verdict::sequence_regressed);
+  EXPECT_EQ(a.rebases(), 1u);
+  EXPECT_EQ(a.source_changes(), 0u);
+}
+
+// A re-base lets no old sample in: the sample it is done on is still screened for its age.
+TEST(FeatureSource, AReBaseStillRefusesAnOldSample) {
+  FeatureSourceArbiter a(lease);
+  FeatureSample s = good();
+  s.sequence = 100;
+  ASSERT_EQ(screen_from_source(a, s, 7, now, limits()).verdict, Verdict::accepted);
+  s.sequence = 50;
+  s.capture_ns = now + lease - 2'000'000'000;  // captured 2 s before it arrives
+  const SourcedVerdict v = screen_from_source(a, s, 7, now + lease, limits());
+  EXPECT_TRUE(v.rebased);
+  EXPECT_EQ(v.verdict, Verdict::too_old);
 }
 
 TEST(FeatureScreen, GoodSampleIsAccepted) {

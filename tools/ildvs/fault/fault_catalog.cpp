@@ -219,6 +219,30 @@ FaultResult stamp_future(const FaultEnv& env, const std::string& dir) {
                   [](msg::Features& f, const msg::Features&) { f.capture_mono_ns += 2'000'000'000; });
 }
 
+FaultResult seq_jump_ahead(const FaultEnv& env, const std::string& dir) {
+  return with_rig(env, rig_in(dir), [&](FaultRig& rig, FaultResult& r) {
+    auto& op = rig.op();
+    constexpr std::uint64_t jumped = std::numeric_limits<std::uint64_t>::max() - 1;
+    const std::size_t from = op.history().size();
+    op.mark();
+    rig.scripted().inject([](msg::Features& f, const msg::Features&) { f.seq = jumped; }, 1);
+    const auto used = op.wait_status([](const msg::Status& s) { return s.last_feature_seq == jumped; }, 3s);
+    const auto back = op.wait_status(
+        [](const msg::Status& s) { return s.state == SERVOING && s.last_feature_seq < (1ull << 32); }, 5s);
+    watch(op, 300ms);
+    if (back) r.reaction_ms = ms_since(rig.scripted().injected_at_ns(), back->stamp_ns);
+    const std::string log = rig.log_tail("controld");
+    const bool rebased = log.find("features sequence re-based") != std::string::npos;
+    const bool faulted =
+        first_where(op.history(), from, [](const msg::Status& s) { return s.state == FAULT; });
+    r.measured = format("jumped sample %s; %s; %s", used ? "used" : "never used",
+                        state_path(op.history(), from).c_str(),
+                        rebased ? "count re-based, servoing again" : "never re-based");
+    r.pass = used && back && rebased && !faulted;
+    close_window(rig, from, r);
+  });
+}
+
 FaultResult feature_storm(const FaultEnv& env, const std::string& dir) {
   return with_rig(env, rig_in(dir), [&](FaultRig& rig, FaultResult& r) {
     auto& op = rig.op();
@@ -724,7 +748,7 @@ FaultResult recording_torn(const FaultEnv& env, const std::string& dir) {
 constexpr std::string_view kRejected =
     "every bad sample rejected and counted, the rest used: servoing throughout";
 
-constexpr std::array<Fault, 28> kFaults{{
+constexpr std::array<Fault, 29> kFaults{{
     {"features_nan", "features", "5 samples with a NaN corner among good ones", kRejected, true,
      features_nan},
     {"features_inf", "features", "5 samples with an infinite box edge", kRejected, true, features_inf},
@@ -737,6 +761,10 @@ constexpr std::array<Fault, 28> kFaults{{
      sample_replayed},
     {"stamp_old", "features", "5 samples captured 2 s ago", kRejected, true, stamp_old},
     {"stamp_future", "features", "5 samples captured 2 s ahead", kRejected, true, stamp_future},
+    {"seq_jump_ahead", "features", "one sample numbered 2^64-2 (a corrupted sequence number)",
+     "that sample taken; the next ones regressed until nothing was accepted for the 500 ms lease, then the "
+     "count re-based: hold meanwhile, servoing again after",
+     true, seq_jump_ahead},
     {"feature_storm", "features", "good samples at 10 kHz for 1 s",
      "all taken, none rejected, servoing throughout", true, feature_storm},
     {"second_writer", "features", "a second writer: 20 samples numbered 2^64-1 at 100 Hz",
@@ -762,7 +790,8 @@ constexpr std::array<Fault, 28> kFaults{{
     {"commands_invalid", "commands", "unknown verb, bad scheme, NaN in s*, s* of 3 numbers, arguments to arm",
      "each rejected with a reason naming it; servoing throughout", true, commands_invalid},
     {"robot_feedback_loss", "robot", "ildvs-simrobot falls silent (UDP bus)",
-     "fault: robot feedback timeout, when the last feedback is older than the 100 ms watchdog", true, robot_feedback_loss},
+     "fault: robot feedback timeout, when the last feedback is older than the 100 ms watchdog", true,
+     robot_feedback_loss},
     {"robot_counter_corrupt", "robot", "a feedback counter skipped (UDP bus)", "fault: counter_error", true,
      robot_counter_corrupt},
     {"robot_checksum_corrupt", "robot", "a feedback frame with a wrong CRC (UDP bus)",
