@@ -5,7 +5,7 @@ pkg_check_modules(SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
 
 add_library(ildvs_controld_shell STATIC
   controld_config.cpp bus_factory.cpp rt_setup.cpp periodic_wakeup.cpp control_loop.cpp supervisor.cpp wire.cpp
-  dds_io.cpp timing_report.cpp)
+  dds_io.cpp timing_report.cpp command_lanes.cpp)
 target_include_directories(ildvs_controld_shell PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ildvs_controld_shell PUBLIC
   ildvs_control ildvs_ipc ildvs_bus ildvs_bus_io ildvs_config ildvs_camera_config ildvs_command ildvs_dds ildvs_node

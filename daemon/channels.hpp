@@ -31,6 +31,7 @@ struct CommandSlot {
   command::Command command;
   control::FixedText<32> verb_text;  // as received, for the acknowledgement
   control::ReasonText error;         // why it was rejected
+  std::uint64_t arrival = 0;         // the DDS thread's count of commands taken: the order they came in
 };
 
 // The acknowledgement of the last command, as status reports it.
@@ -70,6 +71,10 @@ struct StatusSlot {
 struct Channels {
   ipc::TripleBuffer<FeatureSlot> features;
   ipc::SpscRing<CommandSlot, 64> commands;
+  // Valid stops only, in a lane of their own that the RT thread drains first every cycle: a stop is never
+  // queued behind other commands or dropped because they filled the ring. Commands that came before a stop
+  // and are still queued are rejected as superseded by it (command_lanes.hpp).
+  ipc::SpscRing<CommandSlot, 8> stops;
   ipc::SpscRing<StatusSlot, 256> status;
   InputCounters counters;
   std::atomic<bool> perception_alive{false};

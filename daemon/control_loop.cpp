@@ -1,6 +1,9 @@
 #include "control_loop.hpp"
 
+#include <algorithm>
 #include <variant>
+
+#include "command_lanes.hpp"
 
 namespace ildvs::controld {
 namespace {
@@ -58,6 +61,17 @@ void ControlLoop::apply(const CommandSlot& c) noexcept {
   if (!a.accepted) channels_.counters.commands_rejected.fetch_add(1, std::memory_order_relaxed);
 }
 
+void ControlLoop::supersede(const CommandSlot& c) noexcept {
+  ack_.request_id = c.request_id;
+  ack_.command_seq = c.seq;
+  ack_.verb = c.verb_text;
+  ++ack_.count;
+  ack_.result = 2;
+  ack_.reason.clear();
+  ack_.reason.append("superseded by a stop that arrived after it: not applied");
+  channels_.counters.commands_rejected.fetch_add(1, std::memory_order_relaxed);
+}
+
 void ControlLoop::push_status() noexcept {
   StatusSlot s;
   s.control = controller_.status();
@@ -92,9 +106,19 @@ bool ControlLoop::cycle(const Tick& tick) noexcept {
   }
   // Each command's acknowledgement leaves in a status record of its own: status carries one ack, and with
   // several commands in one cycle all but the last would be lost.
+  // Stops first, all of them, whatever else is queued (command_lanes.hpp).
   CommandSlot command;
-  for (int i = 0; i < max_commands_per_cycle && channels_.commands.try_pop(command); ++i) {
+  while (channels_.stops.try_pop(command)) {
+    last_stop_arrival_ = std::max(last_stop_arrival_, command.arrival);
     apply(command);
+    push_status();
+  }
+  for (int i = 0; i < max_commands_per_cycle && channels_.commands.try_pop(command); ++i) {
+    if (superseded_by_stop(command, last_stop_arrival_)) {
+      supersede(command);
+    } else {
+      apply(command);
+    }
     push_status();
   }
   if (channels_.features.update()) features_ = channels_.features.front();

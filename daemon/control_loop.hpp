@@ -30,6 +30,7 @@ class ControlLoop {
 
  private:
   void apply(const CommandSlot& c) noexcept;
+  void supersede(const CommandSlot& c) noexcept;  // rejected: a later stop was applied first
   void push_status() noexcept;
 
   control::Controller controller_;
@@ -46,6 +47,7 @@ class ControlLoop {
   std::int64_t window_start_ns_ = 0;
   std::uint64_t last_transition_ = ~0ull;
   std::uint64_t last_ack_ = 0;
+  std::uint64_t last_stop_arrival_ = 0;  // arrival count of the last stop applied
   bool shutdown_started_ = false;
   std::uint64_t status_drops_ = 0;
 };

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "bus/fault_names.hpp"
+#include "command_lanes.hpp"
 #include "wire.hpp"
 
 namespace ildvs::controld {
@@ -94,8 +95,8 @@ void DdsInput::take_commands() {
   msg::Command wire{};
   while (commands_.take(wire)) {
     channels_.counters.commands_received.fetch_add(1, std::memory_order_relaxed);
-    const CommandSlot slot = command_from_wire(wire, ildvs::realtime_ns(), command_limits_);
-    if (!channels_.commands.try_push(slot)) channels_.counters.command_ring_drops.fetch_add(1);
+    enqueue_command(channels_, command_from_wire(wire, ildvs::realtime_ns(), command_limits_),
+                    ++commands_taken_);
   }
 }
 

@@ -45,6 +45,7 @@ class DdsInput {
   // per run, since status carries only the count.
   control::Verdict rejecting_ = control::Verdict::accepted;
   std::uint64_t run_rejected_ = 0;
+  std::uint64_t commands_taken_ = 0;  // the arrival count of each command (command_lanes.hpp)
   bool alive_ = false;
 };
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "alloc_counter.hpp"
+#include "command_lanes.hpp"
 #include "control/node_sigma.hpp"
 #include "control_loop.hpp"
 #include "control_rig.hpp"
@@ -52,7 +53,8 @@ TEST(ControlLoopAllocation, HundredThousandCyclesThroughEveryStateAllocateNothin
   std::uint64_t statuses = 0;
   std::uint64_t seq = 0;
   std::uint64_t request = 0;
-  unsigned states_seen = 0;  // bit per control::State
+  std::uint64_t arrival = 0;  // the DDS thread's count, through the real lanes (stops take their own)
+  unsigned states_seen = 0;   // bit per control::State
   bool bus_fault_seen = false;
 
   const std::uint64_t before = testing::allocation_count();
@@ -63,21 +65,25 @@ TEST(ControlLoopAllocation, HundredThousandCyclesThroughEveryStateAllocateNothin
     const int phase = k % 10000;
     // A 10 s script, ten times: arm, start, lose the features (hold), resume, perception dies (fault), reset,
     // and a few commands that are refused.
-    if (phase == 10) channels->commands.try_push(command(command::Arm{}, command::Verb::arm, ++request));
-    if (phase == 50) channels->commands.try_push(command(command::Start{}, command::Verb::start, ++request));
-    if (phase == 60) channels->commands.try_push(command(command::Arm{}, command::Verb::arm, ++request));
+    if (phase == 10)
+      enqueue_command(*channels, command(command::Arm{}, command::Verb::arm, ++request), ++arrival);
+    if (phase == 50)
+      enqueue_command(*channels, command(command::Start{}, command::Verb::start, ++request), ++arrival);
+    if (phase == 60)
+      enqueue_command(*channels, command(command::Arm{}, command::Verb::arm, ++request), ++arrival);
     if (phase == 3000)
-      channels->commands.try_push(command(command::Start{}, command::Verb::start, ++request));
+      enqueue_command(*channels, command(command::Start{}, command::Verb::start, ++request), ++arrival);
     if (phase == 6000)
-      channels->commands.try_push(command(command::Reset{}, command::Verb::reset, ++request));
+      enqueue_command(*channels, command(command::Reset{}, command::Verb::reset, ++request), ++arrival);
     if (phase == 6100) {
       CommandSlot bad;
       bad.request_id = ++request;
       bad.verb_text.append("fly");
       bad.error.append("unknown verb 'fly'");
-      channels->commands.try_push(bad);
+      enqueue_command(*channels, bad, ++arrival);
     }
-    if (phase == 9000) channels->commands.try_push(command(command::Stop{}, command::Verb::stop, ++request));
+    if (phase == 9000)
+      enqueue_command(*channels, command(command::Stop{}, command::Verb::stop, ++request), ++arrival);
     const bool camera = phase < 2000 || (phase >= 2500 && phase < 9500);
     channels->perception_alive.store(phase < 5000 || phase >= 5500);
     if (camera && phase % 33 == 0) {
@@ -145,6 +151,85 @@ TEST(ControlLoop, EveryCommandOfACycleIsAcknowledgedInAStatusOfItsOwn) {
   EXPECT_EQ(acked, (std::vector<std::uint64_t>{1, 2, 3, 4}));
   ASSERT_EQ(results.size(), 4u);
   EXPECT_EQ(results[1], 2u);  // the unknown verb, rejected with the validator's reason
+}
+
+// A stop behind a full queue acts in the first cycle; what was queued before it is rejected as superseded
+// (never applied after the stop), what came after it is applied as usual.
+TEST(ControlLoop, AStopOvertakesAFullQueueAndSupersedesWhatCameBefore) {
+  auto channels = std::make_unique<Channels>();
+  bus::LoopbackRobotConfig robot_config;
+  robot_config.initial = test::start_pose();
+  bus::LoopbackRobot robot(robot_config, &test::sim_clock);
+  ControlLoop loop(test::rig_config(), nullptr, robot, *channels, 1000);
+  const auto run_cycle = [&] {
+    test::g_sim_now_ns += 1'000'000;
+    loop.cycle(Tick{test::g_sim_now_ns, test::g_sim_now_ns, 0, false});
+  };
+  for (int i = 0; i < 5; ++i)
+    run_cycle();  // robot feedback first: arming needs it
+  std::uint64_t arrival = 0;
+  ASSERT_TRUE(enqueue_command(*channels, command(command::Arm{}, command::Verb::arm, 1), ++arrival));
+  run_cycle();
+  ASSERT_EQ(loop.controller().state(), control::State::armed);
+
+  // 62 commands queued (set_scheme: accepted whenever applied), then a stop, then an arm sent after it.
+  for (std::uint64_t id = 2; id <= 63; ++id)
+    ASSERT_TRUE(enqueue_command(
+        *channels, command(command::SetScheme{Scheme::dvs, std::nullopt}, command::Verb::set_scheme, id),
+        ++arrival));
+  ASSERT_TRUE(enqueue_command(*channels, command(command::Stop{}, command::Verb::stop, 64), ++arrival));
+  ASSERT_TRUE(enqueue_command(*channels, command(command::Arm{}, command::Verb::arm, 65), ++arrival));
+  StatusSlot status;
+  while (channels->status.try_pop(status)) {
+  }
+
+  run_cycle();
+  ASSERT_TRUE(channels->status.try_pop(status));
+  EXPECT_EQ(status.ack.request_id, 64u) << "the stop is the first command acknowledged";
+  EXPECT_EQ(status.ack.result, 1u);
+  EXPECT_EQ(status.control.state, control::State::idle);
+
+  std::vector<std::uint64_t> superseded;
+  std::uint64_t last_acked = 64;
+  for (int i = 0; i < 30; ++i)
+    run_cycle();
+  while (channels->status.try_pop(status)) {
+    if (status.ack.request_id == last_acked) continue;
+    last_acked = status.ack.request_id;
+    if (status.ack.result == 2 &&
+        status.ack.reason.view().find("superseded by a stop") != std::string_view::npos)
+      superseded.push_back(status.ack.request_id);
+  }
+  EXPECT_EQ(superseded.size(), 62u);
+  EXPECT_EQ(superseded.front(), 2u);
+  EXPECT_EQ(superseded.back(), 63u);
+  EXPECT_EQ(last_acked, 65u) << "the arm sent after the stop is applied";
+  EXPECT_EQ(loop.controller().state(), control::State::armed);
+  EXPECT_EQ(channels->counters.command_ring_drops.load(), 0u);
+}
+
+// The lanes themselves: a stop takes its own lane even when the ordinary ring is full; a full lane counts a
+// drop like a full ring.
+TEST(CommandLanes, AStopIsQueuedWhenTheRingIsFull) {
+  auto channels = std::make_unique<Channels>();
+  std::uint64_t arrival = 0;
+  for (;;) {
+    ++arrival;
+    if (!enqueue_command(*channels, command(command::Reset{}, command::Verb::reset, arrival), arrival)) break;
+  }
+  EXPECT_EQ(channels->counters.command_ring_drops.load(), 1u);
+  EXPECT_TRUE(enqueue_command(*channels, command(command::Stop{}, command::Verb::stop, 99), ++arrival));
+  CommandSlot invalid_stop = command(command::Stop{}, command::Verb::stop, 100);
+  invalid_stop.valid = false;  // a stop the validator refused (stale, say) is an ordinary, rejected command
+  EXPECT_FALSE(enqueue_command(*channels, invalid_stop, ++arrival));
+  for (int i = 0; i < 7; ++i)
+    EXPECT_TRUE(enqueue_command(*channels, command(command::Stop{}, command::Verb::stop, 101), ++arrival));
+  EXPECT_FALSE(enqueue_command(*channels, command(command::Stop{}, command::Verb::stop, 102), ++arrival));
+  EXPECT_EQ(channels->counters.command_ring_drops.load(), 3u);
+  CommandSlot out;
+  ASSERT_TRUE(channels->stops.try_pop(out));
+  EXPECT_EQ(out.request_id, 99u);
+  EXPECT_EQ(out.arrival, 66u);
 }
 
 TEST(PeriodicWakeup, LateWakeUpsAreOverrunsAndMissedDeadlinesAreSkipped) {
