@@ -22,6 +22,8 @@ if ! "$B/tools/ildvs" train "$S/data/demos/mouse_train.csv" --iterations 3000 --
   fail "training: $(tail -5 "$dir/train.log")"
 fi
 
+# --timeout ends a run that never converges (it converges after about 20 s of servoing); it is not a timing
+# under test.
 "$B/tools/ildvs" demo --task mouse --demo 1 --timeout 90 --settle 0.5 --model "$dir/mouse.node" \
   --out "$dir/run" --domain "$domain" --source-dir "$S" >"$dir/demo.log" 2>&1
 code=$?

@@ -20,10 +20,11 @@ cat "$dir/run.log"
 [ "$code" -eq 0 ] || fail "ildvs fault run --quick exited $code (0: every fault met its expectation)"
 quick=$("$B/tools/ildvs" fault list --quick | grep -c '^[a-z]')
 [ "$quick" -ge 20 ] || fail "only $quick quick faults listed"
-grep -q "^$quick of $quick faults met their expectation" "$dir/run/faults.md" ||
-  fail "faults.md does not say all $quick met their expectation"
-rows=$(tail -n +2 "$dir/run/faults.csv" | grep -c ',pass,')
-[ "$rows" -eq "$quick" ] || fail "faults.csv has $rows passing rows, expected $quick"
+grep -q "^[0-9]* of $quick faults met their expectation" "$dir/run/faults.md" || fail "faults.md has no summary line"
+# Every row passed, or says why the fault cannot be injected on this host (a privilege: CAP_SYS_ADMIN, ...).
+rows=$(tail -n +2 "$dir/run/faults.csv" | grep -c -E ',(pass|skipped),[0-9.]*$')
+[ "$rows" -eq "$quick" ] || fail "faults.csv has $rows passing or skipped rows, expected $quick"
+grep -q ',skipped,' "$dir/run/faults.csv" && echo "note: skipped here: $(grep ',skipped,' "$dir/run/faults.csv" | cut -d, -f1 | tr '\n' ' ')"
 # Every fault that ran with the robot moving judged the motion, and none exceeded a limit.
 if grep -q ',no,' "$dir/run/faults.csv"; then fail "a fault's motion exceeded the gate's limits or the controller died"; fi
 [ -s "$dir/run/features_nan/controld.log" ] || fail "no per-fault logs"

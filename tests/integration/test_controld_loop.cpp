@@ -193,7 +193,9 @@ TEST(ControldProcess, IlDvsWithANodeModelConvergesAndReachesTheGoalOrientation) 
   rig.start_daemon();
   rig.start_perception();
   rig.arm_and_start();
-  const auto converged = rig.op().wait_state(CONVERGED, 15s);
+  // A deadline that ends a run that never converges, not a timing under test: the loop runs on the wall clock
+  // at 1 kHz whatever the machine's load, and converges in about 6 s (the model's duration).
+  const auto converged = rig.op().wait_state(CONVERGED, 60s);
   ASSERT_TRUE(converged) << rig.daemon_log();
   EXPECT_LT(converged->eta_px, 2.0);
   const double angle_deg = angle_between_deg(measured_orientation(*converged), goal_pose().orientation);

@@ -4,7 +4,8 @@
 # 2. ildvs-controld itself against ildvs-simrobot at 1 kHz: 10 s in pose mode on classic CAN and 6 s in joint mode
 #    (CiA 402, IK) on CAN FD; then ildvs bus-check (the daemon's RobotBus, through make_robot_bus) in joint mode for
 #    2 s; no lost frame on either side;
-# 3. error frames written by a raw socket (cansend) put the running bus-check in fault: bus-off, error-passive.
+# 3. error frames written by a raw socket (cansend) put the running bus-check in fault: bus-off, error-passive;
+# 4. `ildvs fault run` of the CAN faults against ildvs-controld (below).
 # bus-check runs with --priority 0 and the daemon with rt.priority 0: the guest has one CPU, and a SCHED_FIFO loop
 # would starve the simulated robot (on a robot PC the arm is another machine).
 # Environment from run_uml.sh: ILDVS_BUILD (build tree), ILDVS_SOURCE (source tree); $1 is a writable directory.
@@ -169,6 +170,20 @@ exchange joint-fd-1kHz-2s joint true 2000
 # CAN_ERR_FLAG|CAN_ERR_BUSOFF; CAN_ERR_FLAG|CAN_ERR_CRTL with data[1] = CAN_ERR_CRTL_TX_PASSIVE.
 expect_error_frame error-frame-bus-off bus_off 20000040#0000000000000000
 expect_error_frame error-frame-error-passive error_passive 20000004#0020000000000000
+
+# 4. The fault suite's CAN faults against ildvs-controld itself (each a fresh rig: controld on vcan0 or vcan2,
+#    ildvs-simrobot, the scripted features writer): bus-off, error-passive, a full transmit queue (ENOBUFS).
+"$B/tools/ildvs" fault run --only can_bus_off,can_error_passive,can_tx_queue_full --out "$LOG/faults" \
+  --source-dir "$S" >"$LOG/faults.log" 2>&1
+rc=$?
+grep -v "^faults:" "$LOG/faults.log"
+if [ "$rc" -eq 0 ] && grep -q "^3 of 3 faults met their expectation" "$LOG/faults/faults.md"; then
+  pass "ildvs fault run: can_bus_off, can_error_passive, can_tx_queue_full"
+  grep "^| can_" "$LOG/faults/faults.md"
+else
+  fail "ildvs fault run (CAN faults)" "exit $rc"
+  for f in can_bus_off can_error_passive can_tx_queue_full; do tail -5 "$LOG/faults/$f/controld.log" 2>/dev/null; done
+fi
 
 echo "stage: $failures failure(s)"
 [ "$failures" -eq 0 ]

@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -92,12 +93,18 @@ DemoConfigFiles write_demo_configs(const DemoConfigInputs& in) {
         std::max(size.x(), size.y());  // the squared box's side is the longer one
   }
   const Pose& start = in.start ? *in.start : in.task.start;
-  if (in.bus_backend == "udp") {
-    // ildvs-simrobot on loopback UDP, pose protocol: the bus section a robot PC without CAN would use.
+  if (in.bus_backend == "udp" || in.bus_backend == "socketcan") {
+    // ildvs-simrobot on loopback UDP or on a (virtual) CAN interface, pose protocol: the bus section of a
+    // robot PC without CAN, or of one with it.
     YAML::Node bus;
-    bus["backend"] = "udp";
-    bus["udp"]["local_port"] = in.udp_local_port;
-    bus["udp"]["peer_port"] = in.udp_peer_port;
+    bus["backend"] = in.bus_backend;
+    if (in.bus_backend == "udp") {
+      bus["udp"]["local_port"] = in.udp_local_port;
+      bus["udp"]["peer_port"] = in.udp_peer_port;
+    } else {
+      bus["interface"] = in.can_interface;
+      bus["can_fd"] = false;
+    }
     bus["protocol"] = "pose";
     c["bus"] = bus;
     // Feedback crosses a process and a socket here, on whatever machine runs the evaluation; a shared VM
@@ -105,9 +112,10 @@ DemoConfigFiles write_demo_configs(const DemoConfigInputs& in) {
     // Both watchdogs on the robot's feedback take it: the controller's (robot.feedback_timeout_s) and the bus
     // engine's (bus.feedback_timeout_ms), which latches feedback_timeout on its own; relaxing only the first
     // left the HIL runs on the bus's 20 ms (found by `ildvs fault run`, docs/faults.md).
-    if (in.udp_feedback_timeout_s > 0.0) {
-      c["robot"]["feedback_timeout_s"] = in.udp_feedback_timeout_s;
-      c["bus"]["feedback_timeout_ms"] = in.udp_feedback_timeout_s * 1e3;
+    if (in.bus_feedback_timeout_s > 0.0) {
+      c["robot"]["feedback_timeout_s"] = in.bus_feedback_timeout_s;
+      c["bus"]["feedback_timeout_ms"] = in.bus_feedback_timeout_s * 1e3;
+      c["bus"]["heartbeat_timeout_ms"] = std::max(300.0, 3 * in.bus_feedback_timeout_s * 1e3);
     }
   } else {
     c["bus"]["backend"] = "loopback";
@@ -129,6 +137,7 @@ DemoConfigFiles write_demo_configs(const DemoConfigInputs& in) {
   }
   // A transient perception stall (this is a shared machine) holds and then resumes instead of ending the run.
   c["features"]["auto_resume"] = true;
+  if (in.rt_priority >= 0) c["rt"]["priority"] = in.rt_priority;
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = Eigen::Vector3d::Constant(-1e9);
   for (const auto& path : in.task.paths) {
     for (const auto& p : path) {

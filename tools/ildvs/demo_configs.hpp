@@ -30,13 +30,15 @@ struct DemoConfigInputs {
   std::string depth = "table-plane";
   std::string interaction;    // corner_points | squared_box (docs/design.md §3.2); empty: the template's
   std::optional<Pose> start;  // where the robot starts, when not the demonstration's start
-  // The robot: the in-process loopback robot, or ildvs-simrobot on the UDP bus (the controller's and the
-  // robot's ports).
-  std::string bus_backend = "loopback";
+  // The robot: the in-process loopback robot, ildvs-simrobot on the UDP bus (the controller's and the robot's
+  // ports) or on a SocketCAN interface (pose protocol, classic CAN).
+  std::string bus_backend = "loopback";  // loopback | udp | socketcan
   int udp_local_port = 0, udp_peer_port = 0;
-  double udp_feedback_timeout_s =
-      0.0;  // > 0: the robot feedback watchdogs on the UDP bus (robot.feedback_timeout_s
-            // and bus.feedback_timeout_ms; else the template's)
+  std::string can_interface;  // socketcan: vcan0, can0, ...
+  // > 0: both robot feedback watchdogs on the UDP or SocketCAN bus (robot.feedback_timeout_s and
+  // bus.feedback_timeout_ms; else the template's)
+  double bus_feedback_timeout_s = 0.0;
+  int rt_priority = -1;  // ≥ 0: rt.priority (0: SCHED_OTHER, for a one-CPU guest); else the template's
   vision::DetectorFaults faults;     // injected by perception (off unless any() is true)
   bool annotate = true;              // perception writes annotated frames (frames_dir)
   std::string model_file;            // absolute; empty for dvs

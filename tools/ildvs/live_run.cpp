@@ -59,11 +59,12 @@ LiveRunResult run_live(const LiveRunConfig& c) {
                                         : "no valid features (the target in view) in 20 s",
                 perception.get());
   }
-  // The controller starts only on features it has accepted within its timeout: wait until its status says so
-  // (a start refused because freshness lapsed in between is retried on the next such status).
+  // The controller starts only on valid features (the target in view) it has accepted within its timeout:
+  // wait until its status says so (a start refused because freshness lapsed in between is retried on the next
+  // such status).
   const double timeout_s = c.files.features_timeout_s;
   const auto controller_has_features = [timeout_s](const msg::Status& s) {
-    return s.perception_alive && s.last_feature_seq > 0 && s.feature_age_s >= 0.0 &&
+    return s.perception_alive && s.features_valid && s.last_feature_seq > 0 && s.feature_age_s >= 0.0 &&
            s.feature_age_s < timeout_s;
   };
   const auto arm = op.command("arm", 5s);

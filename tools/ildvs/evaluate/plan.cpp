@@ -141,7 +141,7 @@ void write_run_files(RunSpec& s, const TaskSetup& setup, const PlanOptions& o, c
   in.bus_backend = bus;
   in.udp_local_port = udp_local_port;
   in.udp_peer_port = udp_peer_port;
-  in.udp_feedback_timeout_s = o.config.hil_feedback_timeout_s;
+  in.bus_feedback_timeout_s = o.config.hil_feedback_timeout_s;
   in.faults = o.config.faults;
   in.faults.seed = s.seed;
   in.annotate = false;

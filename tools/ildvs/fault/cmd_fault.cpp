@@ -57,7 +57,8 @@ int run_main(int argc, char** argv) {
       .option("--source-dir", source_dir, "the checkout (config/, data/demos)");
   topic::add_dds_options(args, dds_options);
   args.epilog(
-      "Exit codes: 0 every fault met its expectation, 1 one did not (or its rig failed), 2 bad arguments.");
+      "Exit codes: 0 every fault met its expectation or could not be injected on this host (skipped, the\n"
+      "reason said), 1 one did not (or its rig failed), 2 bad arguments.");
   if (auto code = args.parse(argc, argv)) return *code;
   if (out.empty()) {
     std::fprintf(stderr, "ildvs fault run: --out DIR is required\n");
@@ -102,12 +103,12 @@ int run_main(int argc, char** argv) {
     fault::FaultRun run{f, f->run(env, dir), 0.0};
     run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const fault::FaultResult& r = run.result;
-    if (!progress.interactive() || !r.pass) {
-      std::printf("%-24s %s  %s%s\n", std::string(f->name).c_str(),
-                  !r.error.empty() ? "ERROR"
-                  : r.pass         ? "pass "
-                                   : "FAIL ",
-                  r.error.empty() ? r.measured.c_str() : r.error.c_str(),
+    const std::string v = fault::verdict(r);
+    if (!progress.interactive() || v != "pass") {
+      std::printf("%-24s %-7s  %s%s\n", std::string(f->name).c_str(), v.c_str(),
+                  !r.error.empty()     ? r.error.c_str()
+                  : !r.skipped.empty() ? r.skipped.c_str()
+                                       : r.measured.c_str(),
                   r.motion_judged && !r.motion.within ? ("; motion: " + r.motion.exceeded).c_str() : "");
       std::fflush(stdout);
     }
@@ -127,13 +128,15 @@ int run_main(int argc, char** argv) {
     std::fprintf(stderr, "ildvs fault run: %s\n", e.what());
     return 1;
   }
-  int passed = 0;
-  for (const auto& r : runs)
-    passed += r.result.pass && r.result.error.empty();
-  std::printf("ildvs fault run: %d of %zu faults met their expectation; %s/faults.md\n", passed, runs.size(),
-              out_dir.c_str());
+  int passed = 0, skipped = 0;
+  for (const auto& r : runs) {
+    passed += fault::verdict(r.result) == std::string_view("pass");
+    skipped += fault::verdict(r.result) == std::string_view("skipped");
+  }
+  std::printf("ildvs fault run: %d of %zu faults met their expectation, %d skipped; %s/faults.md\n", passed,
+              runs.size(), skipped, out_dir.c_str());
   if (topic::stop_requested()) return 1;
-  return passed == static_cast<int>(runs.size()) ? 0 : 1;
+  return passed + skipped == static_cast<int>(runs.size()) ? 0 : 1;
 }
 
 void print_help(std::FILE* out) {

@@ -1,10 +1,22 @@
 #include "fault_catalog.hpp"
 
+#include <linux/can.h>
+#include <linux/can/error.h>
+#include <linux/can/raw.h>
+#include <net/if.h>
+#include <pthread.h>
+#include <sched.h>
 #include <signal.h>
+#include <sys/ioctl.h>
+#include <sys/mount.h>
+#include <sys/socket.h>
+#include <unistd.h>
 
 #include <array>
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -437,30 +449,44 @@ FaultResult command_storm_then_stop(const FaultEnv& env, const std::string& dir)
       c.seq = static_cast<std::uint64_t>(i);
       c.request_id = base + c.seq;
       c.stamp_ns = realtime_ns();
-      (void)msg::set_text(c.verb, "set_target");
-      (void)msg::set_text(c.args, "nan nan nan");
+      (void)msg::set_text(c.verb,
+                          "start");  // refused while servoing; applied after the stop, it would restart
       writer.write(c);
     }
     c.seq = kStorm + 1;
     c.request_id = base + c.seq;
     (void)msg::set_text(c.verb, "stop");
-    (void)msg::set_text(c.args, "");
     op.mark();
     c.stamp_ns = realtime_ns();
     writer.write(c);
     const std::uint64_t id = c.request_id;
     const auto ack = op.wait_status([id](const msg::Status& s) { return s.ack_request_id == id; }, 5s);
-    watch(op, 300ms);
+    const std::size_t acked_at = op.history().size();
+    watch(op, 500ms);
     const msg::Status& after = latest(op);
+    // After the stop: which storm commands were acknowledged, and how (superseded by the stop, or not).
+    std::uint64_t later = 0, superseded = 0, last_id = id;
+    for (std::size_t i = acked_at; i < op.history().size(); ++i) {
+      const msg::Status& s = op.history()[i].status;
+      if (s.ack_request_id == last_id || s.ack_request_id <= base || s.ack_request_id > id) continue;
+      last_id = s.ack_request_id;
+      ++later;
+      superseded += str(s.ack_reason).find("superseded by a stop") != std::string::npos;
+    }
+    const bool restarted = first_where(op.history(), acked_at,
+                                       [](const msg::Status& s) { return s.state == SERVOING; }) != nullptr;
     if (ack) r.reaction_ms = ms_since(c.stamp_ns, ack->stamp_ns);
     r.measured = format(
-        "stop %s %.1f ms after it was written; state %s; %llu received, %llu rejected, %llu ring drops",
+        "stop %s %.1f ms after it was written, ahead of %llu queued starts (%llu of them superseded); state "
+        "%s%s; "
+        "%llu received, %llu rejected, %llu dropped (ring full)",
         ack ? (ack->ack_result == ACCEPTED ? "accepted" : "rejected") : "never acknowledged", r.reaction_ms,
-        state_name(after.state),
+        static_cast<unsigned long long>(later), static_cast<unsigned long long>(superseded),
+        state_name(after.state), restarted ? ", RESTARTED after the stop" : "",
         static_cast<unsigned long long>(after.commands_received - before.commands_received),
         static_cast<unsigned long long>(after.commands_rejected - before.commands_rejected),
         static_cast<unsigned long long>(after.command_ring_drops - before.command_ring_drops));
-    r.pass = ack && ack->ack_result == ACCEPTED && after.state == IDLE;
+    r.pass = ack && ack->ack_result == ACCEPTED && after.state == IDLE && !restarted && superseded == later;
     close_window(rig, from, r);
   });
 }
@@ -745,10 +771,267 @@ FaultResult recording_torn(const FaultEnv& env, const std::string& dir) {
   return r;
 }
 
+// ---- the host: CPU, clock, disk -------------------------------------------------------------------
+
+// SCHED_FIFO 90 (above the control thread's 80) on `cpu`, spinning 3 ms and sleeping 0.1 ms for `total`: each
+// control cycle can only start in a gap, a period or more late, so the overruns come in a streak (with 0.5 ms
+// gaps, a cycle now and then started on time inside one and broke the streak: 148 overruns, no fault).
+std::string hog_cpu(int cpu, std::chrono::milliseconds total) {
+  std::string error;
+  std::thread hog([&] {
+    cpu_set_t set;
+    CPU_ZERO(&set);
+    CPU_SET(cpu, &set);
+    sched_param sp{};
+    sp.sched_priority = 90;
+    if (pthread_setaffinity_np(pthread_self(), sizeof set, &set) != 0 ||
+        pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp) != 0) {
+      error = "SCHED_FIFO 90 on CPU " + std::to_string(cpu) + " refused (needs CAP_SYS_NICE)";
+      return;
+    }
+    const auto end = std::chrono::steady_clock::now() + total;
+    while (std::chrono::steady_clock::now() < end) {
+      const auto spin_end = std::chrono::steady_clock::now() + 3ms;
+      while (std::chrono::steady_clock::now() < spin_end) {
+      }
+      std::this_thread::sleep_for(100us);
+    }
+  });
+  hog.join();
+  return error;
+}
+
+FaultResult cpu_hog_rt(const FaultEnv& env, const std::string& dir) {
+  RigSpec spec = rig_in(dir);
+  spec.controller_cpu = 0;
+  return with_rig(env, spec, [&](FaultRig& rig, FaultResult& r) {
+    auto& op = rig.op();
+    if (rig.controller_config().rt.priority <= 0 || std::thread::hardware_concurrency() < 2) {
+      r.skipped = "the control thread runs without SCHED_FIFO here, or on one CPU only";
+      return;
+    }
+    const msg::Status before = latest(op);
+    const std::size_t from = op.history().size();
+    op.mark();
+    const std::int64_t t0 = realtime_ns();
+    if (std::string e = hog_cpu(0, 400ms); !e.empty()) {
+      r.skipped = e;
+      return;
+    }
+    const auto fault = op.wait_status([](const msg::Status& s) { return s.state == FAULT; }, 3s);
+    watch(op, 300ms);
+    const msg::Status& after = latest(op);
+    if (fault) r.reaction_ms = ms_since(t0, fault->stamp_ns);
+    r.measured = format("%s; %llu overruns; \"%s\"", state_path(op.history(), from).c_str(),
+                        static_cast<unsigned long long>(after.overruns - before.overruns),
+                        fault ? str(fault->fault_reason).c_str() : "no fault");
+    r.pass = fault && str(fault->fault_reason).find("overrun") != std::string::npos;
+    close_window(rig, from, r);
+  });
+}
+
+// A step of the wall clock between the senders and the controller (NTP stepping one side), as the stamps
+// show it: the scripted writer's and a command writer's CLOCK_REALTIME stamps 5 s off. The host's own clock
+// is left alone: stepping it would disturb every other process on the machine.
+FaultResult clock_step(const FaultEnv& env, const std::string& dir) {
+  return with_rig(env, rig_in(dir), [&](FaultRig& rig, FaultResult& r) {
+    auto& op = rig.op();
+    const msg::Status before = latest(op);
+    const std::size_t from = op.history().size();
+    rig.scripted().inject([](msg::Features& f, const msg::Features&) { f.stamp_ns += 5'000'000'000; }, 10);
+    dds::Participant participant(rig.dds_settings(), "ildvs fault: stepped clock");
+    dds::Writer<msg::Command> writer(participant);
+    if (!writer.wait_for_readers(1, 5s))
+      throw std::runtime_error("the command writer matched no reader in 5 s");
+    std::string acks;
+    int refused = 0;
+    const std::uint64_t base = static_cast<std::uint64_t>(::getpid()) << 32;
+    for (const std::int64_t step : {5'000'000'000LL, -5'000'000'000LL}) {
+      msg::Command c{};
+      c.seq = step > 0 ? 1 : 2;
+      c.request_id = base + c.seq;
+      c.stamp_ns = realtime_ns() + step;
+      (void)msg::set_text(c.verb, "stop");
+      (void)msg::set_text(c.sender, "ildvs fault: stepped clock");
+      op.mark();
+      writer.write(c);
+      const std::uint64_t id = c.request_id;
+      const auto ack = op.wait_status([id](const msg::Status& s) { return s.ack_request_id == id; }, 3s);
+      refused += ack && ack->ack_result == REJECTED;
+      acks += format("%sstop stamped %+.0f s: %s", acks.empty() ? "" : "; ", static_cast<double>(step) * 1e-9,
+                     ack ? str(ack->ack_reason).c_str() : "no acknowledgement");
+    }
+    watch(op, 300ms);
+    const msg::Status& after = latest(op);
+    const bool stayed =
+        !first_where(op.history(), from, [](const msg::Status& s) { return !moving_state(s.state); });
+    r.measured = format("features stamped +5 s: %llu rejected, %s; ",
+                        static_cast<unsigned long long>(after.features_rejected - before.features_rejected),
+                        state_path(op.history(), from).c_str()) +
+                 acks;
+    r.pass = refused == 2 && stayed && after.features_rejected == before.features_rejected;
+    close_window(rig, from, r);
+  });
+}
+
+// `ildvs topic record` onto a full disk: a 64 KiB tmpfs that the controller's 100 Hz status fills in a
+// second.
+FaultResult recording_disk_full(const FaultEnv& env, const std::string& dir) {
+  FaultResult r;
+  const std::string mount_point = dir + "/tiny";
+  bool mounted = false;
+  try {
+    FaultRig rig(env, rig_in(dir));
+    fs::create_directories(mount_point);
+    if (::mount("tmpfs", mount_point.c_str(), "tmpfs", 0, "size=64k") != 0) {
+      r.skipped =
+          std::string("mounting a 64 KiB tmpfs failed: ") + std::strerror(errno) + " (needs CAP_SYS_ADMIN)";
+      return r;
+    }
+    mounted = true;
+    const std::string path = mount_point + "/status.jsonl";
+    const Exit e = run_to_exit("ildvs topic record",
+                               {env.ildvs, "topic", "record", "status", "-o", path, "--duration", "20",
+                                "--dds-config", rig.files().dds},
+                               dir + "/record.log");
+    const std::string line = first_line_with(e.log, "failed");
+    const Exit replay = run_to_exit("ildvs topic replay",
+                                    {env.ildvs, "topic", "replay", path, "--wait", "0", "--speed", "100",
+                                     "--dds-config", rig.files().dds},
+                                    dir + "/replay.log");
+    const std::string replayed = first_line_with(replay.log, "replayed");
+    r.measured = format("record: exit %d, \"%s\"; %lld bytes kept; replay: exit %d, \"%s\"", e.code,
+                        (line.empty() ? last_line(e.log) : line).c_str(),
+                        static_cast<long long>(fs::exists(path) ? fs::file_size(path) : 0), replay.code,
+                        (replayed.empty() ? last_line(replay.log) : replayed).c_str());
+    r.pass = e.code == 1 && line.find("No space left") != std::string::npos && replay.code == 0;
+  } catch (const std::exception& e) {
+    r.error = e.what();
+  }
+  if (mounted) ::umount2(mount_point.c_str(), MNT_DETACH);
+  return r;
+}
+
+// ---- the CAN bus: SocketCAN on vcan, inside the user-mode Linux guest ------------------------------
+
+// The guest of tests/socketcan/run_uml.sh: one CPU, often starved by the host. Its rigs run the control
+// thread without SCHED_FIFO and give the robot 2 s watchdogs, so that only the injected bus fault shows.
+constexpr double kGuestWatchdogS = 2.0;
+constexpr const char* kNoVcan =
+    "no vcan0 on this host: the SocketCAN stage runs the CAN faults inside user-mode Linux "
+    "(tests/socketcan/socketcan_stage.sh)";
+
+bool has_interface(const std::string& name) {
+  return fs::exists("/sys/class/net/" + name);
+}
+
+// One error frame as a CAN controller's driver reports it (linux/can/error.h), written by a raw socket like
+// `cansend`: every socket on the interface that asked for error frames receives it.
+std::string send_error_frame(const std::string& interface, canid_t class_bits, std::uint8_t data1) {
+  const int fd = ::socket(PF_CAN, SOCK_RAW, CAN_RAW);
+  if (fd < 0) return std::string("socket(PF_CAN): ") + std::strerror(errno);
+  ifreq ifr{};
+  std::snprintf(ifr.ifr_name, sizeof ifr.ifr_name, "%s", interface.c_str());
+  sockaddr_can addr{};
+  addr.can_family = AF_CAN;
+  std::string error;
+  if (::ioctl(fd, SIOCGIFINDEX, &ifr) != 0) {
+    error = interface + ": " + std::strerror(errno);
+  } else {
+    addr.can_ifindex = ifr.ifr_ifindex;
+    can_frame f{};
+    f.can_id = CAN_ERR_FLAG | class_bits;
+    f.can_dlc = CAN_ERR_DLC;
+    f.data[1] = data1;
+    if (::bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0 ||
+        ::write(fd, &f, sizeof f) != sizeof f)
+      error = std::string("writing the error frame: ") + std::strerror(errno);
+  }
+  ::close(fd);
+  return error;
+}
+
+FaultResult can_error_frame(const FaultEnv& env, const std::string& dir, canid_t class_bits,
+                            std::uint8_t data1, const char* expected_fault) {
+  FaultResult r;
+  if (!has_interface("vcan0")) {
+    r.skipped = kNoVcan;
+    return r;
+  }
+  RigSpec spec = rig_in(dir);
+  spec.can_interface = "vcan0";
+  spec.feedback_timeout_s = kGuestWatchdogS;
+  spec.rt_priority = 0;
+  return with_rig(env, spec, [&](FaultRig& rig, FaultResult& res) {
+    auto& op = rig.op();
+    const std::size_t from = op.history().size();
+    op.mark();
+    const std::int64_t t0 = realtime_ns();
+    if (std::string e = send_error_frame("vcan0", class_bits, data1); !e.empty()) throw std::runtime_error(e);
+    const auto fault = op.wait_status([](const msg::Status& s) { return s.state == FAULT; }, 5s);
+    watch(op, 300ms);
+    if (fault) res.reaction_ms = ms_since(t0, fault->stamp_ns);
+    res.measured = format("%s; \"%s\"", state_path(op.history(), from).c_str(),
+                          fault ? str(fault->fault_reason).c_str() : "no fault");
+    res.pass = fault && str(fault->fault_reason).find(expected_fault) != std::string::npos;
+    close_window(rig, from, res);
+  });
+}
+
+FaultResult can_bus_off(const FaultEnv& env, const std::string& dir) {
+  return can_error_frame(env, dir, CAN_ERR_BUSOFF, 0, "bus_off");
+}
+
+FaultResult can_error_passive(const FaultEnv& env, const std::string& dir) {
+  return can_error_frame(env, dir, CAN_ERR_CRTL, CAN_ERR_CRTL_TX_PASSIVE, "error_passive");
+}
+
+// vcan2 of the guest sits behind a plug qdisc that releases nothing and holds 160 bytes (filled by the
+// SocketCAN gtest before): every write of the controller fails with ENOBUFS, as on a bus nobody acknowledges.
+// The controller must refuse at once and go on cycling, never block in a write.
+FaultResult can_tx_queue_full(const FaultEnv& env, const std::string& dir) {
+  FaultResult r;
+  if (!has_interface("vcan2")) {
+    r.skipped =
+        "no vcan2 (behind a plug qdisc) on this host: the SocketCAN stage runs this fault inside "
+        "user-mode Linux (tests/socketcan/uml_init.sh)";
+    return r;
+  }
+  RigSpec spec = rig_in(dir);
+  spec.can_interface = "vcan2";
+  spec.feedback_timeout_s = kGuestWatchdogS;
+  spec.rt_priority = 0;
+  spec.start_robot = false;
+  spec.servo = false;
+  return with_rig(env, spec, [&](FaultRig& rig, FaultResult& res) {
+    auto& op = rig.op();
+    const msg::Status before = latest(op);
+    watch(op, 1000ms);
+    const msg::Status mid = latest(op);
+    const auto arm = op.command("arm", 3s);
+    watch(op, 300ms);
+    const msg::Status& after = latest(op);
+    const std::uint64_t refused = after.bus_errors - before.bus_errors;
+    res.measured =
+        format("%llu writes refused in %.1f s, %llu cycles run; arm %s: \"%s\"; %s",
+               static_cast<unsigned long long>(refused), ms_since(before.stamp_ns, after.stamp_ns) * 1e-3,
+               static_cast<unsigned long long>(after.robot_commands_sent - before.robot_commands_sent),
+               arm ? (arm->ack_result == ACCEPTED ? "accepted" : "refused") : "unacknowledged",
+               arm ? str(arm->ack_reason).c_str() : "", state_name(after.state));
+    // Refusing at once: the loop kept its cycles (hundreds a second even in the starved guest), each write
+    // failed and counted, and no command went out to a robot that cannot be reached.
+    res.pass = mid.bus_errors > before.bus_errors && refused > 100 &&
+               after.robot_commands_sent > before.robot_commands_sent + 100 && arm &&
+               arm->ack_result == REJECTED;
+    res.alive_after = !rig.controld().poll_exit().has_value();
+    res.pass = res.pass && res.alive_after;
+  });
+}
+
 constexpr std::string_view kRejected =
     "every bad sample rejected and counted, the rest used: servoing throughout";
 
-constexpr std::array<Fault, 29> kFaults{{
+constexpr std::array<Fault, 35> kFaults{{
     {"features_nan", "features", "5 samples with a NaN corner among good ones", kRejected, true,
      features_nan},
     {"features_inf", "features", "5 samples with an infinite box edge", kRejected, true, features_inf},
@@ -784,9 +1067,11 @@ constexpr std::array<Fault, 29> kFaults{{
      "the old writer's end is a fault (liveliness lost: the session ends); the new writer's samples are used "
      "within 1 s of its first, and reset+arm+start servos",
      true, perception_restart},
-    {"command_storm_then_stop", "commands", "2000 invalid commands as fast as DDS takes them, then stop",
-     "stop accepted and acted on (idle); the storm rejected or dropped and counted", true,
-     command_storm_then_stop},
+    {"command_storm_then_stop", "commands", "2000 starts as fast as DDS takes them, then stop",
+     "stop acknowledged first and acted on (idle) however many starts are queued; every start queued before "
+     "it "
+     "rejected as superseded, none restarts the robot; overflow dropped and counted",
+     true, command_storm_then_stop},
     {"commands_invalid", "commands", "unknown verb, bad scheme, NaN in s*, s* of 3 numbers, arguments to arm",
      "each rejected with a reason naming it; servoing throughout", true, commands_invalid},
     {"robot_feedback_loss", "robot", "ildvs-simrobot falls silent (UDP bus)",
@@ -806,6 +1091,25 @@ constexpr std::array<Fault, 29> kFaults{{
      "within "
      "the limits",
      true, controller_stall_150ms},
+    {"can_bus_off", "can", "an error frame reporting bus-off on vcan0 (SocketCAN)",
+     "fault: bus_off; decelerates within the limits", true, can_bus_off},
+    {"can_error_passive", "can", "an error frame reporting TX error-passive on vcan0", "fault: error_passive",
+     true, can_error_passive},
+    {"can_tx_queue_full", "can",
+     "the controller on vcan2, whose full transmit queue refuses every write (ENOBUFS)",
+     "every write refused at once and counted (tx_overflow), the loop cycling on, never blocked; arm refused "
+     "(no "
+     "robot feedback); the controller alive",
+     true, can_tx_queue_full},
+    {"cpu_hog_rt", "host", "SCHED_FIFO 90 on the control thread's CPU: 3 ms spin, 0.1 ms sleep, for 0.4 s",
+     "fault: overrun streak (20 consecutive cycles started a period late); decelerates within the limits",
+     true, cpu_hog_rt},
+    {"clock_step", "host", "the senders' wall clock 5 s off: features and a stop stamped +5 s and -5 s",
+     "features unaffected (screened on the monotonic capture time); both stops refused as future and as old",
+     true, clock_step},
+    {"recording_disk_full", "files", "ildvs topic record of status onto a full 64 KiB tmpfs",
+     "exit 1 naming ENOSPC; what was written is readable (replay exit 0, a torn last line skipped)", true,
+     recording_disk_full},
     {"startup_bad_config", "files",
      "ildvs-controld started on a negative loop.rate_hz, and on an unknown key",
      "exit 2, the message names the key", true, startup_bad_config},

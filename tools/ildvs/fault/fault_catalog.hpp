@@ -23,6 +23,7 @@ struct FaultResult {
   bool alive_after = true;  // the controller still ran (or exited as expected)
   std::string recovery;     // what a reset (or nothing) gave back; empty: not tried
   std::string error;        // the rig could not be set up: not a verdict on the fault
+  std::string skipped;      // why the fault could not be injected here (a privilege, a kernel feature)
 };
 
 struct Fault {

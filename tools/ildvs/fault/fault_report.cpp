@@ -25,8 +25,20 @@ std::string motion(const FaultResult& r) {
   return text;
 }
 
+}  // namespace
+
 const char* verdict(const FaultResult& r) {
-  return !r.error.empty() ? "ERROR" : r.pass ? "pass" : "FAIL";
+  if (!r.error.empty()) return "ERROR";
+  if (!r.skipped.empty()) return "skipped";
+  return r.pass ? "pass" : "FAIL";
+}
+
+namespace {
+
+// What the measured column says: the measurement, or why there is none.
+std::string measured(const FaultResult& r) {
+  if (!r.error.empty()) return "set-up failed: " + r.error;
+  return r.skipped.empty() ? r.measured : "skipped: " + r.skipped;
 }
 
 // A cell of a Markdown table: no pipes or line breaks.
@@ -52,12 +64,16 @@ std::string field(const std::string& s) {
 
 std::string report_markdown(const std::vector<FaultRun>& runs, const std::string& header) {
   std::ostringstream o;
-  int passed = 0;
-  for (const auto& r : runs)
-    passed += r.result.pass && r.result.error.empty();
+  int passed = 0, skipped = 0;
+  for (const auto& r : runs) {
+    passed += verdict(r.result) == std::string_view("pass");
+    skipped += verdict(r.result) == std::string_view("skipped");
+  }
   o << "# ildvs fault run\n\n"
     << header << "\n\n"
-    << passed << " of " << runs.size() << " faults met their expectation.\n\n"
+    << passed << " of " << runs.size() << " faults met their expectation"
+    << (skipped > 0 ? ", " + std::to_string(skipped) + " could not be injected on this host (skipped)" : "")
+    << ".\n\n"
     << "| fault | injected | expected | measured | reaction [ms] | commanded motion (peaks) | controller "
        "alive | "
        "recovery | result |\n"
@@ -65,8 +81,7 @@ std::string report_markdown(const std::vector<FaultRun>& runs, const std::string
   for (const auto& r : runs) {
     const FaultResult& x = r.result;
     o << "| " << r.fault->name << " | " << cell(std::string(r.fault->injects)) << " | "
-      << cell(std::string(r.fault->expected)) << " | "
-      << cell(x.error.empty() ? x.measured : "set-up failed: " + x.error.substr(0, 300)) << " | "
+      << cell(std::string(r.fault->expected)) << " | " << cell(measured(x).substr(0, 600)) << " | "
       << reaction(x) << " | " << cell(motion(x) + (x.motion.within ? "" : ": " + x.motion.exceeded)) << " | "
       << (x.alive_after ? "yes" : "NO") << " | " << cell(x.recovery) << " | " << verdict(x) << " |\n";
   }
@@ -91,8 +106,7 @@ std::string report_csv(const std::vector<FaultRun>& runs) {
     char wall[32];
     std::snprintf(wall, sizeof wall, "%.1f", r.wall_s);
     o << r.fault->name << ',' << r.fault->group << ',' << field(std::string(r.fault->injects)) << ','
-      << field(std::string(r.fault->expected)) << ','
-      << field(x.error.empty() ? x.measured : "set-up failed: " + x.error) << ',' << reaction(x) << ','
+      << field(std::string(r.fault->expected)) << ',' << field(measured(x)) << ',' << reaction(x) << ','
       << numbers << ',' << (x.alive_after ? "yes" : "no") << ',' << field(x.recovery) << ',' << verdict(x)
       << ',' << wall << '\n';
   }

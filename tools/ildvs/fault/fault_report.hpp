@@ -15,6 +15,9 @@ struct FaultRun {
   double wall_s = 0.0;  // the whole fault, rig set-up included
 };
 
+// pass | FAIL | ERROR (the rig could not be set up) | skipped (the fault cannot be injected on this host).
+const char* verdict(const FaultResult& result);
+
 std::string report_markdown(const std::vector<FaultRun>& runs, const std::string& header);
 std::string report_csv(const std::vector<FaultRun>& runs);
 

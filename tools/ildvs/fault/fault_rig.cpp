@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
@@ -38,6 +39,16 @@ std::string pose_text(const Pose& pose) {
   const auto& q = pose.orientation;
   s << p.x() << ',' << p.y() << ',' << p.z() << ',' << q.w() << ',' << q.x() << ',' << q.y() << ',' << q.z();
   return s.str();
+}
+
+// rt.cpu in a run's controld.yaml (written by write_demo_configs with the template's "cpu: -1").
+void pin_control_thread(const std::string& path, int cpu) {
+  std::ifstream in(path);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto at = text.find("cpu: -1");
+  if (at == std::string::npos) throw std::runtime_error(path + ": no rt.cpu to set");
+  text.replace(at, 7, "cpu: " + std::to_string(cpu));
+  std::ofstream(path) << text;
 }
 
 }  // namespace
@@ -86,9 +97,15 @@ FaultRig::FaultRig(const FaultEnv& env, const RigSpec& spec) : env_(env), spec_(
     in.bus_backend = "udp";
     in.udp_local_port = controller_port;
     in.udp_peer_port = robot_port;
-    in.udp_feedback_timeout_s = spec.feedback_timeout_s;
+    in.bus_feedback_timeout_s = spec.feedback_timeout_s;
+  } else if (!spec.can_interface.empty()) {
+    in.bus_backend = "socketcan";
+    in.can_interface = spec.can_interface;
+    in.bus_feedback_timeout_s = spec.feedback_timeout_s;
   }
+  in.rt_priority = spec.rt_priority;
   files_ = write_demo_configs(in);
+  if (spec.controller_cpu >= 0) pin_control_thread(files_.controld, spec.controller_cpu);
   config_ = controld::load_config(files_.controld);
   settings_ = dds::load_settings(files_.dds);
   op_ = std::make_unique<DemoOperator>(settings_, spec.dir + "/status.jsonl");
@@ -96,10 +113,15 @@ FaultRig::FaultRig(const FaultEnv& env, const RigSpec& spec) : env_(env), spec_(
   const auto fail = [&](const std::string& what, const std::string& process) {
     throw std::runtime_error(what + "\n--- " + process + ":\n" + log_tail(process));
   };
-  if (spec.udp_robot) {
-    std::vector<std::string> argv{
-        env.simrobot, "--config", files_.controld, "--initial-pose", pose_text(env.task.start),
-        "--priority", "70"};
+  if ((spec.udp_robot || !spec.can_interface.empty()) && spec.start_robot) {
+    // A real arm's controller runs at RT priority; not in a one-CPU guest, where it would starve the rest.
+    std::vector<std::string> argv{env.simrobot,
+                                  "--config",
+                                  files_.controld,
+                                  "--initial-pose",
+                                  pose_text(env.task.start),
+                                  "--priority",
+                                  spec.rt_priority == 0 ? "0" : "70"};
     argv.insert(argv.end(), spec.simrobot_flags.begin(), spec.simrobot_flags.end());
     simrobot_ = std::make_unique<SupervisedProcess>("ildvs-simrobot", argv, spec.dir + "/simrobot.log");
   }
@@ -108,6 +130,7 @@ FaultRig::FaultRig(const FaultEnv& env, const RigSpec& spec) : env_(env), spec_(
       spec.dir + "/controld.log");
   if (!op_->wait_status([](const msg::Status&) { return true; }, 15s))
     fail("no status from ildvs-controld in 15 s", "controld");
+  if (!spec.servo) return;
   if (spec.real_perception) {
     start_perception();
   } else {
@@ -121,7 +144,7 @@ FaultRig::FaultRig(const FaultEnv& env, const RigSpec& spec) : env_(env), spec_(
   }
   const double timeout_s = files_.features_timeout_s;
   const auto fresh = [timeout_s](const msg::Status& s) {
-    return s.perception_alive && s.last_feature_seq > 0 && s.feature_age_s >= 0.0 &&
+    return s.perception_alive && s.features_valid && s.last_feature_seq > 0 && s.feature_age_s >= 0.0 &&
            s.feature_age_s < timeout_s;
   };
   const auto arm = op_->command("arm", 5s);

@@ -37,8 +37,13 @@ struct RigSpec {
   std::string dir;                          // absolute: configs, logs and status.jsonl of this fault
   bool real_perception = false;             // ildvs-perception on the sim camera, else the scripted writer
   bool udp_robot = false;                   // ildvs-simrobot on the UDP bus, else the loopback robot
+  std::string can_interface;                // nonempty: ildvs-simrobot on this SocketCAN interface instead
+  bool start_robot = true;                  // false: no ildvs-simrobot on the UDP or CAN bus (nobody answers)
+  bool servo = true;                        // false: only start the controller (and the robot), no arm/start
+  int rt_priority = -1;                     // ≥ 0: the control thread's rt.priority (0 in a one-CPU guest)
   std::vector<std::string> simrobot_flags;  // its fault injection (--silent-after 1, ...)
-  double feedback_timeout_s = 0.0;          // > 0: the controller's robot watchdog on the UDP bus
+  double feedback_timeout_s = 0.0;          // > 0: the robot feedback watchdogs on the UDP bus
+  int controller_cpu = -1;                  // ≥ 0: the control thread pinned to this CPU (rt.cpu)
 };
 
 class FaultRig {

@@ -1,5 +1,8 @@
 #include "scripted_features.hpp"
 
+#include <pthread.h>
+#include <sched.h>
+
 #include <chrono>
 #include <stdexcept>
 
@@ -63,6 +66,12 @@ bool ScriptedFeatures::good_sample(msg::Features& f) {
 }
 
 void ScriptedFeatures::run() {
+  // Above the machine's ordinary load, below the control thread (80), as a perception process on a robot PC
+  // would be: a compile job on the same machine starved this thread past the 100 ms features timeout once,
+  // and the hold that followed was not the fault under test. Not permitted (no CAP_SYS_NICE): as it is.
+  sched_param sp{};
+  sp.sched_priority = 40;
+  (void)pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp);
   auto next = std::chrono::steady_clock::now();
   msg::Features previous{};
   while (!stop_) {
