@@ -1,0 +1,140 @@
+#include "fault_steps.hpp"
+
+#include <array>
+
+#include "live_run.hpp"
+
+namespace ildvs::tools::fault {
+
+using namespace std::chrono_literals;
+
+const char* state_name(std::uint8_t s) {
+  static constexpr std::array<const char*, 6> names{"idle",      "armed", "servoing",
+                                                    "converged", "hold",  "fault"};
+  return s < names.size() ? names[s] : "?";
+}
+
+RigSpec rig_in(const std::string& dir) {
+  RigSpec spec;
+  spec.dir = dir;
+  return spec;
+}
+
+bool moving_state(std::uint8_t s) {
+  return s == SERVOING || s == CONVERGED;
+}
+
+double ms_since(std::int64_t from_ns, std::int64_t to_ns) {
+  return static_cast<double>(to_ns - from_ns) * 1e-6;
+}
+
+void watch(DemoOperator& op, std::chrono::milliseconds d) {
+  const auto end = std::chrono::steady_clock::now() + d;
+  while (std::chrono::steady_clock::now() < end)
+    op.pump(20ms);
+}
+
+const msg::Status& latest(DemoOperator& op) {
+  op.pump(0ms);
+  return op.history().back().status;
+}
+
+std::string state_path(const std::vector<ReceivedStatus>& h, std::size_t from) {
+  std::string path;
+  int last = -1;
+  for (std::size_t i = from; i < h.size(); ++i) {
+    if (h[i].status.state == last) continue;
+    last = h[i].status.state;
+    path += (path.empty() ? "" : " -> ") + std::string(state_name(h[i].status.state));
+  }
+  return path;
+}
+
+const msg::Status* first_where(const std::vector<ReceivedStatus>& h, std::size_t from,
+                               const std::function<bool(const msg::Status&)>& pred) {
+  for (std::size_t i = from; i < h.size(); ++i)
+    if (pred(h[i].status)) return &h[i].status;
+  return nullptr;
+}
+
+void close_window(FaultRig& rig, std::size_t from, FaultResult& r) {
+  const auto& control = rig.controller_config().control;
+  r.motion = judge_motion(motion_peaks(rig.op().history(), from, control.period_s()), control.gate);
+  r.motion_judged = true;
+  r.alive_after = !rig.controld().poll_exit().has_value();
+  r.pass = r.pass && r.motion.within && r.alive_after;
+}
+
+std::string recover(FaultRig& rig) {
+  auto& op = rig.op();
+  const auto reset = op.command("reset", 3s);
+  if (!reset || reset->ack_result != ACCEPTED) return "reset not accepted";
+  const auto arm = op.command("arm", 3s);
+  if (!arm || arm->ack_result != ACCEPTED)
+    return "arm after reset not accepted: " + (arm ? str(arm->ack_reason) : "no acknowledgement");
+  const double timeout_s = rig.files().features_timeout_s;
+  op.mark();
+  if (!op.wait_status(
+          [&](const msg::Status& s) {
+            return s.perception_alive && s.features_valid && s.feature_age_s >= 0 &&
+                   s.feature_age_s < timeout_s;
+          },
+          10s))
+    return "no fresh features after reset";
+  const auto start = op.command("start", 3s);
+  if (!start || start->ack_result != ACCEPTED)
+    return "start after reset not accepted: " + (start ? str(start->ack_reason) : "no acknowledgement");
+  if (!op.wait_status([](const msg::Status& s) { return s.state == SERVOING; }, 3s)) return "no servoing";
+  return "reset, arm, start: servoing again";
+}
+
+Exit run_to_exit(const std::string& name, const std::vector<std::string>& argv, const std::string& log_path) {
+  SupervisedProcess p(name, argv, log_path);
+  const auto code = p.wait(30s);
+  Exit e;
+  if (code) {
+    e.code = *code;
+  } else {
+    bool killed = false;
+    p.stop(1s, killed);
+  }
+  e.log = tools::log_tail(log_path, 4000);
+  return e;
+}
+
+DemoConfigFiles configs_only(const FaultEnv& env, const std::string& dir, const std::string& scheme,
+                             const std::string& model) {
+  fs::create_directories(dir);
+  DemoConfigInputs in;
+  in.out_dir = dir;
+  in.config_dir = env.source_dir + "/config";
+  in.dds_settings = env.dds_settings;
+  in.domain = env.domain;
+  in.world_file = env.world_file;
+  in.world = env.world;
+  in.task = env.task;
+  in.class_name = "mouse";
+  in.scheme = scheme;
+  in.sigma_split = "paper";
+  in.annotate = false;
+  in.model_file = model;
+  return write_demo_configs(in);
+}
+
+std::string first_line_with(const std::string& log, const std::string& needle) {
+  const auto at = log.find(needle);
+  if (at == std::string::npos) return "";
+  const auto begin = log.rfind('\n', at);
+  const auto b = begin == std::string::npos ? 0 : begin + 1;
+  return log.substr(b, log.find('\n', at) - b);
+}
+
+std::string last_line(const std::string& log) {
+  std::string t = log;
+  while (!t.empty() && t.back() == '\n')
+    t.pop_back();
+  const auto at = t.rfind('\n');
+  return at == std::string::npos ? t : t.substr(at + 1);
+}
+
+}  // namespace ildvs::tools::fault
