@@ -66,10 +66,10 @@ FaultEnv make_fault_env(const std::string& source_dir, const std::string& dds_se
   return env;
 }
 
-FaultRig::FaultRig(const FaultEnv& env, const RigSpec& spec) : env_(env), spec_(spec) {
-  fs::create_directories(spec.dir);
+DemoConfigInputs fault_config_inputs(const FaultEnv& env, const std::string& dir, const std::string& scheme) {
+  fs::create_directories(dir);
   DemoConfigInputs in;
-  in.out_dir = spec.dir;
+  in.out_dir = dir;
   in.config_dir = env.source_dir + "/config";
   in.dds_settings = env.dds_settings;
   in.domain = env.domain;
@@ -77,9 +77,14 @@ FaultRig::FaultRig(const FaultEnv& env, const RigSpec& spec) : env_(env), spec_(
   in.world = env.world;
   in.task = env.task;
   in.class_name = "mouse";
-  in.scheme = "dvs";
+  in.scheme = scheme;
   in.sigma_split = "paper";
   in.annotate = false;
+  return in;
+}
+
+FaultRig::FaultRig(const FaultEnv& env, const RigSpec& spec) : env_(env), spec_(spec) {
+  DemoConfigInputs in = fault_config_inputs(env, spec.dir, "dvs");
   // The goal the loop can reach: the object as the features' source sees it from the demonstrated pose.
   const Pose goal_cam = compose(env.task.goal, env.world.camera.ee_T_cam);
   std::optional<Box> goal;

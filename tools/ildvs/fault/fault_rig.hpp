@@ -33,6 +33,10 @@ struct FaultEnv {
 // Throws std::runtime_error naming the file it cannot read.
 FaultEnv make_fault_env(const std::string& source_dir, const std::string& dds_settings, int domain);
 
+// The run configs' inputs every fault starts from: the task, its world, the DDS domain, annotation off; the
+// folder `dir` created.
+DemoConfigInputs fault_config_inputs(const FaultEnv& env, const std::string& dir, const std::string& scheme);
+
 struct RigSpec {
   std::string dir;                          // absolute: configs, logs and status.jsonl of this fault
   bool real_perception = false;             // ildvs-perception on the sim camera, else the scripted writer

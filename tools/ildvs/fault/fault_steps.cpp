@@ -104,19 +104,7 @@ Exit run_to_exit(const std::string& name, const std::vector<std::string>& argv, 
 
 DemoConfigFiles configs_only(const FaultEnv& env, const std::string& dir, const std::string& scheme,
                              const std::string& model) {
-  fs::create_directories(dir);
-  DemoConfigInputs in;
-  in.out_dir = dir;
-  in.config_dir = env.source_dir + "/config";
-  in.dds_settings = env.dds_settings;
-  in.domain = env.domain;
-  in.world_file = env.world_file;
-  in.world = env.world;
-  in.task = env.task;
-  in.class_name = "mouse";
-  in.scheme = scheme;
-  in.sigma_split = "paper";
-  in.annotate = false;
+  DemoConfigInputs in = fault_config_inputs(env, dir, scheme);
   in.model_file = model;
   return write_demo_configs(in);
 }

@@ -195,9 +195,7 @@ std::span<const Fault> bus_faults() {
       {"can_tx_queue_full", "can",
        "the controller on vcan2, whose full transmit queue refuses every write (ENOBUFS)",
        "every write refused at once and counted (tx_overflow), the loop cycling on, never blocked; arm "
-       "refused "
-       "(no "
-       "robot feedback); the controller alive",
+       "refused (no robot feedback); the controller alive",
        true, can_tx_queue_full},
   }};
   return faults;

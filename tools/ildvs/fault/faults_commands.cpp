@@ -63,8 +63,7 @@ FaultResult command_storm_then_stop(const FaultEnv& env, const std::string& dir)
     if (ack) r.reaction_ms = ms_since(c.stamp_ns, ack->stamp_ns);
     r.measured = format(
         "stop %s %.1f ms after it was written, ahead of %llu queued starts (%llu of them superseded); state "
-        "%s%s; "
-        "%llu received, %llu rejected, %llu dropped (ring full)",
+        "%s%s; %llu received, %llu rejected, %llu dropped (ring full)",
         ack ? (ack->ack_result == ACCEPTED ? "accepted" : "rejected") : "never acknowledged", r.reaction_ms,
         static_cast<unsigned long long>(later), static_cast<unsigned long long>(superseded),
         state_name(after.state), restarted ? ", RESTARTED after the stop" : "",
@@ -158,9 +157,7 @@ std::span<const Fault> command_faults() {
   static constexpr std::array<Fault, 3> faults{{
       {"command_storm_then_stop", "commands", "2000 starts as fast as DDS takes them, then stop",
        "stop acknowledged first and acted on (idle) however many starts are queued; every start queued "
-       "before "
-       "it "
-       "rejected as superseded, none restarts the robot; overflow dropped and counted",
+       "before it rejected as superseded, none restarts the robot; overflow dropped and counted",
        true, command_storm_then_stop},
       {"commands_invalid", "commands",
        "unknown verb, bad scheme, NaN in s*, s* of 3 numbers, arguments to arm",

@@ -248,8 +248,8 @@ std::span<const Fault> features_faults() {
       {"stamp_old", "features", "5 samples captured 2 s ago", kRejected, true, stamp_old},
       {"stamp_future", "features", "5 samples captured 2 s ahead", kRejected, true, stamp_future},
       {"seq_jump_ahead", "features", "one sample numbered 2^64-2 (a corrupted sequence number)",
-       "that sample taken; the next ones regressed until nothing was accepted for the 500 ms lease, then the "
-       "count re-based: hold meanwhile, servoing again after",
+       "that sample taken; the next ones regressed until nothing was accepted for the 500 ms lease, then "
+       "the count re-based: hold meanwhile, servoing again after",
        true, seq_jump_ahead},
       {"feature_storm", "features", "good samples at 10 kHz for 1 s",
        "all taken, none rejected, servoing throughout", true, feature_storm},

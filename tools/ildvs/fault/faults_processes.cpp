@@ -198,16 +198,15 @@ FaultResult cpu_hog_rt(const FaultEnv& env, const std::string& dir) {
 std::span<const Fault> process_faults() {
   static constexpr std::array<Fault, 8> faults{{
       {"perception_sigkill", "perception", "SIGKILL to ildvs-perception",
-       "hold (stale), then fault: features writer not alive, after the 500 ms lease; reset+arm+start after a "
-       "restart servos",
+       "hold (stale), then fault: features writer not alive, after the 500 ms lease; reset+arm+start after "
+       "a restart servos",
        true, perception_sigkill},
       {"perception_sigstop", "perception", "SIGSTOP to ildvs-perception, SIGCONT after 0.5 s",
        "hold, then fault (liveliness lost) latched also after SIGCONT; reset+arm+start servos", true,
        perception_sigstop},
       {"perception_restart", "perception", "ildvs-perception stopped and started again (sequence from 1)",
        "the old writer's end is a fault (liveliness lost: the session ends); the new writer's samples are "
-       "used "
-       "within 1 s of its first, and reset+arm+start servos",
+       "used within 1 s of its first, and reset+arm+start servos",
        true, perception_restart},
       {"controller_stall_5ms", "controller", "SIGSTOP to ildvs-controld, SIGCONT after 5 ms",
        "overrun counted, keeps servoing (stall < 100 ms watchdog), no step in the command", true,
@@ -216,8 +215,7 @@ std::span<const Fault> process_faults() {
       {"controller_stall_50ms", "controller", "the same for 50 ms", "the same", true, controller_stall_50ms},
       {"controller_stall_150ms", "controller", "the same for 150 ms",
        "fault: feedback_timeout (no sync, so no feedback, for longer than the 100 ms watchdog); decelerates "
-       "within "
-       "the limits",
+       "within the limits",
        true, controller_stall_150ms},
       {"cpu_hog_rt", "host", "SCHED_FIFO 90 on the control thread's CPU: 3 ms spin, 0.1 ms sleep, for 0.4 s",
        "fault: overrun streak (20 consecutive cycles started a period late); decelerates within the limits",
