@@ -14,6 +14,7 @@
 #include "control/state.hpp"
 #include "eval/metrics.hpp"
 #include "fileio/atomic_file.hpp"
+#include "fileio/csv_text.hpp"
 #include "plot/plot.hpp"
 
 namespace ildvs::tools::evaluate {
@@ -37,16 +38,6 @@ std::string number(double v, int decimals) {
   char b[64];
   std::snprintf(b, sizeof b, "%.*f", decimals, v);
   return b;
-}
-
-std::string csv_text(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (const char c : s) {
-    if (c == '"') q += '"';
-    q += c == '\n' ? ' ' : c;
-  }
-  return q + "\"";
 }
 
 std::vector<const RunResult*> select(const std::vector<RunResult>& rs, const std::string& scheme, int novel) {
@@ -123,17 +114,17 @@ void write_runs_csv(const std::string& path, const std::vector<RunResult>& rs, c
   for (const auto& r : rs) {
     const RunSpec& s = r.spec;
     const bool cup = r.drop.release.norm() > 0.0;
-    o << s.task << ',' << s.scheme << ',' << csv_text(s.position.label) << ',' << number(s.position.dx_m, 3)
-      << ',' << number(s.position.dy_m, 3) << ',' << number(s.position.dyaw_deg, 1) << ',' << s.trial << ','
-      << s.seed << ',' << number(r.eta_px, 2) << ',' << number(r.delta_cm, 2) << ','
-      << number(r.epsilon_deg, 2) << ',' << (cup ? number(r.drop.score_pct, 0) : "") << ','
-      << (r.t_converge_s >= 0.0 ? "true" : "false") << ','
+    o << s.task << ',' << s.scheme << ',' << fileio::csv_text(s.position.label) << ','
+      << number(s.position.dx_m, 3) << ',' << number(s.position.dy_m, 3) << ','
+      << number(s.position.dyaw_deg, 1) << ',' << s.trial << ',' << s.seed << ',' << number(r.eta_px, 2)
+      << ',' << number(r.delta_cm, 2) << ',' << number(r.epsilon_deg, 2) << ','
+      << (cup ? number(r.drop.score_pct, 0) : "") << ',' << (r.t_converge_s >= 0.0 ? "true" : "false") << ','
       << (r.t_converge_s >= 0.0 ? number(r.t_converge_s, 2) : "") << ',' << mode << ',' << s.start_demo << ','
       << (r.completed ? "true" : "false") << ',' << r.end_state << ','
       << (r.converged_at_s >= 0.0 ? number(r.converged_at_s, 2) : "") << ',' << r.gate_interventions << ','
       << r.frames << ',' << r.frames_without_features << ','
       << (cup ? std::string(eval::to_string(r.drop.outcome)) : "") << ','
-      << (cup ? number(100.0 * r.drop.distance_m, 2) : "") << ',' << csv_text(r.failure) << '\n';
+      << (cup ? number(100.0 * r.drop.distance_m, 2) : "") << ',' << fileio::csv_text(r.failure) << '\n';
   }
   fileio::write_file_atomically(path, o.str());
 }

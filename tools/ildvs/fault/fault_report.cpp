@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "fileio/csv_text.hpp"
+
 namespace ildvs::tools::fault {
 namespace {
 
@@ -48,16 +50,6 @@ std::string cell(std::string s) {
     if (c == '\n') c = ' ';
   }
   return s;
-}
-
-// A CSV field, quoted.
-std::string field(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"') out += '"';
-    out += c == '\n' ? ' ' : c;
-  }
-  return out + "\"";
 }
 
 }  // namespace
@@ -105,10 +97,10 @@ std::string report_csv(const std::vector<FaultRun>& runs) {
       std::snprintf(numbers, sizeof numbers, ",,,,,");
     char wall[32];
     std::snprintf(wall, sizeof wall, "%.1f", r.wall_s);
-    o << r.fault->name << ',' << r.fault->group << ',' << field(std::string(r.fault->injects)) << ','
-      << field(std::string(r.fault->expected)) << ',' << field(measured(x)) << ',' << reaction(x) << ','
-      << numbers << ',' << (x.alive_after ? "yes" : "no") << ',' << field(x.recovery) << ',' << verdict(x)
-      << ',' << wall << '\n';
+    o << r.fault->name << ',' << r.fault->group << ',' << fileio::csv_text(std::string(r.fault->injects))
+      << ',' << fileio::csv_text(std::string(r.fault->expected)) << ',' << fileio::csv_text(measured(x))
+      << ',' << reaction(x) << ',' << numbers << ',' << (x.alive_after ? "yes" : "no") << ','
+      << fileio::csv_text(x.recovery) << ',' << verdict(x) << ',' << wall << '\n';
   }
   return o.str();
 }
