@@ -89,6 +89,10 @@ limits:                       # the safety gate (docs/design.md §5); far below 
 status:
   rate_hz: 100                # status samples on rt/ildvs/status (transitions and acks are sent at once)
 
+commands:                     # operator commands on rt/ildvs/command (docs/design.md §5.5); a stop is never limited
+  rate_limit_per_s: 20        # sustained; more are dropped before they reach the control thread, and counted
+  burst: 10                   # taken at once after a quiet spell
+
 bus:
   backend: loopback           # loopback: an in-process robot that follows the commands with a first-order lag
   loopback:

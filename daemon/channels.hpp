@@ -31,6 +31,7 @@ struct CommandSlot {
   command::Command command;
   control::FixedText<32> verb_text;  // as received, for the acknowledgement
   control::ReasonText error;         // why it was rejected
+  control::FixedText<64> sender;     // the operator who sent it (Command_.sender): one at a time
   std::uint64_t arrival = 0;         // the DDS thread's count of commands taken: the order they came in
 };
 
@@ -54,6 +55,7 @@ struct InputCounters {
   std::atomic<std::uint64_t> commands_rejected{0};
   std::atomic<std::uint64_t> feature_deadline_misses{0};
   std::atomic<std::uint64_t> command_ring_drops{0};
+  std::atomic<std::uint64_t> commands_rate_limited{0};  // over command::RateLimit, dropped before the ring
 };
 
 // One status record: what the controller reported plus the shell's loop figures.
@@ -66,6 +68,7 @@ struct StatusSlot {
   bus::BusHealth bus;
   std::uint64_t status_drops = 0;
   bool shutting_down = false;
+  control::FixedText<64> command_holder;  // who holds the command authority; empty: nobody
 };
 
 struct Channels {

@@ -10,4 +10,10 @@ bool enqueue_command(Channels& channels, CommandSlot slot, std::uint64_t arrival
   return queued;
 }
 
+bool admit_command(command::CommandRateLimiter& limiter, const CommandSlot& slot,
+                   std::int64_t now_ns) noexcept {
+  if (slot.valid && slot.verb == command::Verb::stop) return true;
+  return limiter.admit(now_ns);
+}
+
 }  // namespace ildvs::controld

@@ -9,12 +9,18 @@
 #include <cstdint>
 
 #include "channels.hpp"
+#include "command/rate_limit.hpp"
 
 namespace ildvs::controld {
 
 // DDS thread: stamps the slot with its arrival count and pushes it into its lane. False when the lane was
 // full (counted in command_ring_drops); a stop is then lost only if eight stops are already waiting.
 bool enqueue_command(Channels& channels, CommandSlot slot, std::uint64_t arrival) noexcept;
+
+// DDS thread, before enqueue_command: everything but a valid stop counts against the rate limit (a flood of
+// commands, valid or not, is dropped before it reaches the ring; the stop lane never is). `now_ns` monotonic.
+bool admit_command(command::CommandRateLimiter& limiter, const CommandSlot& slot,
+                   std::int64_t now_ns) noexcept;
 
 // RT thread: true when `slot` (from the ordinary ring) arrived before a stop already applied, whose arrival
 // count is `last_stop_arrival`; its acknowledgement then says so.

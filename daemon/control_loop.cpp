@@ -27,17 +27,35 @@ ControlLoop::ControlLoop(const control::ControllerConfig& config, control::Sigma
       channels_(channels),
       status_every_(status_every == 0 ? 1 : status_every) {}
 
-void ControlLoop::apply(const CommandSlot& c) noexcept {
+void ControlLoop::reject(const CommandSlot& c, std::string_view reason) noexcept {
   ack_.request_id = c.request_id;
   ack_.command_seq = c.seq;
   ack_.verb = c.verb_text;
   ++ack_.count;
-  if (!c.valid) {
-    ack_.result = 2;
-    ack_.reason = c.error;
-    channels_.counters.commands_rejected.fetch_add(1, std::memory_order_relaxed);
-    return;
+  ack_.result = 2;
+  ack_.reason.clear();
+  ack_.reason.append(reason);
+  channels_.counters.commands_rejected.fetch_add(1, std::memory_order_relaxed);
+}
+
+void ControlLoop::apply(const CommandSlot& c) noexcept {
+  if (!c.valid) return reject(c, c.error.view());
+  switch (authority_.check(c.verb, c.sender.view())) {
+    case command::AuthorityVerdict::allowed:
+      break;
+    case command::AuthorityVerdict::no_sender:
+      return reject(c, "no sender: only a stop is taken from an unnamed operator");
+    case command::AuthorityVerdict::other_holder: {
+      control::ReasonText reason("'");
+      reason.append(authority_.holder())
+          .append("' holds the controller: only a stop from others (it releases it)");
+      return reject(c, reason.view());
+    }
   }
+  ack_.request_id = c.request_id;
+  ack_.command_seq = c.seq;
+  ack_.verb = c.verb_text;
+  ++ack_.count;
   const control::Ack a =
       std::visit(overloaded{
                      [&](const command::Arm&) { return controller_.arm(); },
@@ -59,17 +77,11 @@ void ControlLoop::apply(const CommandSlot& c) noexcept {
   ack_.result = a.accepted ? 1 : 2;
   ack_.reason = a.text;
   if (!a.accepted) channels_.counters.commands_rejected.fetch_add(1, std::memory_order_relaxed);
+  authority_.applied(c.verb, c.sender.view(), a.accepted);
 }
 
 void ControlLoop::supersede(const CommandSlot& c) noexcept {
-  ack_.request_id = c.request_id;
-  ack_.command_seq = c.seq;
-  ack_.verb = c.verb_text;
-  ++ack_.count;
-  ack_.result = 2;
-  ack_.reason.clear();
-  ack_.reason.append("superseded by a stop that arrived after it: not applied");
-  channels_.counters.commands_rejected.fetch_add(1, std::memory_order_relaxed);
+  reject(c, "superseded by a stop that arrived after it: not applied");
 }
 
 void ControlLoop::push_status() noexcept {
@@ -82,6 +94,7 @@ void ControlLoop::push_status() noexcept {
   s.bus = bus_.health();
   s.status_drops = status_drops_;
   s.shutting_down = shutdown_started_;
+  s.command_holder = authority_.holder();
   if (!channels_.status.try_push(s)) ++status_drops_;
   last_transition_ = s.control.transition.count;
   last_ack_ = ack_.count;

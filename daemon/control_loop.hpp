@@ -4,9 +4,11 @@
 #pragma once
 
 #include <cstdint>
+#include <string_view>
 
 #include "bus/robot_bus.hpp"
 #include "channels.hpp"
+#include "command/authority.hpp"
 #include "control/controller.hpp"
 #include "periodic_wakeup.hpp"
 
@@ -31,6 +33,7 @@ class ControlLoop {
  private:
   void apply(const CommandSlot& c) noexcept;
   void supersede(const CommandSlot& c) noexcept;  // rejected: a later stop was applied first
+  void reject(const CommandSlot& c, std::string_view reason) noexcept;
   void push_status() noexcept;
 
   control::Controller controller_;
@@ -40,6 +43,7 @@ class ControlLoop {
   LoopStats stats_;
   FeatureSlot features_;
   AckRecord ack_;
+  command::CommandAuthority authority_;  // one operator at a time (docs/design.md §5.5)
   std::uint64_t cycles_ = 0;
   std::uint64_t overruns_ = 0;
   std::uint32_t streak_ = 0;

@@ -255,6 +255,11 @@ ControldConfig load_config(const std::string& path) {
     }
   }
 
+  if (const auto cmd = root.optional_child("commands")) {
+    c.command_rate.per_s = cmd->number_or("rate_limit_per_s", c.command_rate.per_s, 0.1, 1000.0);
+    c.command_rate.burst = cmd->number_or("burst", c.command_rate.burst, 1.0, 1000.0);
+  }
+
   c.bus = read_bus_config(root.child("bus"), c.control.rate_hz);
   if (c.bus.backend == "loopback" && !c.control.gate.workspace.contains(c.bus.loopback.initial.position)) {
     root.child("bus").child("loopback").fail("initial_position_m", "outside limits.workspace");
@@ -339,6 +344,9 @@ std::string effective_config_yaml(const ControldConfig& c) {
       << "hold_decel_s" << YAML::Value << c.control.hold_decel_s << YAML::EndMap;
   out << YAML::Key << "status" << YAML::Value << YAML::BeginMap << YAML::Key << "rate_hz" << YAML::Value
       << c.status_rate_hz << YAML::EndMap;
+  out << YAML::Key << "commands" << YAML::Value << YAML::BeginMap << YAML::Key << "rate_limit_per_s"
+      << YAML::Value << c.command_rate.per_s << YAML::Key << "burst" << YAML::Value << c.command_rate.burst
+      << YAML::EndMap;
   emit_bus_config(out, c.bus);
   out << YAML::Key << "dds" << YAML::Value << YAML::BeginMap << YAML::Key << "settings" << YAML::Value
       << c.dds_settings_file << YAML::EndMap;

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "bus_factory.hpp"
+#include "command/rate_limit.hpp"
 #include "control/controller.hpp"
 #include "control/feature_screen.hpp"
 #include "control/node_sigma.hpp"
@@ -32,7 +33,8 @@ struct ControldConfig {
   control::NodeSigmaParams node;  // how σ ends (node.end_fade_s)
   std::string desired_source;     // "config" or "model": where s* came from
   double status_rate_hz = 100.0;
-  std::string dds_settings_file;  // absolute path of the DDS settings (config/dds.yaml)
+  command::RateLimit command_rate;  // operator commands admitted per second (stops never limited)
+  std::string dds_settings_file;    // absolute path of the DDS settings (config/dds.yaml)
   dds::Settings dds;
   std::shared_ptr<const node::NodeModel> model;  // loaded and checked from model_file; null when none
 };

@@ -12,7 +12,8 @@ namespace ildvs::controld {
 using namespace std::chrono_literals;
 
 DdsInput::DdsInput(const dds::Participant& participant, Channels& channels,
-                   const control::FeatureLimits& limits, const command::ValidationLimits& command_limits)
+                   const control::FeatureLimits& limits, const command::ValidationLimits& command_limits,
+                   const command::RateLimit& command_rate)
     : channels_(channels),
       limits_(limits),
       command_limits_(command_limits),
@@ -22,7 +23,9 @@ DdsInput::DdsInput(const dds::Participant& participant, Channels& channels,
       commands_(participant),
       waitset_(participant),
       // The source may change once it has been silent for the liveliness lease: when DDS would call it dead.
-      source_(participant.qos_timings().features_lease_ns) {
+      source_(participant.qos_timings().features_lease_ns),
+      command_rate_(command_rate),
+      command_rate_limit_(command_rate) {
   waitset_.attach(features_.data_condition(), 1);
   waitset_.attach(commands_.data_condition(), 2);
   waitset_.attach(features_.handle(), 3);  // liveliness and deadline statuses
@@ -95,8 +98,23 @@ void DdsInput::take_commands() {
   msg::Command wire{};
   while (commands_.take(wire)) {
     channels_.counters.commands_received.fetch_add(1, std::memory_order_relaxed);
-    enqueue_command(channels_, command_from_wire(wire, ildvs::realtime_ns(), command_limits_),
-                    ++commands_taken_);
+    CommandSlot slot = command_from_wire(wire, ildvs::realtime_ns(), command_limits_);
+    if (!admit_command(command_rate_, slot, ildvs::monotonic_ns())) {
+      channels_.counters.commands_rate_limited.fetch_add(1, std::memory_order_relaxed);
+      if (run_rate_limited_++ == 0) {
+        std::fprintf(
+            stderr,
+            "ildvs-controld: commands over the rate limit (%.0f/s, burst %.0f): dropping all but stops\n",
+            command_rate_limit_.per_s, command_rate_limit_.burst);
+      }
+      continue;
+    }
+    if (run_rate_limited_ > 0) {
+      std::fprintf(stderr, "ildvs-controld: back under the command rate limit after dropping %llu\n",
+                   static_cast<unsigned long long>(run_rate_limited_));
+      run_rate_limited_ = 0;
+    }
+    enqueue_command(channels_, slot, ++commands_taken_);
   }
 }
 

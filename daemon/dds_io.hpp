@@ -12,6 +12,7 @@
 
 #include "channels.hpp"
 #include "command/command.hpp"
+#include "command/rate_limit.hpp"
 #include "control/feature_screen.hpp"
 #include "control/feature_source.hpp"
 #include "dds/entity.hpp"
@@ -21,7 +22,7 @@ namespace ildvs::controld {
 class DdsInput {
  public:
   DdsInput(const dds::Participant& participant, Channels& channels, const control::FeatureLimits& limits,
-           const command::ValidationLimits& command_limits);
+           const command::ValidationLimits& command_limits, const command::RateLimit& command_rate);
   ~DdsInput();
   void start();
   void stop();
@@ -46,6 +47,10 @@ class DdsInput {
   control::Verdict rejecting_ = control::Verdict::accepted;
   std::uint64_t run_rejected_ = 0;
   std::uint64_t commands_taken_ = 0;  // the arrival count of each command (command_lanes.hpp)
+  command::CommandRateLimiter command_rate_;
+  command::RateLimit command_rate_limit_;
+  std::uint64_t run_rate_limited_ =
+      0;  // commands dropped in the current run over the limit, logged once per run
   bool alive_ = false;
 };
 

@@ -59,7 +59,7 @@ int run(const ControldConfig& cfg, double run_for_s, const std::string& timing_r
   command::ValidationLimits command_limits;
   command_limits.image_width = cfg.control.scheme.camera.width;
   command_limits.image_height = cfg.control.scheme.camera.height;
-  DdsInput input(participant, *channels, cfg.features, command_limits);
+  DdsInput input(participant, *channels, cfg.features, command_limits, cfg.command_rate);
   StatusPublisher status(participant, *channels, log);
 
   // SIGTERM/SIGINT are taken synchronously by this thread only; every thread started below inherits the mask.

@@ -92,6 +92,7 @@ CommandSlot command_from_wire(const msg::Command& w, std::int64_t realtime_now_n
   slot.request_id = w.request_id;
   slot.seq = w.seq;
   slot.verb_text.append(msg::text(w.verb));
+  slot.sender.append(msg::text(w.sender));
   command::CommandText text;
   text.request_id = w.request_id;
   text.seq = w.seq;
@@ -163,6 +164,7 @@ void status_to_wire(const StatusSlot& slot, const InputCounters& counters, std::
   out.commands_received = counters.commands_received.load(std::memory_order_relaxed);
   out.commands_rejected = counters.commands_rejected.load(std::memory_order_relaxed);
   out.command_ring_drops = counters.command_ring_drops.load(std::memory_order_relaxed);
+  out.commands_rate_limited = counters.commands_rate_limited.load(std::memory_order_relaxed);
   out.robot_commands_sent = c.robot_commands_sent;
   out.bus_errors = slot.bus.errors;
   out.last_feature_seq = c.last_feature_seq;
@@ -171,6 +173,7 @@ void status_to_wire(const StatusSlot& slot, const InputCounters& counters, std::
   out.ack_result = slot.ack.result;
   msg::set_text_truncated(out.ack_verb, slot.ack.verb.view());
   msg::set_text_truncated(out.ack_reason, slot.ack.reason.view());
+  msg::set_text_truncated(out.command_holder, slot.command_holder.view());
 }
 
 }  // namespace ildvs::controld

@@ -135,6 +135,8 @@ const StructLayout& status_layout() {
       ILDVS_FIELD(S, commands_received),
       ILDVS_FIELD(S, commands_rejected),
       ILDVS_FIELD(S, command_ring_drops),
+      ILDVS_FIELD(S, commands_rate_limited),
+      ILDVS_FIELD(S, command_holder),
       ILDVS_FIELD(S, robot_commands_sent),
       ILDVS_FIELD(S, bus_errors),
       ILDVS_FIELD(S, last_feature_seq),

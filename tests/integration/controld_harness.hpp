@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <yaml-cpp/yaml.h>
 
+#include <atomic>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -15,6 +16,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "dds/entity.hpp"
@@ -100,8 +102,9 @@ class ConfigFiles {
 // The operator: commands out, status in, like `ildvs topic pub command` and `ildvs topic echo status`.
 class Operator {
  public:
-  explicit Operator(const dds::Settings& settings)
-      : participant_(settings, "integration-test-operator"),
+  explicit Operator(const dds::Settings& settings, std::string sender = "integration test")
+      : sender_(std::move(sender)),
+        participant_(settings, "integration-test-operator"),
         commands_(participant_),
         status_(participant_, dds::with_history_depth(dds::status_qos(participant_.qos_timings()), 256)),
         waitset_(participant_) {
@@ -116,10 +119,13 @@ class Operator {
     msg::Command c{};
     c.seq = ++seq_;
     c.stamp_ns = ildvs::realtime_ns();
-    c.request_id = 1000 + seq_;
+    // Unique across the operators of a test: status carries the last acknowledgement, so two operators' equal
+    // ids would each see the other's.
+    static std::atomic<std::uint64_t> next_request{1000};
+    c.request_id = ++next_request;
     (void)msg::set_text(c.verb, verb);
     (void)msg::set_text(c.args, args);
-    (void)msg::set_text(c.sender, "integration test");
+    (void)msg::set_text(c.sender, sender_);
     commands_.write(c);
     return c.request_id;
   }
@@ -173,6 +179,7 @@ class Operator {
       history_.push_back(s);
   }
 
+  std::string sender_;  // Command_.sender: the controller takes commands from one sender at a time
   dds::Participant participant_;
   dds::Writer<msg::Command> commands_;
   dds::Reader<msg::Status> status_;

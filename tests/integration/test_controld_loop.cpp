@@ -116,6 +116,12 @@ class ControldRig {
     return daemon_->stderr_text();
   }
   const TempDir& dir() const { return dir_; }
+  // Another operator on the rig's domain, sending as `sender`.
+  std::unique_ptr<Operator> other_operator(const std::string& sender) {
+    auto op = std::make_unique<Operator>(files_.dds_settings(), sender);
+    EXPECT_TRUE(op->wait_connected(20s));
+    return op;
+  }
 
  private:
   TempDir dir_;
@@ -151,6 +157,53 @@ TEST(ControldProcess, StartBeforeArmIsRefusedAndUnknownVerbsAreRejected) {
   EXPECT_EQ(s->ack_result, REJECTED);
   EXPECT_STREQ(s->ack_reason, "no fresh features");
   EXPECT_GE(s->commands_rejected, 4u);
+}
+
+// docs/design.md §5.5 over real DDS: the operator who armed holds the controller; a second one is refused
+// (naming the holder) until its stop, always taken, releases the hold; a flood of commands is cut at the rate
+// limit, counted, and the stop after it still acts.
+TEST(ControldProcess, OneOperatorAtATimeAStopFromAnyoneAndAFloodIsRateLimited) {
+  ControldRig rig("authority");
+  rig.start_daemon();
+  auto s = rig.op().command("arm");
+  ASSERT_TRUE(s);
+  ASSERT_EQ(s->ack_result, ACCEPTED) << s->ack_reason;
+  EXPECT_STREQ(s->command_holder, "integration test");
+
+  auto other = rig.other_operator("second laptop");
+  s = other->command("set_scheme", "dvs");
+  ASSERT_TRUE(s);
+  EXPECT_EQ(s->ack_result, REJECTED);
+  EXPECT_NE(std::string(s->ack_reason).find("'integration test' holds the controller"), std::string::npos)
+      << s->ack_reason;
+  EXPECT_EQ(s->state, ARMED);
+
+  s = other->command("stop");
+  ASSERT_TRUE(s);
+  EXPECT_EQ(s->ack_result, ACCEPTED) << s->ack_reason;
+  ASSERT_TRUE(other->wait_state(IDLE, 2s));
+  s = other->command("arm");
+  ASSERT_TRUE(s);
+  EXPECT_EQ(s->ack_result, ACCEPTED) << s->ack_reason;
+  EXPECT_STREQ(s->command_holder, "second laptop");
+
+  // 200 commands at once, far past the burst of 10, then a stop: what arrives of the flood beyond the burst
+  // (and the refill while it is written) is dropped and counted, and the stop after it acts.
+  const std::uint64_t received_before = s->commands_received;
+  const std::uint64_t limited_before = s->commands_rate_limited;
+  for (int i = 0; i < 200; ++i)
+    other->send("set_scheme", "dvs");
+  s = rig.op().command("stop");
+  ASSERT_TRUE(s) << rig.daemon_log();
+  EXPECT_EQ(s->ack_result, ACCEPTED) << s->ack_reason;
+  ASSERT_TRUE(rig.op().wait_state(IDLE, 2s));
+  // The stop is taken after every flood sample that arrived (one reader, in order), so its status counts them
+  // all.
+  const std::uint64_t flood_received = s->commands_received - received_before - 1;
+  const std::uint64_t limited = s->commands_rate_limited - limited_before;
+  EXPECT_GT(flood_received, 20u) << "a flood the limit must cut";
+  EXPECT_LE(flood_received - limited, 20u) << "admitted: the burst of 10 and what 20/s refilled meanwhile";
+  EXPECT_NE(rig.daemon_log().find("over the rate limit"), std::string::npos);
 }
 
 TEST(ControldProcess, HoldsOnlyAfterTheFeatureTimeoutAndComesToRestWhenThePublisherStops) {

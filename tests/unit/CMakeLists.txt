@@ -15,6 +15,7 @@ ildvs_test(test_safety SOURCES test_safety_gate.cpp DEPS ildvs_safety LABELS uni
 ildvs_test(test_control SOURCES test_feature_screen.cpp test_controller.cpp test_pose_history.cpp DEPS ildvs_control ildvs_sim
            LABELS unit)
 ildvs_test(test_command SOURCES test_command.cpp DEPS ildvs_command LABELS unit)
+ildvs_test(test_command_authority SOURCES test_command_authority.cpp DEPS ildvs_command LABELS unit)
 # In-process DDS on loopback (each test on a domain of its own): the RAII layer, topics, QoS.
 ildvs_test(test_dds_layer SOURCES test_dds_layer.cpp DEPS ildvs_dds LABELS unit)
 target_include_directories(test_dds_layer PRIVATE ${PROJECT_SOURCE_DIR}/tests)

@@ -22,13 +22,15 @@
 namespace ildvs::controld {
 namespace {
 
-CommandSlot command(command::Command c, command::Verb verb, std::uint64_t id) {
+CommandSlot command(command::Command c, command::Verb verb, std::uint64_t id,
+                    std::string_view sender = "test operator") {
   CommandSlot s;
   s.request_id = id;
   s.valid = true;
   s.verb = verb;
   s.command = c;
   s.verb_text.append(command::to_string(verb));
+  s.sender.append(sender);
   return s;
 }
 
@@ -232,6 +234,75 @@ TEST(CommandLanes, AStopIsQueuedWhenTheRingIsFull) {
   EXPECT_EQ(out.arrival, 66u);
 }
 
+// One operator at a time (docs/design.md §5.5), through the real lanes and the real controller: the first
+// operator whose command is accepted holds the controller; another's commands are refused naming the holder,
+// its stop is taken and releases the hold, after which the other operator may arm.
+TEST(ControlLoop, TakesCommandsFromOneOperatorAtATimeAndAStopFromAnyone) {
+  auto channels = std::make_unique<Channels>();
+  bus::LoopbackRobotConfig robot_config;
+  robot_config.initial = test::start_pose();
+  bus::LoopbackRobot robot(robot_config, &test::sim_clock);
+  ControlLoop loop(test::rig_config(), nullptr, robot, *channels, 1000);
+  std::uint64_t arrival = 0;
+  StatusSlot last;
+  const auto send = [&](CommandSlot slot) {
+    EXPECT_TRUE(enqueue_command(*channels, slot, ++arrival));
+    test::g_sim_now_ns += 1'000'000;
+    loop.cycle(Tick{test::g_sim_now_ns, test::g_sim_now_ns, 0, false});
+    StatusSlot s;
+    while (channels->status.try_pop(s))
+      last = s;
+    EXPECT_EQ(last.ack.request_id, slot.request_id);
+    return last.ack.result;
+  };
+  for (int i = 0; i < 5; ++i) {
+    test::g_sim_now_ns += 1'000'000;
+    loop.cycle(Tick{test::g_sim_now_ns, test::g_sim_now_ns, 0, false});  // robot feedback first
+  }
+
+  EXPECT_EQ(send(command(command::Arm{}, command::Verb::arm, 1, "alice@cell")), 1u);
+  EXPECT_EQ(last.command_holder.view(), "alice@cell");
+  EXPECT_EQ(send(command(command::SetScheme{Scheme::dvs, std::nullopt}, command::Verb::set_scheme, 2,
+                         "bob@laptop")),
+            2u);
+  EXPECT_NE(last.ack.reason.view().find("'alice@cell' holds the controller"), std::string_view::npos)
+      << last.ack.reason.view();
+  EXPECT_EQ(send(command(command::Reset{}, command::Verb::reset, 3, "")), 2u) << "no sender, no authority";
+  EXPECT_EQ(loop.controller().state(), control::State::armed) << "nothing bob sent was applied";
+
+  EXPECT_EQ(send(command(command::Stop{}, command::Verb::stop, 4, "bob@laptop")), 1u);
+  EXPECT_EQ(loop.controller().state(), control::State::idle);
+  EXPECT_TRUE(last.command_holder.empty()) << "the stop released alice's hold";
+  EXPECT_EQ(send(command(command::Arm{}, command::Verb::arm, 5, "bob@laptop")), 1u);
+  EXPECT_EQ(last.command_holder.view(), "bob@laptop");
+  EXPECT_EQ(send(command(command::Start{}, command::Verb::start, 6, "alice@cell")), 2u);
+  EXPECT_EQ(loop.controller().state(), control::State::armed);
+  EXPECT_EQ(channels->counters.commands_rejected.load(), 3u);
+}
+
+// The DDS thread's rate limit: a burst passes, the rest is dropped until the bucket refills; a valid stop is
+// always admitted, an invalid one is an ordinary command.
+TEST(CommandLanes, TheRateLimitDropsAFloodButNeverAStop) {
+  command::CommandRateLimiter limiter(command::RateLimit{20.0, 10.0});
+  const CommandSlot start = command(command::Start{}, command::Verb::start, 1);
+  const CommandSlot stop = command(command::Stop{}, command::Verb::stop, 2);
+  CommandSlot invalid_stop = stop;
+  invalid_stop.valid = false;
+  std::int64_t t = 1'000'000'000;
+  int admitted = 0;
+  for (int i = 0; i < 100; ++i)
+    admitted += admit_command(limiter, start, t);
+  EXPECT_EQ(admitted, 10) << "the burst, at one instant";
+  for (int i = 0; i < 100; ++i)
+    EXPECT_TRUE(admit_command(limiter, stop, t));
+  EXPECT_FALSE(admit_command(limiter, invalid_stop, t));
+  t += 100'000'000;  // 0.1 s at 20/s: two more
+  admitted = 0;
+  for (int i = 0; i < 10; ++i)
+    admitted += admit_command(limiter, start, t);
+  EXPECT_EQ(admitted, 2);
+}
+
 TEST(PeriodicWakeup, LateWakeUpsAreOverrunsAndMissedDeadlinesAreSkipped) {
   PeriodicWakeup w(1'000'000, 10'000'000);
   Tick t = w.account(10'000'050);  // 50 ns late
@@ -309,11 +380,13 @@ TEST(Wire, FeaturesAndStatusCarryWhatTheControllerUses) {
   slot.ack.result = 2;
   slot.ack.verb.append("fly");
   slot.ack.reason.append("unknown verb 'fly'");
+  slot.command_holder.append("alice@cell");
   InputCounters counters;
   counters.features_rejected = 12;
   counters.features_by_verdict[static_cast<std::size_t>(control::Verdict::second_writer)] = 3;
   counters.features_source_changes = 1;
   counters.command_ring_drops = 2;
+  counters.commands_rate_limited = 4;
   msg::Status out{};
   status_to_wire(slot, counters, 5, 1000, out);
   EXPECT_EQ(out.seq, 5u);
@@ -325,6 +398,8 @@ TEST(Wire, FeaturesAndStatusCarryWhatTheControllerUses) {
   EXPECT_EQ(out.features_second_writer, 3u);
   EXPECT_EQ(out.features_source_changes, 1u);
   EXPECT_EQ(out.command_ring_drops, 2u);
+  EXPECT_EQ(out.commands_rate_limited, 4u);
+  EXPECT_STREQ(out.command_holder, "alice@cell");
   EXPECT_EQ(out.ack_request_id, 99u);
   EXPECT_STREQ(out.ack_verb, "fly");
 }
@@ -340,9 +415,11 @@ TEST(Wire, InvalidCommandsBecomeRejectedSlotsWithTheValidatorsReason) {
   EXPECT_EQ(s.verb_text.view(), "fly");
   EXPECT_NE(s.error.view().find("fly"), std::string_view::npos);
   (void)msg::set_text(c.verb, "arm");
+  (void)msg::set_text(c.sender, "alice@cell");
   const CommandSlot ok = command_from_wire(c, 1'000'000'000, {});
   EXPECT_TRUE(ok.valid);
   EXPECT_EQ(ok.verb, command::Verb::arm);
+  EXPECT_EQ(ok.sender.view(), "alice@cell") << "the authority is decided on it";
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "topic_common.hpp"
 
+#include <pwd.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -78,6 +79,14 @@ std::string participant_name(const std::string& verb) {
   char host[256] = "?";
   gethostname(host, sizeof host - 1);
   return std::string("ildvs topic ") + verb + " (" + host + ", pid " + std::to_string(getpid()) + ")";
+}
+
+std::string operator_name() {
+  char host[256] = "?";
+  gethostname(host, sizeof host - 1);
+  const passwd* pw = getpwuid(geteuid());
+  const std::string name = std::string(pw ? pw->pw_name : std::to_string(geteuid())) + "@" + host;
+  return name.substr(0, 63);  // Command_.sender's bound
 }
 
 }  // namespace ildvs::tools::topic

@@ -46,6 +46,9 @@ class MatchReporter {
 
 // "<user>@<host> ildvs topic <verb>": the participant name shown by `ildvs topic list`.
 std::string participant_name(const std::string& verb);
+// The default `sender` of commands: user@host, the same for every command an operator sends from one machine
+// (the controller takes commands from one sender at a time, docs/design.md §5.5).
+std::string operator_name();
 
 int list_main(int argc, char** argv);
 int echo_main(int argc, char** argv);

@@ -34,6 +34,7 @@ int pub_main(int argc, char** argv) {
   double timeout = 3.0;
   bool no_check = false, no_wait = false;
   std::uint64_t request_id = 0;
+  std::string sender = operator_name();
   DdsOptions dds_options;
   args.positional("TOPIC", topic_name,
                   "command (the only topic operators publish; replay publishes recordings)")
@@ -41,6 +42,10 @@ int pub_main(int argc, char** argv) {
       .rest("ARGS", words, "the verb's arguments")
       .option("--timeout", timeout, "seconds to wait for the controller to match and to acknowledge")
       .option("--request-id", request_id, "request id to send (0: a random one)")
+      .option(
+          "--sender", sender,
+          "who is commanding (default: user@host); the controller takes commands from one sender at a time, "
+          "and a stop from anyone releases it")
       .flag("--no-check", no_check, "skip the local argument check (to test the controller's rejection)")
       .flag("--no-wait", no_wait, "do not wait for the acknowledgement")
       .epilog(
@@ -65,8 +70,8 @@ int pub_main(int argc, char** argv) {
   cmd.request_id = request_id ? request_id : random_request_id();
   if (!msg::set_text(cmd.verb, verb)) throw std::invalid_argument("verb longer than 31 characters");
   if (!msg::set_text(cmd.args, arg_text)) throw std::invalid_argument("arguments longer than 255 characters");
-  const std::string sender = participant_name("pub");
-  msg::set_text_truncated(cmd.sender, sender);
+  if (sender.empty() || !msg::set_text(cmd.sender, sender))
+    throw std::invalid_argument("--sender must be 1 to 63 characters");
   cmd.stamp_ns = ildvs::realtime_ns();
   if (!no_check) {
     const auto checked = command::validate_command(dds::command_text(cmd), ildvs::realtime_ns());
@@ -78,7 +83,7 @@ int pub_main(int argc, char** argv) {
 
   const auto wait =
       std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(timeout));
-  dds::Participant participant(load_settings(dds_options), sender);
+  dds::Participant participant(load_settings(dds_options), participant_name("pub"));
   dds::Reader<msg::Status> status(participant);
   dds::Writer<msg::Command> writer(participant);
   if (!writer.wait_for_readers(1, wait)) {

@@ -65,6 +65,7 @@ controld::CommandSlot command_slot(command::Command c, command::Verb verb, std::
   slot.valid = true;
   slot.verb = verb;
   slot.command = c;
+  slot.sender.append("ildvs evaluate");  // the one operator of the run (docs/design.md §5.5)
   return slot;
 }
 

@@ -63,11 +63,12 @@ FaultResult command_storm_then_stop(const FaultEnv& env, const std::string& dir)
     if (ack) r.reaction_ms = ms_since(c.stamp_ns, ack->stamp_ns);
     r.measured = format(
         "stop %s %.1f ms after it was written, ahead of %llu queued starts (%llu of them superseded); state "
-        "%s%s; %llu received, %llu rejected, %llu dropped (ring full)",
+        "%s%s; %llu received, %llu over the rate limit, %llu rejected, %llu dropped (ring full)",
         ack ? (ack->ack_result == ACCEPTED ? "accepted" : "rejected") : "never acknowledged", r.reaction_ms,
         static_cast<unsigned long long>(later), static_cast<unsigned long long>(superseded),
         state_name(after.state), restarted ? ", RESTARTED after the stop" : "",
         static_cast<unsigned long long>(after.commands_received - before.commands_received),
+        static_cast<unsigned long long>(after.commands_rate_limited - before.commands_rate_limited),
         static_cast<unsigned long long>(after.commands_rejected - before.commands_rejected),
         static_cast<unsigned long long>(after.command_ring_drops - before.command_ring_drops));
     r.pass = ack && ack->ack_result == ACCEPTED && after.state == IDLE && !restarted && superseded == later;

@@ -62,6 +62,8 @@ uint64 features_source_changes
 uint64 commands_received
 uint64 commands_rejected
 uint64 command_ring_drops
+uint64 commands_rate_limited
+string<=63 command_holder
 uint64 robot_commands_sent
 uint64 bus_errors
 uint64 last_feature_seq
