@@ -28,9 +28,8 @@ class JointBus final : public RobotBus {
   BusHealth health() const noexcept override { return link_.health(); }
   void reset() noexcept override;
 
-  // The joint targets sent in the last cycle and the last actual positions (rad), for tools and tests.
+  // The joint targets sent in the last cycle (rad), for tools and tests.
   const kinematics::JointVector& joint_targets() const { return q_target_; }
-  const kinematics::JointVector& joint_positions() const { return q_actual_; }
 
  private:
   struct Drive {

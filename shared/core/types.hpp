@@ -55,9 +55,4 @@ constexpr std::string_view to_string(Status s) {
   return "unknown";
 }
 
-template <typename Derived>
-bool all_finite(const Eigen::MatrixBase<Derived>& m) {
-  return m.allFinite();
-}
-
 }  // namespace ildvs

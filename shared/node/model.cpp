@@ -1,5 +1,7 @@
 #include "node/model.hpp"
 
+#include <zlib.h>
+
 #include <array>
 #include <bit>
 #include <cmath>
@@ -23,18 +25,6 @@ constexpr std::uint32_t kMaxDemoGoals = 1024;
 constexpr std::uint32_t kMaxDatasetName = 4096;
 
 static_assert(std::endian::native == std::endian::little, "the model codec assumes a little-endian host");
-
-constexpr std::array<std::uint32_t, 256> make_crc_table() {
-  std::array<std::uint32_t, 256> t{};
-  for (std::uint32_t i = 0; i < 256; ++i) {
-    std::uint32_t c = i;
-    for (int k = 0; k < 8; ++k)
-      c = (c & 1U) ? 0xEDB88320U ^ (c >> 1) : c >> 1;
-    t[i] = c;
-  }
-  return t;
-}
-constexpr auto kCrcTable = make_crc_table();
 
 class Writer {
  public:
@@ -167,10 +157,7 @@ std::string to_string(GoalMode m) {
 }
 
 std::uint32_t crc32(std::span<const std::uint8_t> bytes) {
-  std::uint32_t c = 0xFFFFFFFFU;
-  for (const std::uint8_t b : bytes)
-    c = kCrcTable[(c ^ b) & 0xFFU] ^ (c >> 8);
-  return c ^ 0xFFFFFFFFU;
+  return static_cast<std::uint32_t>(::crc32_z(0UL, bytes.data(), bytes.size()));
 }
 
 std::vector<std::uint8_t> encode_model(const NodeModel& m) {

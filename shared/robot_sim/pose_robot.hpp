@@ -13,7 +13,6 @@ class PoseRobot final : public SimRobot {
   void on_frame(const bus::CanFrame& frame, std::vector<bus::CanFrame>& out) override;
   void tick(std::int64_t now_ns, std::vector<bus::CanFrame>& out) override;
   Pose pose() const override { return pose_; }
-  void set_pose(const Pose& p) { pose_ = p; }
 
  private:
   void on_sync(std::vector<bus::CanFrame>& out);

@@ -112,22 +112,4 @@ class SafetyGate {
   Pose target_;
 };
 
-constexpr std::string_view gate_flag_name(GateFlag f) {
-  switch (f) {
-    case gate_none:
-      return "none";
-    case gate_velocity_scaled:
-      return "velocity_scaled";
-    case gate_wall_scaled:
-      return "wall_scaled";
-    case gate_rate_limited:
-      return "rate_limited";
-    case gate_workspace_clamped:
-      return "workspace_clamped";
-    case gate_non_finite_input:
-      return "non_finite_input";
-  }
-  return "unknown";
-}
-
 }  // namespace ildvs::safety

@@ -3,8 +3,12 @@
 // ring, the NODE running, and reason texts being formatted. Also the shell's small pure pieces: overrun
 // accounting, the timing histogram, the supervisor's watchdog rule and the wire conversions.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <filesystem>
+#include <fstream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -17,6 +21,7 @@
 #include "node_test_model.hpp"
 #include "periodic_wakeup.hpp"
 #include "supervisor.hpp"
+#include "timing_report.hpp"
 #include "wire.hpp"
 
 namespace ildvs::controld {
@@ -301,6 +306,34 @@ TEST(CommandLanes, TheRateLimitDropsAFloodButNeverAStop) {
   for (int i = 0; i < 10; ++i)
     admitted += admit_command(limiter, start, t);
   EXPECT_EQ(admitted, 2);
+}
+
+// The timing report is JSON a reader can parse whatever the RT line says (quotes, a tab, a control
+// character), with the cycle counts the loop ran.
+TEST(TimingReport, IsValidJsonWithTheLoopsCountsWhateverTheRtLineHolds) {
+  auto channels = std::make_unique<Channels>();
+  bus::LoopbackRobotConfig robot_config;
+  robot_config.initial = test::start_pose();
+  bus::LoopbackRobot robot(robot_config, &test::sim_clock);
+  ControlLoop loop(test::rig_config(), nullptr, robot, *channels, 1000);
+  for (int i = 0; i < 25; ++i) {
+    test::g_sim_now_ns += 1'000'000;
+    loop.cycle(Tick{test::g_sim_now_ns, test::g_sim_now_ns, 0, false});
+  }
+  RtReport rt;
+  rt.fifo = true;
+  rt.text = "SCHED_FIFO \"80\"\tpinned\x01 to cpu 1";
+  const std::string path =
+      (std::filesystem::temp_directory_path() / ("ildvs-timing-" + std::to_string(::getpid()) + ".json"))
+          .string();
+  write_timing_report(path, loop, rt);
+  std::ifstream in(path);
+  const nlohmann::json j = nlohmann::json::parse(in);  // throws on invalid JSON
+  std::filesystem::remove(path);
+  EXPECT_EQ(j.at("rt").get<std::string>(), rt.text);
+  EXPECT_TRUE(j.at("fifo").get<bool>());
+  EXPECT_EQ(j.at("cycle").at("count").get<std::uint64_t>(), 25u);
+  EXPECT_EQ(j.at("period").at("count").get<std::uint64_t>(), 24u);
 }
 
 TEST(PeriodicWakeup, LateWakeUpsAreOverrunsAndMissedDeadlinesAreSkipped) {
