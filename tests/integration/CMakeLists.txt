@@ -52,7 +52,11 @@ set_tests_properties(fault_suite PROPERTIES LABELS "integration;no_sanitizer" TI
 # cmake --install into a staging root, then sysusers, tmpfiles, unit verification and the ExecStartPre checks there.
 add_test(NAME installed_system
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-set_tests_properties(installed_system PROPERTIES LABELS integration TIMEOUT 120)
+set_tests_properties(installed_system PROPERTIES LABELS "integration;install" TIMEOUT 120)
+
+# systemd-analyze security --offline on the configured units (cmake --install's and the package's): at most 3.0.
+add_test(NAME unit_exposure COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unit_exposure_test.sh ${PROJECT_BINARY_DIR} 3.0)
+set_tests_properties(unit_exposure PROPERTIES LABELS "integration;install;units" TIMEOUT 60)
 
 # `ildvs evaluate`'s claims on the rendered sim, in process and over the real processes. One gtest process for
 # every case (the NODE models are trained once, at its start), minutes long: not under the sanitizers.

@@ -1,10 +1,14 @@
 #!/bin/sh
 # `cmake --install` into a staging root (DESTDIR) and what the robot PC then does with it, run with --root on
-# that staging root: systemd-sysusers creates the ildvs user; systemd-tmpfiles creates /var/lib/ildvs and the
-# editable configuration directory from the installed defaults, and leaves an edited one alone on a second run;
+# that staging root: systemd-sysusers creates one user per service (ildvs-controld, ildvs-perception, both in the
+# group ildvs, perception also in video); systemd-tmpfiles creates each service's state, log and DDS-key directory
+# owned by its user, and the editable configuration directory (root:ildvs 0750) from the installed defaults, and
+# leaves an edited one alone on a second run;
 # systemd-analyze verify has nothing to say about the installed units (it exits 0 on most mistakes, so any output
 # is a failure); each unit's ExecStartPre check accepts the installed configuration; the installed tools read
-# the installed DDS settings, not the checkout's. Usage: install_test.sh BUILD SOURCE.
+# the installed DDS settings, not the checkout's; perception's check, model loading included, works with no page
+# both writable and executable (the prctl behind the unit's MemoryDenyWriteExecute=, on kernels that have it).
+# Usage: install_test.sh BUILD SOURCE.
 set -u
 B=$1
 S=$2
@@ -40,10 +44,42 @@ grep -rq "@ILDVS_" "$P/lib" && fail "an installed file still has an @ILDVS_...@ 
 mkdir -p "$root/etc"
 systemd-sysusers --root="$root" "$P/lib/sysusers.d/ildvs.conf" >"$root/sysusers.log" 2>&1 ||
   fail "systemd-sysusers: $(cat "$root/sysusers.log")"
-grep -q "^ildvs:" "$root/etc/passwd" 2>/dev/null || fail "systemd-sysusers did not create the ildvs user"
+# The staging root's passwd and group hold only what sysusers made there; root is 0 on every system.
+uid_of() { [ "$1" = root ] && echo 0 || awk -F: -v n="$1" '$1 == n { print $3 }' "$root/etc/passwd"; }
+gid_of() { [ "$1" = root ] && echo 0 || awk -F: -v n="$1" '$1 == n { print $3 }' "$root/etc/group"; }
+members_of() { awk -F: -v n="$1" '$1 == n { print $4 }' "$root/etc/group"; }
+for user in ildvs-controld ildvs-perception; do
+  [ -n "$(uid_of $user)" ] || fail "systemd-sysusers did not create the user $user"
+  grep -q "^$user:.*:/usr/sbin/nologin$" "$root/etc/passwd" || fail "$user can log in: $(grep "^$user:" "$root/etc/passwd")"
+  echo ",$(members_of ildvs)," | grep -q ",$user," || fail "$user is not in the group ildvs: $(grep '^ildvs:' "$root/etc/group")"
+done
+[ "$(uid_of ildvs-controld)" != "$(uid_of ildvs-perception)" ] || fail "both services have the same UID"
+echo ",$(members_of video)," | grep -q ",ildvs-perception," || fail "ildvs-perception is not in the group video"
+echo ",$(members_of video)," | grep -q ",ildvs-controld," && fail "ildvs-controld is in the group video"
 systemd-tmpfiles --root="$root" --create "$P/lib/tmpfiles.d/ildvs.conf" >"$root/tmpfiles.log" 2>&1 ||
   fail "systemd-tmpfiles: $(cat "$root/tmpfiles.log")"
-[ -d "$root/var/lib/ildvs" ] || fail "systemd-tmpfiles did not create /var/lib/ildvs"
+[ -s "$root/tmpfiles.log" ] && fail "systemd-tmpfiles warned: $(cat "$root/tmpfiles.log")"
+# PATH OWNER GROUP MODE, each as tmpfiles must leave it.
+expect_dir() {
+  want="$(uid_of "$2"):$(gid_of "$3") $4"
+  got=$(stat -c '%u:%g %a' "$root$1" 2>/dev/null)
+  [ "$got" = "$want" ] || fail "$1: owner:group mode is '$got', expected $2:$3 $4 ($want)"
+}
+expect_dir "$confdir" root ildvs 750
+expect_dir "$confdir/security" root ildvs 750
+expect_dir "$confdir/security/controld" ildvs-controld ildvs-controld 700
+expect_dir "$confdir/security/perception" ildvs-perception ildvs-perception 700
+expect_dir "$confdir/security/operator" root root 700
+expect_dir "$confdir/security/observer" root root 700
+for service in controld perception; do
+  expect_dir "/var/lib/ildvs/$service" "ildvs-$service" "ildvs-$service" 750
+  expect_dir "/var/log/ildvs/$service" "ildvs-$service" "ildvs-$service" 750
+done
+# A key the administrator copied in as root becomes its service user's on the next run (each boot runs tmpfiles).
+echo "key" >"$root$confdir/security/perception/key.pem"
+systemd-tmpfiles --root="$root" --create "$P/lib/tmpfiles.d/ildvs.conf" >/dev/null 2>&1
+[ "$(stat -c %u "$root$confdir/security/perception/key.pem")" = "$(uid_of ildvs-perception)" ] ||
+  fail "tmpfiles did not give $confdir/security/perception/key.pem to ildvs-perception"
 cmp -s "$P/share/ildvs/config/controld.yaml" "$root$confdir/controld.yaml" ||
   fail "systemd-tmpfiles did not copy the default configuration to $confdir"
 echo "# edited by the integrator" >>"$root$confdir/controld.yaml"
@@ -64,8 +100,20 @@ for unit in "$P"/lib/systemd/system/*.service; do
   [ "$rc" -eq 0 ] && [ -z "$out" ] || fail "$name: systemd-analyze verify (exit $rc): $out"
 done
 
+# Both checks run under MDWE (the units' MemoryDenyWriteExecute=yes) where the kernel has it; first, MDWE must
+# really refuse a writable and executable mapping, or running under it proves nothing.
+mdwe=$S/tests/support/mdwe_exec.py
+if "$mdwe" /bin/true >"$root/mdwe.log" 2>&1; then
+  under_mdwe() { "$mdwe" "$@"; }
+  "$mdwe" /usr/bin/python3 -c 'import mmap; mmap.mmap(-1, 4096, prot=7)' >/dev/null 2>&1 &&
+    fail "mdwe_exec.py let a process map a writable and executable page"
+else
+  echo "note: $(cat "$root/mdwe.log"): the start checks run without MDWE"
+  under_mdwe() { "$@"; }
+fi
+
 # ExecStartPre of ildvs-controld.service on the installed configuration.
-"$P/bin/ildvs-controld" --check-config "$root$confdir/controld.yaml" >"$root/check.log" 2>&1 ||
+under_mdwe "$P/bin/ildvs-controld" --check-config "$root$confdir/controld.yaml" >"$root/check.log" 2>&1 ||
   fail "ildvs-controld --check-config $confdir/controld.yaml: $(tail -3 "$root/check.log")"
 # ExecStartPre of ildvs-perception.service: the installed perception.yaml names the installed detector (made by
 # tools/fetch-models, which tools/test runs); without it the check must fail with exit 2 and name the model.
@@ -73,7 +121,7 @@ model=$prefix/share/ildvs/third_party_models/centernet/centernet.pb
 grep -q "model: $model" "$root$confdir/perception.yaml" ||
   fail "the installed perception.yaml does not name the installed model $model"
 sed "s#$model#$root$model#" "$root$confdir/perception.yaml" >"$root$confdir/perception-staged.yaml"
-"$P/bin/ildvs-perception" --config "$root$confdir/perception-staged.yaml" --check >"$root/check.log" 2>&1
+under_mdwe "$P/bin/ildvs-perception" --config "$root$confdir/perception-staged.yaml" --check >"$root/check.log" 2>&1
 rc=$?
 if [ -f "$root$model" ]; then
   [ "$rc" -eq 0 ] || fail "ildvs-perception --check with the installed model: exit $rc: $(tail -3 "$root/check.log")"
