@@ -87,3 +87,4 @@ install(FILES ${_deb}/ildvs.conf DESTINATION lib/tmpfiles.d COMPONENT Deb EXCLUD
 install(FILES ${ILDVS_INSTALLED_CONFIG_FILES} ${_deb}/perception.yaml DESTINATION ${ILDVS_CONFIG_DIR}
   COMPONENT Deb EXCLUDE_FROM_ALL)
 
+include(IldvsPackage)

@@ -58,6 +58,14 @@ set_tests_properties(installed_system PROPERTIES LABELS "integration;install" TI
 add_test(NAME unit_exposure COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unit_exposure_test.sh ${PROJECT_BINARY_DIR} 3.0)
 set_tests_properties(unit_exposure PROPERTIES LABELS "integration;install;units" TIMEOUT 60)
 
+# tools/package, then dpkg -i, the start checks as the service users, dpkg -r and dpkg -P on this machine (root
+# only; skipped otherwise, exit 77). RUN_SERIAL: it installs into the real /usr and /etc. Not under the
+# sanitizers: the package is the same whatever the build, and stripping ASan binaries proves nothing more.
+add_test(NAME package_install_purge
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(package_install_purge PROPERTIES LABELS "integration;package;no_sanitizer" TIMEOUT 240
+  RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
+
 # `ildvs evaluate`'s claims on the rendered sim, in process and over the real processes. One gtest process for
 # every case (the NODE models are trained once, at its start), minutes long: not under the sanitizers.
 ildvs_executable(test_evaluate SOURCES test_evaluate.cpp DEPS ildvs_closed_loop_runs ildvs_node_train GTest::gtest_main)
