@@ -102,8 +102,14 @@ done
 
 # Both checks run under MDWE (the units' MemoryDenyWriteExecute=yes) where the kernel has it; first, MDWE must
 # really refuse a writable and executable mapping, or running under it proves nothing.
+# A sanitizer build is not what a unit runs (the package ships the plain build), and its runtime's memory
+# tricks are not the question here: its checks run without MDWE.
 mdwe=$S/tests/support/mdwe_exec.py
-if "$mdwe" /bin/true >"$root/mdwe.log" 2>&1; then
+sanitize=$(cache ILDVS_SANITIZE)
+if [ -n "$sanitize" ]; then
+  echo "note: a $sanitize build: the start checks run without MDWE"
+  under_mdwe() { "$@"; }
+elif "$mdwe" /bin/true >"$root/mdwe.log" 2>&1; then
   under_mdwe() { "$mdwe" "$@"; }
   "$mdwe" /usr/bin/python3 -c 'import mmap; mmap.mmap(-1, 4096, prot=7)' >/dev/null 2>&1 &&
     fail "mdwe_exec.py let a process map a writable and executable page"
