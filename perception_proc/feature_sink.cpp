@@ -122,7 +122,7 @@ std::string to_json(const FeatureSample& s) {
          ",\"filtered_corners\":" + json_array(s.filtered_corners) +
          ",\"frames_in_filter\":" + std::to_string(s.frames_in_filter) +
          ",\"filtered_capture_mono_ns\":" + std::to_string(s.filtered_capture_mono_ns) +
-         ",\"error\":" + json_string(s.error) + "}";
+         ",\"tracked\":" + (s.tracked ? "true" : "false") + ",\"error\":" + json_string(s.error) + "}";
 }
 
 std::unique_ptr<FeatureSink> make_json_lines_sink(const std::string& path) {

@@ -31,6 +31,9 @@ struct FeatureSample {
       filtered_corners{};  // the moving average: the VS features s [px]; zero when not valid
   std::uint32_t frames_in_filter = 0;
   std::int64_t filtered_capture_mono_ns = 0;  // mean capture time of the filtered detections (0: none)
+  // true: the box is not a detection of this frame but was carried onto it from an earlier detection by the
+  // frame-to-frame tracker (tracking mode flow); its stamps are still this frame's capture times.
+  bool tracked = false;
   std::string error;  // why the frame gave no measurement (source or detector error), if it did
 };
 

@@ -22,17 +22,25 @@ extern "C" void on_signal(int) {
   stop_requested.store(true);
 }
 
-void log_stats(const ildvs::perception::PerceptionLoop& loop, double seconds) {
+void log_stats(const ildvs::perception::FrameLoop& loop, double seconds) {
   const auto& c = loop.counters();
+  const auto rate = [seconds](std::uint64_t n) {
+    return seconds > 0 ? static_cast<double>(n) / seconds : 0.0;
+  };
   std::fprintf(stderr,
-               "ildvs-perception: %llu frames in %.1f s (%.1f fps), %llu valid, %llu lost, %llu read errors, "
-               "%llu detector errors, %llu publish errors\n  latency %s\n",
-               static_cast<unsigned long long>(c.frames), seconds,
-               seconds > 0 ? static_cast<double>(c.frames) / seconds : 0.0,
-               static_cast<unsigned long long>(c.valid), static_cast<unsigned long long>(c.lost),
-               static_cast<unsigned long long>(c.read_errors),
+               "ildvs-perception: %llu frames in %.1f s (%.1f fps), %llu published (%.1f/s), %llu detections "
+               "(%.1f/s), %llu valid, %llu tracked, %llu lost, %llu read errors, %llu detector errors, %llu "
+               "publish errors\n  handoff: %llu tracked boxes dropped, drift %.2f px median over %llu "
+               "detections\n  latency %s\n",
+               static_cast<unsigned long long>(c.frames), seconds, rate(c.frames),
+               static_cast<unsigned long long>(c.published), rate(c.published),
+               static_cast<unsigned long long>(c.detections), rate(c.detections),
+               static_cast<unsigned long long>(c.valid), static_cast<unsigned long long>(c.tracked),
+               static_cast<unsigned long long>(c.lost), static_cast<unsigned long long>(c.read_errors),
                static_cast<unsigned long long>(c.detect_errors),
-               static_cast<unsigned long long>(c.publish_errors), loop.latency().report().c_str());
+               static_cast<unsigned long long>(c.publish_errors),
+               static_cast<unsigned long long>(c.handoff_drops), c.drift_median_px,
+               static_cast<unsigned long long>(c.drift_samples), loop.latency().report().c_str());
 }
 
 }  // namespace
@@ -97,13 +105,15 @@ int main(int argc, char** argv) {
 
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
-  PerceptionLoop loop(config, *source, *detector, *sink, annotation.get());
+  const std::unique_ptr<FrameLoop> loop_owner =
+      make_frame_loop(config, *source, *detector, *sink, annotation.get());
+  FrameLoop& loop = *loop_owner;
   const std::int64_t start = monotonic_ns();
   std::int64_t last_stats = start;
   std::string last_logged_error;
   while (!stop_requested.load() &&
          (max_frames == 0 || loop.counters().frames + loop.counters().read_errors < max_frames)) {
-    if (loop.step() == PerceptionLoop::Step::end) break;
+    if (loop.step() == FrameLoop::Step::end) break;
     // Log each new kind of error once rather than once a frame (a dead camera would flood the journal).
     if (!loop.last_error().empty() && loop.last_error() != last_logged_error) {
       std::fprintf(stderr, "ildvs-perception: %s\n", loop.last_error().c_str());

@@ -185,6 +185,19 @@ OutputConfig read_output(const Node& n, const std::string& base) {
   return o;
 }
 
+TrackingConfig read_tracking(const Node& n) {
+  TrackingConfig t;
+  t.mode = n.choice_or("mode", "sync", {"sync", "flow"}) == "flow" ? TrackingConfig::Mode::flow
+                                                                   : TrackingConfig::Mode::sync;
+  t.min_iou = n.number_or("min_iou", t.min_iou, 0.0, 1.0);
+  t.max_coast_frames = integer(n, "max_coast_frames", t.max_coast_frames, 1, 1000);
+  t.max_points = integer(n, "max_points", t.max_points, 4, 1000);
+  t.min_points = integer(n, "min_points", t.min_points, 3, 1000);
+  if (t.min_points > t.max_points) n.fail("min_points", "is above tracking.max_points");
+  t.detector_delay_s = n.number_or("detector_delay_s", t.detector_delay_s, 0.0, 10.0);
+  return t;
+}
+
 PublishConfig read_publish(const Node& n, const std::string& base) {
   PublishConfig p;
   p.kind = n.choice_or("kind", "dds", {"dds", "none"}) == "dds" ? PublishConfig::Kind::dds
@@ -240,6 +253,7 @@ PerceptionConfig parse_perception_config(const std::string& text, const std::str
     c.faults.false_positive_probability = f->number_or("false_positive_probability", 0.0, 0.0, 1.0);
     c.faults.seed = static_cast<std::uint64_t>(integer(*f, "seed", 1, 0, 2147483647));
   }
+  if (root.has("tracking")) c.tracking = read_tracking(root.child("tracking"));
   if (root.has("output")) c.output = read_output(root.child("output"), base_dir);
   if (root.has("publish")) c.publish = read_publish(root.child("publish"), base_dir);
   c.stats_period_s = root.number_or("stats_period_s", c.stats_period_s, 0.0, 3600.0);
@@ -318,6 +332,13 @@ std::string describe(const PerceptionConfig& c) {
       << ", false_positive_probability: " << c.faults.false_positive_probability
       << ", seed: " << c.faults.seed << "}";
   }
+  const auto& t = c.tracking;
+  s << "\ntracking:\n  mode: " << (t.mode == TrackingConfig::Mode::flow ? "flow" : "sync");
+  if (t.mode == TrackingConfig::Mode::flow) {
+    s << "\n  min_iou: " << t.min_iou << "\n  max_coast_frames: " << t.max_coast_frames
+      << "\n  max_points: " << t.max_points << "\n  min_points: " << t.min_points;
+  }
+  if (t.detector_delay_s > 0) s << "\n  detector_delay_s: " << t.detector_delay_s;
   s << "\noutput:\n  annotate: "
     << (c.output.annotate == OutputConfig::Annotate::none     ? "none"
         : c.output.annotate == OutputConfig::Annotate::images ? "images"

@@ -71,6 +71,19 @@ struct TargetConfig {
   double min_iou = 0.2;
 };
 
+// How boxes reach frames the detector did not see (docs/perception.md, "Detection decoupled from the frame
+// rate"). sync: every frame waits for its own detection (features come at the detector's rate). flow: frames
+// are published at the source's rate, detection runs in its own thread on the newest frame, and between
+// detections sparse optical flow carries the last detected box.
+struct TrackingConfig {
+  enum class Mode { sync, flow } mode = Mode::sync;
+  double min_iou = 0.3;  // flow: a tracked box overlapping its frame's detection less than this is dropped
+  int max_coast_frames = 30;      // flow: frames a box may be carried without a detection confirming it
+  int max_points = 64;            // flow: corners followed inside the box
+  int min_points = 6;             // flow: fewer surviving corners drop the tracked box
+  double detector_delay_s = 0.0;  // added to every detection: stands for a slower detector (tests, benches)
+};
+
 struct OutputConfig {
   enum class Annotate { none, images, video } annotate = Annotate::none;
   std::string annotate_path;                             // images: a directory; video: an .avi file (MJPG)
@@ -96,6 +109,7 @@ struct PerceptionConfig {
   // Injected detector faults (jitter, dropouts, false positives) for tests and the evaluation's trials; off
   // unless the `faults:` section asks for them.
   vision::DetectorFaults faults;
+  TrackingConfig tracking;
   OutputConfig output;
   PublishConfig publish;
   double stats_period_s = 5.0;  // how often latency figures are logged (0: only at exit)

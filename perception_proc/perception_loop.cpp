@@ -1,7 +1,11 @@
 #include "perception_loop.hpp"
 
+#include <chrono>
+#include <thread>
+
+#include "tracking_loop.hpp"
+
 namespace ildvs::perception {
-namespace {
 
 vision::TrackerParams tracker_params(const PerceptionConfig& c) {
   return {{c.target.class_id},
@@ -10,7 +14,33 @@ vision::TrackerParams tracker_params(const PerceptionConfig& c) {
           c.target.min_iou};
 }
 
-}  // namespace
+int initial_width(const PerceptionConfig& c) {
+  return c.source.kind == SourceConfig::Kind::camera ? c.source.width : 640;
+}
+int initial_height(const PerceptionConfig& c) {
+  return c.source.kind == SourceConfig::Kind::camera ? c.source.height : 480;
+}
+
+std::unique_ptr<FrameLoop> make_frame_loop(const PerceptionConfig& config, FrameSource& source,
+                                           Detector& detector, FeatureSink& sink,
+                                           AnnotationWriter* annotation) {
+  if (config.tracking.mode == TrackingConfig::Mode::flow)
+    return std::make_unique<TrackingLoop>(config, source, detector, sink, annotation);
+  return std::make_unique<PerceptionLoop>(config, source, detector, sink, annotation);
+}
+
+void publish_counted(FeatureSink& sink, const FeatureSample& sample, LoopCounters& counters,
+                     std::string& error) {
+  try {
+    sink.publish(sample);
+    ++counters.published;
+  } catch (const std::exception& e) {
+    ++counters.publish_errors;
+    error += (error.empty() ? "" : "; ") + std::string("publish: ") + e.what();
+  }
+  counters.valid += sample.valid ? 1 : 0;
+  counters.lost += sample.state == vision::TrackState::lost ? 1 : 0;
+}
 
 PerceptionLoop::PerceptionLoop(const PerceptionConfig& c, FrameSource& source, Detector& detector,
                                FeatureSink& sink, AnnotationWriter* annotation)
@@ -21,9 +51,7 @@ PerceptionLoop::PerceptionLoop(const PerceptionConfig& c, FrameSource& source, D
       annotation_(annotation),
       tracker_(tracker_params(c)),
       faults_(c.faults),
-      features_({static_cast<std::size_t>(c.filter_window),
-                 c.source.kind == SourceConfig::Kind::camera ? c.source.width : 640,
-                 c.source.kind == SourceConfig::Kind::camera ? c.source.height : 480}),
+      features_({static_cast<std::size_t>(c.filter_window), initial_width(c), initial_height(c)}),
       width_(c.source.kind == SourceConfig::Kind::camera ? c.source.width : 0),
       height_(c.source.kind == SourceConfig::Kind::camera ? c.source.height : 0) {}
 
@@ -49,6 +77,9 @@ PerceptionLoop::Step PerceptionLoop::step() {
       features_ = vision::FeaturePipeline({static_cast<std::size_t>(config_.filter_window), width_, height_});
       tracker_.reset();
     }
+    ++counters_.detections;
+    if (config_.tracking.detector_delay_s > 0)  // standing for a slower detector (benches, tests)
+      std::this_thread::sleep_for(std::chrono::duration<double>(config_.tracking.detector_delay_s));
     try {
       detections = detector_.detect(frame_.image, timing);
     } catch (const std::exception& e) {
@@ -71,16 +102,8 @@ PerceptionLoop::Step PerceptionLoop::step() {
   last_.error = last_error_;
   const std::int64_t t3 = monotonic_ns();
 
-  try {
-    sink_.publish(last_);
-    ++counters_.published;
-  } catch (const std::exception& e) {
-    ++counters_.publish_errors;
-    last_error_ += (last_error_.empty() ? "" : "; ") + std::string("publish: ") + e.what();
-  }
+  publish_counted(sink_, last_, counters_, last_error_);
   const std::int64_t t4 = monotonic_ns();
-  counters_.valid += last_.valid ? 1 : 0;
-  counters_.lost += last_.state == vision::TrackState::lost ? 1 : 0;
 
   if (read.status == ReadStatus::frame) {
     latency_.add(vision::Stage::capture, t1 - t0);

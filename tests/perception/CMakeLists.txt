@@ -5,7 +5,7 @@ set(ILDVS_SAMPLE_DATA_DIR "/usr/share/doc/opencv-doc/examples/data" CACHE PATH "
 
 ildvs_test(perception_tests
   SOURCES darknet_test.cpp centernet_test.cpp config_test.cpp process_test.cpp dds_publish_test.cpp
-          sim_source_test.cpp
+          sim_source_test.cpp flow_tracking_test.cpp
   DEPS ildvs_perception
   LABELS perception)
 target_compile_definitions(perception_tests PRIVATE

@@ -55,6 +55,29 @@ TEST_F(PerceptionConfigTest, ReadsAYoloConfigWithDefaultsAndResolvesPathsAgainst
   EXPECT_NE(describe(c).find("class: mouse (id 1)"), std::string::npos) << describe(c);
 }
 
+TEST_F(PerceptionConfigTest, TrackingDefaultsToSyncAndReadsTheFlowSection) {
+  EXPECT_EQ(parse(kYolo).tracking.mode, TrackingConfig::Mode::sync);
+  const PerceptionConfig c =
+      parse(std::string(kYolo) +
+            "tracking: {mode: flow, min_iou: 0.4, max_coast_frames: 12, max_points: 40, "
+            "min_points: 5}\n");
+  EXPECT_EQ(c.tracking.mode, TrackingConfig::Mode::flow);
+  EXPECT_DOUBLE_EQ(c.tracking.min_iou, 0.4);
+  EXPECT_EQ(c.tracking.max_coast_frames, 12);
+  EXPECT_EQ(c.tracking.max_points, 40);
+  EXPECT_EQ(c.tracking.min_points, 5);
+  EXPECT_NE(describe(c).find("tracking:\n  mode: flow\n  min_iou: 0.4"), std::string::npos) << describe(c);
+  EXPECT_NE(error_of(std::string(kYolo) + "tracking: {mode: kcf}\n").find("perception.yaml:9: tracking.mode"),
+            std::string::npos)
+      << error_of(std::string(kYolo) + "tracking: {mode: kcf}\n");
+  EXPECT_NE(error_of(std::string(kYolo) + "tracking: {mode: flow, coast: 3}\n").find("tracking.coast"),
+            std::string::npos);
+  EXPECT_NE(error_of(std::string(kYolo) + "tracking: {mode: flow, max_points: 8, min_points: 9}\n")
+                .find("tracking.min_points: is above tracking.max_points"),
+            std::string::npos)
+      << error_of(std::string(kYolo) + "tracking: {mode: flow, max_points: 8, min_points: 9}\n");
+}
+
 TEST_F(PerceptionConfigTest, ErrorsNameFileLineAndKey) {
   EXPECT_EQ(error_of(std::string(kYolo) + "filter_window: 0\n"),
             "perception.yaml:9: filter_window: 0 is out of range [1, 512]");

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
@@ -196,6 +197,87 @@ TEST(PerceptionProcess, VideoSourceWithAnnotatedVideoOutput) {
   cv::VideoCapture annotated((dir.path() / "annotated.avi").string());
   ASSERT_TRUE(annotated.isOpened());
   EXPECT_EQ(static_cast<int>(annotated.get(cv::CAP_PROP_FRAME_COUNT)), 8);
+}
+
+// A red 80 x 60 marker with black dots inside (corners for the optical flow; the colour detector's blob keeps
+// its outline) at (x, y) on a grey 320 x 240 frame.
+cv::Mat frame_with_dotted_marker(int x, int y) {
+  cv::Mat img(240, 320, CV_8UC3, cv::Scalar(90, 90, 90));
+  cv::rectangle(img, cv::Rect(x, y, 80, 60), cv::Scalar(0, 0, 230), cv::FILLED);
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 4; ++c)
+      cv::rectangle(img, cv::Rect(x + 8 + 20 * c, y + 8 + 18 * r, 6, 6), cv::Scalar(0, 0, 0), cv::FILLED);
+  return img;
+}
+
+std::int64_t number_after(const std::string& text, const std::string& key) {
+  const auto at = text.find("\"" + key + "\":");
+  return at == std::string::npos ? -1 : std::stoll(text.substr(at + key.size() + 3));
+}
+
+std::uint64_t count_before(const std::string& text, const std::string& what) {
+  const auto at = text.find(what);
+  if (at == std::string::npos) return 0;
+  const auto start = text.rfind(' ', at - 2);
+  return std::stoull(text.substr(start + 1, at - start - 1));
+}
+
+// Tracking mode flow on a 30 fps video with a detector slowed to 0.1 s a frame: every frame is published,
+// detections are fewer, and the box published for each frame is where the marker is in that frame (carried
+// forward from the detection, not the detection's stale box).
+TEST(PerceptionProcess, FlowTrackingPublishesEveryFrameWithBoxesOfTheirOwnFrame) {
+  TempDir dir;
+  const fs::path video = dir.path() / "moving.avi";
+  const int frames = 45;
+  const auto marker_x = [](int k) { return 40 + 3 * k; };
+  {
+    cv::VideoWriter w(video.string(), cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 30, {320, 240});
+    ASSERT_TRUE(w.isOpened());
+    for (int k = 0; k < frames; ++k)
+      w.write(frame_with_dotted_marker(marker_x(k), 90));
+  }
+  const ProcessRun r = run(
+      dir.path(), "source: {kind: video, path: moving.avi, pace_fps: 30}\n" + std::string(kColorDetector) +
+                      "tracking: {mode: flow, min_iou: 0.5, max_coast_frames: 15, detector_delay_s: 0.1}\n"
+                      "filter_window: 4\n"
+                      "output: {features_log: features.jsonl}\n");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  ASSERT_EQ(r.samples.size(), static_cast<std::size_t>(frames)) << r.err;
+  // The detector takes one frame at a time, and each one at least 3 frame periods: fewer detections than
+  // frames, but several.
+  const std::uint64_t detections = count_before(r.err, "detections (");
+  EXPECT_GE(detections, 2u) << r.err;
+  EXPECT_LT(detections, static_cast<std::uint64_t>(frames)) << r.err;
+  EXPECT_TRUE(has(r.err, "handoff: 0 tracked boxes dropped")) << r.err;
+  std::size_t first_valid = r.samples.size();
+  std::int64_t last_capture = 0;
+  for (std::size_t k = 0; k < r.samples.size(); ++k) {
+    const std::string& s = r.samples[k];
+    EXPECT_EQ(number_after(s, "seq"), static_cast<std::int64_t>(k + 1)) << s;
+    const std::int64_t capture = number_after(s, "capture_mono_ns");
+    EXPECT_GT(capture, last_capture) << "each sample carries its own frame's capture time: " << s;
+    last_capture = capture;
+    if (!has(s, "\"valid\":true")) {
+      EXPECT_EQ(first_valid, r.samples.size()) << "once acquired, every frame has a box: " << s;
+      continue;
+    }
+    if (first_valid == r.samples.size()) {
+      first_valid = k;
+      EXPECT_TRUE(has(s, "\"state\":\"acquired\"")) << s;
+    } else {
+      EXPECT_TRUE(has(s, "\"state\":\"tracking\"")) << s;
+    }
+    EXPECT_TRUE(has(s, "\"tracked\":true")) << s;
+    const auto at = s.find("\"raw_box\":[");
+    ASSERT_NE(at, std::string::npos);
+    EXPECT_NEAR(std::stod(s.substr(at + 11)), marker_x(static_cast<int>(k)), 2.0) << s;
+    // The filter's time lies between the first filtered frame's capture and this one's.
+    const std::int64_t filtered = number_after(s, "filtered_capture_mono_ns");
+    EXPECT_LE(filtered, capture) << s;
+    EXPECT_GE(filtered, number_after(r.samples[std::max(first_valid, k >= 3 ? k - 3 : 0)], "capture_mono_ns"))
+        << s;
+  }
+  EXPECT_LT(first_valid, static_cast<std::size_t>(frames / 2)) << r.err;
 }
 
 TEST(PerceptionProcess, CenterNetOnTheVtestVideoTracksAPedestrian) {
