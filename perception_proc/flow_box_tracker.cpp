@@ -43,11 +43,12 @@ bool FlowBoxTracker::anchor(const cv::Mat& gray, const Box& box) {
                cv::Point(static_cast<int>(std::ceil(box.u_max)), static_cast<int>(std::ceil(box.v_max)))) &
       image;
   if (r.width < 4 || r.height < 4) return false;
-  cv::Mat mask = cv::Mat::zeros(gray.size(), CV_8U);
-  mask(r).setTo(255);
   // The minimum distance scales with the box so a large box does not spend all its points on one corner.
+  // Searched in the box's region only: the corner measure over the whole image costs milliseconds.
   const double min_distance = std::max(2.0, std::min(r.width, r.height) / 16.0);
-  cv::goodFeaturesToTrack(gray, points_, params_.max_points, 0.01, min_distance, mask);
+  cv::goodFeaturesToTrack(gray(r), points_, params_.max_points, 0.01, min_distance);
+  for (auto& p : points_)
+    p += cv::Point2f(static_cast<float>(r.x), static_cast<float>(r.y));
   if (static_cast<int>(points_.size()) < params_.min_points) {
     points_.clear();
     return false;

@@ -127,7 +127,6 @@ FrameLoop::Step TrackingLoop::step() {
     ++counters_.frames;
     if (frame_.image.cols != width_ || frame_.image.rows != height_)
       restart(frame_.image.cols, frame_.image.rows);
-    worker_.offer(frame_.image, frame_.index);
     cv::cvtColor(frame_.image, gray_, cv::COLOR_BGR2GRAY);
     if (flow_.active()) {
       box = flow_.advance(gray_);
@@ -146,6 +145,8 @@ FrameLoop::Step TrackingLoop::step() {
       box = flow_.active() ? flow_.box() : std::nullopt;
       history_.back().box = box;
     }
+    // After taking the last result, so a detector faster than the camera gets every frame.
+    worker_.offer(frame_.image, frame_.index);
   }
 
   // This frame's update of the feature pipeline: the carried box while there is one, else a miss while the
