@@ -10,8 +10,15 @@
 // are to yolov2-tiny (the paper's detector) measured in the same run, which the shared machine's load moves
 // less than absolute figures.
 //
+// --modes sync,flow adds rows for the decoupled loop (tracking mode flow): frames are delivered at the
+// camera's 30 fps (--camera-fps), detection runs in its own thread, and the rows report published features
+// per second, detections per second, capture-to-publish latency and the tracked boxes' drift against the next
+// detection of the same frame (median centre distance, px).
+//
 // usage: bench_perception [--frames N (default 60)] [--repeat R (default 3)] [--backends color,...] [--dds]
+//                         [--modes sync,flow] [--camera-fps F]
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -25,6 +32,7 @@
 #include "../perception/test_files.hpp"
 #include "cli/args.hpp"
 #include "detector.hpp"
+#include "pacer.hpp"
 #include "perception_loop.hpp"
 #include "publisher.hpp"
 
@@ -33,10 +41,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// Frames from memory, delivered at `fps` like a camera (0: as fast as the loop takes them).
 class MemorySource final : public FrameSource {
  public:
-  explicit MemorySource(const std::vector<cv::Mat>& frames) : frames_(frames) {}
+  MemorySource(const std::vector<cv::Mat>& frames, double fps) : frames_(frames), pacer_(fps) {}
   ReadResult read(Frame& f) override {
+    pacer_.wait();
     f.image = frames_[next_++ % frames_.size()];
     f.index = next_;
     f.stamp_ns = realtime_ns();
@@ -47,6 +57,7 @@ class MemorySource final : public FrameSource {
 
  private:
   const std::vector<cv::Mat>& frames_;
+  Pacer pacer_;
   std::size_t next_ = 0;
 };
 
@@ -70,9 +81,20 @@ std::vector<cv::Mat> load_frames(int count) {
     std::fprintf(stderr, "bench_perception: vtest.avi not found (opencv-doc); using a synthetic scene\n");
     for (int k = 0; k < count; ++k) {
       cv::Mat img(480, 640, CV_8UC3, cv::Scalar(90, 90, 90));
-      cv::rectangle(img, cv::Rect(200 + 2 * k, 150, 120, 90), cv::Scalar(0, 0, 230), cv::FILLED);
       frames.push_back(img);
     }
+  }
+  // The colour backend's target: a red 120 x 90 marker with dark dots (corners for the flow tracker) on a
+  // periodic path over the scene, so the frames loop without a jump.
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    const double phase = 2.0 * CV_PI * static_cast<double>(k) / static_cast<double>(frames.size());
+    const int x = static_cast<int>(std::lround(260 + 120 * std::sin(phase)));
+    const int y = static_cast<int>(std::lround(200 + 40 * std::cos(phase)));
+    cv::rectangle(frames[k], cv::Rect(x, y, 120, 90), cv::Scalar(0, 0, 230), cv::FILLED);
+    for (int r = 0; r < 4; ++r)
+      for (int c = 0; c < 5; ++c)
+        cv::rectangle(frames[k], cv::Rect(x + 10 + 22 * c, y + 10 + 20 * r, 8, 8), cv::Scalar(0, 0, 0),
+                      cv::FILLED);
   }
   return frames;
 }
@@ -149,31 +171,37 @@ struct Result {
   double fps = 0;
   vision::StageSummary capture, inference, post, publish, total;
   std::uint64_t valid = 0;
+  LoopCounters counters;
+  double seconds = 0;
 };
 
 Result measure(const std::string& name, const PerceptionConfig& config, const std::vector<cv::Mat>& frames,
-               int count, FeatureSink* publisher) {
+               int count, FeatureSink* publisher, double camera_fps) {
   auto detector = make_detector(config.detector);
-  MemorySource source(frames);
+  MemorySource source(frames, 0.0);
   CountingSink counter;
   FeatureSink& sink = publisher ? *publisher : counter;
   PerceptionLoop loop(config, source, *detector, sink, nullptr);
   for (int i = 0; i < 3; ++i)
     loop.step();  // warm-up: first inferences allocate
-  PerceptionLoop timed(config, source, *detector, sink, nullptr);
+  const bool flow = config.tracking.mode == TrackingConfig::Mode::flow;
+  MemorySource camera(frames, flow ? camera_fps : 0.0);
+  const std::unique_ptr<FrameLoop> timed = make_frame_loop(config, camera, *detector, sink, nullptr);
   const std::int64_t t0 = monotonic_ns();
   for (int i = 0; i < count; ++i)
-    timed.step();
+    timed->step();
   const double seconds = static_cast<double>(monotonic_ns() - t0) * 1e-9;
-  const auto& l = timed.latency();
-  return {name,
+  const auto& l = timed->latency();
+  return {name + (flow ? " +flow" : ""),
           count / seconds,
           l.summary(vision::Stage::capture),
           l.summary(vision::Stage::inference),
           l.summary(vision::Stage::post),
           l.summary(vision::Stage::publish),
           l.summary(vision::Stage::total),
-          timed.counters().valid};
+          timed->counters().valid,
+          timed->counters(),
+          seconds};
 }
 
 }  // namespace
@@ -185,15 +213,25 @@ int main(int argc, char** argv) {
   int repeat = 3;
   std::string backends = "color,yolov2-tiny,yolov3-tiny,centernet";
   bool dds = false;
+  std::string modes = "sync";
+  double camera_fps = 30.0;
+  double detector_delay_s = 0.0;
   ildvs::cli::ArgParser args("bench_perception",
                              "FPS and per-stage latency of each detector backend at 640x480.");
   args.option("--frames", frames, "timed frames per backend")
       .option("--repeat", repeat, "interleaved repetitions; the median one is reported")
       .option("--backends", backends, "comma-separated: color, yolov2-tiny, yolov3-tiny, centernet")
-      .flag("--dds", dds, "publish through the real DDS publisher instead of a counting sink");
+      .flag("--dds", dds, "publish through the real DDS publisher instead of a counting sink")
+      .option("--modes", modes, "comma-separated tracking modes: sync (detector rate), flow (camera rate)")
+      .option("--camera-fps", camera_fps, "flow mode: the rate frames are delivered at")
+      .option("--detector-delay", detector_delay_s,
+              "seconds added to every detection (a slower detector, e.g. 0.15 for CenterNet's cost)");
   if (auto code = args.parse(argc, argv)) return *code;
-  if (frames < 1 || repeat < 1) {
-    std::fprintf(stderr, "bench_perception: --frames and --repeat must be >= 1\n");
+  if (frames < 1 || repeat < 1 || !(camera_fps > 0) || !(detector_delay_s >= 0) ||
+      (modes != "sync" && modes != "flow" && modes != "sync,flow" && modes != "flow,sync")) {
+    std::fprintf(
+        stderr,
+        "bench_perception: --frames and --repeat must be >= 1, --camera-fps > 0, --modes sync and/or flow\n");
     return 2;
   }
 
@@ -209,6 +247,7 @@ int main(int argc, char** argv) {
     c.source.kind = SourceConfig::Kind::video;
     c.filter_window = 50;
     c.stats_period_s = 0;
+    c.tracking.detector_delay_s = detector_delay_s;
     c.detector.threads = 2;
     c.detector.confidence = 0.3;
     c.target.min_confidence = 0.4;
@@ -244,14 +283,19 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "bench_perception: unknown backend '%s'\n", b.c_str());
       return 2;
     }
-    configs.emplace_back(b, c);
+    if (modes.find("sync") != std::string::npos) configs.emplace_back(b, c);
+    if (modes.find("flow") != std::string::npos) {
+      c.tracking.mode = TrackingConfig::Mode::flow;
+      configs.emplace_back(b, c);
+    }
   }
   std::vector<std::vector<Result>> runs(configs.size());
   for (int r = 0; r < repeat; ++r) {
     for (std::size_t i = 0; i < configs.size(); ++i) {
       std::fprintf(stderr, "bench_perception: %s, %d frames (run %d/%d)...\n", configs[i].first.c_str(),
                    frames, r + 1, repeat);
-      runs[i].push_back(measure(configs[i].first, configs[i].second, images, frames, publisher.get()));
+      runs[i].push_back(
+          measure(configs[i].first, configs[i].second, images, frames, publisher.get(), camera_fps));
     }
   }
   std::vector<Result> results;
@@ -279,6 +323,18 @@ int main(int argc, char** argv) {
   }
   std::printf(
       "(stage latencies: median ms over the timed frames of the median run; 'x 30 fps budget' = median "
-      "total / 33.3 ms)\n");
+      "total / 33.3 ms; +flow rows: total = capture to publish, inference = per detection)\n\n");
+  std::printf(
+      "| backend | published/s | detections/s | valid | tracked | capture-to-publish median (p99) ms | drift "
+      "median px (n) | dropped |\n|---|---|---|---|---|---|---|---|\n");
+  for (const Result& r : results) {
+    const LoopCounters& c = r.counters;
+    std::printf("| %s | %.1f | %.1f | %llu | %llu | %.1f (%.1f) | %.3f (%llu) | %llu |\n", r.backend.c_str(),
+                static_cast<double>(c.published) / r.seconds, static_cast<double>(c.detections) / r.seconds,
+                static_cast<unsigned long long>(c.valid), static_cast<unsigned long long>(c.tracked),
+                r.total.median_ms, r.total.p99_ms, c.drift_median_px,
+                static_cast<unsigned long long>(c.drift_samples),
+                static_cast<unsigned long long>(c.handoff_drops));
+  }
   return 0;
 }
