@@ -62,6 +62,7 @@ msg::Features to_wire(const FeatureSample& s) {
   }
   m.frames_in_filter = s.frames_in_filter;
   m.filtered_capture_mono_ns = s.filtered_capture_mono_ns;
+  m.tracked = s.tracked;
   return m;
 }
 

@@ -69,6 +69,7 @@ const StructLayout& features_layout() {
       ILDVS_FIELD(S, filtered_corners),
       ILDVS_FIELD(S, frames_in_filter),
       ILDVS_FIELD(S, filtered_capture_mono_ns),
+      ILDVS_FIELD(S, tracked),
   };
   static const StructLayout layout{"Features_", sizeof(S), fields};
   return layout;

@@ -41,6 +41,7 @@ TEST(FeaturesWire, CopiesEveryFieldAndRejectsALabelTooLongForTheWire) {
     s.filtered_corners[i] = 10.0 + static_cast<double>(i);
   }
   s.frames_in_filter = 50;
+  s.tracked = true;
   const msg::Features m = to_wire(s);
   EXPECT_EQ(m.seq, 7u);
   EXPECT_EQ(m.stamp_ns, s.stamp_ns);
@@ -55,6 +56,7 @@ TEST(FeaturesWire, CopiesEveryFieldAndRejectsALabelTooLongForTheWire) {
   EXPECT_DOUBLE_EQ(m.squared_corners[7], 7.0);
   EXPECT_DOUBLE_EQ(m.filtered_corners[0], 10.0);
   EXPECT_EQ(m.frames_in_filter, 50u);
+  EXPECT_TRUE(m.tracked);
   s.class_label = std::string(64, 'x');
   EXPECT_THROW(to_wire(s), std::runtime_error);
 }

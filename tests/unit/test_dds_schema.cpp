@@ -197,7 +197,7 @@ std::string joined(const std::vector<std::string>& lines) {
 TEST(DdsSchema, IdlParsesIntoTheFourStructs) {
   const Schema idl = parse_idl(read(kRoot / "shared/dds/idl/ildvs_msgs.idl"));
   ASSERT_EQ(idl.structs.size(), 4u);
-  EXPECT_EQ(idl.structs.at("Features_").size(), 15u);
+  EXPECT_EQ(idl.structs.at("Features_").size(), 16u);
   EXPECT_EQ(idl.structs.at("Command_").size(), 6u);
   EXPECT_EQ(idl.structs.at("Status_").front(), (Field{"uint64", "seq", 0}));
   EXPECT_EQ(idl.structs.at("Status_").at(26), (Field{"TimingStats_", "period", 0}));

@@ -14,3 +14,4 @@ float64[8] squared_corners  # C1..C4 (u, v) of the squared box [px]
 float64[8] filtered_corners # after the moving average: the VS features [px]
 uint32 frames_in_filter
 int64 filtered_capture_mono_ns  # mean capture time of the filtered detections, CLOCK_MONOTONIC [ns]; 0 when none
+bool tracked                # box carried from an earlier detection by the frame-to-frame tracker
