@@ -18,9 +18,14 @@ detector:
 target:
   class: cup
   min_confidence: 0.4
-  max_misses: 5         # K: consecutive frames without the target before an explicit "lost" sample
+  max_misses: 5         # K: consecutive detections without the target before an explicit "lost" sample
   min_iou: 0.2          # overlap with the last box that still counts as the same object
 filter_window: 50       # N-frame moving average of the squared corners (the paper's 50)
+tracking:
+  mode: flow            # sync: detect every frame (features at the detector's 4-8 fps) | flow: publish every
+                        # camera frame, detect in a thread on the newest one, optical flow in between
+  min_iou: 0.3          # a tracked box overlapping its frame's detection less than this is dropped
+  max_coast_frames: 30  # frames a box may be carried without a detection
 output:
   annotate: none        # none | images | video
 publish:
