@@ -280,6 +280,46 @@ TEST(PerceptionProcess, FlowTrackingPublishesEveryFrameWithBoxesOfTheirOwnFrame)
   EXPECT_LT(first_valid, static_cast<std::size_t>(frames / 2)) << r.err;
 }
 
+// The marker moves right 3 px a frame while the dots inside it scroll left 4 px a frame: the optical flow
+// follows the dots (1 px a frame to the left), the colour detector the marker's outline. Each detection then
+// disagrees with the tracked box of its frame, and the tracked box must be dropped, not averaged on.
+TEST(PerceptionProcess, FlowTrackingDropsATrackedBoxThatDisagreesWithTheDetection) {
+  TempDir dir;
+  const fs::path video = dir.path() / "scrolling.avi";
+  const int frames = 45;
+  {
+    cv::VideoWriter w(video.string(), cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 30, {320, 240});
+    ASSERT_TRUE(w.isOpened());
+    for (int k = 0; k < frames; ++k) {
+      cv::Mat img(240, 320, CV_8UC3, cv::Scalar(90, 90, 90));
+      const cv::Rect marker(40 + 3 * k, 90, 80, 60);
+      cv::rectangle(img, marker, cv::Scalar(0, 0, 230), cv::FILLED);
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 4; ++c) {
+          const int dx = ((20 * c - 4 * k) % 80 + 80) % 80;
+          const cv::Rect dot = cv::Rect(marker.x + dx, marker.y + 8 + 18 * r, 6, 6) & marker;
+          if (dot.area() > 0) cv::rectangle(img, dot, cv::Scalar(0, 0, 0), cv::FILLED);
+        }
+      w.write(img);
+    }
+  }
+  const ProcessRun r = run(
+      dir.path(), "source: {kind: video, path: scrolling.avi, pace_fps: 30}\n" + std::string(kColorDetector) +
+                      "tracking: {mode: flow, min_iou: 0.8, max_coast_frames: 15, detector_delay_s: 0.1}\n"
+                      "output: {features_log: features.jsonl}\n");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  ASSERT_EQ(r.samples.size(), static_cast<std::size_t>(frames)) << r.err;
+  EXPECT_GE(count_before(r.err, "tracked boxes dropped"), 1u) << r.err;
+  // A drop restarts the moving average: some sample after acquisition holds a single box again.
+  bool restarted = false;
+  bool acquired = false;
+  for (const std::string& s : r.samples) {
+    if (acquired && has(s, "\"state\":\"tracking\"") && has(s, "\"frames_in_filter\":1,")) restarted = true;
+    acquired = acquired || has(s, "\"state\":\"acquired\"");
+  }
+  EXPECT_TRUE(restarted) << r.err;
+}
+
 TEST(PerceptionProcess, CenterNetOnTheVtestVideoTracksAPedestrian) {
   ILDVS_REQUIRE_FILE(centernet_model());
   ILDVS_REQUIRE_FILE(sample_data_dir() / "vtest.avi");
