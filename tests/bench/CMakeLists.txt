@@ -21,4 +21,11 @@ target_compile_definitions(bench_perception PRIVATE
   ILDVS_TEST_SAMPLE_DATA_DIR="/usr/share/doc/opencv-doc/examples/data"
   ILDVS_TEST_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 target_link_libraries(bench_perception PRIVATE GTest::gtest)
+# The box trackers' cost (KCF/MIL/CSRT from opencv_tracking against the optical-flow one), docs/perception.md.
+ildvs_executable(bench_box_trackers SOURCES bench_box_trackers.cpp DEPS ildvs_perception ildvs_cli opencv_tracking)
+target_compile_definitions(bench_box_trackers PRIVATE
+  ILDVS_TEST_MODELS_DIR="${PROJECT_SOURCE_DIR}/third_party_models"
+  ILDVS_TEST_SAMPLE_DATA_DIR="/usr/share/doc/opencv-doc/examples/data"
+  ILDVS_TEST_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+target_link_libraries(bench_box_trackers PRIVATE GTest::gtest)
 ildvs_benchmark(bench_bus SOURCES bench_bus.cpp DEPS ildvs_bus_io ildvs_test_headers)
