@@ -54,14 +54,17 @@ void TrackingLoop::anchor_and_replay(std::uint64_t index, const Box& box) {
   if (at == history_.end() || !flow_.anchor(at->gray, box)) {
     // The detection's frame is no longer held (or the box has nothing to follow): nothing can be carried.
     flow_.drop();
+    for (auto p = at; p != history_.end(); ++p)
+      p->box.reset();
     return;
   }
   at->box = box;
   coast_ = 0;
   for (auto p = std::next(at); p != history_.end(); ++p) {
-    p->box = flow_.advance(p->gray);
-    ++coast_;
-    if (!p->box) return;
+    // Once the points are lost the later frames had no box: a later detection of one of them must not be
+    // judged against the box the tracker published before this re-anchoring.
+    p->box = flow_.active() ? flow_.advance(p->gray) : std::nullopt;
+    if (p->box) ++coast_;
   }
 }
 
