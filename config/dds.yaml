@@ -6,3 +6,7 @@ qos:
   features_deadline_ms: 100   # a features sample at least this often (3 frames at 30 Hz), else "deadline missed"
   features_lease_ms: 500      # perception liveliness: reported dead after this long without a sign of life
   status_deadline_ms: 100     # the controller publishes status at >= 50 Hz
+security:
+  enabled: false              # true: DDS Security (authentication, access control, encryption; docs/dds.md)
+  dir: security               # relative to this file; made by `ildvs security init DIR`
+  allow_unsecured_network: false  # off and a networked cyclone_config: refuse to start (true: run, with a warning)

@@ -55,7 +55,7 @@ int run(const ControldConfig& cfg, double run_for_s, const std::string& timing_r
       static_cast<std::uint32_t>(std::max(1.0, cfg.control.rate_hz / cfg.status_rate_hz));
   auto loop = std::make_unique<ControlLoop>(cfg.control, sigma.get(), *robot, *channels, status_every);
 
-  dds::Participant participant(cfg.dds, "ildvs-controld");
+  dds::Participant participant(cfg.dds, "ildvs-controld", dds::Role::controld);
   command::ValidationLimits command_limits;
   command_limits.image_width = cfg.control.scheme.camera.width;
   command_limits.image_height = cfg.control.scheme.camera.height;

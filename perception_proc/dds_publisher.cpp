@@ -15,7 +15,7 @@ class DdsFeatureSink final : public FeatureSink {
   explicit DdsFeatureSink(const std::string& settings_path)
       : path_(settings_path),
         settings_(dds::load_settings(settings_path)),
-        participant_(settings_, "ildvs-perception"),
+        participant_(settings_, "ildvs-perception", dds::Role::perception),
         writer_(participant_) {}
 
   void publish(const FeatureSample& s) override {

@@ -11,7 +11,9 @@ namespace {
 class StatusPoseFeed final : public PoseFeed {
  public:
   explicit StatusPoseFeed(const std::string& path)
-      : path_(path), participant_(dds::load_settings(path), "ildvs-perception-sim"), status_(participant_) {}
+      : path_(path),
+        participant_(dds::load_settings(path), "ildvs-perception-sim", dds::Role::observer),
+        status_(participant_) {}
 
   std::optional<TimedPose> latest() override {
     msg::Status s{};

@@ -7,10 +7,27 @@ find_package(nlohmann_json 3 REQUIRED)
 idlc_generate(TARGET ildvs_msgs_idl FILES ${CMAKE_CURRENT_SOURCE_DIR}/idl/ildvs_msgs.idl)
 
 ildvs_library(ildvs_dds
-  SOURCES error.cpp qos.cpp layout.cpp topics.cpp settings.cpp entity.cpp sample_json.cpp rate_stats.cpp record_file.cpp
+  SOURCES error.cpp qos.cpp layout.cpp topics.cpp settings.cpp security.cpp security_mode.cpp network_scope.cpp entity.cpp sample_json.cpp rate_stats.cpp record_file.cpp
   DEPS CycloneDDS::ddsc nlohmann_json::nlohmann_json ildvs_config ildvs_command ildvs_clock)
 # The generated C is compiled once, here, with its own (C) flags; consumers get its header through ildvs_dds.
 target_link_libraries(ildvs_dds PRIVATE ildvs_msgs_idl)
 target_include_directories(ildvs_dds PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
 target_compile_definitions(ildvs_dds PRIVATE ILDVS_SOURCE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config"
   ILDVS_BUILD_DIR="${PROJECT_BINARY_DIR}" ILDVS_CONFIG_DIR="${ILDVS_CONFIG_DIR}")
+
+# DDS Security: the plugins of Debian's Cyclone DDS sit in a private library folder, so they are found here, at
+# configure time, and given to the C++ as full paths (security.cpp; Cyclone dlopens them per participant).
+set(ILDVS_DDS_SECURITY_PLUGIN_DIR "/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/libddsc0debian")
+foreach(plugin auth ac crypto)
+  string(TOUPPER ${plugin} upper)
+  find_library(ILDVS_DDS_SECURITY_${upper}_LIB NAMES dds_security_${plugin}
+    HINTS ${ILDVS_DDS_SECURITY_PLUGIN_DIR} NO_DEFAULT_PATH)
+  if(NOT ILDVS_DDS_SECURITY_${upper}_LIB)
+    message(FATAL_ERROR "Cyclone DDS security plugin libdds_security_${plugin}.so not found in "
+      "${ILDVS_DDS_SECURITY_PLUGIN_DIR} (Debian package libddsc0debian; tools/install-deps)")
+  endif()
+endforeach()
+target_compile_definitions(ildvs_dds PRIVATE
+  ILDVS_DDS_SECURITY_AUTH_LIB="${ILDVS_DDS_SECURITY_AUTH_LIB}"
+  ILDVS_DDS_SECURITY_AC_LIB="${ILDVS_DDS_SECURITY_AC_LIB}"
+  ILDVS_DDS_SECURITY_CRYPTO_LIB="${ILDVS_DDS_SECURITY_CRYPTO_LIB}")

@@ -6,6 +6,8 @@
 #include <mutex>
 #include <stdexcept>
 
+#include "dds/security_mode.hpp"
+
 namespace ildvs::dds {
 namespace {
 
@@ -79,10 +81,18 @@ dds_entity_t Entity::release() {
   return h;
 }
 
-Participant::Participant(const Settings& settings, std::string_view name)
-    : domain_(acquire_domain(settings)), domain_id_(settings.domain_id), timings_(settings.qos) {
+Participant::Participant(const Settings& settings, std::string_view name, Role role)
+    : domain_((announce_security_mode(settings, role), acquire_domain(settings))),
+      domain_id_(settings.domain_id),
+      timings_(settings.qos) {
   QosPtr qos(dds_create_qos());
   dds_qset_entity_name(qos.get(), std::string(name).c_str());
+  if (settings.security.enabled) {
+    const SecurityFiles files{settings.security.dir};
+    require_role_files(files, role);
+    for (const auto& [key, value] : security_properties(installed_security_plugins(), files, role))
+      dds_qset_prop(qos.get(), key.c_str(), value.c_str());
+  }
   entity_ = Entity(check(dds_create_participant(static_cast<dds_domainid_t>(domain_id_), qos.get(), nullptr),
                          "dds_create_participant", std::string(name)));
 }

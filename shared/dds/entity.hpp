@@ -2,7 +2,7 @@
 // children) on destruction; every failing dds_* call throws dds::Error with the call, the topic and Cyclone's
 // text.
 //
-//   dds::Participant participant(dds::load_settings(path), "ildvs-perception");
+//   dds::Participant participant(dds::load_settings(path), "ildvs-perception", dds::Role::perception);
 //   dds::Writer<msg::Features> writer(participant);      // topic and QoS from the topic table
 //   writer.wait_for_readers(1, 2s);                      // optional: block until someone listens
 //   writer.write(features);
@@ -30,6 +30,7 @@
 #include "clock/clock.hpp"
 #include "dds/error.hpp"
 #include "dds/qos.hpp"
+#include "dds/security.hpp"
 #include "dds/settings.hpp"
 #include "dds/topics.hpp"
 
@@ -58,8 +59,11 @@ class Entity {
 class Participant {
  public:
   // Creates (or joins, when this process already has it) the domain `settings.domain_id` with the settings'
-  // Cyclone XML, and a participant named `name` (shown by `ildvs topic list`).
-  Participant(const Settings& settings, std::string_view name);
+  // Cyclone XML, and a participant named `name` (shown by `ildvs topic list`). With settings.security
+  // enabled it authenticates as `role` with that role's files (security.hpp) and gets only its rights;
+  // without, the role is unused. Says the security mode once per process (security_mode.hpp) and refuses an
+  // unsecured networked configuration.
+  Participant(const Settings& settings, std::string_view name, Role role);
 
   dds_entity_t handle() const { return entity_.handle(); }
   int domain_id() const { return domain_id_; }

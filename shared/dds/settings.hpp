@@ -7,6 +7,7 @@
 
 #include "config/yaml_config.hpp"
 #include "dds/qos.hpp"
+#include "dds/security.hpp"
 
 namespace ildvs::dds {
 
@@ -14,14 +15,17 @@ struct Settings {
   int domain_id = 0;
   std::string cyclone_config;  // absolute path of the Cyclone DDS XML; empty: Cyclone's own defaults
   QosTimings qos;
+  SecuritySettings security;
 };
 
 // The schema of config/dds.yaml:
 //   domain_id: 0                              # 0..232
 //   cyclone_config: cyclonedds-loopback.xml   # relative to the YAML file
 //   qos: {features_deadline_ms: 100, features_lease_ms: 500, status_deadline_ms: 100}
+//   security: {enabled: false, dir: security, allow_unsecured_network: false}   # optional; dir relative to
+//                                                                               # the YAML file
 // Unknown keys, a domain out of range, a missing XML file or non-positive timings are ConfigErrors naming the
-// key.
+// key. So is a networked Cyclone XML (network_scope.hpp) without security, unless allow_unsecured_network.
 Settings read_settings(const config::Node& root);
 Settings load_settings(const std::string& yaml_path);
 

@@ -9,7 +9,8 @@
 namespace ildvs::fileio {
 
 // Throws std::runtime_error naming `path` and the system's reason; the previous file is then untouched and
-// the temporary removed.
-void write_file_atomically(const std::string& path, std::string_view bytes);
+// the temporary removed. `mode` is the new file's permission bits (less the umask); 0600 for a private key,
+// which then is never readable by others, not even for the moment before a chmod.
+void write_file_atomically(const std::string& path, std::string_view bytes, unsigned mode = 0644);
 
 }  // namespace ildvs::fileio

@@ -101,7 +101,7 @@ class ConfigFiles {
 class Operator {
  public:
   explicit Operator(const dds::Settings& settings)
-      : participant_(settings, "integration-test-operator"),
+      : participant_(settings, "integration-test-operator", dds::Role::operator_),
         commands_(participant_),
         status_(participant_, dds::with_history_depth(dds::status_qos(participant_.qos_timings()), 256)),
         waitset_(participant_) {

@@ -48,7 +48,7 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, on_signal);
   dds::Settings settings = dds::load_settings(argv[1]);
   settings.domain_id = std::atoi(argv[2]);
-  dds::Participant participant(settings, "fake controller (test)");
+  dds::Participant participant(settings, "fake controller (test)", dds::Role::controld);
   dds::Reader<msg::Command> commands(participant);
   dds::Writer<msg::Status> status_writer(participant);
   dds::WaitSet ws(participant);

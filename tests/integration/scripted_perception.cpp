@@ -52,6 +52,7 @@ int main(int argc, char** argv) {
   double wobble_m = 0.0;
   double wobble_period_s = 4.0;
   std::uint64_t first_seq = 1;
+  std::string identity = "perception";
   cli::ArgParser args("scripted_perception",
                       "Scripted features publisher for the ildvs-controld integration tests.");
   args.option("--config", config_path, "the controller's config (camera, hand-eye, DDS settings)");
@@ -69,6 +70,8 @@ int main(int argc, char** argv) {
               "move the object sinusoidally along base x by this amplitude (a moving target)");
   args.option("--wobble-period-s", wobble_period_s, "period of that motion");
   args.option("--first-seq", first_seq, "the first sample's sequence number (a second writer's, say)");
+  args.choice("--identity", identity, {"controld", "perception", "operator", "observer"},
+              "DDS Security identity of the features writer (the security test tries the wrong ones)");
   if (auto code = args.parse(argc, argv)) return *code;
 
   try {
@@ -78,9 +81,12 @@ int main(int argc, char** argv) {
     sim::PointScene scene = object;
     const auto& camera = cfg.control.scheme.camera;
 
-    dds::Participant participant(cfg.dds, "scripted_perception");
+    // Two participants, as in ildvs-perception with the sim camera: features as perception (or the
+    // --identity under test), the robot pose from status as the observer (perception may not read status).
+    dds::Participant participant(cfg.dds, "scripted_perception", *dds::parse_role(identity));
+    dds::Participant pose_participant(cfg.dds, "scripted_perception pose", dds::Role::observer);
     dds::Writer<msg::Features> writer(participant);
-    dds::Reader<msg::Status> status(participant);
+    dds::Reader<msg::Status> status(pose_participant);
     if (!writer.wait_for_readers(1, 10s))
       throw std::runtime_error("no features reader (is ildvs-controld running?)");
     std::printf("publishing\n");

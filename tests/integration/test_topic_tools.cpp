@@ -59,7 +59,7 @@ void pace_until(std::chrono::steady_clock::time_point t) {
 }
 
 TEST(TopicTools, EchoJsonRoundTripsEveryTypeBetweenProcesses) {
-  dds::Participant p(test::test_dds_settings(), "test writer");
+  dds::Participant p(test::test_dds_settings(), "test writer", dds::Role::perception);
   std::mt19937_64 rng(11);
   for (const auto& spec : dds::all_topics()) {
     ChildProcess echo(tool({"echo", std::string(spec.short_name), "--json", "--count", "3"}));
@@ -84,7 +84,7 @@ TEST(TopicTools, EchoJsonRoundTripsEveryTypeBetweenProcesses) {
 }
 
 TEST(TopicTools, EchoPrintsReadableBlocks) {
-  dds::Participant p(test::test_dds_settings(), "test writer");
+  dds::Participant p(test::test_dds_settings(), "test writer", dds::Role::perception);
   ChildProcess echo(tool({"echo", "features", "--count", "1"}));
   dds::Writer<msg::Features> writer(p);
   expect_matched(writer, echo);
@@ -103,7 +103,7 @@ TEST(TopicTools, EchoPrintsReadableBlocks) {
 }
 
 TEST(TopicTools, HzReportsInjectedSequenceGaps) {
-  dds::Participant p(test::test_dds_settings(), "test gappy publisher");
+  dds::Participant p(test::test_dds_settings(), "test gappy publisher", dds::Role::perception);
   // 60 sequence numbers with 12..14 and 40 never sent: 2 gaps, 4 missing, 56 samples.
   std::vector<std::uint64_t> seqs;
   for (std::uint64_t s = 1; s <= 60; ++s) {
@@ -136,7 +136,7 @@ TEST(TopicTools, HzReportsInjectedSequenceGaps) {
 // Publishes features and status at irregular intervals while `record` runs; returns the recording.
 dds::Recording record_irregular_traffic(const std::string& path,
                                         std::vector<std::vector<unsigned char>>& sent) {
-  dds::Participant p(test::test_dds_settings(), "test traffic");
+  dds::Participant p(test::test_dds_settings(), "test traffic", dds::Role::controld);
   constexpr int kSamples = 80;
   ChildProcess rec(tool({"record", "features", "status", "-o", path, "--count", std::to_string(kSamples)}));
   dds::Writer<msg::Features> features(p);
@@ -208,14 +208,14 @@ TEST(TopicTools, RecordThenReplayPreservesContentOrderAndPacing) {
 }
 
 TEST(TopicTools, ListShowsParticipantsTopicsAndQos) {
-  dds::Participant p(test::test_dds_settings(), "test list target");
+  dds::Participant p(test::test_dds_settings(), "test list target", dds::Role::perception);
   dds::Writer<msg::Features> features(p);
   dds::Reader<msg::Command> command(p);
   const auto r = test::run(tool({"list", "--json", "--duration", "2.5"}));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const Json j = Json::parse(r.out);
   ASSERT_EQ(j["participants"].size(), 1u) << r.out;
-  EXPECT_EQ(j["participants"][0]["name"], "test list target");
+  EXPECT_EQ(j["participants"][0]["name"], "test list target", dds::Role::perception);
   EXPECT_EQ(j["participants"][0]["pid"], std::to_string(getpid()));
   std::map<std::string, Json> topics;
   for (const auto& t : j["topics"])
@@ -249,7 +249,7 @@ TEST(TopicTools, ListShowsParticipantsTopicsAndQos) {
 TEST(TopicTools, AnotherDomainSeesNothing) {
   const int domain = test::test_domain_id();
   const int other = test::acquire_test_domain();  // a second one of its own: nobody else publishes there
-  dds::Participant p(test::test_dds_settings(domain), "test publisher");
+  dds::Participant p(test::test_dds_settings(domain), "test publisher", dds::Role::perception);
   dds::Writer<msg::Features> writer(p);
   const auto list = test::run(tool({"list", "--json", "--duration", "1.5"}, other));
   ASSERT_EQ(list.exit_code, 0) << list.err;
@@ -333,7 +333,7 @@ TEST(TopicTools, KilledPublisherLosesLivelinessWithinTheLease) {
       out << dds::record_entry_line(i * 10'000'000ll, dds::topic_spec(dds::TopicId::features), 0, &f) << '\n';
     }
   }
-  dds::Participant p(test::test_dds_settings(), "test liveliness");
+  dds::Participant p(test::test_dds_settings(), "test liveliness", dds::Role::controld);
   dds::Reader<msg::Features> reader(p);
   ChildProcess publisher(tool({"replay", path}));
   dds::WaitSet ws(p);

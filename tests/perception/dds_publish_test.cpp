@@ -77,7 +77,8 @@ TEST(PerceptionOverDds, TheProcessPublishesFeaturesThatARealSubscriberReceives) 
          "filter_window: 10\n"
          "publish: {kind: dds, dds_settings: dds.yaml}\n";
 
-  dds::Participant participant(test::test_dds_settings(domain), "test-perception-subscriber");
+  dds::Participant participant(test::test_dds_settings(domain), "test-perception-subscriber",
+                               dds::Role::controld);
   dds::Reader<msg::Features> reader(participant);
   dds::WaitSet ws(participant);
   ws.attach(reader.data_condition(), 1);

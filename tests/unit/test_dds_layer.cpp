@@ -15,7 +15,7 @@ namespace {
 using namespace std::chrono_literals;
 
 TEST(DdsLayer, WriterAndReaderExchangeAFeaturesSampleExactly) {
-  Participant p(test::test_dds_settings(), "test-layer");
+  Participant p(test::test_dds_settings(), "test-layer", Role::perception);
   Writer<msg::Features> writer(p);
   Reader<msg::Features> reader(p, with_history_depth(features_qos(p.qos_timings()), 4));
   ASSERT_TRUE(writer.wait_for_readers(1, 5s));
@@ -48,7 +48,7 @@ TEST(DdsLayer, WriterAndReaderExchangeAFeaturesSampleExactly) {
 }
 
 TEST(DdsLayer, WaitSetTimesOutAndWakes) {
-  Participant p(test::test_dds_settings(), "test-waitset");
+  Participant p(test::test_dds_settings(), "test-waitset", Role::observer);
   Reader<msg::Status> reader(p);
   WaitSet ws(p);
   ws.attach(reader.data_condition(), 1);
@@ -60,7 +60,7 @@ TEST(DdsLayer, WaitSetTimesOutAndWakes) {
 }
 
 TEST(DdsLayer, EndpointsCarryTheTopicProfiles) {
-  Participant p(test::test_dds_settings(), "test-qos");
+  Participant p(test::test_dds_settings(), "test-qos", Role::operator_);
   Writer<msg::Command> writer(p);
   QosPtr q(dds_create_qos());
   ASSERT_EQ(dds_get_qos(writer.handle(), q.get()), DDS_RETCODE_OK);
@@ -75,7 +75,7 @@ TEST(DdsLayer, EndpointsCarryTheTopicProfiles) {
 }
 
 TEST(DdsLayer, DeadlineMissesAreCounted) {
-  Participant p(test::test_dds_settings(), "test-deadline");
+  Participant p(test::test_dds_settings(), "test-deadline", Role::perception);
   QosTimings fast = p.qos_timings();
   fast.features_deadline_ns = 20'000'000;
   Writer<msg::Features> writer(p, features_qos(fast));
@@ -105,7 +105,7 @@ TEST(DdsLayer, ErrorsCarryTheCallAndCycloneText) {
   bad.cyclone_config = "/nonexistent/cyclonedds.xml";
   bad.domain_id = (bad.domain_id % 230) + 1;  // a domain not yet created by this process
   try {
-    Participant p(bad, "test-bad");
+    Participant p(bad, "test-bad", Role::observer);
     FAIL() << "participant created with a missing config file";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("dds_create_domain(domain "), std::string::npos) << e.what();

@@ -54,7 +54,7 @@ double percentile(std::vector<double>& v, double q) {
 }
 
 int run_sub(const Options& o) {
-  dds::Participant p(settings_of(o), "ildvs-dds-latency sub");
+  dds::Participant p(settings_of(o), "ildvs-dds-latency sub", dds::Role::controld);
   dds::Reader<msg::Features> reader(p, qos_of(o, p));
   const std::uint64_t last = o.warmup + o.count;
   std::vector<double> latency_us;
@@ -86,7 +86,7 @@ int run_sub(const Options& o) {
 }
 
 int run_pub(const Options& o) {
-  dds::Participant p(settings_of(o), "ildvs-dds-latency pub");
+  dds::Participant p(settings_of(o), "ildvs-dds-latency pub", dds::Role::perception);
   dds::Writer<msg::Features> writer(p, qos_of(o, p));
   if (!writer.wait_for_readers(1, std::chrono::seconds(10))) {
     std::fprintf(stderr, "ildvs-dds-latency pub: no subscriber within 10 s\n");

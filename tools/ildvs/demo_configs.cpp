@@ -70,6 +70,8 @@ DemoConfigFiles write_demo_configs(const DemoConfigInputs& in) {
   YAML::Node d = load(in.dds_settings);
   if (in.domain >= 0) d["domain_id"] = in.domain;
   if (!settings.cyclone_config.empty()) d["cyclone_config"] = settings.cyclone_config;
+  if (!settings.security.dir.empty())
+    d["security"]["dir"] = settings.security.dir;  // relative to the original
   save(f.dds, d, "DDS settings of this demo run (from " + in.dds_settings + ")");
 
   // Controller: the shipped config with the task's camera, start pose, goal box, workspace and scheme.

@@ -9,7 +9,7 @@
 namespace ildvs::tools {
 
 DemoOperator::DemoOperator(const dds::Settings& settings, const std::string& record_path)
-    : participant_(settings, "ildvs demo"),
+    : participant_(settings, "ildvs demo", dds::Role::operator_),
       commands_(participant_),
       // Deep history: the operator reads every status sample (transitions and acknowledgements included).
       status_(participant_, dds::with_history_depth(dds::status_qos(participant_.qos_timings()), 256)),

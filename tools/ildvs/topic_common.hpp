@@ -14,10 +14,15 @@ namespace ildvs::tools::topic {
 
 struct DdsOptions {
   std::string settings_path = dds::default_settings_path();
-  int domain = -1;  // -1: the settings file's domain_id
+  int domain = -1;                    // -1: the settings file's domain_id
+  std::string identity = "observer";  // the DDS Security role (--identity), when the settings enable security
 };
 
 void add_dds_options(cli::ArgParser& args, DdsOptions& options);
+// --identity ROLE for the tools that create their own participant: `default_role` is the one with the rights
+// the tool needs (observer for the read-only tools, operator for `pub`).
+void add_identity_option(cli::ArgParser& args, DdsOptions& options, dds::Role default_role);
+dds::Role identity(const DdsOptions& options);
 // Loads the settings file and applies --domain. Throws config::ConfigError (exit 2 in the callers).
 dds::Settings load_settings(const DdsOptions& options);
 

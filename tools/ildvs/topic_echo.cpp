@@ -48,13 +48,14 @@ int echo_main(int argc, char** argv) {
       .option("--count", count, "exit after this many samples (0: no limit)")
       .option("--duration", duration, "exit after this many seconds (0: until Ctrl-C)");
   add_dds_options(args, dds_options);
+  add_identity_option(args, dds_options, dds::Role::observer);
   if (auto rc = args.parse(argc, argv)) return *rc;
   const dds::TopicSpec* spec = lookup_topic("ildvs topic echo", topic_name);
   if (!spec) return 2;
   if (duration < 0) throw std::invalid_argument("--duration must be >= 0");
 
   install_stop_handlers();
-  dds::Participant participant(load_settings(dds_options), participant_name("echo"));
+  dds::Participant participant(load_settings(dds_options), participant_name("echo"), identity(dds_options));
   dds::RawReader reader(participant, *spec,
                         dds::with_history_depth(dds::topic_qos(spec->id, participant.qos_timings()), 256));
   dds::WaitSet ws(participant);

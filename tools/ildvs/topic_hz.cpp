@@ -49,6 +49,7 @@ int hz_main(int argc, char** argv) {
       .option("--count", count, "exit after this many samples with a final report (0: no limit)")
       .flag("--json", json, "reports as JSON objects, one per line");
   add_dds_options(args, dds_options);
+  add_identity_option(args, dds_options, dds::Role::observer);
   if (auto rc = args.parse(argc, argv)) return *rc;
   const dds::TopicSpec* spec = lookup_topic("ildvs topic hz", topic_name);
   if (!spec) return 2;
@@ -58,7 +59,7 @@ int hz_main(int argc, char** argv) {
   const dds::FieldLayout* seq_field = spec->layout->find("seq");
 
   install_stop_handlers();
-  dds::Participant participant(load_settings(dds_options), participant_name("hz"));
+  dds::Participant participant(load_settings(dds_options), participant_name("hz"), identity(dds_options));
   dds::RawReader reader(participant, *spec,
                         dds::with_history_depth(dds::topic_qos(spec->id, participant.qos_timings()), 1024));
   dds::WaitSet ws(participant);

@@ -76,11 +76,12 @@ int list_main(int argc, char** argv) {
   args.option("--duration", duration, "seconds to listen to discovery before printing")
       .flag("--json", json, "print one JSON object");
   add_dds_options(args, dds_options);
+  add_identity_option(args, dds_options, dds::Role::observer);
   if (auto rc = args.parse(argc, argv)) return *rc;
   if (!(duration > 0)) throw std::invalid_argument("--duration must be > 0");
 
   install_stop_handlers();
-  dds::Participant participant(load_settings(dds_options), participant_name("list"));
+  dds::Participant participant(load_settings(dds_options), participant_name("list"), identity(dds_options));
   const std::string own = dds::to_string(participant.guid());
   dds::Entity participants(
       dds::check(dds_create_reader(participant.handle(), DDS_BUILTIN_TOPIC_DCPSPARTICIPANT, nullptr, nullptr),

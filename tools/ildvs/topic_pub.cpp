@@ -47,6 +47,7 @@ int pub_main(int argc, char** argv) {
           "verbs:\n" + command::verb_usage() +
           "\nexit status: 0 accepted, 1 no controller or no acknowledgement, 2 bad arguments, 3 rejected");
   add_dds_options(args, dds_options);
+  add_identity_option(args, dds_options, dds::Role::operator_);
   if (auto rc = args.parse(argc, argv)) return *rc;
   const dds::TopicSpec* spec = lookup_topic("ildvs topic pub", topic_name);
   if (!spec) return 2;
@@ -78,7 +79,7 @@ int pub_main(int argc, char** argv) {
 
   const auto wait =
       std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(timeout));
-  dds::Participant participant(load_settings(dds_options), sender);
+  dds::Participant participant(load_settings(dds_options), sender, identity(dds_options));
   dds::Reader<msg::Status> status(participant);
   dds::Writer<msg::Command> writer(participant);
   if (!writer.wait_for_readers(1, wait)) {

@@ -85,6 +85,7 @@ int record_main(int argc, char** argv) {
       .option("--duration", duration, "stop after this many seconds (0: until Ctrl-C)")
       .option("--count", count, "stop after this many samples in total (0: no limit)");
   add_dds_options(args, dds_options);
+  add_identity_option(args, dds_options, dds::Role::observer);
   if (auto rc = args.parse(argc, argv)) return *rc;
   if (out_path.empty()) throw std::invalid_argument("-o FILE is required");
   if (duration < 0) throw std::invalid_argument("--duration must be >= 0");
@@ -102,7 +103,7 @@ int record_main(int argc, char** argv) {
 
   // Everything that can fail on bad input comes before the output file is touched.
   install_stop_handlers();
-  dds::Participant participant(load_settings(dds_options), participant_name("record"));
+  dds::Participant participant(load_settings(dds_options), participant_name("record"), identity(dds_options));
   dds::WaitSet ws(participant);
   std::vector<std::unique_ptr<dds::RawReader>> readers;
   for (const auto* t : topics) {
@@ -181,6 +182,7 @@ int replay_main(int argc, char** argv) {
           "SCHED_FIFO priority for the replay (1..99; 0: normal scheduling). Keeps other load from delaying "
           "samples; needs CAP_SYS_NICE or an RLIMIT_RTPRIO, else a warning and normal scheduling");
   add_dds_options(args, dds_options);
+  add_identity_option(args, dds_options, dds::Role::perception);
   if (auto rc = args.parse(argc, argv)) return *rc;
   if (!(speed > 0) || wait < 0 || !(settle >= 0 && settle <= 60)) {
     throw std::invalid_argument("--speed must be > 0, --wait >= 0 and --settle in [0, 60]");
@@ -201,7 +203,7 @@ int replay_main(int argc, char** argv) {
   }
 
   install_stop_handlers();
-  dds::Participant participant(load_settings(dds_options), participant_name("replay"));
+  dds::Participant participant(load_settings(dds_options), participant_name("replay"), identity(dds_options));
   std::vector<std::unique_ptr<dds::RawWriter>> writers(dds::all_topics().size());
   bool any_matched = false;
   for (const auto* t : rec.topics) {

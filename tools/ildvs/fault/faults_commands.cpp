@@ -20,7 +20,7 @@ using namespace std::chrono_literals;
 FaultResult command_storm_then_stop(const FaultEnv& env, const std::string& dir) {
   return with_rig(env, rig_in(dir), [&](FaultRig& rig, FaultResult& r) {
     auto& op = rig.op();
-    dds::Participant participant(rig.dds_settings(), "ildvs fault: command storm");
+    dds::Participant participant(rig.dds_settings(), "ildvs fault: command storm", dds::Role::operator_);
     dds::Writer<msg::Command> writer(participant);
     if (!writer.wait_for_readers(1, 5s))
       throw std::runtime_error("the command writer matched no reader in 5 s");
@@ -116,7 +116,7 @@ FaultResult clock_step(const FaultEnv& env, const std::string& dir) {
     const msg::Status before = latest(op);
     const std::size_t from = op.history().size();
     rig.scripted().inject([](msg::Features& f, const msg::Features&) { f.stamp_ns += 5'000'000'000; }, 10);
-    dds::Participant participant(rig.dds_settings(), "ildvs fault: stepped clock");
+    dds::Participant participant(rig.dds_settings(), "ildvs fault: stepped clock", dds::Role::operator_);
     dds::Writer<msg::Command> writer(participant);
     if (!writer.wait_for_readers(1, 5s))
       throw std::runtime_error("the command writer matched no reader in 5 s");

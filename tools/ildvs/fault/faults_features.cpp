@@ -155,7 +155,8 @@ FaultResult feature_storm(const FaultEnv& env, const std::string& dir) {
 FaultResult second_writer(const FaultEnv& env, const std::string& dir) {
   return with_rig(env, rig_in(dir), [&](FaultRig& rig, FaultResult& r) {
     auto& op = rig.op();
-    dds::Participant participant(rig.dds_settings(), "ildvs fault: second features writer");
+    dds::Participant participant(rig.dds_settings(), "ildvs fault: second features writer",
+                                 dds::Role::perception);
     dds::Writer<msg::Features> writer(participant);
     if (!writer.wait_for_readers(1, 5s))
       throw std::runtime_error("the second writer matched no reader in 5 s");

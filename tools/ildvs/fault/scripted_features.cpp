@@ -17,7 +17,7 @@ using namespace std::chrono_literals;
 
 ScriptedFeatures::ScriptedFeatures(const dds::Settings& settings, const ScriptedScene& scene)
     : scene_(scene),
-      participant_(settings, "ildvs fault: scripted features"),
+      participant_(settings, "ildvs fault: scripted features", dds::Role::perception),
       writer_(participant_),
       status_(participant_),
       period_ns_(static_cast<std::int64_t>(1e9 / scene.rate_hz)) {
