@@ -25,6 +25,16 @@ target_link_libraries(ildvs_closed_loop_runs PUBLIC
   ildvs_cli yaml-cpp opencv_core)
 ildvs_defaults(ildvs_closed_loop_runs)
 
+# `ildvs security`: DDS Security set-ups (CA, identities, signed documents) with Debian's OpenSSL (libcrypto),
+# as a library the tests of `check` link.
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+add_library(ildvs_security_setup STATIC
+  ildvs/security/pki.cpp ildvs/security/documents.cpp ildvs/security/setup_check.cpp
+  ildvs/security/init.cpp ildvs/security/check.cpp)
+target_include_directories(ildvs_security_setup PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/ildvs/security)
+target_link_libraries(ildvs_security_setup PUBLIC OpenSSL::Crypto ildvs_dds ildvs_fileio ildvs_cli)
+ildvs_defaults(ildvs_security_setup)
+
 # The `ildvs` operator tool: one executable, one subcommand per file under ildvs/ (`topic` is a family of
 # topic_<verb>.cpp files behind cmd_topic.cpp; `evaluate` lives in ildvs/evaluate/).
 ildvs_executable(ildvs
@@ -33,8 +43,8 @@ ildvs_executable(ildvs
           ildvs/topic_record.cpp ildvs/topic_pub.cpp
           ildvs/cmd_train.cpp ildvs/cmd_rollout.cpp ildvs/cmd_node_check.cpp ildvs/node_cli.cpp ildvs/node_plots.cpp
           ildvs/cmd_demo.cpp ildvs/demo_report.cpp ildvs/cmd_fit_scene.cpp ildvs/evaluate/cmd_evaluate.cpp
-          ildvs/fault/cmd_fault.cpp
-  DEPS ildvs_closed_loop_runs ildvs_sim ildvs_cli ildvs_plot ildvs_dds ildvs_command ildvs_tool_bus
+          ildvs/fault/cmd_fault.cpp ildvs/security/cmd_security.cpp ildvs/verb_table.cpp
+  DEPS ildvs_closed_loop_runs ildvs_security_setup ildvs_sim ildvs_cli ildvs_plot ildvs_dds ildvs_command ildvs_tool_bus
        ildvs_node_train ildvs_demo ildvs_sim_scene ildvs_camera_config yaml-cpp opencv_core opencv_imgproc
        opencv_imgcodecs)
 # `ildvs demo` starts the two processes of this build and reads the checkout's data/ and config/.

@@ -37,6 +37,12 @@ add_test(NAME bus_udp_exchange_and_faults
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bus_udp_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(bus_udp_exchange_and_faults PROPERTIES LABELS integration TIMEOUT 180)
 
+# DDS Security: `ildvs security init/check` on real files (every problem check names), and the secured daemon
+# against intruders and the legitimate roles over real DDS on a domain of the test's own.
+add_test(NAME security_check
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/security_check_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(security_check PROPERTIES LABELS "integration;security" TIMEOUT 60)
+
 # `ildvs demo`: the built-in closed loop as real processes (sim camera, perception, DDS, controld, NODE).
 add_test(NAME demo_closed_loop COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/demo_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 # Not in the sanitizer stage (LABELS no_sanitizer): rendering and detection under ASan starve the 1 kHz loop of

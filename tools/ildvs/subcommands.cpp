@@ -21,6 +21,9 @@ std::span<const Subcommand> subcommands() {
       Subcommand{"topic", "inspect the DDS topics: list, echo, hz, record, replay, pub", topic_main},
       Subcommand{"fault", "fault injection over the real processes: list, run (reactions, faults.md)",
                  fault_main},
+      Subcommand{"security",
+                 "DDS Security: make (init) and validate (check) the CA, identities and permissions",
+                 security_main},
       Subcommand{"bus-check", "drive the robot bus at the control rate: lost frames, faults, round trip",
                  bus_check_main},
   };

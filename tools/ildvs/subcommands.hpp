@@ -27,5 +27,6 @@ int node_check_main(int argc, char** argv);
 int topic_main(int argc, char** argv);
 int bus_check_main(int argc, char** argv);
 int fault_main(int argc, char** argv);
+int security_main(int argc, char** argv);
 
 }  // namespace ildvs::tools
