@@ -12,7 +12,7 @@ class StatusPoseFeed final : public PoseFeed {
  public:
   explicit StatusPoseFeed(const std::string& path)
       : path_(path),
-        participant_(dds::load_settings(path), "ildvs-perception-sim", dds::Role::observer),
+        participant_(dds::load_settings(path), "ildvs-perception-sim", dds::Role::perception),
         status_(participant_) {}
 
   std::optional<TimedPose> latest() override {

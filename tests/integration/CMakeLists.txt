@@ -42,6 +42,9 @@ set_tests_properties(bus_udp_exchange_and_faults PROPERTIES LABELS integration T
 add_test(NAME security_check
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/security_check_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(security_check PROPERTIES LABELS "integration;security" TIMEOUT 60)
+add_test(NAME security_dds
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/security_dds_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(security_dds PROPERTIES LABELS "integration;security" TIMEOUT 120)
 
 # `ildvs demo`: the built-in closed loop as real processes (sim camera, perception, DDS, controld, NODE).
 add_test(NAME demo_closed_loop COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/demo_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})

@@ -81,12 +81,11 @@ int main(int argc, char** argv) {
     sim::PointScene scene = object;
     const auto& camera = cfg.control.scheme.camera;
 
-    // Two participants, as in ildvs-perception with the sim camera: features as perception (or the
-    // --identity under test), the robot pose from status as the observer (perception may not read status).
+    // Features as perception, or the --identity under test. Reading the robot's pose from status, as a sim
+    // camera does, needs a set-up made with `ildvs security init --sim-camera`.
     dds::Participant participant(cfg.dds, "scripted_perception", *dds::parse_role(identity));
-    dds::Participant pose_participant(cfg.dds, "scripted_perception pose", dds::Role::observer);
     dds::Writer<msg::Features> writer(participant);
-    dds::Reader<msg::Status> status(pose_participant);
+    dds::Reader<msg::Status> status(participant);
     if (!writer.wait_for_readers(1, 10s))
       throw std::runtime_error("no features reader (is ildvs-controld running?)");
     std::printf("publishing\n");

@@ -215,7 +215,7 @@ TEST(TopicTools, ListShowsParticipantsTopicsAndQos) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const Json j = Json::parse(r.out);
   ASSERT_EQ(j["participants"].size(), 1u) << r.out;
-  EXPECT_EQ(j["participants"][0]["name"], "test list target", dds::Role::perception);
+  EXPECT_EQ(j["participants"][0]["name"], "test list target");
   EXPECT_EQ(j["participants"][0]["pid"], std::to_string(getpid()));
   std::map<std::string, Json> topics;
   for (const auto& t : j["topics"])

@@ -26,6 +26,8 @@ target_compile_options(test_dds_schema PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-may
 ildvs_test(test_dds_json SOURCES test_dds_json.cpp DEPS ildvs_dds LABELS unit)
 target_include_directories(test_dds_json PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 ildvs_test(test_dds_files SOURCES test_dds_files.cpp DEPS ildvs_dds LABELS unit)
+ildvs_test(test_dds_security SOURCES test_dds_security.cpp DEPS ildvs_dds LABELS unit)
+target_compile_definitions(test_dds_security PRIVATE ILDVS_TEST_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 target_compile_definitions(test_dds_files PRIVATE ILDVS_TEST_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 # NODE inference: model file, state map and integrator; the allocation test has its own binary (it interposes malloc).
 ildvs_test(test_node SOURCES test_node_model.cpp test_node_integrator.cpp test_node_envelope.cpp DEPS ildvs_node LABELS unit)

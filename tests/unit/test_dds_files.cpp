@@ -175,7 +175,12 @@ class SettingsFile : public ::testing::Test {
       std::filesystem::temp_directory_path() / ("ildvs-settings-" + std::to_string(getpid()));
   void SetUp() override {
     std::filesystem::create_directories(dir);
-    std::ofstream(dir / "cyclone.xml") << "<CycloneDDS/>\n";
+    std::ofstream(dir / "cyclone.xml")
+        << "<CycloneDDS><Domain><General><Interfaces><NetworkInterface name=\"lo\"/></Interfaces></General>"
+           "</Domain></CycloneDDS>\n";
+    std::ofstream(dir / "network.xml")
+        << "<CycloneDDS><Domain><General><Interfaces><NetworkInterface name=\"eth0\"/></Interfaces></General>"
+           "</Domain></CycloneDDS>\n";
   }
   void TearDown() override { std::filesystem::remove_all(dir); }
   std::string write(const std::string& yaml) {
@@ -211,6 +216,38 @@ TEST_F(SettingsFile, ErrorsNameFileLineAndKey) {
                 .find(file + ":4: qos.features_deadline_ms:"),
             0u);
   EXPECT_EQ(error("domain_id: 1\ncyclone_config: cyclone.xml\ndomain: 2\n").find(file + ":3: domain:"), 0u);
+}
+
+TEST_F(SettingsFile, ANetworkedXmlWithoutSecurityIsRefusedUnlessExplicitlyAllowed) {
+  const std::string file = (dir / "dds.yaml").string();
+  EXPECT_EQ(error("domain_id: 1\ncyclone_config: network.xml\n")
+                .find(file + ":2: cyclone_config: '" + (dir / "network.xml").string() +
+                      "' reaches the network, and DDS security is off"),
+            0u);
+  const Settings s =
+      load_settings(write("domain_id: 1\ncyclone_config: network.xml\nsecurity: {enabled: false, "
+                          "allow_unsecured_network: true}\n"));
+  EXPECT_FALSE(s.security.enabled);
+  EXPECT_TRUE(s.security.allow_unsecured_network);
+}
+
+TEST_F(SettingsFile, SecurityDirIsRelativeToTheFileAndMustExist) {
+  std::filesystem::create_directories(dir / "sec");
+  const Settings s = load_settings(
+      write("domain_id: 1\ncyclone_config: network.xml\nsecurity:\n  enabled: true\n  dir: sec\n"));
+  EXPECT_TRUE(s.security.enabled);
+  EXPECT_EQ(s.security.dir, (dir / "sec").string());
+  const std::string file = (dir / "dds.yaml").string();
+  EXPECT_EQ(error("domain_id: 1\ncyclone_config: cyclone.xml\nsecurity:\n  enabled: true\n  dir: nope\n")
+                .find(file + ":5: security.dir: no such directory '" + (dir / "nope").string() + "'"),
+            0u);
+  EXPECT_EQ(error("domain_id: 1\ncyclone_config: cyclone.xml\nsecurity:\n  enabled: true\n"),
+            file + ":4: security.dir: required when security is enabled");
+  EXPECT_EQ(error("domain_id: 231\ncyclone_config: cyclone.xml\nsecurity: {enabled: true, dir: sec}\n"),
+            file + ":1: domain_id: must be in [0, 230] with DDS security on");
+  EXPECT_EQ(error("domain_id: 1\ncyclone_config: cyclone.xml\nsecurity: {enabled: false, encrypt: true}\n")
+                .find(file + ":3: security.encrypt:"),
+            0u);
 }
 
 TEST(Settings, RepositoryDefaultIsLoopbackOnDomainZero) {

@@ -1,6 +1,6 @@
 // The dispatch of a subcommand family with verbs (`ildvs topic <verb>`, `ildvs security <verb>`): help, the
-// unknown-verb error, and the exit codes of the errors the verbs throw (bad configuration or arguments 2, a DDS
-// failure 1; anything else reaches `ildvs`'s main, which exits 1).
+// unknown-verb error, and the exit codes of the errors the verbs throw (bad configuration or arguments 2, a
+// DDS failure 1; anything else reaches `ildvs`'s main, which exits 1).
 #pragma once
 
 #include <span>

@@ -63,7 +63,7 @@ int init_main(int argc, char** argv) {
       "observer), the governance and permissions documents signed by the CA.");
   std::string dir, protection = "encrypt";
   int days = 3650, start_days = 0;
-  bool force = false;
+  bool force = false, sim_camera = false;
   args.positional("DIR", dir, "the set-up directory (config/dds.yaml's security.dir)")
       .option("--days", days, "validity of the certificates and permissions, in days")
       .option("--start-days", start_days,
@@ -71,6 +71,9 @@ int init_main(int argc, char** argv) {
       .choice(
           "--protection", protection, {"encrypt", "sign"},
           "wire protection of data, metadata, discovery and RTPS messages (docs/benchmarks.md has the cost)")
+      .flag("--sim-camera", sim_camera,
+            "perception may also read status (a simulated camera renders from the robot's pose: ildvs demo, "
+            "perception-sim); not for a cell with a real camera")
       .flag("--force", force, "replace an existing set-up in DIR")
       .epilog(
           "Files (see docs/dds.md, \"Security\"): ca/ca_cert.pem, ca/ca_key.pem (keep the CA key off the "
@@ -92,7 +95,8 @@ int init_main(int argc, char** argv) {
           .count();
   const std::int64_t not_before = now + std::int64_t{start_days} * 86400;
   const std::int64_t not_after = not_before + std::int64_t{days} * 86400;
-  const std::string validity = "valid " + utc_text(not_before, "%Y-%m-%d") + " to " + utc_text(not_after, "%Y-%m-%d");
+  const std::string validity =
+      "valid " + utc_text(not_before, "%Y-%m-%d") + " to " + utc_text(not_after, "%Y-%m-%d");
   const Protection kind = protection == "sign" ? Protection::sign : Protection::encrypt;
 
   make_dir(files.dir, 0755);
@@ -115,7 +119,7 @@ int init_main(int argc, char** argv) {
     write(files.identity_key(role), to_pem(key.get()), kPrivate, name + " private key, EC P-256, mode 0600");
     write(files.identity_certificate(role), to_pem(cert.get()), kPublic,
           name + " certificate, " + subject + ", " + validity);
-    const Rights rights = rights_of(role);
+    const Rights rights = rights_of(role, sim_camera);
     write(files.permissions(role),
           smime_sign(permissions_xml(name, subject, rights, not_before, not_after), ca.get(), ca_key.get()),
           kPublic,
