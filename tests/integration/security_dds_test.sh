@@ -130,6 +130,10 @@ for case in tampered foreign; do
   grep -q "running at" "$dir/$case.log" && fail "controld ran with a $case set-up"
   "$ildvs" security check "$dir/$case" >"$dir/$case-check.log" 2>&1 && fail "check passes a $case set-up"
 done
+# Cyclone's own reasons, before ildvs-controld's line.
+grep -q "PKCS7_verify:signature failure" "$dir/tampered.log" || fail "tampered: no signature failure in the log"
+grep -q "Certificate not valid: error: certificate signature failure; subject: /CN=controld" "$dir/foreign.log" ||
+  fail "foreign: no certificate failure in the log"
 grep -q "controld/permissions.p7s: tampered" "$dir/tampered-check.log" || fail "check: $(cat "$dir/tampered-check.log")"
 grep -q "controld/identity_cert.pem: signed by another CA" "$dir/foreign-check.log" ||
   fail "check: $(cat "$dir/foreign-check.log")"
