@@ -82,9 +82,9 @@ dds_entity_t Entity::release() {
 }
 
 Participant::Participant(const Settings& settings, std::string_view name, Role role)
-    : domain_((announce_security_mode(settings, role), acquire_domain(settings))),
-      domain_id_(settings.domain_id),
-      timings_(settings.qos) {
+    : domain_(acquire_domain(settings)), domain_id_(settings.domain_id), timings_(settings.qos) {
+  // After the domain (whose error names a missing XML), before the participant: a domain sends nothing.
+  announce_security_mode(settings, role);
   QosPtr qos(dds_create_qos());
   dds_qset_entity_name(qos.get(), std::string(name).c_str());
   if (settings.security.enabled) {
