@@ -82,7 +82,7 @@ int main(int argc, char** argv) {
     const auto& camera = cfg.control.scheme.camera;
 
     // Features as perception, or the --identity under test. Reading the robot's pose from status, as a sim
-    // camera does, needs a set-up made with `ildvs security init --sim-camera`.
+    // camera does, needs a set-up made with `ildvs security init --simulation`.
     dds::Participant participant(cfg.dds, "scripted_perception", *dds::parse_role(identity));
     dds::Writer<msg::Features> writer(participant);
     dds::Reader<msg::Status> status(participant);

@@ -52,8 +52,8 @@ configs() {
     "$S/config/controld.yaml" >"$dir/$1-controld.yaml"
 }
 
-# --sim-camera: the scripted perception computes its boxes from the robot's pose in status.
-"$ildvs" security init "$dir/sec" --sim-camera >/dev/null || fail "ildvs security init"
+# --simulation: the scripted perception computes its boxes from the robot's pose in status.
+"$ildvs" security init "$dir/sec" --simulation >/dev/null || fail "ildvs security init"
 "$ildvs" security init "$dir/other" >/dev/null || fail "ildvs security init of another CA"
 configs secure "$dir/sec"
 configs plain ""

@@ -83,7 +83,7 @@ std::string governance_xml(Protection p) {
          "</dds>\n";
 }
 
-Rights rights_of(dds::Role role, bool sim_camera) {
+Rights rights_of(dds::Role role, bool simulation) {
   const std::string features = topic_name(dds::TopicId::features);
   const std::string command = topic_name(dds::TopicId::command);
   const std::string status = topic_name(dds::TopicId::status);
@@ -91,9 +91,10 @@ Rights rights_of(dds::Role role, bool sim_camera) {
     case dds::Role::controld:
       return {{status}, {features, command}};
     case dds::Role::perception:
-      return {{features}, sim_camera ? std::vector<std::string>{status} : std::vector<std::string>{}};
+      return {{features}, simulation ? std::vector<std::string>{status} : std::vector<std::string>{}};
     case dds::Role::operator_:
-      return {{command}, {status}};
+      return {{command},
+              simulation ? std::vector<std::string>{status, features} : std::vector<std::string>{status}};
     case dds::Role::observer:
       return {{}, {status}};
   }

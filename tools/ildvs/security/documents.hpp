@@ -25,10 +25,11 @@ struct Rights {
   std::vector<std::string> subscribe;
 };
 // The rights of each role (dds/security.hpp), with the topic names of shared/dds/topics.cpp. With
-// `sim_camera` perception may also read status: a simulated camera renders its images from the robot's pose
-// (ildvs demo, perception-sim, the tests). Cyclone 0.10.2 gives a process one identity (a second participant
-// with another identity gets the first one's rights), so the pose cannot be read as the observer instead.
-Rights rights_of(dds::Role role, bool sim_camera);
+// `simulation` (a simulated cell: ildvs demo, perception-sim, the tests) perception may also read status,
+// since a simulated camera renders its images from the robot's pose, and the operator may also read features,
+// which ildvs demo plots. Cyclone 0.10.2 gives a process one identity (a second participant with another
+// identity gets the first one's rights), so the pose cannot be read as the observer instead.
+Rights rights_of(dds::Role role, bool simulation);
 
 // One grant for `subject` (e.g. "CN=operator"), valid in [not_before, not_after] (Unix seconds), allowing
 // `rights` on every ildvs domain and denying everything else.

@@ -63,7 +63,7 @@ int init_main(int argc, char** argv) {
       "observer), the governance and permissions documents signed by the CA.");
   std::string dir, protection = "encrypt";
   int days = 3650, start_days = 0;
-  bool force = false, sim_camera = false;
+  bool force = false, simulation = false;
   args.positional("DIR", dir, "the set-up directory (config/dds.yaml's security.dir)")
       .option("--days", days, "validity of the certificates and permissions, in days")
       .option("--start-days", start_days,
@@ -71,9 +71,10 @@ int init_main(int argc, char** argv) {
       .choice(
           "--protection", protection, {"encrypt", "sign"},
           "wire protection of data, metadata, discovery and RTPS messages (docs/benchmarks.md has the cost)")
-      .flag("--sim-camera", sim_camera,
-            "perception may also read status (a simulated camera renders from the robot's pose: ildvs demo, "
-            "perception-sim); not for a cell with a real camera")
+      .flag("--simulation", simulation,
+            "a simulated cell (ildvs demo, perception-sim): perception may also read status (it renders from "
+            "the "
+            "robot's pose) and the operator features (the demo's plots); not for a cell with a real camera")
       .flag("--force", force, "replace an existing set-up in DIR")
       .epilog(
           "Files (see docs/dds.md, \"Security\"): ca/ca_cert.pem, ca/ca_key.pem (keep the CA key off the "
@@ -119,7 +120,7 @@ int init_main(int argc, char** argv) {
     write(files.identity_key(role), to_pem(key.get()), kPrivate, name + " private key, EC P-256, mode 0600");
     write(files.identity_certificate(role), to_pem(cert.get()), kPublic,
           name + " certificate, " + subject + ", " + validity);
-    const Rights rights = rights_of(role, sim_camera);
+    const Rights rights = rights_of(role, simulation);
     write(files.permissions(role),
           smime_sign(permissions_xml(name, subject, rights, not_before, not_after), ca.get(), ca_key.get()),
           kPublic,
