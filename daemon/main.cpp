@@ -19,6 +19,7 @@
 #include "control_loop.hpp"
 #include "controld_config.hpp"
 #include "dds/error.hpp"
+#include "dds/security.hpp"
 #include "dds_io.hpp"
 #include "rt_setup.hpp"
 #include "supervisor.hpp"
@@ -153,6 +154,15 @@ int main(int argc, char** argv) {
   try {
     if (!check_config.empty()) {
       const ControldConfig cfg = load_config(check_config);
+      // With DDS security on, the start check (the unit's ExecStartPre) also finds a missing identity file.
+      if (cfg.dds.security.enabled) {
+        try {
+          dds::require_role_files(dds::SecurityFiles{cfg.dds.security.dir}, dds::Role::controld);
+        } catch (const std::runtime_error& e) {
+          std::fprintf(stderr, "ildvs-controld: configuration error: %s\n", e.what());
+          return 2;
+        }
+      }
       std::cout << effective_config_yaml(cfg);
       return 0;
     }
