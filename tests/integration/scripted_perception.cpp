@@ -52,6 +52,7 @@ int main(int argc, char** argv) {
   double wobble_m = 0.0;
   double wobble_period_s = 4.0;
   std::uint64_t first_seq = 1;
+  std::string identity = "perception";
   cli::ArgParser args("scripted_perception",
                       "Scripted features publisher for the ildvs-controld integration tests.");
   args.option("--config", config_path, "the controller's config (camera, hand-eye, DDS settings)");
@@ -69,6 +70,8 @@ int main(int argc, char** argv) {
               "move the object sinusoidally along base x by this amplitude (a moving target)");
   args.option("--wobble-period-s", wobble_period_s, "period of that motion");
   args.option("--first-seq", first_seq, "the first sample's sequence number (a second writer's, say)");
+  args.choice("--identity", identity, {"controld", "perception", "operator", "observer"},
+              "DDS Security identity of the features writer (the security test tries the wrong ones)");
   if (auto code = args.parse(argc, argv)) return *code;
 
   try {
@@ -78,7 +81,9 @@ int main(int argc, char** argv) {
     sim::PointScene scene = object;
     const auto& camera = cfg.control.scheme.camera;
 
-    dds::Participant participant(cfg.dds, "scripted_perception");
+    // Features as perception, or the --identity under test. Reading the robot's pose from status, as a sim
+    // camera does, needs a set-up made with `ildvs security init --simulation`.
+    dds::Participant participant(cfg.dds, "scripted_perception", *dds::parse_role(identity));
     dds::Writer<msg::Features> writer(participant);
     dds::Reader<msg::Status> status(participant);
     if (!writer.wait_for_readers(1, 10s))
