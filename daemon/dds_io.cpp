@@ -134,6 +134,9 @@ void DdsInput::run() {
 void DdsInput::loop() {
   while (!stop_.load()) {
     waitset_.wait(20ms);
+    // The reader is attached for its liveliness and deadline statuses; left set, a status (a writer matched)
+    // would wake the wait at once, every time: a busy loop at 100 % of a core while perception runs.
+    features_.clear_status_changes();
     take_features();
     take_commands();
     // Liveliness from DDS itself (lease expiry of the perception writer), and the deadline misses.

@@ -7,8 +7,9 @@
 //   - Otherwise the first operator whose command the controller accepts holds the authority; commands from
 //     anyone else are refused, naming the holder, until a stop releases it.
 //   - A command without a sender is refused (a stop excepted): the authority could not be attributed.
-// Operators are told apart by the command's `sender` field; with DDS Security on, the daemon checks that
-// field against the writer's authenticated identity before the command gets here.
+// Operators are told apart by the command's `sender` field, a name their tool chooses. With DDS Security on,
+// only the operator identity may write commands at all; `sender` is not checked against it, because Cyclone
+// 0.10.2 does not tell a reader which identity wrote a sample.
 #pragma once
 
 #include <array>

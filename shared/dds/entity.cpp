@@ -177,6 +177,11 @@ std::uint64_t RawReader::deadline_misses() const {
   return st.total_count;
 }
 
+void RawReader::clear_status_changes() {
+  uint32_t ignored = 0;
+  check(dds_take_status(reader_.handle(), &ignored, kReaderStatuses), "dds_take_status", spec_->dds_name);
+}
+
 void RawReader::on_data_available(std::function<void(RawReader&)> callback) {
   // Detach the old listener first: dds_set_listener waits for a running callback to return, so the function
   // object is never replaced under a running callback.

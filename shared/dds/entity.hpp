@@ -114,6 +114,10 @@ class RawReader {
   bool wait_for_writers(std::uint32_t count, std::chrono::nanoseconds timeout) const;
   LivelinessState liveliness() const;
   std::uint64_t deadline_misses() const;  // total requested-deadline-missed count
+  // Resets the reader's status flags (matched, liveliness, deadline; the counts stay readable). A WaitSet
+  // that has the reader itself attached returns at once for as long as a flag is set: call this after each
+  // wake-up.
+  void clear_status_changes();
 
   // Runs `callback` on Cyclone's receive thread whenever data arrives (the lowest-latency path; keep it
   // short).

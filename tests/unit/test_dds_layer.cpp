@@ -59,6 +59,25 @@ TEST(DdsLayer, WaitSetTimesOutAndWakes) {
   EXPECT_THROW(ws.attach(reader.data_condition(), 0), std::invalid_argument);
 }
 
+// A reader attached to a WaitSet for its statuses keeps waking it while a status flag is set (a writer
+// matched): the controller's DDS thread spun at 100 % of a core until it cleared them after each wake-up.
+TEST(DdsLayer, AReadersStatusWakesAWaitSetUntilItIsCleared) {
+  Participant p(test::test_dds_settings(), "test-status-wake", Role::perception);
+  Reader<msg::Features> reader(p);
+  WaitSet ws(p);
+  ws.attach(reader.handle(), 1);
+  Writer<msg::Features> writer(p);
+  ASSERT_EQ(ws.wait(10s), 1u) << "the match sets the subscription-matched flag";
+  EXPECT_EQ(ws.wait(10s), 1u) << "and it stays set: without clearing, every wait returns at once";
+  int quiet_after = -1;
+  for (int round = 0; round < 10 && quiet_after < 0; ++round) {
+    reader.clear_status_changes();  // a later liveliness change may set a flag once more
+    if (ws.wait(200ms) == 0) quiet_after = round;
+  }
+  EXPECT_GE(quiet_after, 0) << "the waitset never went quiet after clearing the flags";
+  EXPECT_EQ(reader.matched_writers(), 1u) << "clearing the flags keeps the counts";
+}
+
 TEST(DdsLayer, EndpointsCarryTheTopicProfiles) {
   Participant p(test::test_dds_settings(), "test-qos", Role::operator_);
   Writer<msg::Command> writer(p);
