@@ -163,7 +163,10 @@ TEST(ControldProcess, StartBeforeArmIsRefusedAndUnknownVerbsAreRejected) {
 // (naming the holder) until its stop, always taken, releases the hold; a flood of commands is cut at the rate
 // limit, counted, and the stop after it still acts.
 TEST(ControldProcess, OneOperatorAtATimeAStopFromAnyoneAndAFloodIsRateLimited) {
-  ControldRig rig("authority");
+  // A slow refill, so what the limit admits does not depend on how fast this machine runs the test.
+  ControldRig rig("authority", [](ConfigFiles& f) {
+    f.set("commands.rate_limit_per_s", "0.1").set("commands.burst", "5");
+  });
   rig.start_daemon();
   auto s = rig.op().command("arm");
   ASSERT_TRUE(s);
@@ -187,22 +190,26 @@ TEST(ControldProcess, OneOperatorAtATimeAStopFromAnyoneAndAFloodIsRateLimited) {
   EXPECT_EQ(s->ack_result, ACCEPTED) << s->ack_reason;
   EXPECT_STREQ(s->command_holder, "second laptop");
 
-  // 200 commands at once, far past the burst of 10, then a stop: what arrives of the flood beyond the burst
-  // (and the refill while it is written) is dropped and counted, and the stop after it acts.
-  const std::uint64_t received_before = s->commands_received;
+  // A flood of 30 commands. Each is written once the daemon has counted the one before: the command topic
+  // keeps the last 8 samples, so a burst of writes would be thinned by DDS before the limit saw it. With 5
+  // tokens at most (3 of them used above) and 0.1/s refill, at most 5 pass; the rest are dropped and counted,
+  // and a stop still acts.
+  std::uint64_t received = s->commands_received;
   const std::uint64_t limited_before = s->commands_rate_limited;
-  for (int i = 0; i < 200; ++i)
+  for (int i = 0; i < 30; ++i) {
     other->send("set_scheme", "dvs");
+    ++received;
+    ASSERT_TRUE(other->wait_for([&](const msg::Status& st) { return st.commands_received >= received; }, 5s))
+        << "command " << i << " of the flood never reached the daemon\n"
+        << rig.daemon_log();
+  }
   s = rig.op().command("stop");
   ASSERT_TRUE(s) << rig.daemon_log();
   EXPECT_EQ(s->ack_result, ACCEPTED) << s->ack_reason;
   ASSERT_TRUE(rig.op().wait_state(IDLE, 2s));
-  // The stop is taken after every flood sample that arrived (one reader, in order), so its status counts them
-  // all.
-  const std::uint64_t flood_received = s->commands_received - received_before - 1;
   const std::uint64_t limited = s->commands_rate_limited - limited_before;
-  EXPECT_GT(flood_received, 20u) << "a flood the limit must cut";
-  EXPECT_LE(flood_received - limited, 20u) << "admitted: the burst of 10 and what 20/s refilled meanwhile";
+  EXPECT_GE(limited, 25u) << "at most the burst of 5 passes";
+  EXPECT_LE(limited, 30u);
   EXPECT_NE(rig.daemon_log().find("over the rate limit"), std::string::npos);
 }
 
