@@ -11,7 +11,7 @@ add_library(ildvs_closed_loop_runs STATIC
   ildvs/demo_configs.cpp ildvs/demo_operator.cpp ildvs/supervised_process.cpp ildvs/live_run.cpp
   ildvs/model_cache.cpp ildvs/topic_common.cpp
   ildvs/evaluate/evaluate_config.cpp ildvs/evaluate/plan.cpp ildvs/evaluate/inprocess_run.cpp
-  ildvs/evaluate/hil_run.cpp ildvs/evaluate/run_metrics.cpp ildvs/evaluate/report.cpp
+  ildvs/evaluate/hil_run.cpp ildvs/evaluate/host_timing.cpp ildvs/evaluate/run_metrics.cpp ildvs/evaluate/report.cpp
   ildvs/fault/scripted_features.cpp ildvs/fault/fault_rig.cpp ildvs/fault/motion_check.cpp
   ildvs/fault/fault_steps.cpp ildvs/fault/faults_features.cpp ildvs/fault/faults_processes.cpp
   ildvs/fault/faults_commands.cpp ildvs/fault/faults_bus.cpp ildvs/fault/faults_files.cpp

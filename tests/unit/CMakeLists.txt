@@ -63,3 +63,4 @@ target_compile_definitions(test_node_training PRIVATE ILDVS_DATA_DIR="${PROJECT_
   ILDVS_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 # The fault suite's motion judge (a pure function of status samples; tools/ildvs/fault).
 ildvs_test(test_fault_motion SOURCES test_fault_motion.cpp DEPS ildvs_closed_loop_runs LABELS unit)
+ildvs_test(test_evaluate_host_timing SOURCES test_evaluate_host_timing.cpp DEPS ildvs_closed_loop_runs LABELS unit)

@@ -15,6 +15,7 @@
 #include "config/yaml_config.hpp"
 #include "control/feature_screen.hpp"
 #include "hil_run.hpp"
+#include "host_timing.hpp"
 #include "inprocess_run.hpp"
 #include "model_cache.hpp"
 #include "plan.hpp"
@@ -43,8 +44,28 @@ std::vector<std::string> split_schemes(const std::string& text) {
   return out;
 }
 
+// A hil run until it is not voided by the host (host_timing.hpp), at most 1 + retries times; each voided
+// attempt's folder is kept beside the run's as <run_dir>-voided-<n>.
+RunResult run_hil_repeating_host_stalls(RunSpec& s, const TaskSetup& setup, const PlanOptions& plan,
+                                        const HilPrograms& programs, int retries) {
+  std::vector<std::string> voided;
+  for (int attempt = 0;; ++attempt) {
+    RunResult r = run_hil(s, setup, plan, programs);
+    if (!voided_by_host_timing(r) || attempt >= retries) {
+      r.voided_attempts = std::move(voided);
+      return r;
+    }
+    voided.push_back(r.failure);
+    std::error_code ec;
+    const std::string kept = s.run_dir + "-voided-" + std::to_string(attempt + 1);
+    fs::remove_all(kept, ec);
+    fs::rename(s.run_dir, kept, ec);
+  }
+}
+
 std::vector<RunResult> run_all(std::vector<RunSpec>& runs, const TaskSetup& setup, const PlanOptions& plan,
-                               const std::string& mode, int workers, const HilPrograms& programs) {
+                               const std::string& mode, int workers, const HilPrograms& programs,
+                               int host_retries) {
   std::vector<RunResult> results(runs.size());
   cli::ProgressBar bar("evaluate " + plan.task + " (" + mode + ")", runs.size());
   std::atomic<std::size_t> next{0}, done{0};
@@ -58,7 +79,7 @@ std::vector<RunResult> run_all(std::vector<RunSpec>& runs, const TaskSetup& setu
         write_run_files(s, setup, plan, "loopback");
         results[i] = run_in_process(s, setup, ip);
       } else {
-        results[i] = run_hil(s, setup, plan, programs);
+        results[i] = run_hil_repeating_host_stalls(s, setup, plan, programs, host_retries);
       }
       if (!results[i].trace.empty()) write_trace_csv(results[i]);
       const std::lock_guard lock(report);
@@ -93,7 +114,7 @@ int evaluate_main(int argc, char** argv) {
   std::string config_file = std::string(ILDVS_SOURCE_DIR) + "/config/evaluate.yaml", model;
   std::string sigma_split = "paper", depth = "table-plane", interaction;
   std::string source_dir = ILDVS_SOURCE_DIR;
-  int trials = -1, workers = -1;
+  int trials = -1, workers = -1, host_retries = 2;
   std::uint64_t seed = 1;
   double horizon_s = -1.0;
   bool print_config = false;
@@ -126,6 +147,9 @@ int evaluate_main(int argc, char** argv) {
       .choice("--depth", depth, {"object-size", "constant", "table-plane"},
               "the interaction matrix's depth (ildvs demo --help)")
       .option("--workers", workers, "in-process runs in parallel (default: the config's, 2)")
+      .option("--host-retries", host_retries,
+              "hil: repeat a run up to N times when it failed only on a host-timing fault (robot feedback "
+              "timeout, deadline overruns: the machine stalled, not the scheme); reported in table.md")
       .option("--source-dir", source_dir, "the checkout (data/demos, config/)")
       .flag("--print-config", print_config, "print the effective evaluation config and exit")
       .epilog(
@@ -153,8 +177,10 @@ int evaluate_main(int argc, char** argv) {
     return 2;
   }
   if (trials == 0 || trials < -1 || (horizon_s != -1.0 && !(horizon_s > 0.0)) || workers == 0 ||
-      workers < -1) {
-    std::fprintf(stderr, "ildvs evaluate: --trials and --workers must be at least 1, --horizon-s positive\n");
+      workers < -1 || host_retries < 0 || host_retries > 10) {
+    std::fprintf(stderr,
+                 "ildvs evaluate: --trials and --workers must be at least 1, --horizon-s positive, "
+                 "--host-retries 0..10\n");
     return 2;
   }
   plan.task = task;
@@ -211,7 +237,8 @@ int evaluate_main(int argc, char** argv) {
   const auto started = std::chrono::steady_clock::now();
   std::vector<RunResult> results;
   try {
-    results = run_all(runs, setup, plan, mode, workers > 0 ? workers : plan.config.workers, programs);
+    results =
+        run_all(runs, setup, plan, mode, workers > 0 ? workers : plan.config.workers, programs, host_retries);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "ildvs evaluate: %s\n", e.what());
     return 1;
@@ -227,6 +254,9 @@ int evaluate_main(int argc, char** argv) {
   write_plots(plan.out_dir, results, setup, context);
   int failed = 0;
   for (const auto& r : results) {
+    for (const auto& why : r.voided_attempts)
+      std::fprintf(stderr, "ildvs evaluate: run %s %s trial %d repeated: the host stalled (%s)\n",
+                   r.spec.scheme.c_str(), r.spec.position.label.c_str(), r.spec.trial, why.c_str());
     if (!r.completed) {
       ++failed;
       std::fprintf(stderr, "ildvs evaluate: run %s %s trial %d did not complete: %s\n", r.spec.scheme.c_str(),

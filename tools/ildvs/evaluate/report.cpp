@@ -110,7 +110,7 @@ void write_runs_csv(const std::string& path, const std::vector<RunResult>& rs, c
   std::ostringstream o;
   o << "task,scheme,position,dx_m,dy_m,dyaw_deg,trial,seed,eta_px,delta_cm,epsilon_deg,success_pct,converged,"
        "t_converge_s,mode,start_demo,completed,end_state,converged_at_s,gate_interventions,frames,"
-       "frames_without_features,drop_outcome,drop_offset_cm,failure\n";
+       "frames_without_features,drop_outcome,drop_offset_cm,failure,voided_attempts\n";
   for (const auto& r : rs) {
     const RunSpec& s = r.spec;
     const bool cup = r.drop.release.norm() > 0.0;
@@ -124,7 +124,8 @@ void write_runs_csv(const std::string& path, const std::vector<RunResult>& rs, c
       << (r.converged_at_s >= 0.0 ? number(r.converged_at_s, 2) : "") << ',' << r.gate_interventions << ','
       << r.frames << ',' << r.frames_without_features << ','
       << (cup ? std::string(eval::to_string(r.drop.outcome)) : "") << ','
-      << (cup ? number(100.0 * r.drop.distance_m, 2) : "") << ',' << fileio::csv_text(r.failure) << '\n';
+      << (cup ? number(100.0 * r.drop.distance_m, 2) : "") << ',' << fileio::csv_text(r.failure) << ','
+      << r.voided_attempts.size() << '\n';
   }
   fileio::write_file_atomically(path, o.str());
 }
@@ -154,6 +155,12 @@ void write_table_md(const std::string& path, const std::vector<RunResult>& rs, c
   int failed = 0;
   for (const auto& r : rs)
     failed += r.completed ? 0 : 1;
+  std::size_t voided = 0;
+  for (const auto& r : rs)
+    voided += r.voided_attempts.size();
+  if (voided > 0)
+    o << voided << " attempt(s) were repeated because the host stalled (a robot-feedback or deadline fault "
+      << "and nothing else: the machine, not the scheme; runs.csv, column `voided_attempts`).\n\n";
   if (failed > 0)
     o << "**" << failed
       << " run(s) did not complete** (runs.csv, column `failure`); they count as 0 % and are "

@@ -60,6 +60,9 @@ struct RunResult {
   RunSpec spec;
   bool completed = false;  // the run started and lasted its horizon
   std::string failure;     // why not
+  // Earlier attempts of this run that the host voided (host_timing.hpp), with their failures: kept in the
+  // report, never scored.
+  std::vector<std::string> voided_attempts;
   std::vector<TraceSample> trace;
   Pose final_pose;
   double converged_at_s = -1.0;  // when the controller entered `converged` (−1: never)
