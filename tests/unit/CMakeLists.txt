@@ -12,7 +12,7 @@ ildvs_test(test_sim_worlds SOURCES test_sim_worlds.cpp DEPS ildvs_sim_scene ildv
 target_compile_definitions(test_sim_worlds PRIVATE ILDVS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 ildvs_test(test_ipc SOURCES test_triple_buffer.cpp test_spsc_ring.cpp DEPS ildvs_ipc Threads::Threads LABELS unit)
 ildvs_test(test_safety SOURCES test_safety_gate.cpp DEPS ildvs_safety LABELS unit)
-ildvs_test(test_control SOURCES test_feature_screen.cpp test_controller.cpp test_pose_history.cpp DEPS ildvs_control ildvs_sim
+ildvs_test(test_control SOURCES test_feature_screen.cpp test_controller.cpp test_pose_history.cpp DEPS ildvs_control ildvs_bus ildvs_sim
            LABELS unit)
 ildvs_test(test_command SOURCES test_command.cpp DEPS ildvs_command LABELS unit)
 ildvs_test(test_command_authority SOURCES test_command_authority.cpp DEPS ildvs_command LABELS unit)
