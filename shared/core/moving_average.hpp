@@ -1,10 +1,11 @@
 // Fixed-capacity moving average over the last `window` samples of a small vector, with reset.
 // Storage is inline, so a filter can live inside the RT loop or the perception pipeline without allocating.
+// A window outside 1..Capacity is refused with a Status (set_window), so the core never throws; callers that
+// read the window from a config report the error there.
 #pragma once
 
 #include <array>
 #include <cstddef>
-#include <stdexcept>
 
 #include "core/types.hpp"
 
@@ -18,14 +19,18 @@ class MovingAverage {
   using Vector = Eigen::Matrix<double, Dim, 1>;
   static constexpr std::size_t capacity = Capacity;
 
-  // window: how many of the latest samples are averaged, 1..Capacity. Throws std::invalid_argument otherwise
-  // (construction happens at configuration time, never in a control loop).
-  explicit MovingAverage(std::size_t window) : window_(window) {
-    if (window < 1 || window > Capacity) {
-      throw std::invalid_argument("moving-average window " + std::to_string(window) + " outside 1.." +
-                                  std::to_string(Capacity));
-    }
+  static constexpr bool is_valid_window(std::size_t window) { return window >= 1 && window <= Capacity; }
+
+  // Averages the last Capacity samples until set_window says otherwise.
+  MovingAverage() { reset(); }
+
+  // window: how many of the latest samples are averaged. Empties the filter. Status::invalid_parameters,
+  // leaving the filter as it was, unless is_valid_window(window).
+  [[nodiscard]] Status set_window(std::size_t window) {
+    if (!is_valid_window(window)) return Status::invalid_parameters;
+    window_ = window;
     reset();
+    return Status::ok;
   }
 
   // Adds a sample, dropping the oldest once `window` samples are held.
@@ -67,7 +72,7 @@ class MovingAverage {
   }
 
   std::array<Vector, Capacity> samples_{};
-  std::size_t window_;
+  std::size_t window_ = Capacity;
   std::size_t head_ = 0;
   std::size_t count_ = 0;
   Vector sum_ = Vector::Zero();

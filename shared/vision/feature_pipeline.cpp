@@ -2,11 +2,17 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace ildvs::vision {
 
-FeaturePipeline::FeaturePipeline(FeatureParams p)
-    : params_(p), filter_(p.filter_window), capture_times_(p.filter_window) {
+// The core's filters refuse a bad window with a Status; here, at configuration time, it is an error.
+FeaturePipeline::FeaturePipeline(FeatureParams p) : params_(p) {
+  if (filter_.set_window(p.filter_window) != Status::ok ||
+      capture_times_.set_window(p.filter_window) != Status::ok) {
+    throw std::invalid_argument("moving-average window " + std::to_string(p.filter_window) + " outside 1.." +
+                                std::to_string(CornerFilter::capacity));
+  }
   if (p.image_width <= 0 || p.image_height <= 0) {
     throw std::invalid_argument("feature pipeline: image size must be positive");
   }

@@ -46,7 +46,8 @@ TEST(BoxValidity, RejectsEmptyInvertedAndNonFiniteBoxes) {
 }
 
 TEST(MovingAverage, AveragesTheLastWindowSamples) {
-  MovingAverage<2, 8> f(3);
+  MovingAverage<2, 8> f;
+  ASSERT_EQ(f.set_window(3), Status::ok);
   EXPECT_TRUE(f.empty());
   EXPECT_TRUE(f.mean().isZero());
   f.push({1, 10});
@@ -66,7 +67,8 @@ TEST(MovingAverage, AveragesTheLastWindowSamples) {
 
 TEST(MovingAverage, DoesNotDriftOverMillionsOfSamples) {
   // Large values followed by small ones expose a running sum that is never re-summed.
-  MovingAverage<1, 64> f(50);
+  MovingAverage<1, 64> f;
+  ASSERT_EQ(f.set_window(50), Status::ok);
   for (int i = 0; i < 50; ++i)
     f.push(Eigen::Matrix<double, 1, 1>(1e12));
   test::Random rng(50);
@@ -83,9 +85,17 @@ TEST(MovingAverage, DoesNotDriftOverMillionsOfSamples) {
 }
 
 TEST(MovingAverage, RefusesWindowsOutsideItsCapacity) {
-  EXPECT_THROW((MovingAverage<8, 16>(0)), std::invalid_argument);
-  EXPECT_THROW((MovingAverage<8, 16>(17)), std::invalid_argument);
-  EXPECT_NO_THROW((MovingAverage<8, 16>(16)));
+  MovingAverage<8, 16> f;
+  EXPECT_EQ(f.window(), 16u);
+  ASSERT_EQ(f.set_window(4), Status::ok);
+  EXPECT_EQ(f.set_window(0), Status::invalid_parameters);
+  EXPECT_EQ(f.set_window(17), Status::invalid_parameters);
+  EXPECT_EQ(f.set_window(static_cast<std::size_t>(-1)), Status::invalid_parameters);
+  EXPECT_EQ(f.window(), 4u) << "a refused window leaves the filter as it was";
+  EXPECT_EQ(f.set_window(16), Status::ok);
+  EXPECT_EQ(f.window(), 16u);
+  EXPECT_TRUE(f.empty());
+  static_assert(!MovingAverage<8, 16>::is_valid_window(0) && MovingAverage<8, 16>::is_valid_window(1));
 }
 
 }  // namespace

@@ -89,5 +89,17 @@ TEST(FeaturePipeline, RejectsBadWindowAndImageSize) {
   EXPECT_THROW(FeaturePipeline({50, 0, 480}), std::invalid_argument);
 }
 
+// The core's moving average refuses the window without throwing; the pipeline turns that into the error its
+// callers have always reported.
+TEST(FeaturePipeline, NamesTheBadWindowAndTheFiltersCapacity) {
+  try {
+    FeaturePipeline({513, 640, 480});
+    FAIL() << "a window above the capacity was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "moving-average window 513 outside 1..512");
+  }
+  EXPECT_NO_THROW(FeaturePipeline({512, 640, 480}));
+}
+
 }  // namespace
 }  // namespace ildvs::vision
