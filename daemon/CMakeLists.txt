@@ -9,7 +9,7 @@ add_library(ildvs_controld_shell STATIC
   dds_io.cpp timing_report.cpp command_lanes.cpp)
 target_include_directories(ildvs_controld_shell PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ildvs_controld_shell PUBLIC
-  ildvs_control ildvs_ipc ildvs_bus ildvs_bus_io ildvs_config ildvs_camera_config ildvs_command ildvs_dds ildvs_node
+  ildvs_control ildvs_ipc ildvs_bus ildvs_bus_io ildvs_config ildvs_camera_config ildvs_command ildvs_dds ildvs_wire ildvs_node
   ildvs_clock ildvs_fileio nlohmann_json::nlohmann_json Threads::Threads)
 ildvs_defaults(ildvs_controld_shell)
 

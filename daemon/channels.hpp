@@ -18,7 +18,7 @@ namespace ildvs::controld {
 // The newest accepted features sample (latest value wins: a triple buffer).
 struct FeatureSlot {
   bool present = false;
-  control::FeatureSample sample;
+  FeatureSample sample;
 };
 
 // One received command, validated by the DDS thread (command::validate_command) or rejected with the reason.

@@ -6,6 +6,7 @@
 #include "bus/fault_names.hpp"
 #include "command_lanes.hpp"
 #include "wire.hpp"
+#include "wire/features_wire.hpp"
 
 namespace ildvs::controld {
 
@@ -46,11 +47,11 @@ void DdsInput::stop() {
 }
 
 void DdsInput::take_features() {
-  msg::Features wire{};
+  msg::Features on_wire{};
   dds::SampleInfo info;
-  while (features_.take(wire, &info)) {
+  while (features_.take(on_wire, &info)) {
     channels_.counters.features_received.fetch_add(1, std::memory_order_relaxed);
-    const control::FeatureSample s = features_from_wire(wire, info.received_mono_ns);
+    const FeatureSample s = wire::features_from_wire(on_wire, info.received_mono_ns);
     const control::SourcedVerdict sv =
         control::screen_from_source(source_, s, info.writer, info.received_mono_ns, limits_);
     const control::Verdict v = sv.verdict;
@@ -59,13 +60,13 @@ void DdsInput::take_features() {
       std::fprintf(stderr,
                    "ildvs-controld: features from a new writer from sequence %llu on: the previous one fell "
                    "silent (a restarted perception)\n",
-                   static_cast<unsigned long long>(s.sequence));
+                   static_cast<unsigned long long>(s.seq));
     }
     if (sv.rebased) {
       std::fprintf(stderr,
                    "ildvs-controld: features sequence re-based at %llu: the source's samples were all "
                    "\"regressed\" for the liveliness lease (its count had jumped ahead)\n",
-                   static_cast<unsigned long long>(s.sequence));
+                   static_cast<unsigned long long>(s.seq));
     }
     channels_.counters.features_by_verdict[static_cast<std::size_t>(v)].fetch_add(1,
                                                                                   std::memory_order_relaxed);
@@ -73,7 +74,7 @@ void DdsInput::take_features() {
       channels_.counters.features_rejected.fetch_add(1, std::memory_order_relaxed);
       if (v != rejecting_) {
         std::fprintf(stderr, "ildvs-controld: features rejected from sequence %llu on: %s\n",
-                     static_cast<unsigned long long>(s.sequence), std::string(control::to_string(v)).c_str());
+                     static_cast<unsigned long long>(s.seq), std::string(control::to_string(v)).c_str());
         rejecting_ = v;
       }
       ++run_rejected_;
@@ -82,8 +83,7 @@ void DdsInput::take_features() {
     if (!control::hands_over(v)) continue;  // a missed frame: the loop keeps the last measurement
     if (rejecting_ != control::Verdict::accepted) {
       std::fprintf(stderr, "ildvs-controld: features accepted again at sequence %llu after %llu rejected\n",
-                   static_cast<unsigned long long>(s.sequence),
-                   static_cast<unsigned long long>(run_rejected_));
+                   static_cast<unsigned long long>(s.seq), static_cast<unsigned long long>(run_rejected_));
       rejecting_ = control::Verdict::accepted;
       run_rejected_ = 0;
     }

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "wire/status_codes.hpp"
+
 namespace ildvs::controld {
 namespace {
 
@@ -27,64 +29,7 @@ void timing_to(const Percentiles& p, msg::TimingStats& out) {
   out.max_us = p.max_us;
 }
 
-std::uint8_t wire_state(control::State s) {
-  switch (s) {
-    case control::State::idle:
-      return ildvs_msgs_msg_Status_Constants_STATE_IDLE;
-    case control::State::armed:
-      return ildvs_msgs_msg_Status_Constants_STATE_ARMED;
-    case control::State::servoing:
-      return ildvs_msgs_msg_Status_Constants_STATE_SERVOING;
-    case control::State::converged:
-      return ildvs_msgs_msg_Status_Constants_STATE_CONVERGED;
-    case control::State::hold:
-      return ildvs_msgs_msg_Status_Constants_STATE_HOLD;
-    case control::State::fault:
-      return ildvs_msgs_msg_Status_Constants_STATE_FAULT;
-  }
-  return ildvs_msgs_msg_Status_Constants_STATE_FAULT;
-}
-
-std::uint8_t wire_scheme(Scheme s) {
-  switch (s) {
-    case Scheme::dvs:
-      return ildvs_msgs_msg_Status_Constants_SCHEME_DVS;
-    case Scheme::iil:
-      return ildvs_msgs_msg_Status_Constants_SCHEME_IIL;
-    case Scheme::ildvs:
-      return ildvs_msgs_msg_Status_Constants_SCHEME_ILDVS;
-  }
-  return ildvs_msgs_msg_Status_Constants_SCHEME_DVS;
-}
-
-// The fault bits are defined once, on the wire; the controller's enum mirrors them.
-static_assert(control::fault_non_finite == ildvs_msgs_msg_Status_Constants_FAULT_NON_FINITE);
-static_assert(control::fault_feedback_timeout ==
-              ildvs_msgs_msg_Status_Constants_FAULT_ROBOT_FEEDBACK_TIMEOUT);
-static_assert(control::fault_overrun_streak == ildvs_msgs_msg_Status_Constants_FAULT_OVERRUN_STREAK);
-static_assert(control::fault_bus == ildvs_msgs_msg_Status_Constants_FAULT_BUS_ERROR);
-static_assert(control::fault_liveliness_lost ==
-              ildvs_msgs_msg_Status_Constants_FAULT_PERCEPTION_LIVELINESS_LOST);
-static_assert(control::fault_workspace == ildvs_msgs_msg_Status_Constants_FAULT_WORKSPACE);
-static_assert(control::fault_internal == ildvs_msgs_msg_Status_Constants_FAULT_INTERNAL);
-
 }  // namespace
-
-control::FeatureSample features_from_wire(const msg::Features& w, std::int64_t received_mono_ns) {
-  control::FeatureSample s;
-  s.sequence = w.seq;
-  s.capture_ns = w.capture_mono_ns;
-  s.reference_ns = w.filtered_capture_mono_ns;
-  s.raw_box = {w.raw_box[0], w.raw_box[1], w.raw_box[2], w.raw_box[3]};
-  s.received_ns = received_mono_ns;
-  s.valid = w.valid;
-  s.frames_in_filter = w.frames_in_filter;
-  for (int i = 0; i < 8; ++i)
-    s.corners[i] = w.filtered_corners[i];
-  s.image_width = w.image_width;
-  s.image_height = w.image_height;
-  return s;
-}
 
 CommandSlot command_from_wire(const msg::Command& w, std::int64_t realtime_now_ns,
                               const command::ValidationLimits& limits) {
@@ -116,7 +61,7 @@ void status_to_wire(const StatusSlot& slot, const InputCounters& counters, std::
   out = msg::Status{};
   out.seq = seq;
   out.stamp_ns = realtime_now_ns;
-  out.state = wire_state(c.state);
+  out.state = wire::state_to_wire(c.state);
   control::ReasonText reason;
   reason.append(control::to_string(c.transition.from))
       .append(" -> ")
@@ -124,9 +69,8 @@ void status_to_wire(const StatusSlot& slot, const InputCounters& counters, std::
   reason.append(": ").append(control::to_string(c.transition.reason));
   if (!c.transition.detail.empty()) reason.append(" (").append(c.transition.detail.view()).append(")");
   msg::set_text_truncated(out.state_reason, reason.view());
-  out.scheme = wire_scheme(c.scheme);
-  out.sigma_split = c.split == SigmaSplit::paper ? ildvs_msgs_msg_Status_Constants_SPLIT_PAPER
-                                                 : ildvs_msgs_msg_Status_Constants_SPLIT_FULL;
+  out.scheme = wire::scheme_to_wire(c.scheme);
+  out.sigma_split = wire::split_to_wire(c.split);
   out.fault_bits = c.fault_bits;
   msg::set_text_truncated(out.fault_reason, c.fault_reason.view());
   out.eta_px = c.eta_px;

@@ -1,17 +1,15 @@
-// Conversions between the DDS wire types (shared/dds, generated from the IDL) and the controller's value
-// types. Pure: no DDS calls, no clock; the DDS threads pass the time in.
+// Conversions between the DDS wire types (shared/dds, generated from the IDL) and the daemon's channel slots
+// for commands and status. Pure: no DDS calls, no clock; the DDS threads pass the time in. Features samples
+// and the status codes convert in shared/wire.
 #pragma once
 
 #include <cstdint>
 
 #include "channels.hpp"
 #include "command/command.hpp"
-#include "control/feature_screen.hpp"
 #include "dds/msgs.hpp"
 
 namespace ildvs::controld {
-
-control::FeatureSample features_from_wire(const msg::Features& wire, std::int64_t received_mono_ns);
 
 // Validates the command text (verb, arguments, age) with the shared rules; an invalid one becomes a rejected
 // slot.

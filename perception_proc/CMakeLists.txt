@@ -4,6 +4,6 @@ ildvs_library(ildvs_perception
   SOURCES perception_config.cpp frame_source.cpp sim_source.cpp pose_feed.cpp detector.cpp dnn_detectors.cpp color_detector.cpp
           feature_sink.cpp annotator.cpp perception_loop.cpp tracking_loop.cpp detection_worker.cpp flow_box_tracker.cpp
           dds_publisher.cpp
-  DEPS ildvs_vision ildvs_config ildvs_dds ildvs_sim_render ildvs_sim_scene opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio opencv_video opencv_dnn)
+  DEPS ildvs_vision ildvs_config ildvs_dds ildvs_wire ildvs_sim_render ildvs_sim_scene opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio opencv_video opencv_dnn)
 target_include_directories(ildvs_perception PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 ildvs_executable(ildvs-perception SOURCES main.cpp DEPS ildvs_perception ildvs_cli)

@@ -63,8 +63,9 @@ class VideoFileWriter final : public AnnotationWriter {
 }  // namespace
 
 void draw_annotation(cv::Mat& img, const std::vector<vision::Detection>& dets,
-                     const std::vector<std::string>& names, const FeatureSample& s,
+                     const std::vector<std::string>& names, const FrameReport& report,
                      const std::optional<std::array<double, 8>>& desired) {
+  const FeatureSample& s = report.features;
   const cv::Scalar grey(180, 180, 180), yellow(0, 220, 255), green(60, 220, 60), red(40, 40, 240),
       blue(255, 140, 40), white(255, 255, 255);
   for (const auto& d : dets) {
@@ -77,8 +78,8 @@ void draw_annotation(cv::Mat& img, const std::vector<vision::Detection>& dets,
     label(img, text, pt(d.box.u_min + 2, d.box.v_min + 14), grey);
   }
   if (s.valid) {
-    const auto& b = s.raw_box;
-    cv::rectangle(img, pt(b[0], b[1]), pt(b[2], b[3]), yellow, 2, cv::LINE_AA);
+    const Box& b = s.raw_box;
+    cv::rectangle(img, pt(b.u_min, b.v_min), pt(b.u_max, b.v_max), yellow, 2, cv::LINE_AA);
     const auto& q = s.squared_corners;
     cv::rectangle(img, pt(q[0], q[1]), pt(q[4], q[5]), green, 1, cv::LINE_AA);
   }
@@ -101,10 +102,11 @@ void draw_annotation(cv::Mat& img, const std::vector<vision::Detection>& dets,
   }
   char status[160];
   std::snprintf(status, sizeof status, "#%llu %.*s%s%s  filter %u", static_cast<unsigned long long>(s.seq),
-                static_cast<int>(vision::to_string(s.state).size()), vision::to_string(s.state).data(),
-                s.valid ? " " : "", s.valid ? s.class_label.c_str() : "", s.frames_in_filter);
+                static_cast<int>(vision::to_string(report.state).size()),
+                vision::to_string(report.state).data(), s.valid ? " " : "",
+                s.valid ? std::string(s.class_label.view()).c_str() : "", s.frames_in_filter);
   label(img, status, {8, 18}, s.valid ? green : red);
-  if (!s.error.empty()) label(img, s.error.substr(0, 80), {8, 36}, red);
+  if (!report.error.empty()) label(img, report.error.substr(0, 80), {8, 36}, red);
 }
 
 std::unique_ptr<AnnotationWriter> make_annotation_writer(const OutputConfig& o, double fps) {

@@ -16,7 +16,7 @@ namespace ildvs::perception {
 
 // Draws onto `image` (BGR).
 void draw_annotation(cv::Mat& image, const std::vector<vision::Detection>& detections,
-                     const std::vector<std::string>& class_names, const FeatureSample& sample,
+                     const std::vector<std::string>& class_names, const FrameReport& report,
                      const std::optional<std::array<double, 8>>& desired_corners);
 
 class AnnotationWriter {

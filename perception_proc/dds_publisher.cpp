@@ -1,11 +1,12 @@
-#include "dds_publisher.hpp"
-
+// The DDS side of publishing: each frame's features sample, converted to the wire type once
+// (wire/features_wire.hpp), on rt/ildvs/features (topic, QoS and settings from shared/dds).
 #include <stdexcept>
 
 #include "dds/entity.hpp"
 #include "dds/error.hpp"
 #include "dds/settings.hpp"
 #include "publisher.hpp"
+#include "wire/features_wire.hpp"
 
 namespace ildvs::perception {
 namespace {
@@ -18,11 +19,12 @@ class DdsFeatureSink final : public FeatureSink {
         participant_(settings_, "ildvs-perception", dds::Role::perception),
         writer_(participant_) {}
 
-  void publish(const FeatureSample& s) override {
-    const msg::Features wire = to_wire(s);
+  void publish(const FrameReport& r) override {
+    const msg::Features on_wire = wire::features_to_wire(r.features);
     // The DDS source timestamp is the capture time, not the write time, so a reader's age check measures the
     // whole pipeline (the layer's write() would stamp "now").
-    dds::check(dds_write_ts(writer_.handle(), &wire, s.stamp_ns), "dds_write_ts", "rt/ildvs/features");
+    dds::check(dds_write_ts(writer_.handle(), &on_wire, r.features.stamp_ns), "dds_write_ts",
+               "rt/ildvs/features");
   }
 
   std::string describe() const override {
@@ -38,33 +40,6 @@ class DdsFeatureSink final : public FeatureSink {
 };
 
 }  // namespace
-
-msg::Features to_wire(const FeatureSample& s) {
-  msg::Features m{};
-  m.seq = s.seq;
-  m.stamp_ns = s.stamp_ns;
-  m.capture_mono_ns = s.capture_mono_ns;
-  m.camera_id = s.camera_id;
-  m.image_width = s.image_width;
-  m.image_height = s.image_height;
-  m.valid = s.valid;
-  if (!msg::set_text(m.class_label, s.class_label)) {
-    throw std::runtime_error("class label '" + s.class_label + "' does not fit the Features wire type (" +
-                             std::to_string(sizeof m.class_label - 1) + " characters)");
-  }
-  m.class_id = s.class_id;
-  m.confidence = s.confidence;
-  for (std::size_t i = 0; i < 4; ++i)
-    m.raw_box[i] = s.raw_box[i];
-  for (std::size_t i = 0; i < 8; ++i) {
-    m.squared_corners[i] = s.squared_corners[i];
-    m.filtered_corners[i] = s.filtered_corners[i];
-  }
-  m.frames_in_filter = s.frames_in_filter;
-  m.filtered_capture_mono_ns = s.filtered_capture_mono_ns;
-  m.tracked = s.tracked;
-  return m;
-}
 
 std::unique_ptr<FeatureSink> make_publisher(const PublishConfig& config) {
   if (config.kind == PublishConfig::Kind::none) return nullptr;

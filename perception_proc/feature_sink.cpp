@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "core/box_features.hpp"
+#include "wire/features_wire.hpp"
 
 namespace ildvs::perception {
 namespace {
@@ -17,8 +18,11 @@ class JsonLinesSink final : public FeatureSink {
   JsonLinesSink(const JsonLinesSink&) = delete;
   JsonLinesSink& operator=(const JsonLinesSink&) = delete;
 
-  void publish(const FeatureSample& s) override {
-    const std::string line = to_json(s) + "\n";
+  void publish(const FrameReport& r) override {
+    // Error texts and labels are bytes (file names, detector output): invalid UTF-8 shows as U+FFFD rather
+    // than failing the line.
+    const std::string line =
+        to_json(r).dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
     if (std::fwrite(line.data(), 1, line.size(), file_) != line.size() || std::fflush(file_) != 0) {
       throw std::runtime_error(path_ + ": write failed");
     }
@@ -33,9 +37,9 @@ class JsonLinesSink final : public FeatureSink {
 class FanOutSink final : public FeatureSink {
  public:
   explicit FanOutSink(std::vector<std::unique_ptr<FeatureSink>> sinks) : sinks_(std::move(sinks)) {}
-  void publish(const FeatureSample& s) override {
+  void publish(const FrameReport& r) override {
     for (auto& sink : sinks_)
-      sink->publish(s);
+      sink->publish(r);
   }
   std::string describe() const override {
     std::string d;
@@ -48,81 +52,54 @@ class FanOutSink final : public FeatureSink {
   std::vector<std::unique_ptr<FeatureSink>> sinks_;
 };
 
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", c);
-      out += buf;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
-
-template <std::size_t N>
-std::string json_array(const std::array<double, N>& a) {
-  std::string out = "[";
-  for (std::size_t i = 0; i < N; ++i) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%s%.3f", i ? "," : "", a[i]);
-    out += buf;
-  }
-  return out + "]";
-}
-
 }  // namespace
 
-FeatureSample make_sample(const FrameInfo& f, const vision::Features& x,
-                          const std::vector<std::string>& names) {
-  FeatureSample s;
+FrameReport make_report(const FrameInfo& f, const vision::Features& x,
+                        const std::vector<std::string>& names) {
+  FrameReport r;
+  r.state = x.state;
+  FeatureSample& s = r.features;
   s.seq = f.seq;
   s.stamp_ns = f.stamp_ns;
   s.capture_mono_ns = f.capture_mono_ns;
   s.camera_id = f.camera_id;
   s.image_width = static_cast<std::uint32_t>(f.image_width);
   s.image_height = static_cast<std::uint32_t>(f.image_height);
-  s.state = x.state;
   s.valid = x.valid;
   // The filter's state travels with every sample: a missed frame (valid = false) with detections still in the
   // filter tells the controller the target is still tracked, not lost (control/feature_screen.hpp).
   s.frames_in_filter = static_cast<std::uint32_t>(x.frames_in_filter);
   s.filtered_capture_mono_ns = x.filtered_capture_ns;
-  if (!x.valid) return s;
+  if (!x.valid) return r;
   s.class_id = x.detection.class_id;
   if (s.class_id >= 0 && static_cast<std::size_t>(s.class_id) < names.size())
-    s.class_label = names[s.class_id];
+    (void)s.class_label.assign(names[static_cast<std::size_t>(s.class_id)]);
   s.confidence = x.detection.confidence;
-  const Box& b = x.detection.box;
-  s.raw_box = {b.u_min, b.v_min, b.u_max, b.v_max};
-  const CornerFeatures sq = corner_features(x.squared);
-  for (int i = 0; i < 8; ++i) {
-    s.squared_corners[static_cast<std::size_t>(i)] = sq(i);
-    s.filtered_corners[static_cast<std::size_t>(i)] = x.corners(i);
-  }
-  return s;
+  s.raw_box = x.detection.box;
+  s.squared_corners = corner_features(x.squared);
+  s.filtered_corners = x.corners;
+  return r;
 }
 
-std::string to_json(const FeatureSample& s) {
-  char head[256];
-  std::snprintf(head, sizeof head,
-                "{\"seq\":%llu,\"stamp_ns\":%lld,\"capture_mono_ns\":%lld,\"camera_id\":%u,\"image\":[%u,%u],"
-                "\"valid\":%s,\"state\":\"%.*s\",\"class_id\":%d,\"confidence\":%.4f,",
-                static_cast<unsigned long long>(s.seq), static_cast<long long>(s.stamp_ns),
-                static_cast<long long>(s.capture_mono_ns), s.camera_id, s.image_width, s.image_height,
-                s.valid ? "true" : "false", static_cast<int>(vision::to_string(s.state).size()),
-                vision::to_string(s.state).data(), s.class_id, s.confidence);
-  return std::string(head) + "\"class_label\":" + json_string(s.class_label) +
-         ",\"raw_box\":" + json_array(s.raw_box) + ",\"squared_corners\":" + json_array(s.squared_corners) +
-         ",\"filtered_corners\":" + json_array(s.filtered_corners) +
-         ",\"frames_in_filter\":" + std::to_string(s.frames_in_filter) +
-         ",\"filtered_capture_mono_ns\":" + std::to_string(s.filtered_capture_mono_ns) +
-         ",\"tracked\":" + (s.tracked ? "true" : "false") + ",\"error\":" + json_string(s.error) + "}";
+void check_class_names(const std::vector<std::string>& names) {
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (ClassLabel label; !label.assign(names[i])) {
+      throw std::runtime_error("detector class " + std::to_string(i) + " '" + names[i] +
+                               "': a class name does not fit the Features wire type (" +
+                               std::to_string(ClassLabel::max_size) + " characters, no NUL)");
+    }
+  }
+}
+
+nlohmann::ordered_json to_json(const FrameReport& r) {
+  const nlohmann::ordered_json features = wire::features_to_json(r.features);
+  nlohmann::ordered_json out = nlohmann::ordered_json::object();
+  for (const auto& [key, value] : features.items()) {
+    out[key] = value;
+    if (key == "valid") out["state"] = std::string(vision::to_string(r.state));
+  }
+  out["error"] = r.error;
+  return out;
 }
 
 std::unique_ptr<FeatureSink> make_json_lines_sink(const std::string& path) {

@@ -105,8 +105,13 @@ int main(int argc, char** argv) {
 
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
-  const std::unique_ptr<FrameLoop> loop_owner =
-      make_frame_loop(config, *source, *detector, *sink, annotation.get());
+  std::unique_ptr<FrameLoop> loop_owner;
+  try {
+    loop_owner = make_frame_loop(config, *source, *detector, *sink, annotation.get());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ildvs-perception: error: %s\n", e.what());
+    return 2;
+  }
   FrameLoop& loop = *loop_owner;
   const std::int64_t start = monotonic_ns();
   std::int64_t last_stats = start;
@@ -119,9 +124,9 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "ildvs-perception: %s\n", loop.last_error().c_str());
     }
     if (!loop.last_error().empty()) last_logged_error = loop.last_error();
-    if (loop.last_sample().state == ildvs::vision::TrackState::lost) {
+    if (loop.last_report().state == ildvs::vision::TrackState::lost) {
       std::fprintf(stderr, "ildvs-perception: target lost (seq %llu)\n",
-                   static_cast<unsigned long long>(loop.last_sample().seq));
+                   static_cast<unsigned long long>(loop.last_report().features.seq));
     }
     const std::int64_t now = monotonic_ns();
     if (config.stats_period_s > 0 &&

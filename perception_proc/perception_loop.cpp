@@ -24,22 +24,23 @@ int initial_height(const PerceptionConfig& c) {
 std::unique_ptr<FrameLoop> make_frame_loop(const PerceptionConfig& config, FrameSource& source,
                                            Detector& detector, FeatureSink& sink,
                                            AnnotationWriter* annotation) {
+  check_class_names(detector.class_names());
   if (config.tracking.mode == TrackingConfig::Mode::flow)
     return std::make_unique<TrackingLoop>(config, source, detector, sink, annotation);
   return std::make_unique<PerceptionLoop>(config, source, detector, sink, annotation);
 }
 
-void publish_counted(FeatureSink& sink, const FeatureSample& sample, LoopCounters& counters,
+void publish_counted(FeatureSink& sink, const FrameReport& report, LoopCounters& counters,
                      std::string& error) {
   try {
-    sink.publish(sample);
+    sink.publish(report);
     ++counters.published;
   } catch (const std::exception& e) {
     ++counters.publish_errors;
     error += (error.empty() ? "" : "; ") + std::string("publish: ") + e.what();
   }
-  counters.valid += sample.valid ? 1 : 0;
-  counters.lost += sample.state == vision::TrackState::lost ? 1 : 0;
+  counters.valid += report.features.valid ? 1 : 0;
+  counters.lost += report.state == vision::TrackState::lost ? 1 : 0;
 }
 
 PerceptionLoop::PerceptionLoop(const PerceptionConfig& c, FrameSource& source, Detector& detector,
@@ -98,7 +99,7 @@ PerceptionLoop::Step PerceptionLoop::step() {
   FrameInfo info{
       ++seq_, frame_.stamp_ns, frame_.capture_mono_ns, static_cast<std::uint32_t>(config_.camera_id),
       width_, height_};
-  last_ = make_sample(info, f, detector_.class_names());
+  last_ = make_report(info, f, detector_.class_names());
   last_.error = last_error_;
   const std::int64_t t3 = monotonic_ns();
 

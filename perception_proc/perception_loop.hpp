@@ -44,18 +44,19 @@ class FrameLoop {
 
   const LoopCounters& counters() const { return counters_; }
   const vision::LatencyStats& latency() const { return latency_; }
-  const FeatureSample& last_sample() const { return last_; }
+  const FrameReport& last_report() const { return last_; }
   // Errors of the last step (source, detector, sink, annotation), empty when none.
   const std::string& last_error() const { return last_error_; }
 
  protected:
   LoopCounters counters_;
   vision::LatencyStats latency_;
-  FeatureSample last_;
+  FrameReport last_;
   std::string last_error_;
 };
 
 // The loop `config.tracking.mode` selects. annotation may be null. The references must outlive the loop.
+// Throws std::runtime_error when a detector class name does not fit a sample (check_class_names).
 std::unique_ptr<FrameLoop> make_frame_loop(const PerceptionConfig& config, FrameSource& source,
                                            Detector& detector, FeatureSink& sink,
                                            AnnotationWriter* annotation);
@@ -65,8 +66,8 @@ vision::TrackerParams tracker_params(const PerceptionConfig& config);
 int initial_width(const PerceptionConfig& config);
 int initial_height(const PerceptionConfig& config);
 
-// Hands the sample to the sink and counts it; a sink failure is appended to `error`.
-void publish_counted(FeatureSink& sink, const FeatureSample& sample, LoopCounters& counters,
+// Hands the report to the sink and counts it; a sink failure is appended to `error`.
+void publish_counted(FeatureSink& sink, const FrameReport& report, LoopCounters& counters,
                      std::string& error);
 
 class PerceptionLoop : public FrameLoop {

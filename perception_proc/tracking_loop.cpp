@@ -172,12 +172,12 @@ FrameLoop::Step TrackingLoop::step() {
   FrameInfo info{
       ++seq_, frame_.stamp_ns, frame_.capture_mono_ns, static_cast<std::uint32_t>(config_.camera_id),
       width_, height_};
-  last_ = make_sample(info, f, class_names_);
+  last_ = make_report(info, f, class_names_);
   // Detections arrive after their frame was published, so every box published here was carried by the
   // tracker (re-anchored on a detection or followed from one).
-  last_.tracked = last_.valid;
+  last_.features.tracked = last_.features.valid;
   last_.error = last_error_;
-  counters_.tracked += last_.tracked ? 1 : 0;
+  counters_.tracked += last_.features.tracked ? 1 : 0;
   const std::int64_t t2 = monotonic_ns();
   publish_counted(sink_, last_, counters_, last_error_);
   const std::int64_t t3 = monotonic_ns();
@@ -193,7 +193,7 @@ FrameLoop::Step TrackingLoop::step() {
     try {
       cv::Mat shown = frame_.image.clone();
       std::vector<vision::Detection> shown_boxes;
-      if (last_.valid) shown_boxes.push_back(u.target.value());
+      if (last_.features.valid) shown_boxes.push_back(u.target.value());
       draw_annotation(shown, shown_boxes, class_names_, last_, config_.output.desired_corners);
       annotation_->write(shown, seq_);
     } catch (const std::exception& e) {

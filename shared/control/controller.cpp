@@ -65,7 +65,7 @@ void Controller::latch_fault(Reason reason, std::string_view detail) {
 
 bool Controller::features_fresh() const {
   return features_present_ && features_.valid &&
-         seconds(elapsed_ns(now_ns_, features_.capture_ns)) <= config_.feature_timeout_s;
+         seconds(elapsed_ns(now_ns_, features_.capture_mono_ns)) <= config_.feature_timeout_s;
 }
 
 Ack Controller::refuse(std::string_view why) const {
@@ -103,7 +103,7 @@ Ack Controller::arm() {
 bool Controller::restart_sigma() {
   if (!needs_sigma(status_.scheme)) return true;
   if (sigma_ == nullptr) return false;
-  const Box box = box_from_corners(features_.corners);
+  const Box box = box_from_corners(features_.filtered_corners);
   const NodeFeatures f0 = node_features(box, static_cast<double>(config_.scheme.camera.width),
                                         static_cast<double>(config_.scheme.camera.height));
   return sigma_->reset(f0, feedback_.measured);
@@ -218,29 +218,29 @@ void Controller::watchdogs(const CycleInput& in) {
 CornerFeatures Controller::predicted_features() {
   status_.features_predicted = false;
   status_.prediction_s = 0.0;
-  if (!config_.predict_features) return features_.corners;
-  const std::int64_t reference = features_.reference_or_capture_ns();
+  if (!config_.predict_features) return features_.filtered_corners;
+  const std::int64_t reference = features_.filtered_or_capture_mono_ns();
   // Feedback comes once a period and may lag by up to its timeout: a reference newer than the newest pose is
   // the newest pose.
   const auto forward = static_cast<std::int64_t>(config_.feedback_timeout_s * 1e9);
   const auto then = poses_.at(reference, forward);
   if (!then) {
     ++status_.prediction_misses;
-    return features_.corners;
+    return features_.filtered_corners;
   }
   const Pose& cam = config_.scheme.ee_T_cam;
   const Pose base_T_then = compose(*then, cam);
   const Pose now_T_then = compose(inverse(compose(feedback_.measured, cam)), base_T_then);
   // The features' depth as seen from where they were captured.
   const ResolvedDepth depth =
-      resolve_depth(config_.scheme.depth, features_.corners, config_.scheme.camera, base_T_then);
+      resolve_depth(config_.scheme.depth, features_.filtered_corners, config_.scheme.camera, base_T_then);
   const TransportResult moved =
       depth.status == Status::ok
-          ? transport_corners(features_.corners, now_T_then, config_.scheme.camera, depth.policy)
-          : TransportResult{features_.corners, depth.status};
+          ? transport_corners(features_.filtered_corners, now_T_then, config_.scheme.camera, depth.policy)
+          : TransportResult{features_.filtered_corners, depth.status};
   if (moved.status != Status::ok) {
     ++status_.prediction_misses;
-    return features_.corners;
+    return features_.filtered_corners;
   }
   status_.features_predicted = true;
   status_.prediction_s = seconds(feedback_.stamp_ns - reference);
@@ -263,7 +263,7 @@ Twist Controller::servo() {
   params.scheme = status_.scheme;
   params.split = status_.split;
   SchemeInput si;
-  si.features = uses_features() ? predicted_features() : features_.corners;
+  si.features = uses_features() ? predicted_features() : features_.filtered_corners;
   si.raw_box = features_.raw_box;
   si.desired = config_.desired;
   si.base_R_ee = feedback_.measured.orientation;
@@ -381,7 +381,7 @@ CycleOutput Controller::step(const CycleInput& in) {
       transition(State::hold, Reason::target_lost);
     } else {
       detail.append("feature age ")
-          .append(features_present_ ? seconds(elapsed_ns(now_ns_, features_.capture_ns)) : INFINITY, 4)
+          .append(features_present_ ? seconds(elapsed_ns(now_ns_, features_.capture_mono_ns)) : INFINITY, 4)
           .append(" s > ")
           .append(config_.feature_timeout_s, 3)
           .append(" s");
@@ -434,10 +434,10 @@ CycleOutput Controller::step(const CycleInput& in) {
   status_.twist_cmd = out.command.velocity_base;
   status_.commanded = gate_.target();
   status_.measured = feedback_.measured;
-  status_.feature_age_s = features_present_ ? seconds(elapsed_ns(now_ns_, features_.capture_ns)) : -1.0;
+  status_.feature_age_s = features_present_ ? seconds(elapsed_ns(now_ns_, features_.capture_mono_ns)) : -1.0;
   status_.features_valid = features_present_ && features_.valid;
   status_.feedback_age_s = have_feedback_ ? seconds(elapsed_ns(now_ns_, feedback_.stamp_ns)) : -1.0;
-  status_.last_feature_seq = features_present_ ? features_.sequence : 0;
+  status_.last_feature_seq = features_present_ ? features_.seq : 0;
   ++status_.robot_commands_sent;
   return out;
 }

@@ -54,7 +54,8 @@ struct ControllerConfig {
   double feedback_timeout_s = 0.02;         // robot feedback older than this: fault
   std::uint32_t overrun_fault_streak = 20;  // this many consecutive overruns: fault
   double max_tracking_error_m = 0.05;       // commanded vs measured position: fault beyond this
-  // Move the features with the camera's measured motion since the time they describe (reference_ns).
+  // Move the features with the camera's measured motion since the time they describe
+  // (filtered_capture_mono_ns).
   bool predict_features = true;
   double pose_history_s = 8.0;  // how far back the measured poses are kept for that
   // Where the orientation is the NODE's: the commanded orientation (IIL: pose) is pulled towards the belief's

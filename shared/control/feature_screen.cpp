@@ -38,13 +38,13 @@ std::string_view to_string(Verdict v) {
 
 Verdict screen_features(const FeatureSample& s, std::int64_t now_ns, std::uint64_t last_sequence,
                         const FeatureLimits& limits) {
-  if (s.sequence <= last_sequence) return Verdict::sequence_regressed;
-  const double age_s = static_cast<double>(elapsed_ns(now_ns, s.capture_ns)) * 1e-9;
+  if (s.seq <= last_sequence) return Verdict::sequence_regressed;
+  const double age_s = static_cast<double>(elapsed_ns(now_ns, s.capture_mono_ns)) * 1e-9;
   if (age_s < -limits.max_future_s) return Verdict::future_stamped;
   if (age_s > limits.max_age_s) return Verdict::too_old;
   if (!s.valid) return s.frames_in_filter > 0 ? Verdict::missed : Verdict::target_lost;
   const Box& raw = s.raw_box;
-  if (!s.corners.allFinite() || !std::isfinite(raw.u_min) || !std::isfinite(raw.v_min) ||
+  if (!s.filtered_corners.allFinite() || !std::isfinite(raw.u_min) || !std::isfinite(raw.v_min) ||
       !std::isfinite(raw.u_max) || !std::isfinite(raw.v_max)) {
     return Verdict::non_finite;
   }
@@ -60,9 +60,10 @@ Verdict screen_features(const FeatureSample& s, std::int64_t now_ns, std::uint64
   // The corners must be the axis-aligned box C1=(u_min,v_min), C2=(u_min,v_max), C3=(u_max,v_max),
   // C4=(u_max,v_min) with positive size (what the interaction matrix assumes), within one image size of the
   // image: a squared box is at most max(w, h) wide, so nothing a real detection gives comes close.
-  const Box box = box_from_corners(s.corners);
+  const Box box = box_from_corners(s.filtered_corners);
   if (!is_valid(box)) return Verdict::corners_implausible;
-  if ((corner_features(box) - s.corners).cwiseAbs().maxCoeff() > 1e-3) return Verdict::corners_implausible;
+  if ((corner_features(box) - s.filtered_corners).cwiseAbs().maxCoeff() > 1e-3)
+    return Verdict::corners_implausible;
   if (box.u_min < -w || box.v_min < -h || box.u_max > 2.0 * w || box.v_max > 2.0 * h)
     return Verdict::corners_implausible;
   return Verdict::accepted;

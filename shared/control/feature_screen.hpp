@@ -5,7 +5,7 @@
 // squared box of an object the border clips always does (the shipped cup demonstrations end so), so they are
 // only held to a loose sanity bound, one image size beyond each border, and to being a box. Stale and
 // future-stamped samples and sequence numbers that go backwards are rejected too. Every rejection is counted
-// by its reason. Pure: the caller passes the clock.
+// by its reason. Pure: the caller passes the clock. The sample is the core's (core/feature_sample.hpp).
 #pragma once
 
 #include <array>
@@ -14,28 +14,9 @@
 #include <string_view>
 
 #include "core/box_features.hpp"
+#include "core/feature_sample.hpp"
 
 namespace ildvs::control {
-
-// The controller's view of one features sample (the DDS adapter fills it from the wire type).
-struct FeatureSample {
-  std::uint64_t sequence = 0;
-  std::int64_t capture_ns = 0;   // CLOCK_MONOTONIC when the frame was captured (same host as the controller)
-  std::int64_t received_ns = 0;  // CLOCK_MONOTONIC when the controller received it
-  // CLOCK_MONOTONIC the filtered corners describe: the mean capture time of the detections in the moving
-  // average (0: unknown, capture_ns is used). The controller predicts the corners forward from this time.
-  std::int64_t reference_ns = 0;
-  bool valid = false;  // false: no measurement in this frame (missed, or the target is lost)
-  // Detections in perception's moving average: with valid = false, above 0 means the tracker still follows
-  // the target and only this frame missed it; 0 means the target is lost (the filter restarted).
-  std::uint32_t frames_in_filter = 0;
-  Box raw_box;                                      // the detector's box of this frame, pixels
-  CornerFeatures corners = CornerFeatures::Zero();  // the filtered squared corners C1..C4, pixels
-  std::uint32_t image_width = 0;
-  std::uint32_t image_height = 0;
-
-  std::int64_t reference_or_capture_ns() const { return reference_ns != 0 ? reference_ns : capture_ns; }
-};
 
 struct FeatureLimits {
   int image_width = 0;  // the camera the controller is configured for

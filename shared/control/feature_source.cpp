@@ -43,7 +43,7 @@ SourcedVerdict screen_from_source(FeatureSourceArbiter& arbiter, const FeatureSa
     r.rebased = true;
     r.verdict = screen_features(sample, now_ns, 0, limits);
   }
-  if (hands_over(r.verdict)) arbiter.accepted(sample.sequence, now_ns);
+  if (hands_over(r.verdict)) arbiter.accepted(sample.seq, now_ns);
   return r;
 }
 

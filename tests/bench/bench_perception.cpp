@@ -63,7 +63,7 @@ class MemorySource final : public FrameSource {
 
 class CountingSink final : public FeatureSink {
  public:
-  void publish(const FeatureSample& s) override { valid += s.valid ? 1 : 0; }
+  void publish(const FrameReport& r) override { valid += r.features.valid ? 1 : 0; }
   std::string describe() const override { return "counter"; }
   std::uint64_t valid = 0;
 };

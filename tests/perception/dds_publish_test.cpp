@@ -13,9 +13,11 @@
 #include <vector>
 
 #include "dds/entity.hpp"
-#include "dds_publisher.hpp"
+#include "dds/layout.hpp"
+#include "feature_sink.hpp"
 #include "support/dds_test_domain.hpp"
 #include "test_files.hpp"
+#include "wire/features_wire.hpp"
 
 namespace ildvs::perception {
 namespace {
@@ -23,42 +25,47 @@ namespace {
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 
-TEST(FeaturesWire, CopiesEveryFieldAndRejectsALabelTooLongForTheWire) {
+// The field-for-field mapping to the wire is tests/unit/test_features_wire.cpp's (shared/wire). What is
+// perception's: a label too long for the wire never gets into a sample (so never onto the wire), and a
+// detector whose class names cannot all be carried is refused before the first frame.
+TEST(FeaturesWire, RejectsALabelTooLongForTheWire) {
   FeatureSample s;
-  s.seq = 7;
-  s.stamp_ns = 1'700'000'000'000'000'000;
-  s.capture_mono_ns = 123;
-  s.camera_id = 2;
-  s.image_width = 640;
-  s.image_height = 480;
-  s.valid = true;
-  s.class_label = "cup";
-  s.class_id = 41;
-  s.confidence = 0.75;
-  s.raw_box = {1, 2, 3, 4};
-  for (std::size_t i = 0; i < 8; ++i) {
-    s.squared_corners[i] = static_cast<double>(i);
-    s.filtered_corners[i] = 10.0 + static_cast<double>(i);
-  }
-  s.frames_in_filter = 50;
-  s.tracked = true;
-  const msg::Features m = to_wire(s);
-  EXPECT_EQ(m.seq, 7u);
-  EXPECT_EQ(m.stamp_ns, s.stamp_ns);
-  EXPECT_EQ(m.capture_mono_ns, 123);
-  EXPECT_EQ(m.camera_id, 2u);
-  EXPECT_EQ(m.image_width, 640u);
-  EXPECT_TRUE(m.valid);
-  EXPECT_EQ(msg::text(m.class_label), "cup");
-  EXPECT_EQ(m.class_id, 41);
-  EXPECT_DOUBLE_EQ(m.confidence, 0.75);
-  EXPECT_DOUBLE_EQ(m.raw_box[3], 4.0);
-  EXPECT_DOUBLE_EQ(m.squared_corners[7], 7.0);
-  EXPECT_DOUBLE_EQ(m.filtered_corners[0], 10.0);
-  EXPECT_EQ(m.frames_in_filter, 50u);
-  EXPECT_TRUE(m.tracked);
-  s.class_label = std::string(64, 'x');
-  EXPECT_THROW(to_wire(s), std::runtime_error);
+  ASSERT_TRUE(s.class_label.assign("cup"));
+  EXPECT_EQ(msg::text(wire::features_to_wire(s).class_label), "cup");
+  EXPECT_FALSE(s.class_label.assign(std::string(64, 'x')));
+  EXPECT_TRUE(s.class_label.empty());
+  EXPECT_THROW(check_class_names({"cup", std::string(64, 'x')}), std::runtime_error);
+  EXPECT_NO_THROW(check_class_names({"cup", std::string(63, 'x')}));
+}
+
+// The features log's line: the wire's JSON of the sample (exact), the tracker state after `valid`, the error
+// last.
+TEST(FeaturesLog, IsTheWireJsonWithTheTrackerStateAndTheError) {
+  FrameReport r;
+  r.features.seq = 3;
+  r.features.valid = true;
+  r.features.confidence = 0.1 + 0.2;
+  r.features.filtered_corners[2] = 1.0 / 3.0;
+  r.state = vision::TrackState::tracking;
+  r.error = "camera: \"x\"\n";
+  const nlohmann::ordered_json j = to_json(r);
+  std::vector<std::string> keys;
+  for (const auto& [key, value] : j.items())
+    keys.push_back(key);
+  ASSERT_EQ(keys.size(), dds::features_layout().fields.size() + 2);
+  EXPECT_EQ(keys[6], "valid");
+  EXPECT_EQ(keys[7], "state");
+  EXPECT_EQ(keys.back(), "error");
+  EXPECT_EQ(j["state"], "tracking");
+  EXPECT_EQ(j["error"], "camera: \"x\"\n");
+  EXPECT_EQ(j["confidence"].get<double>(), 0.1 + 0.2);
+  nlohmann::ordered_json wire_only = nlohmann::ordered_json::parse(j.dump());
+  wire_only.erase("state");
+  wire_only.erase("error");
+  const FeatureSample back = wire::features_from_json(wire_only);
+  EXPECT_EQ(back.seq, 3u);
+  EXPECT_EQ(back.confidence, 0.1 + 0.2);
+  EXPECT_EQ(back.filtered_corners[2], 1.0 / 3.0);
 }
 
 TEST(PerceptionOverDds, TheProcessPublishesFeaturesThatARealSubscriberReceives) {

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
@@ -25,7 +26,11 @@ struct ProcessRun {
   int exit_code = -1;
   std::string err;
   std::vector<std::string> samples;  // lines of the features log
+  std::vector<nlohmann::json> json;  // the same, parsed (a line that is not JSON parses to null)
 };
+
+// The features log writes exact doubles; the values these tests compare were printed with 3 decimals.
+constexpr double kLogTolerance = 5e-4;
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p);
@@ -44,8 +49,11 @@ ProcessRun run(const fs::path& dir, const std::string& yaml, const std::string& 
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   r.err = slurp(err);
   std::ifstream log(dir / "features.jsonl");
-  for (std::string line; std::getline(log, line);)
+  for (std::string line; std::getline(log, line);) {
     r.samples.push_back(line);
+    r.json.push_back(nlohmann::json::parse(line, nullptr, false, false));
+    if (r.json.back().is_discarded()) r.json.back() = nullptr;
+  }
   return r;
 }
 
@@ -118,9 +126,10 @@ TEST(PerceptionProcess, AbsentCameraGivesInvalidSamplesWithTheReasonAndTheProces
   ASSERT_EQ(r.samples.size(), 4u) << r.err;
   for (std::size_t i = 0; i < r.samples.size(); ++i) {
     const std::string& s = r.samples[i];
-    EXPECT_TRUE(has(s, "\"seq\":" + std::to_string(i + 1) + ",")) << s;
-    EXPECT_TRUE(has(s, "\"valid\":false")) << s;
-    EXPECT_TRUE(has(s, "camera /dev/video-ildvs-absent: no such device")) << s;
+    const nlohmann::json& j = r.json[i];
+    EXPECT_EQ(j["seq"], i + 1) << s;
+    EXPECT_EQ(j["valid"], false) << s;
+    EXPECT_TRUE(has(j["error"].get<std::string>(), "camera /dev/video-ildvs-absent: no such device")) << s;
   }
   // Logged once, not once per attempt.
   std::size_t count = 0;
@@ -145,23 +154,31 @@ TEST(PerceptionProcess, CorruptFramesAreInvalidSamplesThenAnExplicitLostThenReac
                           "output: {features_log: features.jsonl}\n");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   ASSERT_EQ(r.samples.size(), 5u) << r.err;
-  EXPECT_TRUE(has(r.samples[0], "\"valid\":true,\"state\":\"acquired\"")) << r.samples[0];
+  const auto& j = r.json;
+  EXPECT_EQ(j[0]["valid"], true) << r.samples[0];
+  EXPECT_EQ(j[0]["state"], "acquired") << r.samples[0];
   // 60 x 40 at (100, 100) squares to 60 x 60 centred on v = 120: C1 = (100, 90).
-  EXPECT_TRUE(has(r.samples[0],
-                  "\"squared_corners\":[100.000,90.000,100.000,150.000,160.000,150.000,160.000,90.000]"))
-      << r.samples[0];
-  EXPECT_TRUE(has(r.samples[1], "\"state\":\"tracking\"")) << r.samples[1];
+  const std::vector<double> squared{100.0, 90.0, 100.0, 150.0, 160.0, 150.0, 160.0, 90.0};
+  ASSERT_EQ(j[0]["squared_corners"].size(), squared.size()) << r.samples[0];
+  for (std::size_t i = 0; i < squared.size(); ++i)
+    EXPECT_NEAR(j[0]["squared_corners"][i].get<double>(), squared[i], kLogTolerance) << r.samples[0];
+  EXPECT_EQ(j[1]["state"], "tracking") << r.samples[1];
   // The filter averages the two detections: u_min (100 + 104) / 2.
-  EXPECT_TRUE(has(r.samples[1], "\"filtered_corners\":[102.000,90.000,")) << r.samples[1];
-  EXPECT_TRUE(has(r.samples[2], "\"valid\":false,\"state\":\"missed\"")) << r.samples[2];
-  EXPECT_TRUE(has(r.samples[2], "02.png: unreadable or corrupt image")) << r.samples[2];
-  EXPECT_TRUE(has(r.samples[2], "\"filtered_corners\":[0.000,")) << "invalid samples carry no corners";
+  EXPECT_NEAR(j[1]["filtered_corners"][0].get<double>(), 102.0, kLogTolerance) << r.samples[1];
+  EXPECT_NEAR(j[1]["filtered_corners"][1].get<double>(), 90.0, kLogTolerance) << r.samples[1];
+  EXPECT_EQ(j[2]["valid"], false) << r.samples[2];
+  EXPECT_EQ(j[2]["state"], "missed") << r.samples[2];
+  EXPECT_TRUE(has(j[2]["error"].get<std::string>(), "02.png: unreadable or corrupt image")) << r.samples[2];
+  EXPECT_NEAR(j[2]["filtered_corners"][0].get<double>(), 0.0, kLogTolerance)
+      << "invalid samples carry no corners";
   // but they say the filter still holds the two detections: a missed frame, not a lost target.
-  EXPECT_TRUE(has(r.samples[2], "\"frames_in_filter\":2")) << r.samples[2];
-  EXPECT_TRUE(has(r.samples[3], "\"valid\":false,\"state\":\"lost\"")) << r.samples[3];
-  EXPECT_TRUE(has(r.samples[3], "\"frames_in_filter\":0")) << r.samples[3];
-  EXPECT_TRUE(has(r.samples[4], "\"valid\":true,\"state\":\"acquired\"")) << r.samples[4];
-  EXPECT_TRUE(has(r.samples[4], "\"frames_in_filter\":1")) << r.samples[4];
+  EXPECT_EQ(j[2]["frames_in_filter"], 2) << r.samples[2];
+  EXPECT_EQ(j[3]["valid"], false) << r.samples[3];
+  EXPECT_EQ(j[3]["state"], "lost") << r.samples[3];
+  EXPECT_EQ(j[3]["frames_in_filter"], 0) << r.samples[3];
+  EXPECT_EQ(j[4]["valid"], true) << r.samples[4];
+  EXPECT_EQ(j[4]["state"], "acquired") << r.samples[4];
+  EXPECT_EQ(j[4]["frames_in_filter"], 1) << r.samples[4];
   EXPECT_TRUE(has(r.err, "target lost (seq 4)")) << r.err;
 }
 
@@ -184,16 +201,16 @@ TEST(PerceptionProcess, VideoSourceWithAnnotatedVideoOutput) {
                           "  desired_corners: [130, 60, 130, 140, 210, 140, 210, 60]\n");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   ASSERT_EQ(r.samples.size(), 8u) << r.err;
-  for (const auto& s : r.samples)
-    EXPECT_TRUE(has(s, "\"valid\":true")) << s;
+  for (std::size_t i = 0; i < r.samples.size(); ++i)
+    EXPECT_EQ(r.json[i]["valid"], true) << r.samples[i];
   // Frame 8 (k = 7): the window of 4 holds u_min 100, 110, 120, 130 (JPEG edges move a box by a pixel at
   // most).
   const std::string& last = r.samples.back();
-  const auto at = last.find("\"filtered_corners\":[");
-  ASSERT_NE(at, std::string::npos);
-  const double u1 = std::stod(last.substr(at + 20));
+  const nlohmann::json& last_json = r.json.back();
+  ASSERT_TRUE(last_json.contains("filtered_corners")) << last;
+  const double u1 = last_json["filtered_corners"][0].get<double>();
   EXPECT_NEAR(u1, 115.0, 1.0) << last;
-  EXPECT_TRUE(has(last, "\"frames_in_filter\":4")) << last;
+  EXPECT_EQ(last_json["frames_in_filter"], 4) << last;
   cv::VideoCapture annotated((dir.path() / "annotated.avi").string());
   ASSERT_TRUE(annotated.isOpened());
   EXPECT_EQ(static_cast<int>(annotated.get(cv::CAP_PROP_FRAME_COUNT)), 8);
@@ -210,9 +227,8 @@ cv::Mat frame_with_dotted_marker(int x, int y) {
   return img;
 }
 
-std::int64_t number_after(const std::string& text, const std::string& key) {
-  const auto at = text.find("\"" + key + "\":");
-  return at == std::string::npos ? -1 : std::stoll(text.substr(at + key.size() + 3));
+std::int64_t number_after(const nlohmann::json& sample, const std::string& key) {
+  return sample.contains(key) ? sample[key].get<std::int64_t>() : -1;
 }
 
 std::uint64_t count_before(const std::string& text, const std::string& what) {
@@ -253,28 +269,28 @@ TEST(PerceptionProcess, FlowTrackingPublishesEveryFrameWithBoxesOfTheirOwnFrame)
   std::int64_t last_capture = 0;
   for (std::size_t k = 0; k < r.samples.size(); ++k) {
     const std::string& s = r.samples[k];
-    EXPECT_EQ(number_after(s, "seq"), static_cast<std::int64_t>(k + 1)) << s;
-    const std::int64_t capture = number_after(s, "capture_mono_ns");
+    const nlohmann::json& j = r.json[k];
+    EXPECT_EQ(number_after(j, "seq"), static_cast<std::int64_t>(k + 1)) << s;
+    const std::int64_t capture = number_after(j, "capture_mono_ns");
     EXPECT_GT(capture, last_capture) << "each sample carries its own frame's capture time: " << s;
     last_capture = capture;
-    if (!has(s, "\"valid\":true")) {
+    if (j["valid"] != true) {
       EXPECT_EQ(first_valid, r.samples.size()) << "once acquired, every frame has a box: " << s;
       continue;
     }
     if (first_valid == r.samples.size()) {
       first_valid = k;
-      EXPECT_TRUE(has(s, "\"state\":\"acquired\"")) << s;
+      EXPECT_EQ(j["state"], "acquired") << s;
     } else {
-      EXPECT_TRUE(has(s, "\"state\":\"tracking\"")) << s;
+      EXPECT_EQ(j["state"], "tracking") << s;
     }
-    EXPECT_TRUE(has(s, "\"tracked\":true")) << s;
-    const auto at = s.find("\"raw_box\":[");
-    ASSERT_NE(at, std::string::npos);
-    EXPECT_NEAR(std::stod(s.substr(at + 11)), marker_x(static_cast<int>(k)), 2.0) << s;
+    EXPECT_EQ(j["tracked"], true) << s;
+    ASSERT_TRUE(j.contains("raw_box")) << s;
+    EXPECT_NEAR(j["raw_box"][0].get<double>(), marker_x(static_cast<int>(k)), 2.0) << s;
     // The filter's time lies between the first filtered frame's capture and this one's.
-    const std::int64_t filtered = number_after(s, "filtered_capture_mono_ns");
+    const std::int64_t filtered = number_after(j, "filtered_capture_mono_ns");
     EXPECT_LE(filtered, capture) << s;
-    EXPECT_GE(filtered, number_after(r.samples[std::max(first_valid, k >= 3 ? k - 3 : 0)], "capture_mono_ns"))
+    EXPECT_GE(filtered, number_after(r.json[std::max(first_valid, k >= 3 ? k - 3 : 0)], "capture_mono_ns"))
         << s;
   }
   EXPECT_LT(first_valid, static_cast<std::size_t>(frames / 2)) << r.err;
@@ -313,9 +329,9 @@ TEST(PerceptionProcess, FlowTrackingDropsATrackedBoxThatDisagreesWithTheDetectio
   // A drop restarts the moving average: some sample after acquisition holds a single box again.
   bool restarted = false;
   bool acquired = false;
-  for (const std::string& s : r.samples) {
-    if (acquired && has(s, "\"state\":\"tracking\"") && has(s, "\"frames_in_filter\":1,")) restarted = true;
-    acquired = acquired || has(s, "\"state\":\"acquired\"");
+  for (const nlohmann::json& j : r.json) {
+    if (acquired && j["state"] == "tracking" && j["frames_in_filter"] == 1) restarted = true;
+    acquired = acquired || j["state"] == "acquired";
   }
   EXPECT_TRUE(restarted) << r.err;
 }
@@ -335,10 +351,12 @@ TEST(PerceptionProcess, CenterNetOnTheVtestVideoTracksAPedestrian) {
           "--frames 3");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   ASSERT_EQ(r.samples.size(), 3u) << r.err;
-  EXPECT_TRUE(has(r.samples[0], "\"state\":\"acquired\",\"class_id\":0")) << r.samples[0];
-  EXPECT_TRUE(has(r.samples[1], "\"state\":\"tracking\"")) << r.samples[1];
-  EXPECT_TRUE(has(r.samples[2], "\"state\":\"tracking\"")) << r.samples[2];
-  EXPECT_TRUE(has(r.samples[2], "\"image\":[768,576]")) << r.samples[2];
+  EXPECT_EQ(r.json[0]["state"], "acquired") << r.samples[0];
+  EXPECT_EQ(r.json[0]["class_id"], 0) << r.samples[0];
+  EXPECT_EQ(r.json[1]["state"], "tracking") << r.samples[1];
+  EXPECT_EQ(r.json[2]["state"], "tracking") << r.samples[2];
+  EXPECT_EQ(r.json[2]["image_width"], 768) << r.samples[2];
+  EXPECT_EQ(r.json[2]["image_height"], 576) << r.samples[2];
   EXPECT_TRUE(fs::exists(dir.path() / "annotated" / "frame_000003.jpg"));
   EXPECT_TRUE(has(r.err, "latency capture")) << r.err;
 }

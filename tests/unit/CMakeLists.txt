@@ -26,6 +26,9 @@ target_compile_definitions(test_dds_schema PRIVATE ILDVS_SOURCE_DIR="${PROJECT_S
 target_compile_options(test_dds_schema PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 ildvs_test(test_dds_json SOURCES test_dds_json.cpp DEPS ildvs_dds LABELS unit)
 target_include_directories(test_dds_json PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+# The one mapping between the wire and the value types: features samples (and their JSON), status codes.
+ildvs_test(test_wire SOURCES test_features_wire.cpp test_status_codes.cpp DEPS ildvs_wire LABELS unit)
+target_include_directories(test_wire PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 ildvs_test(test_dds_files SOURCES test_dds_files.cpp DEPS ildvs_dds LABELS unit)
 ildvs_test(test_dds_security SOURCES test_dds_security.cpp DEPS ildvs_dds LABELS unit)
 target_compile_definitions(test_dds_security PRIVATE ILDVS_TEST_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")

@@ -71,22 +71,22 @@ class ControlRig {
     g_sim_now_ns += period_ns();
     if (camera_on && g_sim_now_ns >= next_frame_ns_) {
       next_frame_ns_ = g_sim_now_ns + frame_period_ns;
-      control::FeatureSample s;
-      s.sequence = ++camera_sequence_;
-      s.capture_ns = g_sim_now_ns;
-      s.received_ns = g_sim_now_ns;
+      FeatureSample s;
+      s.seq = ++camera_sequence_;
+      s.capture_mono_ns = g_sim_now_ns;
+      s.received_mono_ns = g_sim_now_ns;
       s.image_width = 640;
       s.image_height = 480;
       // With a lag, the corners describe the view of `features_lag_s` ago, as perception's moving average
-      // does, and say so in reference_ns.
+      // does, and say so in filtered_capture_mono_ns.
       const Pose seen_from = pose_ago(features_lag_s);
       if (features_lag_s > 0.0)
-        s.reference_ns = g_sim_now_ns - static_cast<std::int64_t>(features_lag_s * 1e9);
+        s.filtered_capture_mono_ns = g_sim_now_ns - static_cast<std::int64_t>(features_lag_s * 1e9);
       const auto corners = sim::observe_box(scene, controller_.config().scheme.camera,
                                             compose(seen_from, controller_.config().scheme.ee_T_cam));
       s.valid = corners.has_value() && !target_lost;
       if (s.valid) {
-        s.corners = *corners;
+        s.filtered_corners = *corners;
         s.raw_box = box_from_corners(*corners);  // the point scene's box is square already
       }
       if (tamper) tamper(s);
@@ -94,8 +94,8 @@ class ControlRig {
       if (!control::is_rejection(last_verdict)) {
         features_ = s;
         features_present_ = true;
-        accepted_sequence_ = s.sequence;
-        last_capture_ns = s.capture_ns;
+        accepted_sequence_ = s.seq;
+        last_capture_ns = s.capture_mono_ns;
       } else {
         ++rejected;
       }
@@ -134,7 +134,7 @@ class ControlRig {
   }
 
   control::Controller& controller() { return controller_; }
-  const control::FeatureSample& features() const { return features_; }
+  const FeatureSample& features() const { return features_; }
   const control::ControlStatus& status() const { return controller_.status(); }
   bus::LoopbackRobot& robot() { return robot_; }
   std::int64_t period_ns() const {
@@ -154,7 +154,7 @@ class ControlRig {
   bool perception_alive = true;
   std::uint32_t overrun_streak = 0;
   std::int64_t frame_period_ns = 33'333'333;
-  std::function<void(control::FeatureSample&)> tamper;
+  std::function<void(FeatureSample&)> tamper;
   control::Verdict last_verdict = control::Verdict::accepted;
   int rejected = 0;
   std::int64_t last_capture_ns = 0;
@@ -180,7 +180,7 @@ class ControlRig {
   std::deque<std::pair<std::int64_t, Pose>> past_;
   control::FeatureLimits limits_;
   bool features_present_ = false;
-  control::FeatureSample features_;
+  FeatureSample features_;
   std::uint64_t camera_sequence_ = 0;
   std::uint64_t accepted_sequence_ = 0;
   std::int64_t next_frame_ns_ = 0;

@@ -23,6 +23,7 @@
 #include "supervisor.hpp"
 #include "timing_report.hpp"
 #include "wire.hpp"
+#include "wire/features_wire.hpp"
 
 namespace ildvs::controld {
 namespace {
@@ -96,14 +97,14 @@ TEST(ControlLoopAllocation, HundredThousandCyclesThroughEveryStateAllocateNothin
     if (camera && phase % 33 == 0) {
       FeatureSlot& f = channels->features.back();
       f.present = true;
-      f.sample.sequence = ++seq;
-      f.sample.capture_ns = test::g_sim_now_ns;
-      f.sample.received_ns = test::g_sim_now_ns;
+      f.sample.seq = ++seq;
+      f.sample.capture_mono_ns = test::g_sim_now_ns;
+      f.sample.received_mono_ns = test::g_sim_now_ns;
       f.sample.image_width = 640;
       f.sample.image_height = 480;
       const auto corners = sim::observe_box(scene, config.scheme.camera, robot.measured());
       f.sample.valid = corners.has_value();
-      if (corners) f.sample.corners = *corners;
+      if (corners) f.sample.filtered_corners = *corners;
       channels->features.publish();
     }
     const Tick tick{scheduled, test::g_sim_now_ns, test::g_sim_now_ns - scheduled,
@@ -395,11 +396,11 @@ TEST(Wire, FeaturesAndStatusCarryWhatTheControllerUses) {
   f.image_height = 480;
   for (int i = 0; i < 8; ++i)
     f.filtered_corners[i] = 10.0 * i;
-  const control::FeatureSample s = features_from_wire(f, 456);
-  EXPECT_EQ(s.sequence, 7u);
-  EXPECT_EQ(s.capture_ns, 123);
-  EXPECT_EQ(s.received_ns, 456);
-  EXPECT_EQ(s.corners[7], 70.0);
+  const FeatureSample s = wire::features_from_wire(f, 456);
+  EXPECT_EQ(s.seq, 7u);
+  EXPECT_EQ(s.capture_mono_ns, 123);
+  EXPECT_EQ(s.received_mono_ns, 456);
+  EXPECT_EQ(s.filtered_corners[7], 70.0);
 
   StatusSlot slot;
   slot.control.state = control::State::hold;

@@ -291,7 +291,7 @@ TEST(Controller, IlDvsStartsTheNodeFromTheMeasuredStateAndFaultsOnNonFiniteSigma
   ControlRig rig(cfg, &sigma);
   arm_and_start(rig);
   // f0 is the measured box in NODE units: 100·(u_min/W, v_min/H, u_max/W, v_max/H).
-  const CornerFeatures& c = rig.features().corners;
+  const CornerFeatures& c = rig.features().filtered_corners;
   EXPECT_NEAR(sigma.f0_[0], 100.0 * c[0] / 640.0, 1e-12);
   EXPECT_NEAR(sigma.f0_[1], 100.0 * c[1] / 480.0, 1e-12);
   EXPECT_NEAR(sigma.f0_[2], 100.0 * c[4] / 640.0, 1e-12);

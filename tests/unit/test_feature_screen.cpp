@@ -24,12 +24,12 @@ FeatureLimits limits() {
 
 FeatureSample good() {
   FeatureSample s;
-  s.sequence = 5;
-  s.capture_ns = now - 30'000'000;
-  s.received_ns = now;
+  s.seq = 5;
+  s.capture_mono_ns = now - 30'000'000;
+  s.received_mono_ns = now;
   s.valid = true;
   s.raw_box = {200.0, 170.0, 400.0, 330.0};  // wider than tall: its square is the corners below
-  s.corners = corner_features({200.0, 150.0, 400.0, 350.0});
+  s.filtered_corners = corner_features({200.0, 150.0, 400.0, 350.0});
   s.image_width = 640;
   s.image_height = 480;
   return s;
@@ -44,9 +44,9 @@ TEST(FeatureScreen, StampsAtTheEndsOfTheRangeAreTooOldOrFutureNotWrapped) {
   EXPECT_EQ(elapsed_ns(lowest, now), lowest);
   EXPECT_EQ(elapsed_ns(now, now - 5), 5);
   FeatureSample s = good();
-  s.capture_ns = lowest;
+  s.capture_mono_ns = lowest;
   EXPECT_EQ(screen_features(s, now, 4, limits()), Verdict::too_old);
-  s.capture_ns = highest;
+  s.capture_mono_ns = highest;
   EXPECT_EQ(screen_features(s, now, 4, limits()), Verdict::future_stamped);
   EXPECT_EQ(screen_features(s, lowest, 4, limits()), Verdict::future_stamped);
 }
@@ -74,7 +74,7 @@ TEST(FeatureSource, ARestartedWriterTakesOverAfterTheLeaseWithItsOwnCount) {
   EXPECT_EQ(a.source_changes(), 1u);
   EXPECT_EQ(a.source_last_sequence(), 0u);
   FeatureSample s = good();
-  s.sequence = 1;
+  s.seq = 1;
   EXPECT_EQ(screen_features(s, now, a.source_last_sequence(), limits()), Verdict::accepted);
 }
 
@@ -107,8 +107,8 @@ TEST(FeatureSource, ASourceWhoseCountJumpedAheadIsReBasedAfterTheLease) {
   std::int64_t t = now;
   const auto at = [&](std::uint64_t seq, std::int64_t arrival) {
     FeatureSample s = good();
-    s.sequence = seq;
-    s.capture_ns = arrival - 30'000'000;
+    s.seq = seq;
+    s.capture_mono_ns = arrival - 30'000'000;
     return screen_from_source(a, s, 7, arrival, limits());
   };
   ASSERT_TRUE(at(10, t).new_source);
@@ -138,10 +138,10 @@ TEST(FeatureSource, ASourceWhoseCountJumpedAheadIsReBasedAfterTheLease) {
 TEST(FeatureSource, AReBaseStillRefusesAnOldSample) {
   FeatureSourceArbiter a(lease);
   FeatureSample s = good();
-  s.sequence = 100;
+  s.seq = 100;
   ASSERT_EQ(screen_from_source(a, s, 7, now, limits()).verdict, Verdict::accepted);
-  s.sequence = 50;
-  s.capture_ns = now + lease - 2'000'000'000;  // captured 2 s before it arrives
+  s.seq = 50;
+  s.capture_mono_ns = now + lease - 2'000'000'000;  // captured 2 s before it arrives
   const SourcedVerdict v = screen_from_source(a, s, 7, now + lease, limits());
   EXPECT_TRUE(v.rebased);
   EXPECT_EQ(v.verdict, Verdict::too_old);
@@ -154,7 +154,7 @@ TEST(FeatureScreen, GoodSampleIsAccepted) {
 TEST(FeatureScreen, TargetLostIsAcceptedAsLost) {
   FeatureSample s = good();
   s.valid = false;
-  s.corners.setZero();
+  s.filtered_corners.setZero();
   EXPECT_EQ(screen_features(s, now, 4, limits()), Verdict::target_lost);
   EXPECT_FALSE(is_rejection(Verdict::target_lost));
 }
@@ -163,7 +163,7 @@ TEST(FeatureScreen, NonFiniteBoxOrCornersAreRejected) {
   for (const double bad :
        {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
     FeatureSample s = good();
-    s.corners[3] = bad;
+    s.filtered_corners[3] = bad;
     EXPECT_EQ(screen_features(s, now, 4, limits()), Verdict::non_finite);
     s = good();
     s.raw_box.v_max = bad;
@@ -186,14 +186,14 @@ TEST(FeatureScreen, SquaredCornersOutsideTheImageAreAcceptedWithinOneImageSize) 
   // 42 px below the image. The law must get it.
   FeatureSample s = good();
   s.raw_box = {406.0, 330.0, 640.0, 480.0};
-  s.corners = corner_features(square(s.raw_box));
-  ASSERT_GT(box_from_corners(s.corners).v_max, 480.0 + 40.0);
+  s.filtered_corners = corner_features(square(s.raw_box));
+  ASSERT_GT(box_from_corners(s.filtered_corners).v_max, 480.0 + 40.0);
   EXPECT_EQ(screen_features(s, now, 4, limits()), Verdict::accepted);
-  s.corners = corner_features({-640.0, -480.0, 1280.0, 960.0});  // at the bound
+  s.filtered_corners = corner_features({-640.0, -480.0, 1280.0, 960.0});  // at the bound
   EXPECT_EQ(screen_features(s, now, 4, limits()), Verdict::accepted);
-  s.corners = corner_features({-641.0, 100.0, 100.0, 200.0});
+  s.filtered_corners = corner_features({-641.0, 100.0, 100.0, 200.0});
   EXPECT_EQ(screen_features(s, now, 4, limits()), Verdict::corners_implausible);
-  s.corners = corner_features({100.0, 100.0, 200.0, 961.0});
+  s.filtered_corners = corner_features({100.0, 100.0, 200.0, 961.0});
   EXPECT_EQ(screen_features(s, now, 4, limits()), Verdict::corners_implausible);
 }
 
@@ -206,10 +206,10 @@ TEST(FeatureScreen, DegenerateBoxesAndNonBoxCornersAreRejected) {
   s.raw_box = {300.0, 350.0, 400.0, 150.0};  // inverted
   EXPECT_EQ(screen_features(s, now, 4, limits()), Verdict::degenerate_box);
   s = good();
-  s.corners = corner_features({300.0, 150.0, 300.0, 350.0});  // zero-width corners
+  s.filtered_corners = corner_features({300.0, 150.0, 300.0, 350.0});  // zero-width corners
   EXPECT_EQ(screen_features(s, now, 4, limits()), Verdict::corners_implausible);
   s = good();
-  s.corners[6] += 5.0;  // C4 no longer on the box
+  s.filtered_corners[6] += 5.0;  // C4 no longer on the box
   EXPECT_EQ(screen_features(s, now, 4, limits()), Verdict::corners_implausible);
   s = good();
   s.image_width = 1280;  // another camera
@@ -226,13 +226,13 @@ TEST(FeatureScreen, BordersTouchedNamesTheEdgesOfATruncatedBox) {
 
 TEST(FeatureScreen, OldAndFutureStampsAreRejectedAtTheirBounds) {
   FeatureSample s = good();
-  s.capture_ns = now - 200'000'000;  // exactly max_age
+  s.capture_mono_ns = now - 200'000'000;  // exactly max_age
   EXPECT_EQ(screen_features(s, now, 4, limits()), Verdict::accepted);
-  s.capture_ns = now - 200'000'001;
+  s.capture_mono_ns = now - 200'000'001;
   EXPECT_EQ(screen_features(s, now, 4, limits()), Verdict::too_old);
-  s.capture_ns = now + 5'000'000;  // exactly max_future
+  s.capture_mono_ns = now + 5'000'000;  // exactly max_future
   EXPECT_EQ(screen_features(s, now, 4, limits()), Verdict::accepted);
-  s.capture_ns = now + 5'000'001;
+  s.capture_mono_ns = now + 5'000'001;
   EXPECT_EQ(screen_features(s, now, 4, limits()), Verdict::future_stamped);
 }
 

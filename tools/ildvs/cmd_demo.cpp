@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 
 #include "cli/args.hpp"
 #include "control/feature_screen.hpp"
@@ -27,6 +28,7 @@
 #include "sim/scene_file.hpp"
 #include "subcommands.hpp"
 #include "topic_common.hpp"
+#include "wire/status_codes.hpp"
 
 namespace ildvs::tools {
 namespace {
@@ -35,10 +37,13 @@ namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 using control::State;
 
-demo::StatusPoint to_point(const msg::Status& s, std::int64_t start_stamp_ns) {
+// nullopt for a state code this build does not know (a controller it does not match, a corrupt sample).
+std::optional<demo::StatusPoint> to_point(const msg::Status& s, std::int64_t start_stamp_ns) {
+  const std::optional<State> state = wire::state_from_wire(s.state);
+  if (!state) return std::nullopt;
   demo::StatusPoint p;
   p.t_s = static_cast<double>(s.stamp_ns - start_stamp_ns) * 1e-9;
-  p.state = static_cast<State>(s.state);
+  p.state = *state;
   p.eta_px = s.eta_px;
   p.alpha = s.alpha;
   p.measured.position = Eigen::Vector3d(s.pose_measured[0], s.pose_measured[1], s.pose_measured[2]);
@@ -154,7 +159,7 @@ int run(const Options& o, const topic::DdsOptions& dds_options) {
   live.on_status = [&](const msg::Status& s, double t) {
     if (o.quiet || t - last_print < 1.0) return;
     std::printf("  t = %5.1f s  %-9s  eta %7.2f px  alpha %.2f\n", t,
-                std::string(control::to_string(static_cast<State>(s.state))).c_str(), s.eta_px, s.alpha);
+                wire::state_name_from_wire(s.state).c_str(), s.eta_px, s.alpha);
     std::fflush(stdout);
     last_print = t;
   };
@@ -170,8 +175,19 @@ int run(const Options& o, const topic::DdsOptions& dds_options) {
               run.controld_exit, run.perception_exit, run.killed ? " (a process had to be killed)" : "");
 
   std::vector<demo::StatusPoint> points;
-  for (const auto& received : run.history)
-    points.push_back(to_point(received.status, run.start_stamp_ns));
+  std::size_t unknown_states = 0;
+  for (const auto& received : run.history) {
+    if (auto point = to_point(received.status, run.start_stamp_ns)) {
+      points.push_back(*point);
+    } else {
+      ++unknown_states;
+    }
+  }
+  if (unknown_states > 0) {
+    std::fprintf(stderr,
+                 "ildvs demo: %zu status samples with an unknown state code left out of the summary\n",
+                 unknown_states);
+  }
   const demo::RunSummary summary = demo::summarise_run(points, task.goal);
   std::printf("\n%s", demo::format_summary(summary).c_str());
   // The cup task's measure: where the held object would fall if the gripper opened now (ildvs evaluate's drop

@@ -9,6 +9,7 @@
 #include "core/box_features.hpp"
 #include "live_run.hpp"
 #include "run_metrics.hpp"
+#include "wire/status_codes.hpp"
 
 namespace ildvs::tools::evaluate {
 namespace {
@@ -60,7 +61,12 @@ RunResult run_hil(RunSpec spec, const TaskSetup& setup, const PlanOptions& optio
     t.feature_age_s = s.feature_age_s;
     t.features_valid = s.features_valid;
     t.eta_seen_px = seen_eta_px(truth, t.measured, desired);
-    t.state = s.state;
+    const std::optional<control::State> state = wire::state_from_wire(s.state);
+    if (!state) {
+      r.failure = "status seq " + std::to_string(s.seq) + " has " + wire::state_name_from_wire(s.state);
+      return r;
+    }
+    t.state = *state;
     t.alpha = s.alpha;
     t.sigma_weight = s.node_weight;
     r.trace.push_back(t);
@@ -77,7 +83,7 @@ RunResult run_hil(RunSpec spec, const TaskSetup& setup, const PlanOptions& optio
   r.final_pose = r.trace.back().measured;
   r.gate_interventions = last.gate_interventions;
   r.fault_bits = last.fault_bits;
-  r.end_state = std::string(control::to_string(static_cast<control::State>(last.state)));
+  r.end_state = wire::state_name_from_wire(last.state);
   r.feature_timeout_s = spec.files.features_timeout_s;
   r.frames = run.features.seen;
   r.frames_without_features = run.features.invalid;

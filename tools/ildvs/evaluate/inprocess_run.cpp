@@ -8,13 +8,12 @@
 #include "controld_config.hpp"
 #include "core/box_features.hpp"
 #include "core/frames.hpp"
-#include "dds_publisher.hpp"
 #include "detector.hpp"
 #include "perception_config.hpp"
 #include "perception_loop.hpp"
 #include "run_metrics.hpp"
 #include "sim/render.hpp"
-#include "wire.hpp"
+#include "wire/features_wire.hpp"
 
 namespace ildvs::tools::evaluate {
 namespace {
@@ -53,9 +52,9 @@ class RenderedCamera final : public perception::FrameSource {
 
 class LastSample final : public perception::FeatureSink {
  public:
-  void publish(const perception::FeatureSample& s) override { last = s; }
+  void publish(const perception::FrameReport& r) override { last = r.features; }
   std::string describe() const override { return "in-process"; }
-  perception::FeatureSample last;
+  FeatureSample last;
 };
 
 controld::CommandSlot command_slot(command::Command c, command::Verb verb, std::uint64_t id) {
@@ -99,7 +98,7 @@ RunResult run_in_process(const RunSpec& spec, const TaskSetup& setup, const InPr
 
   struct InFlight {
     std::int64_t due_ns;
-    msg::Features wire;
+    msg::Features sample;
   };
   std::deque<InFlight> in_flight;
   std::uint64_t last_accepted = 0;
@@ -119,7 +118,7 @@ RunResult run_in_process(const RunSpec& spec, const TaskSetup& setup, const InPr
       next_frame_ns += frame_ns;
       camera.aim(robot.measured());
       perception.step();
-      in_flight.push_back({g_now_ns + latency_ns, perception::to_wire(sink.last)});
+      in_flight.push_back({g_now_ns + latency_ns, wire::features_to_wire(sink.last)});
       if (started_ns != 0) {
         ++r.frames;
         if (!sink.last.valid) ++r.frames_without_features;
@@ -127,11 +126,11 @@ RunResult run_in_process(const RunSpec& spec, const TaskSetup& setup, const InPr
     }
     while (!in_flight.empty() && in_flight.front().due_ns <= g_now_ns) {
       // What the daemon's DDS thread does with every sample: convert, screen, hand over the newest accepted.
-      const control::FeatureSample s = controld::features_from_wire(in_flight.front().wire, g_now_ns);
+      const FeatureSample s = wire::features_from_wire(in_flight.front().sample, g_now_ns);
       in_flight.pop_front();
       const control::Verdict v = control::screen_features(s, g_now_ns, last_accepted, cc.features);
       if (!control::hands_over(v)) continue;
-      last_accepted = s.sequence;
+      last_accepted = s.seq;
       controld::FeatureSlot& slot = channels->features.back();
       slot.present = true;
       slot.sample = s;
@@ -176,7 +175,7 @@ RunResult run_in_process(const RunSpec& spec, const TaskSetup& setup, const InPr
       t.feature_age_s = st.feature_age_s;
       t.features_valid = st.features_valid;
       t.eta_seen_px = seen_eta_px(truth, t.measured, desired);
-      t.state = static_cast<std::uint8_t>(st.state);
+      t.state = st.state;
       t.alpha = st.alpha;
       t.sigma_weight = st.sigma_weight;
       r.trace.push_back(t);

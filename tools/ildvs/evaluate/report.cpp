@@ -138,8 +138,8 @@ void write_trace_csv(const RunResult& r) {
     o << number(t.t_s, 3) << ',' << number(p.x(), 5) << ',' << number(p.y(), 5) << ',' << number(p.z(), 5)
       << ',' << number(q.w(), 6) << ',' << number(q.x(), 6) << ',' << number(q.y(), 6) << ','
       << number(q.z(), 6) << ',' << number(t.eta_px, 3) << ',' << number(t.feature_age_s, 3) << ','
-      << number(t.eta_seen_px, 3) << ',' << control::to_string(static_cast<control::State>(t.state)) << ','
-      << number(t.alpha, 3) << ',' << number(t.sigma_weight, 3) << '\n';
+      << number(t.eta_seen_px, 3) << ',' << control::to_string(t.state) << ',' << number(t.alpha, 3) << ','
+      << number(t.sigma_weight, 3) << '\n';
   }
   fileio::write_file_atomically(r.spec.run_dir + "/trace.csv", o.str());
 }

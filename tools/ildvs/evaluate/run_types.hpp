@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "control/state.hpp"
 #include "core/types.hpp"
 #include "demo/demo_task.hpp"
 #include "demo_configs.hpp"
@@ -51,7 +52,7 @@ struct TraceSample {
   double feature_age_s = 0.0;   // of the features behind eta_px (−1: none yet)
   bool features_valid = false;  // they measured the target
   double eta_seen_px = 0.0;     // what a perfect detector sees from `measured` (NaN: not in view)
-  std::uint8_t state = 0;       // control::State
+  control::State state = control::State::idle;
   double alpha = 0.0;
   double sigma_weight = 0.0;
 };

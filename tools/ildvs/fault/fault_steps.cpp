@@ -1,17 +1,18 @@
 #include "fault_steps.hpp"
 
-#include <array>
+#include <optional>
 
 #include "live_run.hpp"
+#include "wire/status_codes.hpp"
 
 namespace ildvs::tools::fault {
 
 using namespace std::chrono_literals;
 
 const char* state_name(std::uint8_t s) {
-  static constexpr std::array<const char*, 6> names{"idle",      "armed", "servoing",
-                                                    "converged", "hold",  "fault"};
-  return s < names.size() ? names[s] : "?";
+  // control::to_string's names are string literals, so their data() is NUL-terminated.
+  const std::optional<control::State> state = wire::state_from_wire(s);
+  return state ? control::to_string(*state).data() : "?";
 }
 
 RigSpec rig_in(const std::string& dir) {
