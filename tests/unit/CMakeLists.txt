@@ -12,7 +12,7 @@ ildvs_test(test_sim_worlds SOURCES test_sim_worlds.cpp DEPS ildvs_sim_scene ildv
 target_compile_definitions(test_sim_worlds PRIVATE ILDVS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 ildvs_test(test_ipc SOURCES test_triple_buffer.cpp test_spsc_ring.cpp DEPS ildvs_ipc Threads::Threads LABELS unit)
 ildvs_test(test_safety SOURCES test_safety_gate.cpp DEPS ildvs_safety LABELS unit)
-ildvs_test(test_control SOURCES test_feature_screen.cpp test_controller.cpp test_pose_history.cpp DEPS ildvs_control ildvs_sim
+ildvs_test(test_control SOURCES test_feature_screen.cpp test_controller.cpp test_pose_history.cpp DEPS ildvs_control ildvs_bus ildvs_sim
            LABELS unit)
 ildvs_test(test_command SOURCES test_command.cpp DEPS ildvs_command LABELS unit)
 ildvs_test(test_command_authority SOURCES test_command_authority.cpp DEPS ildvs_command LABELS unit)
@@ -26,6 +26,9 @@ target_compile_definitions(test_dds_schema PRIVATE ILDVS_SOURCE_DIR="${PROJECT_S
 target_compile_options(test_dds_schema PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 ildvs_test(test_dds_json SOURCES test_dds_json.cpp DEPS ildvs_dds LABELS unit)
 target_include_directories(test_dds_json PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+# The one mapping between the wire and the value types: features samples (and their JSON), status codes.
+ildvs_test(test_wire SOURCES test_features_wire.cpp test_status_codes.cpp DEPS ildvs_wire LABELS unit)
+target_include_directories(test_wire PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 ildvs_test(test_dds_files SOURCES test_dds_files.cpp DEPS ildvs_dds LABELS unit)
 ildvs_test(test_dds_security SOURCES test_dds_security.cpp DEPS ildvs_dds LABELS unit)
 target_compile_definitions(test_dds_security PRIVATE ILDVS_TEST_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
