@@ -1,5 +1,6 @@
 # The libraries both processes and the tools link. Pure code first: core/ and sim/ do no I/O.
 add_subdirectory(clock)
+add_subdirectory(names)
 add_subdirectory(core)
 add_subdirectory(sim)
 add_subdirectory(kinematics)

@@ -1,6 +1,7 @@
 #include "bus/canopen.hpp"
 
 #include "bus/bit_packing.hpp"
+#include "names/enum_names.hpp"
 
 namespace ildvs::bus::canopen {
 namespace {
@@ -44,26 +45,19 @@ DriveState drive_state(std::uint16_t sw) {
   return DriveState::not_ready_to_switch_on;
 }
 
+constexpr EnumName<DriveState> drive_state_names[] = {
+    {DriveState::not_ready_to_switch_on, "not ready to switch on"},
+    {DriveState::switch_on_disabled, "switch on disabled"},
+    {DriveState::ready_to_switch_on, "ready to switch on"},
+    {DriveState::switched_on, "switched on"},
+    {DriveState::operation_enabled, "operation enabled"},
+    {DriveState::quick_stop_active, "quick stop active"},
+    {DriveState::fault_reaction_active, "fault reaction active"},
+    {DriveState::fault, "fault"}};
+static_assert(enum_names_complete(drive_state_names, DriveState::fault));
+
 const char* to_string(DriveState s) {
-  switch (s) {
-    case DriveState::not_ready_to_switch_on:
-      return "not ready to switch on";
-    case DriveState::switch_on_disabled:
-      return "switch on disabled";
-    case DriveState::ready_to_switch_on:
-      return "ready to switch on";
-    case DriveState::switched_on:
-      return "switched on";
-    case DriveState::operation_enabled:
-      return "operation enabled";
-    case DriveState::quick_stop_active:
-      return "quick stop active";
-    case DriveState::fault_reaction_active:
-      return "fault reaction active";
-    case DriveState::fault:
-      return "fault";
-  }
-  return "unknown";
+  return enum_name(drive_state_names, s).data();
 }
 
 std::uint16_t controlword_towards_enabled(DriveState s) {

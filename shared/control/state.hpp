@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <string_view>
 
+#include "names/enum_names.hpp"
+
 namespace ildvs::control {
 
 enum class State : std::uint8_t { idle, armed, servoing, converged, hold, fault };
@@ -45,70 +47,41 @@ enum FaultBit : std::uint32_t {
   fault_internal = 1u << 31,  // law or NODE failure, tracking error
 };
 
+inline constexpr EnumName<State> state_names[] = {
+    {State::idle, "idle"},           {State::armed, "armed"}, {State::servoing, "servoing"},
+    {State::converged, "converged"}, {State::hold, "hold"},   {State::fault, "fault"}};
+static_assert(enum_names_complete(state_names, State::fault));
+
 constexpr std::string_view to_string(State s) {
-  switch (s) {
-    case State::idle:
-      return "idle";
-    case State::armed:
-      return "armed";
-    case State::servoing:
-      return "servoing";
-    case State::converged:
-      return "converged";
-    case State::hold:
-      return "hold";
-    case State::fault:
-      return "fault";
-  }
-  return "unknown";
+  return enum_name(state_names, s);
 }
 
+inline constexpr EnumName<Reason> reason_names[] = {
+    {Reason::none, "none"},
+    {Reason::startup, "startup"},
+    {Reason::arm_command, "arm command"},
+    {Reason::start_command, "start command"},
+    {Reason::stop_command, "stop command"},
+    {Reason::reset_command, "reset command"},
+    {Reason::converged, "converged"},
+    {Reason::features_stale, "features stale"},
+    {Reason::target_lost, "target lost"},
+    {Reason::features_resumed, "features resumed"},
+    {Reason::liveliness_lost, "perception liveliness lost"},
+    {Reason::non_finite, "non-finite value"},
+    {Reason::feedback_timeout, "robot feedback timeout"},
+    {Reason::overrun_streak, "deadline overrun streak"},
+    {Reason::bus_fault, "robot bus fault"},
+    {Reason::tracking_error, "tracking error"},
+    {Reason::law_failed, "control law failed"},
+    {Reason::sigma_failed, "NODE integrator failed"},
+    {Reason::shutdown, "shutdown"},
+    {Reason::imitation_done, "imitation done"},
+    {Reason::node_envelope, "NODE belief outside its envelope"}};
+static_assert(enum_names_complete(reason_names, Reason::node_envelope));
+
 constexpr std::string_view to_string(Reason r) {
-  switch (r) {
-    case Reason::none:
-      return "none";
-    case Reason::startup:
-      return "startup";
-    case Reason::arm_command:
-      return "arm command";
-    case Reason::start_command:
-      return "start command";
-    case Reason::stop_command:
-      return "stop command";
-    case Reason::reset_command:
-      return "reset command";
-    case Reason::converged:
-      return "converged";
-    case Reason::features_stale:
-      return "features stale";
-    case Reason::target_lost:
-      return "target lost";
-    case Reason::features_resumed:
-      return "features resumed";
-    case Reason::liveliness_lost:
-      return "perception liveliness lost";
-    case Reason::non_finite:
-      return "non-finite value";
-    case Reason::feedback_timeout:
-      return "robot feedback timeout";
-    case Reason::overrun_streak:
-      return "deadline overrun streak";
-    case Reason::bus_fault:
-      return "robot bus fault";
-    case Reason::tracking_error:
-      return "tracking error";
-    case Reason::law_failed:
-      return "control law failed";
-    case Reason::sigma_failed:
-      return "NODE integrator failed";
-    case Reason::shutdown:
-      return "shutdown";
-    case Reason::imitation_done:
-      return "imitation done";
-    case Reason::node_envelope:
-      return "NODE belief outside its envelope";
-  }
-  return "unknown";
+  return enum_name(reason_names, r);
 }
 
 constexpr FaultBit fault_bit_for(Reason r) {

@@ -6,6 +6,7 @@
 #include "core/camera.hpp"
 #include "core/interaction.hpp"
 #include "core/vs_law.hpp"
+#include "names/enum_names.hpp"
 
 namespace ildvs {
 
@@ -58,16 +59,12 @@ struct SchemeOutput {
 
 SchemeOutput compute_scheme(const SchemeInput& input, const SchemeParams& params);
 
+inline constexpr EnumName<Scheme> scheme_names[] = {
+    {Scheme::dvs, "dvs"}, {Scheme::iil, "iil"}, {Scheme::ildvs, "ildvs"}};
+static_assert(enum_names_complete(scheme_names, Scheme::ildvs));
+
 constexpr std::string_view to_string(Scheme s) {
-  switch (s) {
-    case Scheme::dvs:
-      return "dvs";
-    case Scheme::iil:
-      return "iil";
-    case Scheme::ildvs:
-      return "ildvs";
-  }
-  return "unknown";
+  return enum_name(scheme_names, s);
 }
 
 constexpr std::string_view to_string(SigmaSplit s) {

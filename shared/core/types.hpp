@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <string_view>
 
+#include "names/enum_names.hpp"
+
 namespace ildvs {
 
 using Vector6d = Eigen::Matrix<double, 6, 1>;
@@ -39,20 +41,15 @@ enum class Status : std::uint8_t {
   non_finite_output,   // numerical breakdown; never expected, still never propagated
 };
 
+inline constexpr EnumName<Status> status_names[] = {{Status::ok, "ok"},
+                                                    {Status::non_finite_input, "non-finite input"},
+                                                    {Status::invalid_parameters, "invalid parameters"},
+                                                    {Status::bad_depth, "bad depth"},
+                                                    {Status::non_finite_output, "non-finite output"}};
+static_assert(enum_names_complete(status_names, Status::non_finite_output));
+
 constexpr std::string_view to_string(Status s) {
-  switch (s) {
-    case Status::ok:
-      return "ok";
-    case Status::non_finite_input:
-      return "non-finite input";
-    case Status::invalid_parameters:
-      return "invalid parameters";
-    case Status::bad_depth:
-      return "bad depth";
-    case Status::non_finite_output:
-      return "non-finite output";
-  }
-  return "unknown";
+  return enum_name(status_names, s);
 }
 
 }  // namespace ildvs

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "core/types.hpp"
+#include "names/enum_names.hpp"
 
 namespace ildvs {
 
@@ -76,18 +77,14 @@ LawResult translation_law(const CornerFeatures& error, const InteractionMatrix& 
                           const Eigen::Vector3d& sigma_v, const Eigen::Vector3d& omega,
                           const LawParams& params, const Eigen::Vector3d& hidden_v = Eigen::Vector3d::Zero());
 
+inline constexpr EnumName<LawBranch> law_branch_names[] = {{LawBranch::none, "none"},
+                                                           {LawBranch::classic, "classic"},
+                                                           {LawBranch::large_projection, "large_projection"},
+                                                           {LawBranch::blended, "blended"}};
+static_assert(enum_names_complete(law_branch_names, LawBranch::blended));
+
 constexpr std::string_view to_string(LawBranch b) {
-  switch (b) {
-    case LawBranch::none:
-      return "none";
-    case LawBranch::classic:
-      return "classic";
-    case LawBranch::large_projection:
-      return "large_projection";
-    case LawBranch::blended:
-      return "blended";
-  }
-  return "unknown";
+  return enum_name(law_branch_names, b);
 }
 
 }  // namespace ildvs

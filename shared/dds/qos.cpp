@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include "names/enum_names.hpp"
+
 namespace ildvs::dds {
 
 QosProfile features_qos(const QosTimings& t) {
@@ -137,32 +139,26 @@ std::string format_duration_ns(std::int64_t ns) {
 const char* to_string(Reliability r) {
   return r == Reliability::reliable ? "reliable" : "best_effort";
 }
+constexpr EnumName<Durability> durability_names[] = {{Durability::volatile_, "volatile"},
+                                                     {Durability::transient_local, "transient_local"},
+                                                     {Durability::transient, "transient"},
+                                                     {Durability::persistent, "persistent"}};
+static_assert(enum_names_complete(durability_names, Durability::persistent));
+
 const char* to_string(Durability d) {
-  switch (d) {
-    case Durability::volatile_:
-      return "volatile";
-    case Durability::transient_local:
-      return "transient_local";
-    case Durability::transient:
-      return "transient";
-    case Durability::persistent:
-      return "persistent";
-  }
-  return "?";
+  return enum_name(durability_names, d, "?").data();
 }
 const char* to_string(History h) {
   return h == History::keep_last ? "keep_last" : "keep_all";
 }
+constexpr EnumName<Liveliness> liveliness_names[] = {
+    {Liveliness::automatic, "automatic"},
+    {Liveliness::manual_by_participant, "manual_by_participant"},
+    {Liveliness::manual_by_topic, "manual_by_topic"}};
+static_assert(enum_names_complete(liveliness_names, Liveliness::manual_by_topic));
+
 const char* to_string(Liveliness l) {
-  switch (l) {
-    case Liveliness::automatic:
-      return "automatic";
-    case Liveliness::manual_by_participant:
-      return "manual_by_participant";
-    case Liveliness::manual_by_topic:
-      return "manual_by_topic";
-  }
-  return "?";
+  return enum_name(liveliness_names, l, "?").data();
 }
 
 std::string describe(const QosProfile& p) {

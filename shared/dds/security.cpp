@@ -3,26 +3,24 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "names/enum_names.hpp"
+
 namespace ildvs::dds {
 
+namespace {
+constexpr EnumName<Role> role_table[] = {{Role::controld, "controld"},
+                                         {Role::perception, "perception"},
+                                         {Role::operator_, "operator"},
+                                         {Role::observer, "observer"}};
+static_assert(enum_names_complete(role_table, Role::observer));
+}  // namespace
+
 std::string_view role_name(Role role) {
-  switch (role) {
-    case Role::controld:
-      return "controld";
-    case Role::perception:
-      return "perception";
-    case Role::operator_:
-      return "operator";
-    case Role::observer:
-      return "observer";
-  }
-  return "?";
+  return enum_name(role_table, role, "?");
 }
 
 std::optional<Role> parse_role(std::string_view name) {
-  for (Role r : kAllRoles)
-    if (role_name(r) == name) return r;
-  return std::nullopt;
+  return enum_value(role_table, name);
 }
 
 std::string role_names() {

@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "core/types.hpp"
+#include "names/enum_names.hpp"
 
 namespace ildvs::eval {
 
@@ -37,18 +38,14 @@ DropResult score_drop(const Pose& base_T_ee, const Eigen::Vector2d& cup_axis_xy,
 // Valid: finite, radii and height positive, the object smaller than the opening.
 bool is_valid(const DropModel& model);
 
+inline constexpr EnumName<DropOutcome> drop_outcome_names[] = {{DropOutcome::clean, "clean"},
+                                                               {DropOutcome::rim, "rim"},
+                                                               {DropOutcome::miss, "miss"},
+                                                               {DropOutcome::too_low, "too low"}};
+static_assert(enum_names_complete(drop_outcome_names, DropOutcome::too_low));
+
 constexpr std::string_view to_string(DropOutcome o) {
-  switch (o) {
-    case DropOutcome::clean:
-      return "clean";
-    case DropOutcome::rim:
-      return "rim";
-    case DropOutcome::miss:
-      return "miss";
-    case DropOutcome::too_low:
-      return "too low";
-  }
-  return "unknown";
+  return enum_name(drop_outcome_names, o);
 }
 
 }  // namespace ildvs::eval

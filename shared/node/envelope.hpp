@@ -16,6 +16,7 @@
 #include <limits>
 #include <string_view>
 
+#include "names/enum_names.hpp"
 #include "node/state_map.hpp"
 
 namespace ildvs::node {
@@ -23,18 +24,14 @@ namespace ildvs::node {
 // The three blocks of the state, for saying which one left the envelope.
 enum class StateBlock : std::uint8_t { none, features, position, orientation };
 
+inline constexpr EnumName<StateBlock> state_block_names[] = {{StateBlock::none, "none"},
+                                                             {StateBlock::features, "features"},
+                                                             {StateBlock::position, "position"},
+                                                             {StateBlock::orientation, "orientation"}};
+static_assert(enum_names_complete(state_block_names, StateBlock::orientation));
+
 constexpr std::string_view to_string(StateBlock b) {
-  switch (b) {
-    case StateBlock::none:
-      return "none";
-    case StateBlock::features:
-      return "features";
-    case StateBlock::position:
-      return "position";
-    case StateBlock::orientation:
-      return "orientation";
-  }
-  return "unknown";
+  return enum_name(state_block_names, b);
 }
 
 // The block state dimension i (0 … kStateSize − 1) belongs to.

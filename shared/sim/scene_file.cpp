@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "config/camera_section.hpp"
+#include "names/enum_names.hpp"
 
 namespace ildvs::sim {
 namespace {
@@ -34,16 +35,12 @@ std::vector<double> list(const Bgr& c) {
   return {double(c.b), double(c.g), double(c.r)};
 }
 
+constexpr EnumName<ObjectShape> object_shape_names[] = {
+    {ObjectShape::box, "box"}, {ObjectShape::cylinder, "cylinder"}, {ObjectShape::cup, "cup"}};
+static_assert(enum_names_complete(object_shape_names, ObjectShape::cup));
+
 const char* shape_name(ObjectShape s) {
-  switch (s) {
-    case ObjectShape::box:
-      return "box";
-    case ObjectShape::cylinder:
-      return "cylinder";
-    case ObjectShape::cup:
-      return "cup";
-  }
-  return "box";
+  return enum_name(object_shape_names, s, "box").data();
 }
 
 ObjectShape shape_of(const std::string& name) {

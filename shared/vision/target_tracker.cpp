@@ -3,22 +3,19 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "names/enum_names.hpp"
+
 namespace ildvs::vision {
 
+constexpr EnumName<TrackState> track_state_names[] = {{TrackState::searching, "searching"},
+                                                      {TrackState::acquired, "acquired"},
+                                                      {TrackState::tracking, "tracking"},
+                                                      {TrackState::missed, "missed"},
+                                                      {TrackState::lost, "lost"}};
+static_assert(enum_names_complete(track_state_names, TrackState::lost));
+
 std::string_view to_string(TrackState s) {
-  switch (s) {
-    case TrackState::searching:
-      return "searching";
-    case TrackState::acquired:
-      return "acquired";
-    case TrackState::tracking:
-      return "tracking";
-    case TrackState::missed:
-      return "missed";
-    case TrackState::lost:
-      return "lost";
-  }
-  return "unknown";
+  return enum_name(track_state_names, s);
 }
 
 TargetTracker::TargetTracker(TrackerParams p) : params_(std::move(p)) {

@@ -3,6 +3,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "names/enum_names.hpp"
+
 namespace ildvs::vision {
 namespace {
 
@@ -36,16 +38,12 @@ Layout layout_of(const TensorView& t, const YoloDecodeParams& p) {
 
 }  // namespace
 
+constexpr EnumName<YoloLayout> yolo_layout_names[] = {
+    {YoloLayout::darknet, "darknet"}, {YoloLayout::yolov5, "yolov5"}, {YoloLayout::yolov8, "yolov8"}};
+static_assert(enum_names_complete(yolo_layout_names, YoloLayout::yolov8));
+
 std::string_view to_string(YoloLayout l) {
-  switch (l) {
-    case YoloLayout::darknet:
-      return "darknet";
-    case YoloLayout::yolov5:
-      return "yolov5";
-    case YoloLayout::yolov8:
-      return "yolov8";
-  }
-  return "unknown";
+  return enum_name(yolo_layout_names, l);
 }
 
 bool parse_yolo_layout(std::string_view s, YoloLayout& l) {
