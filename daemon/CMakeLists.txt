@@ -5,12 +5,12 @@ pkg_check_modules(SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
 find_package(nlohmann_json 3 REQUIRED)  # the timing report
 
 add_library(ildvs_controld_shell STATIC
-  controld_config.cpp bus_factory.cpp rt_setup.cpp periodic_wakeup.cpp control_loop.cpp supervisor.cpp wire.cpp
-  dds_io.cpp timing_report.cpp command_lanes.cpp)
+  controld_config.cpp bus_factory.cpp control_loop.cpp supervisor.cpp wire.cpp dds_io.cpp timing_report.cpp
+  command_lanes.cpp)
 target_include_directories(ildvs_controld_shell PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ildvs_controld_shell PUBLIC
   ildvs_control ildvs_ipc ildvs_bus ildvs_bus_io ildvs_config ildvs_camera_config ildvs_command ildvs_dds ildvs_node
-  ildvs_clock ildvs_fileio nlohmann_json::nlohmann_json Threads::Threads)
+  ildvs_clock ildvs_rt ildvs_stats ildvs_fileio nlohmann_json::nlohmann_json Threads::Threads)
 ildvs_defaults(ildvs_controld_shell)
 
 ildvs_executable(ildvs-controld SOURCES main.cpp DEPS ildvs_controld_shell ildvs_cli PkgConfig::SYSTEMD)

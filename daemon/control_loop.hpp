@@ -10,9 +10,12 @@
 #include "channels.hpp"
 #include "command/authority.hpp"
 #include "control/controller.hpp"
-#include "periodic_wakeup.hpp"
+#include "rt/periodic_wakeup.hpp"
 
 namespace ildvs::controld {
+
+using rt::PeriodicWakeup;
+using rt::Tick;
 
 class ControlLoop {
  public:

@@ -9,6 +9,8 @@
 #include <bit>
 #include <cstdint>
 
+#include "stats/summary.hpp"
+
 namespace ildvs::controld {
 
 class LogHistogram {
@@ -30,10 +32,11 @@ class LogHistogram {
   }
   std::uint64_t count() const { return total_; }
   std::int64_t max() const { return static_cast<std::int64_t>(max_); }
-  // The q-quantile: the middle of the bucket holding it (at most 0.8 % off), never above the maximum seen.
+  // The q-quantile by nearest rank (stats::nearest_rank, the definition of every other report): the middle of
+  // the bucket holding it (at most 0.8 % off), never above the maximum seen.
   std::int64_t quantile(double q) const noexcept {
     if (total_ == 0) return 0;
-    const auto target = static_cast<std::uint64_t>(q * static_cast<double>(total_ - 1)) + 1;
+    const std::uint64_t target = stats::nearest_rank(q, total_);
     std::uint64_t seen = 0;
     for (int i = 0; i < buckets; ++i) {
       seen += counts_[i];

@@ -21,7 +21,7 @@
 #include "dds/error.hpp"
 #include "dds/security.hpp"
 #include "dds_io.hpp"
-#include "rt_setup.hpp"
+#include "rt/rt_setup.hpp"
 #include "supervisor.hpp"
 #include "timing_report.hpp"
 
@@ -36,8 +36,8 @@ void log(const std::string& line) {
 }
 
 int run(const ControldConfig& cfg, double run_for_s, const std::string& timing_report) {
-  RtReport rt;
-  lock_memory(cfg.rt, rt);
+  rt::Report rt;
+  rt::lock_memory(cfg.rt.lock_memory, rt);
 
   std::unique_ptr<bus::RobotBus> robot = make_robot_bus(cfg.bus);
   std::unique_ptr<control::NodeSigma> sigma;
@@ -75,7 +75,10 @@ int run(const ControldConfig& cfg, double run_for_s, const std::string& timing_r
   const auto period_ns = static_cast<std::int64_t>(1e9 / cfg.control.rate_hz);
   std::thread rt_thread([&] {
     pthread_setname_np(pthread_self(), "ildvs-rt");
-    configure_rt_thread(cfg.rt, rt);
+    rt::configure_thread({.priority = cfg.rt.priority,
+                          .cpu = cfg.rt.cpu,
+                          .prefault_stack_bytes = static_cast<std::size_t>(cfg.rt.prefault_stack_kib) * 1024},
+                         rt);
     PeriodicWakeup wakeup(period_ns, monotonic_ns() + period_ns);
     loop->run(wakeup, cfg.control.hold_decel_s + 1.0);
   });

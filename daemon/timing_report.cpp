@@ -18,7 +18,7 @@ nlohmann::ordered_json series(const LogHistogram& h) {
 
 }  // namespace
 
-void write_timing_report(const std::string& path, const ControlLoop& loop, const RtReport& rt) {
+void write_timing_report(const std::string& path, const ControlLoop& loop, const rt::Report& rt) {
   const LoopStats& s = loop.stats();
   // ordered_json: the keys in the order they are written, as a reader expects them.
   const nlohmann::ordered_json report = {{"rt", rt.text},

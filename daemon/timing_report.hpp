@@ -4,10 +4,10 @@
 #include <string>
 
 #include "control_loop.hpp"
-#include "rt_setup.hpp"
+#include "rt/rt_setup.hpp"
 
 namespace ildvs::controld {
 
-void write_timing_report(const std::string& path, const ControlLoop& loop, const RtReport& rt);
+void write_timing_report(const std::string& path, const ControlLoop& loop, const rt::Report& rt);
 
 }  // namespace ildvs::controld

@@ -1,6 +1,8 @@
 # The libraries both processes and the tools link. Pure code first: core/ and sim/ do no I/O.
 add_subdirectory(clock)
 add_subdirectory(names)
+add_subdirectory(stats)
+add_subdirectory(rt)
 add_subdirectory(core)
 add_subdirectory(sim)
 add_subdirectory(kinematics)

@@ -1,7 +1,8 @@
-# Options, settings loading and RT scheduling shared by the bus tools (ildvs bus-check, ildvs-simrobot).
-add_library(ildvs_tool_bus STATIC common/bus_options.cpp common/realtime.cpp)
+# Options and settings loading shared by the bus tools (ildvs bus-check, ildvs-simrobot); their RT scheduling
+# is shared/rt's, as the daemon's.
+add_library(ildvs_tool_bus STATIC common/bus_options.cpp)
 target_include_directories(ildvs_tool_bus PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ildvs_tool_bus PUBLIC ildvs_bus_io ildvs_cli)
+target_link_libraries(ildvs_tool_bus PUBLIC ildvs_bus_io ildvs_cli ildvs_rt ildvs_stats)
 ildvs_defaults(ildvs_tool_bus)
 
 # What the closed-loop commands (`ildvs demo`, `ildvs evaluate`) are built from, as a library the tests link
@@ -56,7 +57,7 @@ target_compile_definitions(ildvs PRIVATE
 add_dependencies(ildvs ildvs-controld ildvs-perception ildvs-simrobot)
 
 # One-way features latency between two processes, for tools/bench-dds-latency.
-ildvs_executable(ildvs-dds-latency SOURCES bench/dds_latency.cpp DEPS ildvs_dds ildvs_cli)
+ildvs_executable(ildvs-dds-latency SOURCES bench/dds_latency.cpp DEPS ildvs_dds ildvs_cli ildvs_rt ildvs_stats)
 
 # ildvs-simrobot: a simulated arm on the robot bus (both backends, both protocols, fault injection).
 ildvs_executable(ildvs-simrobot SOURCES simrobot/main.cpp DEPS ildvs_tool_bus ildvs_robot_sim)

@@ -1,25 +1,22 @@
 #include "vision/latency_stats.hpp"
 
-#include <algorithm>
 #include <cstdio>
 #include <stdexcept>
 
+#include "names/enum_names.hpp"
+#include "stats/summary.hpp"
+
 namespace ildvs::vision {
 
+constexpr EnumName<Stage> stage_names[] = {{Stage::capture, "capture"},
+                                           {Stage::inference, "inference"},
+                                           {Stage::post, "post"},
+                                           {Stage::publish, "publish"},
+                                           {Stage::total, "total"}};
+static_assert(enum_names_complete(stage_names, Stage::total));
+
 std::string_view to_string(Stage s) {
-  switch (s) {
-    case Stage::capture:
-      return "capture";
-    case Stage::inference:
-      return "inference";
-    case Stage::post:
-      return "post";
-    case Stage::publish:
-      return "publish";
-    case Stage::total:
-      return "total";
-  }
-  return "unknown";
+  return enum_name(stage_names, s);
 }
 
 LatencyStats::LatencyStats(std::size_t capacity) : capacity_(capacity) {
@@ -40,21 +37,8 @@ void LatencyStats::add(Stage stage, std::int64_t ns) {
 
 StageSummary LatencyStats::summary(Stage stage) const {
   std::vector<std::int64_t> v = rings_[static_cast<std::size_t>(stage)].samples;
-  StageSummary s;
-  s.count = v.size();
-  if (v.empty()) return s;
-  std::sort(v.begin(), v.end());
-  const auto at = [&](double q) {
-    // Nearest rank: the smallest sample with at least q of the samples at or below it.
-    const auto rank = static_cast<std::size_t>(std::max(1.0, q * static_cast<double>(v.size()) + 0.999999));
-    return static_cast<double>(v[std::min(rank, v.size()) - 1]) * 1e-6;
-  };
-  const std::size_t mid = v.size() / 2;
-  s.median_ms =
-      v.size() % 2 ? static_cast<double>(v[mid]) * 1e-6 : 0.5e-6 * static_cast<double>(v[mid - 1] + v[mid]);
-  s.p99_ms = at(0.99);
-  s.max_ms = static_cast<double>(v.back()) * 1e-6;
-  return s;
+  const stats::Summary ns = stats::summarize(v);
+  return {ns.count, ns.median * 1e-6, ns.p99 * 1e-6, ns.max * 1e-6};
 }
 
 std::string LatencyStats::report() const {

@@ -34,6 +34,9 @@ target_compile_definitions(test_dds_files PRIVATE ILDVS_TEST_CONFIG_DIR="${PROJE
 ildvs_test(test_node SOURCES test_node_model.cpp test_node_integrator.cpp test_node_envelope.cpp DEPS ildvs_node LABELS unit)
 ildvs_test(test_node_alloc SOURCES test_node_alloc.cpp alloc_counter.cpp DEPS ildvs_node LABELS unit)
 ildvs_test(test_controld_shell SOURCES test_controld_rt.cpp alloc_counter.cpp DEPS ildvs_controld_shell ildvs_sim LABELS unit)
+# The real-time set-up and absolute-time sleeps (shared/rt), the percentiles of every timing report (shared/stats).
+ildvs_test(test_rt SOURCES test_rt.cpp DEPS ildvs_rt LABELS unit)
+ildvs_test(test_stats SOURCES test_stats.cpp DEPS ildvs_stats LABELS unit)
 add_subdirectory(vision)
 ildvs_test(ildvs_bus_unit_tests
   SOURCES bus_codec_test.cpp bus_load_test.cpp dbc_test.cpp bus_fault_names_test.cpp

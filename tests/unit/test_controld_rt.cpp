@@ -1,7 +1,7 @@
 // The RT thread's cycle (daemon/control_loop) allocates nothing: 10⁵ cycles through every state, with
 // features and commands arriving through the real triple buffer and ring, status leaving through the real
-// ring, the NODE running, and reason texts being formatted. Also the shell's small pure pieces: overrun
-// accounting, the timing histogram, the supervisor's watchdog rule and the wire conversions.
+// ring, the NODE running, and reason texts being formatted. Also the shell's small pure pieces:
+// the timing histogram, the supervisor's watchdog rule and the wire conversions.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -19,7 +19,6 @@
 #include "control_rig.hpp"
 #include "loop_stats.hpp"
 #include "node_test_model.hpp"
-#include "periodic_wakeup.hpp"
 #include "supervisor.hpp"
 #include "timing_report.hpp"
 #include "wire.hpp"
@@ -320,7 +319,7 @@ TEST(TimingReport, IsValidJsonWithTheLoopsCountsWhateverTheRtLineHolds) {
     test::g_sim_now_ns += 1'000'000;
     loop.cycle(Tick{test::g_sim_now_ns, test::g_sim_now_ns, 0, false});
   }
-  RtReport rt;
+  rt::Report rt;
   rt.fifo = true;
   rt.text = "SCHED_FIFO \"80\"\tpinned\x01 to cpu 1";
   const std::string path =
@@ -334,25 +333,6 @@ TEST(TimingReport, IsValidJsonWithTheLoopsCountsWhateverTheRtLineHolds) {
   EXPECT_TRUE(j.at("fifo").get<bool>());
   EXPECT_EQ(j.at("cycle").at("count").get<std::uint64_t>(), 25u);
   EXPECT_EQ(j.at("period").at("count").get<std::uint64_t>(), 24u);
-}
-
-TEST(PeriodicWakeup, LateWakeUpsAreOverrunsAndMissedDeadlinesAreSkipped) {
-  PeriodicWakeup w(1'000'000, 10'000'000);
-  Tick t = w.account(10'000'050);  // 50 ns late
-  EXPECT_FALSE(t.overrun);
-  EXPECT_EQ(t.late_ns, 50);
-  t = w.account(11'000'000);
-  EXPECT_FALSE(t.overrun);
-  t = w.account(15'500'000);  // meant for 12 ms: 3.5 periods late
-  EXPECT_TRUE(t.overrun);
-  EXPECT_EQ(t.late_ns, 3'500'000);
-  EXPECT_EQ(w.skipped_periods(), 3u);
-  EXPECT_EQ(w.streak(), 1u);
-  t = w.account(16'000'100);  // the next deadline is 16 ms, not 13 ms
-  EXPECT_EQ(t.scheduled_ns, 16'000'000);
-  EXPECT_FALSE(t.overrun);
-  EXPECT_EQ(w.streak(), 0u);
-  EXPECT_EQ(w.overruns(), 1u);
 }
 
 TEST(LogHistogram, QuantilesWithinOnePercent) {

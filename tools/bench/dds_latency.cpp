@@ -4,16 +4,16 @@
 // tools/bench-dds-latency, which also runs ddsperf at the same rate for the ratio.
 //   ildvs-dds-latency sub --count N [--warmup W] [--timeout S] [--domain D]   prints one JSON line with the
 //   stats ildvs-dds-latency pub --rate HZ --count N [--warmup W] [--domain D]
-#include <time.h>
-
-#include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cstdio>
 #include <string>
 #include <vector>
 
 #include "cli/args.hpp"
 #include "dds/entity.hpp"
+#include "rt/periodic_wakeup.hpp"
+#include "stats/summary.hpp"
 
 using namespace ildvs;
 
@@ -46,13 +46,6 @@ dds::Settings settings_of(const Options& o) {
   return s;
 }
 
-double percentile(std::vector<double>& v, double q) {
-  if (v.empty()) return 0.0;
-  const auto k = static_cast<std::size_t>(q * static_cast<double>(v.size() - 1));
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
-  return v[k];
-}
-
 int run_sub(const Options& o) {
   dds::Participant p(settings_of(o), "ildvs-dds-latency sub", dds::Role::controld);
   dds::Reader<msg::Features> reader(p, qos_of(o, p));
@@ -78,10 +71,9 @@ int run_sub(const Options& o) {
     ws.wait(std::chrono::milliseconds(50));
   reader.on_data_available(nullptr);
   std::vector<double> v = latency_us;
-  const double p50 = percentile(v, 0.50), p99 = percentile(v, 0.99),
-               mx = v.empty() ? 0 : *std::max_element(v.begin(), v.end());
+  const stats::Summary s = stats::summarize(v);
   std::printf("{\"received\":%zu,\"expected\":%llu,\"p50_us\":%.2f,\"p99_us\":%.2f,\"max_us\":%.2f}\n",
-              v.size(), static_cast<unsigned long long>(o.count), p50, p99, mx);
+              s.count, static_cast<unsigned long long>(o.count), s.median, s.p99, s.max);
   return done ? 0 : 1;
 }
 
@@ -100,8 +92,7 @@ int run_pub(const Options& o) {
   const auto period = static_cast<std::int64_t>(1e9 / o.rate);
   std::int64_t next = ildvs::monotonic_ns() + period;
   for (std::uint64_t seq = 1; seq <= o.warmup + o.count; ++seq) {
-    const timespec ts{static_cast<time_t>(next / 1'000'000'000), static_cast<long>(next % 1'000'000'000)};
-    clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr);
+    rt::sleep_until(next);
     next += period;
     f.seq = seq;
     f.stamp_ns = ildvs::realtime_ns();

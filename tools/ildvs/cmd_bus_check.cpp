@@ -3,7 +3,6 @@
 // every command answered, no frame lost, no fault, loop timing, and the command → feedback round
 // trip. The loop is the daemon's in miniature: absolute-time sleeps, nothing allocated or printed between the
 // first and last cycle.
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
@@ -16,24 +15,16 @@
 #include "bus/make_robot_bus.hpp"
 #include "cli/args.hpp"
 #include "common/bus_options.hpp"
-#include "common/realtime.hpp"
+#include "rt/periodic_wakeup.hpp"
+#include "rt/rt_setup.hpp"
+#include "stats/summary.hpp"
 #include "subcommands.hpp"
 
 namespace ildvs::tools {
 namespace {
 
-void sleep_until(std::int64_t t_ns) {
-  timespec ts{static_cast<time_t>(t_ns / 1'000'000'000), static_cast<long>(t_ns % 1'000'000'000)};
-  while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) != 0) {
-  }
-}
-
-double percentile_us(std::vector<std::int64_t>& v, double p) {
-  if (v.empty()) return NAN;
-  const std::size_t k =
-      std::min(v.size() - 1, static_cast<std::size_t>(p * static_cast<double>(v.size() - 1) + 0.5));
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
-  return static_cast<double>(v[k]) / 1e3;
+double percentile_us(std::vector<std::int64_t>& v, double q) {
+  return stats::quantile(v, q) / 1e3;  // NaN when empty
 }
 
 // A 2 cm circle in the horizontal plane around `start` at 0.5 Hz (6 cm/s): small, smooth, always reachable.
@@ -117,7 +108,7 @@ int bus_check_main(int argc, char** argv) {
   const std::int64_t deadline = t + static_cast<std::int64_t>(wait_s * 1e9);
   while (!ready && t < deadline) {
     t += period;
-    sleep_until(t);
+    rt::sleep_until(t);
     have = bus->poll(fb) || have;
     ready =
         have && (settings.protocol == bus::Protocol::pose || (fb.robot_status & all_drives) == all_drives);
@@ -144,24 +135,19 @@ int bus_check_main(int argc, char** argv) {
 
   std::vector<std::int64_t> wake(cycles), trip;
   trip.reserve(cycles);
-  if (const auto rt = try_realtime(priority); !rt.empty())
-    std::fprintf(stderr, "bus-check: %s\n", rt.c_str());
+  if (priority > 0) std::fprintf(stderr, "bus-check: %s\n", rt::make_process_realtime(priority).text.c_str());
   std::printf("bus-check: running %llu cycles at %g Hz\n", static_cast<unsigned long long>(cycles),
               bus_options.rate_hz);
   std::fflush(stdout);
 
-  std::uint64_t overruns = 0, ran = 0;
+  std::uint64_t ran = 0;
   std::int64_t fault_cycle = -1;
-  t = ildvs::monotonic_ns();
+  // A cycle more than a period late is an overrun; the missed deadlines are skipped, never run in a burst.
+  rt::PeriodicWakeup wakeup(period, ildvs::monotonic_ns() + period);
   for (std::uint64_t k = 0; k < cycles; ++k) {
-    t += period;
-    if (ildvs::monotonic_ns() > t + period) {  // more than a period late: start again from now, no burst
-      ++overruns;
-      t = ildvs::monotonic_ns();
-    }
-    sleep_until(t);
-    const std::int64_t woke = ildvs::monotonic_ns();
-    wake[k] = woke - t;
+    const rt::Tick tick = wakeup.wait();
+    const std::int64_t woke = tick.now_ns;
+    wake[k] = tick.late_ns;
     if (bus->poll(fb) && fb.sequence >= 1 && fb.sequence <= sent && sent - fb.sequence < kRing) {
       trip.push_back(fb.stamp_ns - send_ns[(fb.sequence - 1) % kRing]);
     }
@@ -195,7 +181,7 @@ int bus_check_main(int argc, char** argv) {
       static_cast<unsigned long long>(answered), static_cast<unsigned long long>(lost),
       bus::fault_names(h.faults).c_str(), static_cast<long long>(fault_cycle),
       static_cast<unsigned long long>(h.errors), static_cast<unsigned long long>(h.frames_sent),
-      static_cast<unsigned long long>(h.frames_received), static_cast<unsigned long long>(overruns),
+      static_cast<unsigned long long>(h.frames_received), static_cast<unsigned long long>(wakeup.overruns()),
       percentile_us(wake, 0.5), percentile_us(wake, 0.99), percentile_us(wake, 1.0));
   std::printf(" rtt_samples=%zu", trip.size());
   std::printf(" rtt_p50_us=%.1f", percentile_us(trip, 0.5));

@@ -3,9 +3,7 @@
 // writers' clocks, free of the recorder's wake-up latency); replay writes each sample at its recorded offset
 // on an absolute CLOCK_MONOTONIC schedule, so errors do not accumulate.
 #include <fcntl.h>
-#include <sched.h>
 #include <sys/prctl.h>
-#include <time.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -22,6 +20,9 @@
 #include "cli/progress.hpp"
 #include "dds/entity.hpp"
 #include "dds/record_file.hpp"
+#include "rt/periodic_wakeup.hpp"
+#include "rt/rt_setup.hpp"
+#include "stats/summary.hpp"
 #include "topic_common.hpp"
 
 namespace ildvs::tools::topic {
@@ -231,14 +232,9 @@ int replay_main(int argc, char** argv) {
   // Wake-ups as exact as the kernel allows: no timer slack (50 us by default), optionally real-time priority.
   prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL);
   if (rt_priority > 0) {
-    sched_param sp{};
-    sp.sched_priority = rt_priority;
-    if (sched_setscheduler(0, SCHED_FIFO, &sp) != 0) {
-      std::fprintf(
-          stderr,
-          "ildvs topic replay: warning: SCHED_FIFO %d refused (%s); replaying with normal scheduling\n",
-          rt_priority, std::strerror(errno));
-    }
+    rt::Report report;
+    rt::configure_thread({.priority = rt_priority}, report);
+    if (!report.fifo) std::fprintf(stderr, "ildvs topic replay: warning: %s\n", report.text.c_str());
   }
   cli::ProgressBar progress("replay", rec.entries.size());
   std::vector<double> lateness_us;
@@ -251,8 +247,7 @@ int replay_main(int argc, char** argv) {
   for (const auto& e : rec.entries) {
     if (stop_requested()) break;
     const std::int64_t target = t0 + static_cast<std::int64_t>(static_cast<double>(e.t_ns) / speed);
-    const timespec ts{static_cast<time_t>(target / 1'000'000'000), static_cast<long>(target % 1'000'000'000)};
-    while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR && !stop_requested()) {
+    while (rt::sleep_until_or_signal(target) == rt::Woke::by_signal && !stop_requested()) {
     }
     if (stop_requested()) break;
     writers[static_cast<std::size_t>(e.topic->id)]->write_raw(e.sample.data());
@@ -260,10 +255,9 @@ int replay_main(int argc, char** argv) {
     progress.update(++done);
   }
   progress.finish();
-  std::sort(lateness_us.begin(), lateness_us.end());
-  if (!lateness_us.empty()) {
+  if (const stats::Summary late = stats::summarize(lateness_us); late.count > 0) {
     std::fprintf(stderr, "ildvs topic replay: %zu of %zu samples; write lateness p50 %.0f us, max %.0f us\n",
-                 done, rec.entries.size(), lateness_us[lateness_us.size() / 2], lateness_us.back());
+                 done, rec.entries.size(), late.median, late.max);
   }
   // Give reliable readers the chance to acknowledge the last samples before the writers go away.
   for (const auto& w : writers) {

@@ -15,10 +15,10 @@
 #include "bus/make_robot_bus.hpp"
 #include "cli/args.hpp"
 #include "common/bus_options.hpp"
-#include "common/realtime.hpp"
 #include "config/yaml_config.hpp"
 #include "robot_sim/joint_robot.hpp"
 #include "robot_sim/sim_robot.hpp"
+#include "rt/rt_setup.hpp"
 
 namespace {
 
@@ -152,8 +152,7 @@ int run(int argc, char** argv) {
   robot->faults().corrupt_checksum_every = static_cast<std::uint32_t>(inj.corrupt_checksum_every);
   auto transport = bus::make_frame_transport(settings, bus::Role::robot);
 
-  if (const auto rt = tools::try_realtime(priority); !rt.empty())
-    std::fprintf(stderr, "simrobot: %s\n", rt.c_str());
+  if (priority > 0) std::fprintf(stderr, "simrobot: %s\n", rt::make_process_realtime(priority).text.c_str());
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   std::printf("simrobot: ready (%s)\n", bus::describe_configuration(settings).c_str());

@@ -1,4 +1,4 @@
-#include "rt_setup.hpp"
+#include "rt/rt_setup.hpp"
 
 #include <pthread.h>
 #include <sched.h>
@@ -7,10 +7,10 @@
 #include <cerrno>
 #include <cstring>
 
-namespace ildvs::controld {
+namespace ildvs::rt {
 namespace {
 
-void note(RtReport& r, const std::string& s) {
+void note(Report& r, const std::string& s) {
   if (!r.text.empty()) r.text += "; ";
   r.text += s;
 }
@@ -26,9 +26,9 @@ __attribute__((noinline)) void prefault_stack(std::size_t bytes) {
 
 }  // namespace
 
-void lock_memory(const RtConfig& config, RtReport& r) {
-  if (!config.lock_memory) {
-    note(r, "memory not locked (rt.lock_memory: false)");
+void lock_memory(bool wanted, Report& r) {
+  if (!wanted) {
+    note(r, "memory not locked (lock_memory: false)");
     return;
   }
   if (mlockall(MCL_CURRENT | MCL_FUTURE) == 0) {
@@ -39,34 +39,41 @@ void lock_memory(const RtConfig& config, RtReport& r) {
   }
 }
 
-void configure_rt_thread(const RtConfig& config, RtReport& r) {
-  if (config.cpu >= 0) {
+void configure_thread(const ThreadSettings& s, Report& r) {
+  if (s.cpu >= 0) {
     cpu_set_t set;
     CPU_ZERO(&set);
-    CPU_SET(config.cpu, &set);
+    CPU_SET(s.cpu, &set);
     const int err = pthread_setaffinity_np(pthread_self(), sizeof(set), &set);
     if (err == 0) {
       r.pinned = true;
-      note(r, "pinned to CPU " + std::to_string(config.cpu));
+      note(r, "pinned to CPU " + std::to_string(s.cpu));
     } else {
-      note(r, "could not pin to CPU " + std::to_string(config.cpu) + " (" + std::strerror(err) + ")");
+      note(r, "could not pin to CPU " + std::to_string(s.cpu) + " (" + std::strerror(err) + ")");
     }
   }
   sched_param param{};
-  param.sched_priority = config.priority;
-  // Priority 0 asks for SCHED_OTHER on purpose: a machine where the control loop must not starve others on
-  // its only CPU (the simulated robot in the single-CPU user-mode Linux test guest).
-  const int err = config.priority == 0 ? 0 : pthread_setschedparam(pthread_self(), SCHED_FIFO, &param);
-  if (config.priority == 0) {
-    note(r, "SCHED_OTHER (rt.priority: 0), timing is not real-time");
+  param.sched_priority = s.priority;
+  // Priority 0 asks for SCHED_OTHER on purpose: a machine where the loop must not starve others on its only
+  // CPU (the simulated robot in the single-CPU user-mode Linux test guest).
+  const int err = s.priority == 0 ? 0 : pthread_setschedparam(pthread_self(), SCHED_FIFO, &param);
+  if (s.priority == 0) {
+    note(r, "SCHED_OTHER (priority 0), timing is not real-time");
   } else if (err == 0) {
     r.fifo = true;
-    note(r, "SCHED_FIFO priority " + std::to_string(config.priority));
+    note(r, "SCHED_FIFO priority " + std::to_string(s.priority));
   } else {
     note(r, std::string("SCHED_FIFO not permitted (") + std::strerror(err) +
                 "): running with SCHED_OTHER, timing is not real-time");
   }
-  prefault_stack(static_cast<std::size_t>(config.prefault_stack_kib) * 1024);
+  prefault_stack(s.prefault_stack_bytes);
 }
 
-}  // namespace ildvs::controld
+Report make_process_realtime(int priority) {
+  Report r;
+  configure_thread({.priority = priority}, r);
+  lock_memory(true, r);
+  return r;
+}
+
+}  // namespace ildvs::rt

@@ -1,19 +1,25 @@
-#include "periodic_wakeup.hpp"
+#include "rt/periodic_wakeup.hpp"
 
 #include <cerrno>
-#include <ctime>
 
-namespace ildvs::controld {
+namespace ildvs::rt {
+
+Woke sleep_until_or_signal(std::int64_t deadline_ns) noexcept {
+  const timespec deadline = to_timespec(deadline_ns);
+  return clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &deadline, nullptr) == EINTR ? Woke::by_signal
+                                                                                      : Woke::at_deadline;
+}
+
+void sleep_until(std::int64_t deadline_ns) noexcept {
+  while (sleep_until_or_signal(deadline_ns) == Woke::by_signal) {
+  }
+}
 
 PeriodicWakeup::PeriodicWakeup(std::int64_t period_ns, std::int64_t start_ns)
     : period_ns_(period_ns), next_ns_(start_ns) {}
 
 Tick PeriodicWakeup::wait() noexcept {
-  timespec deadline{};
-  deadline.tv_sec = static_cast<time_t>(next_ns_ / 1'000'000'000);
-  deadline.tv_nsec = static_cast<long>(next_ns_ % 1'000'000'000);
-  while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &deadline, nullptr) == EINTR) {
-  }
+  sleep_until(next_ns_);
   return account(monotonic_ns());
 }
 
@@ -37,4 +43,4 @@ Tick PeriodicWakeup::account(std::int64_t now_ns) noexcept {
   return t;
 }
 
-}  // namespace ildvs::controld
+}  // namespace ildvs::rt
