@@ -1,6 +1,6 @@
 # Integration tests: real processes (the `ildvs` tool, ildvs-controld, test fakes) over real Cyclone DDS on loopback,
 # each test on a DDS domain of its own so they run in parallel with anything else on the host.
-ildvs_library(ildvs_test_support SOURCES ${PROJECT_SOURCE_DIR}/tests/support/child_process.cpp)
+ildvs_library(ildvs_test_support SOURCES ${PROJECT_SOURCE_DIR}/tests/support/child_process.cpp DEPS ildvs_process)
 target_include_directories(ildvs_test_support PUBLIC ${PROJECT_SOURCE_DIR}/tests)
 
 # A test fake of the controller's command/status side, for `ildvs topic pub` until ildvs-controld exists.

@@ -1,50 +1,18 @@
 #include "support/child_process.hpp"
 
-#include <fcntl.h>
 #include <poll.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <stdexcept>
-
-extern char** environ;
+#include <algorithm>
 
 namespace ildvs::test {
 
-ChildProcess::ChildProcess(std::vector<std::string> argv) {
-  int out[2], err[2];
-  if (pipe2(out, O_CLOEXEC) != 0 || pipe2(err, O_CLOEXEC) != 0) throw std::runtime_error("pipe failed");
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_adddup2(&actions, out[1], 1);
-  posix_spawn_file_actions_adddup2(&actions, err[1], 2);
-  std::vector<char*> args;
-  for (auto& a : argv)
-    args.push_back(a.data());
-  args.push_back(nullptr);
-  const int rc = posix_spawn(&pid_, args[0], &actions, nullptr, args.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  close(out[1]);
-  close(err[1]);
-  out_fd_ = out[0];
-  err_fd_ = err[0];
-  if (rc != 0) throw std::runtime_error("cannot start " + argv[0]);
-}
+ChildProcess::ChildProcess(std::vector<std::string> argv) : child_(std::move(argv), process::Output{}) {}
 
-ChildProcess::~ChildProcess() {
-  if (!exit_code_ && pid_ > 0) {
-    kill(pid_, SIGKILL);
-    int status = 0;
-    waitpid(pid_, &status, 0);
-  }
-  if (out_fd_ >= 0) close(out_fd_);
-  if (err_fd_ >= 0) close(err_fd_);
-}
+ChildProcess::~ChildProcess() = default;
 
 bool ChildProcess::pump(std::chrono::milliseconds timeout) {
-  pollfd fds[2] = {{out_fd_, POLLIN, 0}, {err_fd_, POLLIN, 0}};
+  pollfd fds[2] = {{child_.stdout_fd(), POLLIN, 0}, {child_.stderr_fd(), POLLIN, 0}};
   const int n = poll(fds, 2, static_cast<int>(timeout.count()));
   if (n <= 0) return false;
   bool got = false;
@@ -57,8 +25,7 @@ bool ChildProcess::pump(std::chrono::milliseconds timeout) {
         got = true;
       } else if (r == 0) {
         // End of this pipe: stop polling it.
-        close(fds[i].fd);
-        (i == 0 ? out_fd_ : err_fd_) = -1;
+        i == 0 ? child_.close_stdout() : child_.close_stderr();
         got = true;
       }
     }
@@ -74,7 +41,7 @@ std::optional<std::string> ChildProcess::read_line(std::chrono::milliseconds tim
       out_.erase(0, nl + 1);
       return line;
     }
-    if (out_fd_ < 0) return std::nullopt;
+    if (child_.stdout_fd() < 0) return std::nullopt;
     const auto left =
         std::chrono::duration_cast<std::chrono::milliseconds>(end - std::chrono::steady_clock::now());
     if (left.count() <= 0) return std::nullopt;
@@ -98,7 +65,7 @@ std::optional<std::string> ChildProcess::wait_for_line(const std::string& fragme
 bool ChildProcess::wait_for_stderr(const std::string& fragment, std::chrono::milliseconds timeout) {
   const auto end = std::chrono::steady_clock::now() + timeout;
   while (err_.find(fragment) == std::string::npos) {
-    if (err_fd_ < 0) return false;
+    if (child_.stderr_fd() < 0) return false;
     const auto left =
         std::chrono::duration_cast<std::chrono::milliseconds>(end - std::chrono::steady_clock::now());
     if (left.count() <= 0) return false;
@@ -108,33 +75,30 @@ bool ChildProcess::wait_for_stderr(const std::string& fragment, std::chrono::mil
 }
 
 std::optional<int> ChildProcess::wait(std::chrono::milliseconds timeout) {
-  if (exit_code_) return exit_code_;
+  const auto pipes_open = [&] { return child_.stdout_fd() >= 0 || child_.stderr_fd() >= 0; };
   const auto end = std::chrono::steady_clock::now() + timeout;
   for (;;) {
-    int status = 0;
-    const pid_t r = waitpid(pid_, &status, WNOHANG);
-    if (r == pid_) {
-      while (out_fd_ >= 0 || err_fd_ >= 0) {
+    if (const auto code = child_.poll_exit()) {
+      while (pipes_open()) {
         if (!pump(std::chrono::milliseconds(1000))) break;
       }
-      exit_code_ = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-      return exit_code_;
+      return code;
     }
     const auto left =
         std::chrono::duration_cast<std::chrono::milliseconds>(end - std::chrono::steady_clock::now());
     if (left.count() <= 0) return std::nullopt;
-    // Draining the pipes also keeps a chatty child from blocking on a full pipe; when both are closed, poll
-    // has nothing to wait on, so fall back to a short timed poll (pidfd would avoid this on newer kernels).
-    if (out_fd_ >= 0 || err_fd_ >= 0) {
+    // Draining the pipes also keeps a chatty child from blocking on a full pipe; when both are closed, the
+    // pidfd says when it exits.
+    if (pipes_open()) {
       pump(std::min(left, std::chrono::milliseconds(20)));
     } else {
-      poll(nullptr, 0, 5);
+      child_.wait(left);
     }
   }
 }
 
 void ChildProcess::signal(int sig) {
-  if (!exit_code_ && pid_ > 0) kill(pid_, sig);
+  child_.signal(sig);
 }
 
 RunResult run(std::vector<std::string> argv, std::chrono::milliseconds timeout) {

@@ -1,6 +1,6 @@
-// A child process for integration tests: started with posix_spawn, stdout and stderr on pipes, read line by
-// line with a timeout (poll), never waited for with a sleep. The destructor kills a child that is still
-// running.
+// A child process for integration tests: a process::Child (shared/process) with stdout and stderr on pipes,
+// read line by line with a timeout (poll), never waited for with a sleep. The destructor kills a child that
+// is still running.
 #pragma once
 
 #include <sys/types.h>
@@ -9,6 +9,8 @@
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "process/child.hpp"
 
 namespace ildvs::test {
 
@@ -33,17 +35,14 @@ class ChildProcess {
   // Everything read from stdout that read_line has not returned yet, and all of stderr so far.
   const std::string& stderr_text() const { return err_; }
   std::string remaining_stdout() const { return out_; }
-  pid_t pid() const { return pid_; }
+  pid_t pid() const { return child_.pid(); }
 
  private:
   bool pump(std::chrono::milliseconds timeout);  // reads what is available; false when nothing came in time
 
-  pid_t pid_ = -1;
-  int out_fd_ = -1;
-  int err_fd_ = -1;
+  process::Child child_;
   std::string out_;
   std::string err_;
-  std::optional<int> exit_code_;
 };
 
 // Runs a command to completion (timeout 60 s) and returns exit code, stdout and stderr.

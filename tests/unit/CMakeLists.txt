@@ -37,6 +37,8 @@ ildvs_test(test_controld_shell SOURCES test_controld_rt.cpp alloc_counter.cpp DE
 # The real-time set-up and absolute-time sleeps (shared/rt), the percentiles of every timing report (shared/stats).
 ildvs_test(test_rt SOURCES test_rt.cpp DEPS ildvs_rt LABELS unit)
 ildvs_test(test_stats SOURCES test_stats.cpp DEPS ildvs_stats LABELS unit)
+# The child-process spawner of the tools and the integration tests (shared/process).
+ildvs_test(test_process SOURCES test_process.cpp DEPS ildvs_process LABELS unit)
 add_subdirectory(vision)
 ildvs_test(ildvs_bus_unit_tests
   SOURCES bus_codec_test.cpp bus_load_test.cpp dbc_test.cpp bus_fault_names_test.cpp

@@ -1,6 +1,6 @@
-// A process `ildvs demo` starts, watches and stops: posix_spawn with stdout and stderr appended to a log file
-// (a long run never blocks on a full pipe), a pidfd so its exit is awaited with poll and a timeout (no
-// sleeps), SIGTERM first and SIGKILL only after a grace period.
+// A process `ildvs demo` starts, watches and stops: a process::Child (shared/process) with stdout and stderr
+// written to a log file, named for the messages, stopped with SIGTERM first and SIGKILL only after a grace
+// period.
 #pragma once
 
 #include <sys/types.h>
@@ -9,6 +9,8 @@
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "process/child.hpp"
 
 namespace ildvs::tools {
 
@@ -21,23 +23,21 @@ class SupervisedProcess {
   SupervisedProcess& operator=(const SupervisedProcess&) = delete;
 
   // The exit code (128 + signal number when killed by a signal) once it has exited; nullopt while running.
-  std::optional<int> poll_exit();
+  std::optional<int> poll_exit() { return child_.poll_exit(); }
   // Waits for the exit up to `timeout`.
-  std::optional<int> wait(std::chrono::milliseconds timeout);
+  std::optional<int> wait(std::chrono::milliseconds timeout) { return child_.wait(timeout); }
   // SIGTERM, wait up to `grace`, then SIGKILL. Returns the exit code; `killed` tells whether SIGKILL was
   // needed.
-  int stop(std::chrono::milliseconds grace, bool& killed);
+  int stop(std::chrono::milliseconds grace, bool& killed) { return child_.stop(grace, killed); }
 
   const std::string& name() const { return name_; }
   const std::string& log_path() const { return log_path_; }
-  pid_t pid() const { return pid_; }
+  pid_t pid() const { return child_.pid(); }
 
  private:
   std::string name_;
   std::string log_path_;
-  pid_t pid_ = -1;
-  int pidfd_ = -1;
-  std::optional<int> exit_code_;
+  process::Child child_;
 };
 
 }  // namespace ildvs::tools
