@@ -48,7 +48,7 @@ target_compile_definitions(ildvs_bus_unit_tests PRIVATE ILDVS_SOURCE_DIR="${PROJ
 ildvs_test(ildvs_kinematics_tests SOURCES kinematics_test.cpp DEPS ildvs_kinematics LABELS unit)
 ildvs_test(ildvs_bus_engine_tests SOURCES bus_engine_test.cpp DEPS ildvs_bus ildvs_robot_sim ildvs_test_headers
   LABELS unit)
-ildvs_test(ildvs_bus_alloc_tests SOURCES bus_alloc_test.cpp DEPS ildvs_bus ildvs_robot_sim LABELS unit)
+ildvs_test(ildvs_bus_alloc_tests SOURCES bus_alloc_test.cpp alloc_counter.cpp DEPS ildvs_bus ildvs_robot_sim LABELS unit)
 ildvs_test(ildvs_bus_config_tests SOURCES bus_config_test.cpp DEPS ildvs_bus_io LABELS unit)
 ildvs_test(ildvs_bus_udp_tests SOURCES bus_udp_transport_test.cpp DEPS ildvs_bus_io LABELS unit)
 target_compile_definitions(ildvs_bus_config_tests PRIVATE ILDVS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

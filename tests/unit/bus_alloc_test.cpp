@@ -1,37 +1,24 @@
-// The RT path allocates nothing: RobotBus::send and poll of both engines, counted with a replaced global
-// operator new over many cycles (after the first few, which may size nothing either, but are excluded to be
+// The RT path allocates nothing: RobotBus::send and poll of both engines, counted by the malloc-interposing
+// alloc_counter over many cycles (after the first few, which may size nothing either, but are excluded to be
 // fair to lazily initialised library state).
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
+#include <cstdint>
 
+#include "alloc_counter.hpp"
 #include "fake_bus.hpp"
 #include "kinematics/franka_panda.hpp"
 
-// GCC cannot see that the replaced operator new below also uses malloc.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-
-namespace {
-std::atomic<bool> counting{false};
-std::atomic<long> allocations{0};
-}  // namespace
-
-void* operator new(std::size_t n) {
-  if (counting.load(std::memory_order_relaxed)) allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
-
 namespace ildvs::bus {
 namespace {
+
+// Allocations made by `call` (this test runs one thread).
+template <class Call>
+long allocations_in(Call&& call) {
+  const std::uint64_t before = ildvs::testing::allocation_count();
+  call();
+  return static_cast<long>(ildvs::testing::allocation_count() - before);
+}
 
 long allocations_in_rt_calls(const BusSettings& s) {
   testing::Rig rig(s);
@@ -43,24 +30,17 @@ long allocations_in_rt_calls(const BusSettings& s) {
     c.target = start;
     c.target.position.x() += 0.01 * std::sin(k * 1e-3 * 5.0);
     const bool measure = k >= 10;
-    allocations = 0;
-    counting = measure;
-    rig.bus->send(c);
-    counting = false;
-    const long in_send = allocations;
+    const long in_send = allocations_in([&] { rig.bus->send(c); });
     rig.deliver();  // the simulated robot may allocate: not measured
     testing::FakeClock::now_ns += 1'000'000;
     rig.robot->tick(testing::FakeClock::now_ns, rig.out);
     rig.flush();
-    allocations = 0;
-    counting = measure;
-    rig.bus->poll(rig.feedback);
-    counting = false;
-    if (measure && total == 0 && in_send + allocations > 0) {
-      ADD_FAILURE() << "first allocation in cycle " << k << ": " << in_send << " in send, " << allocations
+    const long in_poll = allocations_in([&] { rig.bus->poll(rig.feedback); });
+    if (measure && total == 0 && in_send + in_poll > 0) {
+      ADD_FAILURE() << "first allocation in cycle " << k << ": " << in_send << " in send, " << in_poll
                     << " in poll";
     }
-    if (measure) total += in_send + allocations;
+    if (measure) total += in_send + in_poll;
   }
   EXPECT_EQ(rig.bus->health().faults, bus_fault_none);
   return total;
