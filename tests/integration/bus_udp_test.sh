@@ -5,8 +5,7 @@
 set -u
 B=$1
 S=$2
-dir=$(mktemp -d)
-trap 'rm -rf "$dir"' EXIT
+. "$S/tests/support/shell_test.sh"
 # Ports of their own (not the defaults), so a developer's running demo cannot collide with the test, and above
 # Linux's ephemeral range (32768-60999), so no socket bound to port 0 (DDS binds many) can hold one.
 cat >"$dir/bus.yaml" <<YAML
@@ -19,16 +18,6 @@ bus:
   feedback_timeout_ms: 200
   heartbeat_timeout_ms: 500
 YAML
-failures=0
-
-wait_for() {
-  n=0
-  while ! grep -q "$2" "$1" 2>/dev/null; do
-    n=$((n + 1))
-    [ "$n" -gt 200 ] && return 1
-    sleep 0.05
-  done
-}
 
 # run NAME "SIMROBOT ARGS" "BUS-CHECK ARGS" CHECK: CHECK is "clean" (every command answered, no fault),
 # "nolost" (every command answered; faults allowed) or the name of the fault bus-check must see.
@@ -37,7 +26,7 @@ run() {
   # shellcheck disable=SC2086
   "$B/tools/ildvs-simrobot" --config "$dir/bus.yaml" $sim_args >"$dir/sim.log" 2>&1 &
   sim=$!
-  if ! wait_for "$dir/sim.log" "simrobot: ready"; then
+  if ! wait_for "$dir/sim.log" "simrobot: ready" 10; then
     echo "FAIL $name: simrobot did not start: $(cat "$dir/sim.log")"
     kill "$sim" 2>/dev/null
     failures=$((failures + 1))

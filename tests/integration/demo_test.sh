@@ -5,16 +5,9 @@
 set -u
 B=$1
 S=$2
-dir=$(mktemp -d)
-trap 'rm -rf "$dir"' EXIT
+. "$S/tests/support/shell_test.sh"
 # A DDS domain of the test's own, held until it exits.
-. "$S/tests/support/test_domain.sh"
-acquire_test_domain || { echo "FAIL: no DDS domain"; exit 1; }
-failures=0
-fail() {
-  echo "FAIL $1"
-  failures=$((failures + 1))
-}
+use_test_domain
 
 # A reduced training schedule: the primary task converges on its own; the NODE shapes the path.
 if ! "$B/tools/ildvs" train "$S/data/demos/mouse_train.csv" --iterations 3000 --out "$dir/mouse.node" --quiet \
@@ -71,5 +64,4 @@ grep -q "converged  *yes" "$dir/cup.log" || fail "the cup summary does not say c
 grep -q "a truncated goal" "$dir/cup.log" || fail "the cup's truncated goal is not reported"
 grep -q "a dropped object would land .* cm from the cup's axis" "$dir/cup.log" || fail "no drop landing in the cup summary"
 
-[ "$failures" -eq 0 ] && echo "demo test: all checks passed"
-exit "$failures"
+finish "demo test"

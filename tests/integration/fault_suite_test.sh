@@ -4,15 +4,8 @@
 set -u
 B=$1
 S=$2
-dir=$(mktemp -d)
-trap 'rm -rf "$dir"' EXIT
-. "$S/tests/support/test_domain.sh"
-acquire_test_domain || { echo "FAIL: no DDS domain"; exit 1; }
-failures=0
-fail() {
-  echo "FAIL $1"
-  failures=$((failures + 1))
-}
+. "$S/tests/support/shell_test.sh"
+use_test_domain
 
 "$B/tools/ildvs" fault run --quick --out "$dir/run" --domain "$domain" --source-dir "$S" >"$dir/run.log" 2>&1
 code=$?
@@ -41,5 +34,4 @@ grep -q "\-\-out" "$dir/bad.log" || fail "the missing --out is not named"
 "$B/tools/ildvs" fault jump >"$dir/bad.log" 2>&1
 [ $? -eq 2 ] || fail "an unknown verb did not exit 2"
 
-[ "$failures" -eq 0 ] && echo "fault suite: all checks passed"
-exit "$failures"
+finish "fault suite"

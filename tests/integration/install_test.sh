@@ -12,13 +12,8 @@
 set -u
 B=$1
 S=$2
-root=$(mktemp -d)
-trap 'rm -rf "$root"' EXIT
-failures=0
-fail() {
-  echo "FAIL $1"
-  failures=$((failures + 1))
-}
+. "$S/tests/support/shell_test.sh"
+root=$dir # the staging root
 
 cache() { sed -n "s/^$1:[A-Z]*=//p" "$B/CMakeCache.txt"; }
 prefix=$(cache CMAKE_INSTALL_PREFIX)
@@ -142,5 +137,4 @@ fi
 "$B/tools/ildvs" topic list --help | grep -q "default: '$S/config/dds.yaml'" ||
   fail "ildvs topic in the build tree does not default to the checkout's config/dds.yaml"
 
-[ "$failures" -eq 0 ] && echo "installed system: all checks passed"
-exit "$failures"
+finish "installed system"

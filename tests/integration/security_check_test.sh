@@ -4,14 +4,9 @@
 # (file and what is wrong) with exit 1. Usage: security_check_test.sh BUILD SOURCE.
 set -u
 B=$1
+S=$2
 ildvs="$B/tools/ildvs"
-dir=$(mktemp -d)
-trap 'rm -rf "$dir"' EXIT
-failures=0
-fail() {
-  echo "FAIL $1"
-  failures=$((failures + 1))
-}
+. "$S/tests/support/shell_test.sh"
 
 "$ildvs" security init "$dir/sec" >"$dir/init.log" 2>&1 || fail "init exited $?: $(cat "$dir/init.log")"
 # One progress line per artifact: the CA's key and certificate, the governance, three files per role.
@@ -95,5 +90,4 @@ expect_problem expired "perception/identity_cert.pem: certificate expired on"
 "$ildvs" security init "$dir/future" --start-days 5 >/dev/null 2>&1 || fail "init of a future set-up"
 expect_problem future "ca/ca_cert.pem: certificate not valid before"
 
-[ "$failures" -eq 0 ] && echo "security check test: all checks passed"
-exit "$failures"
+finish "security check test"

@@ -11,30 +11,8 @@ S=$(cd "$2" && pwd)
 ildvs="$B/tools/ildvs"
 controld="$B/daemon/ildvs-controld"
 perception="$B/tests/integration/scripted_perception"
-dir=$(mktemp -d)
-pids=""
-cleanup() {
-  for p in $pids; do kill "$p" 2>/dev/null; done
-  wait 2>/dev/null
-  rm -rf "$dir"
-}
-trap cleanup EXIT
-. "$S/tests/support/test_domain.sh"
-acquire_test_domain || { echo "FAIL: no DDS domain"; exit 1; }
-failures=0
-fail() {
-  echo "FAIL $1"
-  failures=$((failures + 1))
-}
-
-# wait_for FILE PATTERN SECONDS: polls until FILE has a line matching PATTERN (a condition with a deadline).
-wait_for() {
-  end=$(($(date +%s) + $3))
-  until grep -q "$2" "$1" 2>/dev/null; do
-    [ "$(date +%s)" -lt "$end" ] || return 1
-    sleep 0.1
-  done
-}
+. "$S/tests/support/shell_test.sh"
+use_test_domain
 # status FIELD: that field of the newest status sample, read as the observer (the only right it has).
 status() {
   timeout 10 "$ildvs" topic echo status --json --count 1 --dds-config "$dir/secure.yaml" 2>>"$dir/echo.err" |
@@ -148,5 +126,4 @@ grep -q "controld/permissions.p7s: tampered" "$dir/tampered-check.log" || fail "
 grep -q "controld/identity_cert.pem: signed by another CA" "$dir/foreign-check.log" ||
   fail "check: $(cat "$dir/foreign-check.log")"
 
-[ "$failures" -eq 0 ] && echo "security DDS test: all checks passed"
-exit "$failures"
+finish "security DDS test"
