@@ -11,6 +11,7 @@
 #include "detector.hpp"
 #include "perception_config.hpp"
 #include "sim/scene.hpp"
+#include "support/box_near.hpp"
 #include "test_files.hpp"
 
 namespace ildvs::perception {
@@ -80,10 +81,7 @@ TEST(SimSource, ColourDetectorFindsTheRenderedObjectWhereTheGeometryPutsIt) {
         const auto expected = sim::visible_box(w.scene, w.camera.intrinsics, compose(ee, w.camera.ee_T_cam));
         ASSERT_TRUE(expected);
         const auto& b = detections[0].box;
-        EXPECT_NEAR(b.u_min, expected->u_min, 1.5);
-        EXPECT_NEAR(b.v_min, expected->v_min, 1.5);
-        EXPECT_NEAR(b.u_max, expected->u_max, 1.5);
-        EXPECT_NEAR(b.v_max, expected->v_max, 1.5);
+        EXPECT_TRUE(test::box_near(b, *expected, 1.5));
         ++checked;
       }
     }

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "support/box_near.hpp"
+
 namespace ildvs::vision {
 namespace {
 
@@ -40,10 +42,7 @@ TEST(CenterNetDecode, PeakBecomesBoxFromEdgeDistancesAtStride) {
   EXPECT_EQ(dets[0].class_id, 1);
   EXPECT_FLOAT_EQ(dets[0].confidence, 0.8f);
   // net box (16, 10, 26, 20); source x doubles (64 px wide image stretched into 32).
-  EXPECT_NEAR(dets[0].box.u_min, 32.0, 1e-5);
-  EXPECT_NEAR(dets[0].box.v_min, 10.0, 1e-5);
-  EXPECT_NEAR(dets[0].box.u_max, 52.0, 1e-5);
-  EXPECT_NEAR(dets[0].box.v_max, 20.0, 1e-5);
+  EXPECT_TRUE(test::box_near(dets[0].box, {32.0, 10.0, 52.0, 20.0}, 1e-5));
 }
 
 TEST(CenterNetDecode, PeaksArePerClassThresholdedSortedAndCapped) {

@@ -4,6 +4,8 @@
 
 #include <stdexcept>
 
+#include "support/box_near.hpp"
+
 namespace ildvs::vision {
 namespace {
 
@@ -28,10 +30,7 @@ TEST(ImageMapping, LetterboxRoundTripRecoversSourceBox) {
   const ImageMapping m = letterbox(1280, 720, 640, 640);
   const Box src{100.0, 50.0, 400.0, 300.0};
   const Box back = to_source(m, to_net(m, src));
-  EXPECT_NEAR(back.u_min, 100.0, 1e-9);
-  EXPECT_NEAR(back.v_min, 50.0, 1e-9);
-  EXPECT_NEAR(back.u_max, 400.0, 1e-9);
-  EXPECT_NEAR(back.v_max, 300.0, 1e-9);
+  EXPECT_TRUE(test::box_near(back, {100.0, 50.0, 400.0, 300.0}, 1e-9));
   // Net (320, 320) is the centre of the padded input and maps to the source centre.
   const Box centre = to_source(m, {320.0, 320.0, 321.0, 321.0});
   EXPECT_NEAR(centre.u_min, 640.0, 1e-9);
@@ -41,10 +40,7 @@ TEST(ImageMapping, LetterboxRoundTripRecoversSourceBox) {
 TEST(ImageMapping, StretchScalesAxesIndependently) {
   const ImageMapping m = stretch(640, 480, 512, 512);
   const Box b = to_source(m, {256.0, 256.0, 512.0, 512.0});
-  EXPECT_NEAR(b.u_min, 320.0, 1e-9);
-  EXPECT_NEAR(b.v_min, 240.0, 1e-9);
-  EXPECT_NEAR(b.u_max, 640.0, 1e-9);
-  EXPECT_NEAR(b.v_max, 480.0, 1e-9);
+  EXPECT_TRUE(test::box_near(b, {320.0, 240.0, 640.0, 480.0}, 1e-9));
 }
 
 TEST(ImageMapping, BoxesReachingIntoThePaddingAreClippedToTheImage) {

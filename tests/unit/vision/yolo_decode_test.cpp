@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "support/box_near.hpp"
+
 namespace ildvs::vision {
 namespace {
 
@@ -26,10 +28,7 @@ TEST(YoloDecode, DarknetRowsAreNormalisedToTheNetInputAndScoredByTheBestClass) {
   EXPECT_EQ(dets[0].class_id, 1);
   EXPECT_FLOAT_EQ(dets[0].confidence, 0.7f);
   // net box: cx 208, cy 208, w 104, h 208 -> (156, 104, 260, 312); source x doubles.
-  EXPECT_NEAR(dets[0].box.u_min, 312.0, 1e-4);
-  EXPECT_NEAR(dets[0].box.v_min, 104.0, 1e-4);
-  EXPECT_NEAR(dets[0].box.u_max, 520.0, 1e-4);
-  EXPECT_NEAR(dets[0].box.v_max, 312.0, 1e-4);
+  EXPECT_TRUE(test::box_near(dets[0].box, {312.0, 104.0, 520.0, 312.0}, 1e-4));
 }
 
 TEST(YoloDecode, Yolov5MultipliesObjectnessAndUndoesTheLetterbox) {
@@ -43,10 +42,8 @@ TEST(YoloDecode, Yolov5MultipliesObjectnessAndUndoesTheLetterbox) {
   ASSERT_EQ(dets.size(), 1u);
   EXPECT_EQ(dets[0].class_id, 2);
   EXPECT_NEAR(dets[0].confidence, 0.72f, 1e-6);
-  EXPECT_NEAR(dets[0].box.u_min, 270.0, 1e-4);
-  EXPECT_NEAR(dets[0].box.v_min, 215.0, 1e-4);  // 295 - 80
-  EXPECT_NEAR(dets[0].box.u_max, 370.0, 1e-4);
-  EXPECT_NEAR(dets[0].box.v_max, 265.0, 1e-4);
+  // v_min: 295 - 80
+  EXPECT_TRUE(test::box_near(dets[0].box, {270.0, 215.0, 370.0, 265.0}, 1e-4));
 }
 
 TEST(YoloDecode, Yolov8IsTransposedAndHasNoObjectness) {
@@ -65,10 +62,7 @@ TEST(YoloDecode, Yolov8IsTransposedAndHasNoObjectness) {
   ASSERT_EQ(dets.size(), 1u);
   EXPECT_EQ(dets[0].class_id, 0);
   EXPECT_FLOAT_EQ(dets[0].confidence, 0.66f);
-  EXPECT_NEAR(dets[0].box.u_min, 180.0, 1e-4);
-  EXPECT_NEAR(dets[0].box.v_min, 270.0, 1e-4);
-  EXPECT_NEAR(dets[0].box.u_max, 220.0, 1e-4);
-  EXPECT_NEAR(dets[0].box.v_max, 330.0, 1e-4);
+  EXPECT_TRUE(test::box_near(dets[0].box, {180.0, 270.0, 220.0, 330.0}, 1e-4));
 }
 
 TEST(YoloDecode, ShapeMismatchNamesLayoutAndShapes) {
