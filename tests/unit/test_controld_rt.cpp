@@ -38,6 +38,24 @@ CommandSlot command(command::Command c, command::Verb verb, std::uint64_t id,
   return s;
 }
 
+// A ControlLoop on the loopback robot at the rig's start pose, on the simulated clock, one 1 ms cycle at a
+// time.
+struct LoopbackLoop {
+  static bus::LoopbackRobotConfig robot_config() {
+    bus::LoopbackRobotConfig c;
+    c.initial = test::start_pose();
+    return c;
+  }
+  void cycle() {
+    test::g_sim_now_ns += 1'000'000;
+    loop.cycle(Tick{test::g_sim_now_ns, test::g_sim_now_ns, 0, false});
+  }
+
+  std::unique_ptr<Channels> channels = std::make_unique<Channels>();
+  bus::LoopbackRobot robot{robot_config(), &test::sim_clock};
+  ControlLoop loop{test::rig_config(), nullptr, robot, *channels, 1000};
+};
+
 TEST(ControlLoopAllocation, HundredThousandCyclesThroughEveryStateAllocateNothing) {
   // Everything that allocates is built first: channels, robot, NODE, loop.
   auto channels = std::make_unique<Channels>();
@@ -130,11 +148,8 @@ TEST(ControlLoopAllocation, HundredThousandCyclesThroughEveryStateAllocateNothin
 }
 
 TEST(ControlLoop, EveryCommandOfACycleIsAcknowledgedInAStatusOfItsOwn) {
-  auto channels = std::make_unique<Channels>();
-  bus::LoopbackRobotConfig robot_config;
-  robot_config.initial = test::start_pose();
-  bus::LoopbackRobot robot(robot_config, &test::sim_clock);
-  ControlLoop loop(test::rig_config(), nullptr, robot, *channels, 1000);
+  LoopbackLoop rig;
+  auto& channels = rig.channels;
   CommandSlot bad;
   bad.request_id = 2;
   bad.verb_text.append("fly");
@@ -143,8 +158,7 @@ TEST(ControlLoop, EveryCommandOfACycleIsAcknowledgedInAStatusOfItsOwn) {
   ASSERT_TRUE(channels->commands.try_push(bad));
   ASSERT_TRUE(channels->commands.try_push(command(command::Reset{}, command::Verb::reset, 3)));
   ASSERT_TRUE(channels->commands.try_push(command(command::Stop{}, command::Verb::stop, 4)));
-  test::g_sim_now_ns += 1'000'000;
-  loop.cycle(Tick{test::g_sim_now_ns, test::g_sim_now_ns, 0, false});
+  rig.cycle();
 
   std::vector<std::uint64_t> acked;
   std::vector<std::uint8_t> results;
@@ -162,20 +176,14 @@ TEST(ControlLoop, EveryCommandOfACycleIsAcknowledgedInAStatusOfItsOwn) {
 // A stop behind a full queue acts in the first cycle; what was queued before it is rejected as superseded
 // (never applied after the stop), what came after it is applied as usual.
 TEST(ControlLoop, AStopOvertakesAFullQueueAndSupersedesWhatCameBefore) {
-  auto channels = std::make_unique<Channels>();
-  bus::LoopbackRobotConfig robot_config;
-  robot_config.initial = test::start_pose();
-  bus::LoopbackRobot robot(robot_config, &test::sim_clock);
-  ControlLoop loop(test::rig_config(), nullptr, robot, *channels, 1000);
-  const auto run_cycle = [&] {
-    test::g_sim_now_ns += 1'000'000;
-    loop.cycle(Tick{test::g_sim_now_ns, test::g_sim_now_ns, 0, false});
-  };
+  LoopbackLoop rig;
+  auto& channels = rig.channels;
+  auto& loop = rig.loop;
   for (int i = 0; i < 5; ++i)
-    run_cycle();  // robot feedback first: arming needs it
+    rig.cycle();  // robot feedback first: arming needs it
   std::uint64_t arrival = 0;
   ASSERT_TRUE(enqueue_command(*channels, command(command::Arm{}, command::Verb::arm, 1), ++arrival));
-  run_cycle();
+  rig.cycle();
   ASSERT_EQ(loop.controller().state(), control::State::armed);
 
   // 62 commands queued (set_scheme: accepted whenever applied), then a stop, then an arm sent after it.
@@ -189,7 +197,7 @@ TEST(ControlLoop, AStopOvertakesAFullQueueAndSupersedesWhatCameBefore) {
   while (channels->status.try_pop(status)) {
   }
 
-  run_cycle();
+  rig.cycle();
   ASSERT_TRUE(channels->status.try_pop(status));
   EXPECT_EQ(status.ack.request_id, 64u) << "the stop is the first command acknowledged";
   EXPECT_EQ(status.ack.result, 1u);
@@ -198,7 +206,7 @@ TEST(ControlLoop, AStopOvertakesAFullQueueAndSupersedesWhatCameBefore) {
   std::vector<std::uint64_t> superseded;
   std::uint64_t last_acked = 64;
   for (int i = 0; i < 30; ++i)
-    run_cycle();
+    rig.cycle();
   while (channels->status.try_pop(status)) {
     if (status.ack.request_id == last_acked) continue;
     last_acked = status.ack.request_id;
@@ -242,17 +250,14 @@ TEST(CommandLanes, AStopIsQueuedWhenTheRingIsFull) {
 // operator whose command is accepted holds the controller; another's commands are refused naming the holder,
 // its stop is taken and releases the hold, after which the other operator may arm.
 TEST(ControlLoop, TakesCommandsFromOneOperatorAtATimeAndAStopFromAnyone) {
-  auto channels = std::make_unique<Channels>();
-  bus::LoopbackRobotConfig robot_config;
-  robot_config.initial = test::start_pose();
-  bus::LoopbackRobot robot(robot_config, &test::sim_clock);
-  ControlLoop loop(test::rig_config(), nullptr, robot, *channels, 1000);
+  LoopbackLoop rig;
+  auto& channels = rig.channels;
+  auto& loop = rig.loop;
   std::uint64_t arrival = 0;
   StatusSlot last;
   const auto send = [&](CommandSlot slot) {
     EXPECT_TRUE(enqueue_command(*channels, slot, ++arrival));
-    test::g_sim_now_ns += 1'000'000;
-    loop.cycle(Tick{test::g_sim_now_ns, test::g_sim_now_ns, 0, false});
+    rig.cycle();
     StatusSlot s;
     while (channels->status.try_pop(s))
       last = s;
@@ -260,8 +265,7 @@ TEST(ControlLoop, TakesCommandsFromOneOperatorAtATimeAndAStopFromAnyone) {
     return last.ack.result;
   };
   for (int i = 0; i < 5; ++i) {
-    test::g_sim_now_ns += 1'000'000;
-    loop.cycle(Tick{test::g_sim_now_ns, test::g_sim_now_ns, 0, false});  // robot feedback first
+    rig.cycle();  // robot feedback first
   }
 
   EXPECT_EQ(send(command(command::Arm{}, command::Verb::arm, 1, "alice@cell")), 1u);
@@ -310,14 +314,10 @@ TEST(CommandLanes, TheRateLimitDropsAFloodButNeverAStop) {
 // The timing report is JSON a reader can parse whatever the RT line says (quotes, a tab, a control
 // character), with the cycle counts the loop ran.
 TEST(TimingReport, IsValidJsonWithTheLoopsCountsWhateverTheRtLineHolds) {
-  auto channels = std::make_unique<Channels>();
-  bus::LoopbackRobotConfig robot_config;
-  robot_config.initial = test::start_pose();
-  bus::LoopbackRobot robot(robot_config, &test::sim_clock);
-  ControlLoop loop(test::rig_config(), nullptr, robot, *channels, 1000);
+  LoopbackLoop rig;
+  auto& loop = rig.loop;
   for (int i = 0; i < 25; ++i) {
-    test::g_sim_now_ns += 1'000'000;
-    loop.cycle(Tick{test::g_sim_now_ns, test::g_sim_now_ns, 0, false});
+    rig.cycle();
   }
   rt::Report rt;
   rt.fifo = true;
