@@ -26,6 +26,17 @@ struct CanFrame {
   std::span<const std::uint8_t> payload() const { return {data.data(), len}; }
 };
 
+// An empty frame of `len` payload bytes (zeros) to fill; an FD frame switches the bit rate for its data
+// phase.
+constexpr CanFrame blank_frame(std::uint32_t id, std::uint8_t len, bool fd = false) {
+  CanFrame f;
+  f.id = id;
+  f.len = len;
+  f.fd = fd;
+  f.brs = fd;
+  return f;
+}
+
 // The payload lengths a CAN FD frame can have (DLC 0..15).
 constexpr bool valid_fd_length(std::size_t n) {
   return n <= 8 || n == 12 || n == 16 || n == 20 || n == 24 || n == 32 || n == 48 || n == 64;

@@ -6,15 +6,6 @@
 namespace ildvs::bus::canopen {
 namespace {
 
-CanFrame frame(std::uint32_t id, std::uint8_t len, bool fd = false) {
-  CanFrame f;
-  f.id = id;
-  f.len = len;
-  f.fd = fd;
-  f.brs = fd;
-  return f;
-}
-
 void put_u16(CanFrame& f, unsigned byte, std::uint16_t v) {
   put_bits(f.data, byte * 8, 16, v);
 }
@@ -80,40 +71,40 @@ std::uint16_t controlword_towards_enabled(DriveState s) {
 }
 
 CanFrame encode_nmt(NmtCommand command, std::uint8_t node) {
-  CanFrame f = frame(kNmtId, 2);
+  CanFrame f = blank_frame(kNmtId, 2);
   f.data[0] = static_cast<std::uint8_t>(command);
   f.data[1] = node;
   return f;
 }
 
 CanFrame encode_sync(std::uint8_t counter) {
-  CanFrame f = frame(kSyncId, counter == 0 ? 0 : 1);
+  CanFrame f = blank_frame(kSyncId, counter == 0 ? 0 : 1);
   f.data[0] = counter;
   return f;
 }
 
 CanFrame encode_heartbeat(std::uint8_t node, NmtState state) {
-  CanFrame f = frame(kHeartbeatBase + node, 1);
+  CanFrame f = blank_frame(kHeartbeatBase + node, 1);
   f.data[0] = static_cast<std::uint8_t>(state);
   return f;
 }
 
 CanFrame encode_rpdo1(std::uint8_t node, const Rpdo1& pdo, bool fd) {
-  CanFrame f = frame(kRpdo1Base + node, 6, fd);
+  CanFrame f = blank_frame(kRpdo1Base + node, 6, fd);
   put_u16(f, 0, pdo.controlword);
   put_i32(f, 2, pdo.target_position);
   return f;
 }
 
 CanFrame encode_tpdo1(std::uint8_t node, const Tpdo1& pdo, bool fd) {
-  CanFrame f = frame(kTpdo1Base + node, 6, fd);
+  CanFrame f = blank_frame(kTpdo1Base + node, 6, fd);
   put_u16(f, 0, pdo.statusword);
   put_i32(f, 2, pdo.position_actual);
   return f;
 }
 
 CanFrame encode_emergency(const Emergency& e) {
-  CanFrame f = frame(kEmcyBase + e.node, 8);
+  CanFrame f = blank_frame(kEmcyBase + e.node, 8);
   put_u16(f, 0, e.error_code);
   f.data[2] = e.error_register;
   for (std::size_t i = 0; i < e.manufacturer.size(); ++i)

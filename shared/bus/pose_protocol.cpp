@@ -37,15 +37,6 @@ Eigen::Vector3d get_vector(const CanFrame& f, unsigned start, unsigned bits, dou
   return v;
 }
 
-CanFrame blank(std::uint32_t id, std::uint8_t len, bool fd) {
-  CanFrame f;
-  f.id = id;
-  f.len = len;
-  f.fd = fd;
-  f.brs = fd;
-  return f;
-}
-
 }  // namespace
 
 bool encode_pose(const Pose& pose, Direction direction, bool fd, std::uint8_t counter, bool enable,
@@ -55,7 +46,7 @@ bool encode_pose(const Pose& pose, Direction direction, bool fd, std::uint8_t co
   if (!pose.orientation.coeffs().allFinite() || pose.orientation.norm() < 0.5) return false;
   const Eigen::Vector3d phi = rotation_vector(pose.orientation.normalized());
   if (fd) {
-    CanFrame f = blank(target ? kTargetFdId : kMeasuredFdId, kFdLength, true);
+    CanFrame f = blank_frame(target ? kTargetFdId : kMeasuredFdId, kFdLength, true);
     if (!put_vector(f, pose.position, 32, 32, kFdPositionScale)) return false;
     if (!put_vector(f, phi, 128, 32, kFdRotationScale)) return false;
     if (target) put_bits(f.data, kEnableBit, 1, enable ? 1 : 0);
@@ -64,8 +55,8 @@ bool encode_pose(const Pose& pose, Direction direction, bool fd, std::uint8_t co
     out.count = 1;
     return true;
   }
-  CanFrame p = blank(target ? kTargetPositionId : kMeasuredPositionId, 8, false);
-  CanFrame o = blank(target ? kTargetOrientationId : kMeasuredOrientationId, 8, false);
+  CanFrame p = blank_frame(target ? kTargetPositionId : kMeasuredPositionId, 8, false);
+  CanFrame o = blank_frame(target ? kTargetOrientationId : kMeasuredOrientationId, 8, false);
   if (!put_vector(p, pose.position, kClassicFieldStart, kClassicFieldBits, kClassicPositionScale))
     return false;
   if (!put_vector(o, phi, kClassicFieldStart, kClassicFieldBits, kClassicRotationScale)) return false;
@@ -98,7 +89,7 @@ bool decode_enable(const CanFrame& f) {
 }
 
 CanFrame encode_status(const Status& s, std::uint8_t counter) {
-  CanFrame f = blank(kStatusId, 8, false);
+  CanFrame f = blank_frame(kStatusId, 8, false);
   put_bits(f.data, 12, 4, static_cast<std::uint8_t>(s.state));
   put_bits(f.data, 16, 16, s.fault_bits);
   put_bits(f.data, 32, 4, s.last_command_counter);
