@@ -22,7 +22,7 @@ target_include_directories(ildvs_closed_loop_runs PUBLIC ${CMAKE_CURRENT_SOURCE_
                                                          ${CMAKE_CURRENT_SOURCE_DIR}/ildvs/fault)
 target_link_libraries(ildvs_closed_loop_runs PUBLIC
   ildvs_eval ildvs_controld_shell ildvs_perception ildvs_demo ildvs_dds ildvs_node ildvs_sim_scene ildvs_plot ildvs_fileio
-  ildvs_safety ildvs_process
+  ildvs_safety ildvs_process ildvs_rt
   ildvs_cli yaml-cpp opencv_core)
 ildvs_defaults(ildvs_closed_loop_runs)
 

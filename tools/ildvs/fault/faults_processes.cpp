@@ -1,7 +1,5 @@
 // The process faults: ildvs-perception killed, stopped or restarted; ildvs-controld stopped for 5 to 150 ms;
 // an RT CPU hog on the control thread's CPU.
-#include <pthread.h>
-#include <sched.h>
 #include <signal.h>
 
 #include <chrono>
@@ -12,6 +10,7 @@
 #include "clock/clock.hpp"
 #include "fault_groups.hpp"
 #include "fault_steps.hpp"
+#include "rt/rt_setup.hpp"
 
 namespace ildvs::tools::fault {
 namespace {
@@ -142,14 +141,10 @@ FaultResult controller_stall_150ms(const FaultEnv& env, const std::string& dir) 
 std::string hog_cpu(int cpu, std::chrono::milliseconds total) {
   std::string error;
   std::thread hog([&] {
-    cpu_set_t set;
-    CPU_ZERO(&set);
-    CPU_SET(cpu, &set);
-    sched_param sp{};
-    sp.sched_priority = 90;
-    if (pthread_setaffinity_np(pthread_self(), sizeof set, &set) != 0 ||
-        pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp) != 0) {
-      error = "SCHED_FIFO 90 on CPU " + std::to_string(cpu) + " refused (needs CAP_SYS_NICE)";
+    rt::Report report;
+    rt::configure_thread({.priority = 90, .cpu = cpu}, report);
+    if (!report.pinned || !report.fifo) {
+      error = "SCHED_FIFO 90 on CPU " + std::to_string(cpu) + " refused (needs CAP_SYS_NICE): " + report.text;
       return;
     }
     const auto end = std::chrono::steady_clock::now() + total;
