@@ -4,6 +4,7 @@
 #include "dds/entity.hpp"
 #include "dds/msgs.hpp"
 #include "dds/settings.hpp"
+#include "dds/wire_pose.hpp"
 
 namespace ildvs::perception {
 namespace {
@@ -19,9 +20,7 @@ class StatusPoseFeed final : public PoseFeed {
     msg::Status s{};
     dds::SampleInfo info;
     while (status_.take(s, &info)) {
-      const Eigen::Quaterniond q(s.pose_measured[3], s.pose_measured[4], s.pose_measured[5],
-                                 s.pose_measured[6]);
-      const Eigen::Vector3d p(s.pose_measured[0], s.pose_measured[1], s.pose_measured[2]);
+      const auto [p, q] = dds::pose_from_wire(s.pose_measured);
       // A controller without robot feedback yet reports a zero pose: not a place to render from.
       if (!p.allFinite() || !q.coeffs().allFinite() || std::abs(q.norm() - 1.0) > 1e-3) continue;
       latest_ = TimedPose{{p, q.normalized()}, info.source_stamp_ns};

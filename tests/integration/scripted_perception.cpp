@@ -19,6 +19,8 @@
 #include "core/box_features.hpp"
 #include "core/frames.hpp"
 #include "dds/entity.hpp"
+#include "dds/wire_pose.hpp"
+#include "rt/periodic_wakeup.hpp"
 #include "sim/box_camera.hpp"
 
 namespace {
@@ -99,8 +101,8 @@ int main(int argc, char** argv) {
     }
 
     const auto start = std::chrono::steady_clock::now();
-    const auto period = std::chrono::duration<double>(1.0 / rate_hz);
-    auto next = start;
+    const auto period_ns = static_cast<std::int64_t>(1e9 / rate_hz);
+    std::int64_t next = ildvs::monotonic_ns();
     bool have_pose = false;
     Pose measured;
     std::uint64_t seq = first_seq - 1;  // the first sample is numbered first_seq (wraps after 2⁶⁴−1)
@@ -108,13 +110,11 @@ int main(int argc, char** argv) {
     msg::Status st{};
     for (;;) {
       while (status.take(st)) {
-        measured.position = Eigen::Vector3d(st.pose_measured[0], st.pose_measured[1], st.pose_measured[2]);
-        measured.orientation = Eigen::Quaterniond(st.pose_measured[3], st.pose_measured[4],
-                                                  st.pose_measured[5], st.pose_measured[6]);
+        measured = dds::pose_from_wire(st.pose_measured);
         have_pose = measured.orientation.norm() > 0.5;
       }
-      next += std::chrono::duration_cast<std::chrono::steady_clock::duration>(period);
-      std::this_thread::sleep_until(next);
+      next += period_ns;
+      rt::sleep_until(next);
       const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       if (publish_for_s > 0.0 && elapsed > publish_for_s) continue;  // silent, but alive
       if (!have_pose) continue;

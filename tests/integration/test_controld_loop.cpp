@@ -12,6 +12,7 @@
 #include "attractor_model.hpp"
 #include "controld_harness.hpp"
 #include "core/so3.hpp"
+#include "dds/wire_pose.hpp"
 #include "node/model.hpp"
 
 namespace ildvs::test {
@@ -53,7 +54,7 @@ double twist_norm(const msg::Status& s) {
 }
 
 Eigen::Quaterniond measured_orientation(const msg::Status& s) {
-  return {s.pose_measured[3], s.pose_measured[4], s.pose_measured[5], s.pose_measured[6]};
+  return dds::pose_from_wire(s.pose_measured).orientation;
 }
 
 // The daemon and the operator on a fresh domain, with the test's config.

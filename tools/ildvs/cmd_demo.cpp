@@ -15,6 +15,7 @@
 
 #include "cli/args.hpp"
 #include "control/feature_screen.hpp"
+#include "dds/wire_pose.hpp"
 #include "demo/demo_task.hpp"
 #include "demo/run_summary.hpp"
 #include "demo_configs.hpp"
@@ -41,9 +42,7 @@ demo::StatusPoint to_point(const msg::Status& s, std::int64_t start_stamp_ns) {
   p.state = static_cast<State>(s.state);
   p.eta_px = s.eta_px;
   p.alpha = s.alpha;
-  p.measured.position = Eigen::Vector3d(s.pose_measured[0], s.pose_measured[1], s.pose_measured[2]);
-  p.measured.orientation =
-      Eigen::Quaterniond(s.pose_measured[3], s.pose_measured[4], s.pose_measured[5], s.pose_measured[6]);
+  p.measured = dds::pose_from_wire(s.pose_measured);
   p.fault_bits = s.fault_bits;
   p.state_reason = msg::text(s.state_reason);
   return p;

@@ -7,6 +7,7 @@
 #include "bus/free_udp_ports.hpp"
 #include "control/state.hpp"
 #include "core/box_features.hpp"
+#include "dds/wire_pose.hpp"
 #include "live_run.hpp"
 #include "run_metrics.hpp"
 
@@ -14,9 +15,9 @@ namespace ildvs::tools::evaluate {
 namespace {
 
 Pose measured(const msg::Status& s) {
-  return {Eigen::Vector3d(s.pose_measured[0], s.pose_measured[1], s.pose_measured[2]),
-          Eigen::Quaterniond(s.pose_measured[3], s.pose_measured[4], s.pose_measured[5], s.pose_measured[6])
-              .normalized()};
+  Pose p = dds::pose_from_wire(s.pose_measured);
+  p.orientation.normalize();
+  return p;
 }
 
 }  // namespace

@@ -1,14 +1,14 @@
 #include "scripted_features.hpp"
 
-#include <pthread.h>
-#include <sched.h>
-
 #include <chrono>
 #include <stdexcept>
 
 #include "clock/clock.hpp"
 #include "core/box_features.hpp"
 #include "core/frames.hpp"
+#include "dds/wire_pose.hpp"
+#include "rt/periodic_wakeup.hpp"
+#include "rt/rt_setup.hpp"
 #include "sim/box_camera.hpp"
 
 namespace ildvs::tools::fault {
@@ -39,9 +39,7 @@ void ScriptedFeatures::inject(Mutation mutation, int count) {
 bool ScriptedFeatures::good_sample(msg::Features& f) {
   msg::Status st{};
   while (status_.take(st)) {
-    measured_.position = Eigen::Vector3d(st.pose_measured[0], st.pose_measured[1], st.pose_measured[2]);
-    measured_.orientation = Eigen::Quaterniond(st.pose_measured[3], st.pose_measured[4], st.pose_measured[5],
-                                               st.pose_measured[6]);
+    measured_ = dds::pose_from_wire(st.pose_measured);
     have_pose_ = measured_.orientation.norm() > 0.5;
   }
   if (!have_pose_) return false;
@@ -69,14 +67,13 @@ void ScriptedFeatures::run() {
   // Above the machine's ordinary load, below the control thread (80), as a perception process on a robot PC
   // would be: a compile job on the same machine starved this thread past the 100 ms features timeout once,
   // and the hold that followed was not the fault under test. Not permitted (no CAP_SYS_NICE): as it is.
-  sched_param sp{};
-  sp.sched_priority = 40;
-  (void)pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp);
-  auto next = std::chrono::steady_clock::now();
+  rt::Report ignored;
+  rt::configure_thread({.priority = 40}, ignored);
+  std::int64_t next = monotonic_ns();
   msg::Features previous{};
   while (!stop_) {
-    next += std::chrono::nanoseconds(period_ns_.load());
-    std::this_thread::sleep_until(next);
+    next += period_ns_.load();
+    rt::sleep_until(next);
     msg::Features f;
     if (silent_ || !good_sample(f)) continue;
     const auto publish = [&](msg::Features& s) {
