@@ -55,16 +55,30 @@ else
   fail "socketcan gtest" "see above"
 fi
 
+# start_robot NAME PROTOCOL CAN_FD: ildvs-simrobot on the bus in the background ($sim), waited for until ready;
+# when it does not start, it is killed, the step NAME fails and start_robot returns 1.
+start_robot() {
+  "$B/tools/ildvs-simrobot" --config "$CFG" --protocol "$2" --can-fd "$3" >"$LOG/sim-$1.log" 2>&1 &
+  sim=$!
+  wait_for "$LOG/sim-$1.log" "simrobot: ready" 20 && return 0
+  kill "$sim" 2>/dev/null
+  fail "$1" "ildvs-simrobot did not start: $(cat "$LOG/sim-$1.log")"
+  return 1
+}
+
+# robot_counts NAME: what ildvs-simrobot of step NAME counted ($syncs $commands $gaps $missing $rejected).
+robot_counts() {
+  syncs=$(value_of "$LOG/sim-$1.log" syncs)
+  commands=$(value_of "$LOG/sim-$1.log" commands)
+  gaps=$(value_of "$LOG/sim-$1.log" command_gaps)
+  missing=$(value_of "$LOG/sim-$1.log" missing_commands)
+  rejected=$(value_of "$LOG/sim-$1.log" rejected)
+}
+
 # exchange NAME PROTOCOL CAN_FD CYCLES: bus-check against simrobot, every command answered, nothing lost.
 exchange() {
   name=$1 protocol=$2 fd=$3 cycles=$4
-  "$B/tools/ildvs-simrobot" --config "$CFG" --protocol "$protocol" --can-fd "$fd" >"$LOG/sim-$name.log" 2>&1 &
-  sim=$!
-  if ! wait_for "$LOG/sim-$name.log" "simrobot: ready" 20; then
-    kill "$sim" 2>/dev/null
-    fail "$name" "ildvs-simrobot did not start: $(cat "$LOG/sim-$name.log")"
-    return
-  fi
+  start_robot "$name" "$protocol" "$fd" || return
   "$B/tools/ildvs" bus-check --config "$CFG" --protocol "$protocol" --can-fd "$fd" --cycles "$cycles" --priority 0 --drain 30 \
     >"$LOG/check-$name.log" 2>"$LOG/check-$name.err"
   rc=$?
@@ -74,11 +88,7 @@ exchange() {
   grep "^simrobot: stats" "$LOG/sim-$name.log"
   sent=$(value_of "$LOG/check-$name.log" sent)
   answered=$(value_of "$LOG/check-$name.log" answered)
-  syncs=$(value_of "$LOG/sim-$name.log" syncs)
-  commands=$(value_of "$LOG/sim-$name.log" commands)
-  gaps=$(value_of "$LOG/sim-$name.log" command_gaps)
-  missing=$(value_of "$LOG/sim-$name.log" missing_commands)
-  rejected=$(value_of "$LOG/sim-$name.log" rejected)
+  robot_counts "$name"
   if [ "$rc" -ne 0 ]; then
     cat "$LOG/check-$name.err"
     fail "$name" "bus-check exit $rc"
@@ -105,13 +115,7 @@ daemon_exchange() {
   sed -e "s/^  protocol: pose/  protocol: $protocol/" -e "s/^  can_fd: false/  can_fd: $fd$bitrate/" \
     -e "s#^  settings: \.\./\.\./config/#  settings: $S/config/#" \
     "$S/tests/socketcan/uml_controld.yaml" >"$LOG/controld-$name.yaml"
-  "$B/tools/ildvs-simrobot" --config "$CFG" --protocol "$protocol" --can-fd "$fd" >"$LOG/sim-$name.log" 2>&1 &
-  sim=$!
-  if ! wait_for "$LOG/sim-$name.log" "simrobot: ready" 20; then
-    kill "$sim" 2>/dev/null
-    fail "$name" "ildvs-simrobot did not start: $(cat "$LOG/sim-$name.log")"
-    return
-  fi
+  start_robot "$name" "$protocol" "$fd" || return
   "$B/daemon/ildvs-controld" --config "$LOG/controld-$name.yaml" --run-for-s "$duration" \
     >"$LOG/controld-$name.log" 2>&1
   rc=$?
@@ -120,11 +124,7 @@ daemon_exchange() {
   bus=$(grep "bus socketcan:" "$LOG/controld-$name.log")
   grep "^simrobot: stats" "$LOG/sim-$name.log"
   echo "$bus"
-  syncs=$(value_of "$LOG/sim-$name.log" syncs)
-  commands=$(value_of "$LOG/sim-$name.log" commands)
-  gaps=$(value_of "$LOG/sim-$name.log" command_gaps)
-  missing=$(value_of "$LOG/sim-$name.log" missing_commands)
-  rejected=$(value_of "$LOG/sim-$name.log" rejected)
+  robot_counts "$name"
   if [ "$rc" -ne 0 ]; then
     cat "$LOG/controld-$name.log"
     fail "$name" "ildvs-controld exit $rc"
