@@ -37,6 +37,11 @@ target_compile_definitions(test_dds_files PRIVATE ILDVS_TEST_CONFIG_DIR="${PROJE
 ildvs_test(test_node SOURCES test_node_model.cpp test_node_integrator.cpp test_node_envelope.cpp DEPS ildvs_node LABELS unit)
 ildvs_test(test_node_alloc SOURCES test_node_alloc.cpp alloc_counter.cpp DEPS ildvs_node LABELS unit)
 ildvs_test(test_controld_shell SOURCES test_controld_rt.cpp alloc_counter.cpp DEPS ildvs_controld_shell ildvs_sim LABELS unit)
+# The real-time set-up and absolute-time sleeps (shared/rt), the percentiles of every timing report (shared/stats).
+ildvs_test(test_rt SOURCES test_rt.cpp DEPS ildvs_rt LABELS unit)
+ildvs_test(test_stats SOURCES test_stats.cpp DEPS ildvs_stats LABELS unit)
+# The child-process spawner of the tools and the integration tests (shared/process).
+ildvs_test(test_process SOURCES test_process.cpp DEPS ildvs_process LABELS unit)
 add_subdirectory(vision)
 ildvs_test(ildvs_bus_unit_tests
   SOURCES bus_codec_test.cpp bus_load_test.cpp dbc_test.cpp bus_fault_names_test.cpp
@@ -46,7 +51,7 @@ target_compile_definitions(ildvs_bus_unit_tests PRIVATE ILDVS_SOURCE_DIR="${PROJ
 ildvs_test(ildvs_kinematics_tests SOURCES kinematics_test.cpp DEPS ildvs_kinematics LABELS unit)
 ildvs_test(ildvs_bus_engine_tests SOURCES bus_engine_test.cpp DEPS ildvs_bus ildvs_robot_sim ildvs_test_headers
   LABELS unit)
-ildvs_test(ildvs_bus_alloc_tests SOURCES bus_alloc_test.cpp DEPS ildvs_bus ildvs_robot_sim LABELS unit)
+ildvs_test(ildvs_bus_alloc_tests SOURCES bus_alloc_test.cpp alloc_counter.cpp DEPS ildvs_bus ildvs_robot_sim LABELS unit)
 ildvs_test(ildvs_bus_config_tests SOURCES bus_config_test.cpp DEPS ildvs_bus_io LABELS unit)
 ildvs_test(ildvs_bus_udp_tests SOURCES bus_udp_transport_test.cpp DEPS ildvs_bus_io LABELS unit)
 target_compile_definitions(ildvs_bus_config_tests PRIVATE ILDVS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

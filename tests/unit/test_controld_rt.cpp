@@ -1,7 +1,7 @@
 // The RT thread's cycle (daemon/control_loop) allocates nothing: 10⁵ cycles through every state, with
 // features and commands arriving through the real triple buffer and ring, status leaving through the real
-// ring, the NODE running, and reason texts being formatted. Also the shell's small pure pieces: overrun
-// accounting, the timing histogram, the supervisor's watchdog rule and the wire conversions.
+// ring, the NODE running, and reason texts being formatted. Also the shell's small pure pieces:
+// the timing histogram, the supervisor's watchdog rule and the wire conversions.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -19,7 +19,6 @@
 #include "control_rig.hpp"
 #include "loop_stats.hpp"
 #include "node_test_model.hpp"
-#include "periodic_wakeup.hpp"
 #include "supervisor.hpp"
 #include "timing_report.hpp"
 #include "wire.hpp"
@@ -39,6 +38,24 @@ CommandSlot command(command::Command c, command::Verb verb, std::uint64_t id,
   s.sender.append(sender);
   return s;
 }
+
+// A ControlLoop on the loopback robot at the rig's start pose, on the simulated clock, one 1 ms cycle at a
+// time.
+struct LoopbackLoop {
+  static bus::LoopbackRobotConfig robot_config() {
+    bus::LoopbackRobotConfig c;
+    c.initial = test::start_pose();
+    return c;
+  }
+  void cycle() {
+    test::g_sim_now_ns += 1'000'000;
+    loop.cycle(Tick{test::g_sim_now_ns, test::g_sim_now_ns, 0, false});
+  }
+
+  std::unique_ptr<Channels> channels = std::make_unique<Channels>();
+  bus::LoopbackRobot robot{robot_config(), &test::sim_clock};
+  ControlLoop loop{test::rig_config(), nullptr, robot, *channels, 1000};
+};
 
 TEST(ControlLoopAllocation, HundredThousandCyclesThroughEveryStateAllocateNothing) {
   // Everything that allocates is built first: channels, robot, NODE, loop.
@@ -132,11 +149,8 @@ TEST(ControlLoopAllocation, HundredThousandCyclesThroughEveryStateAllocateNothin
 }
 
 TEST(ControlLoop, EveryCommandOfACycleIsAcknowledgedInAStatusOfItsOwn) {
-  auto channels = std::make_unique<Channels>();
-  bus::LoopbackRobotConfig robot_config;
-  robot_config.initial = test::start_pose();
-  bus::LoopbackRobot robot(robot_config, &test::sim_clock);
-  ControlLoop loop(test::rig_config(), nullptr, robot, *channels, 1000);
+  LoopbackLoop rig;
+  auto& channels = rig.channels;
   CommandSlot bad;
   bad.request_id = 2;
   bad.verb_text.append("fly");
@@ -145,8 +159,7 @@ TEST(ControlLoop, EveryCommandOfACycleIsAcknowledgedInAStatusOfItsOwn) {
   ASSERT_TRUE(channels->commands.try_push(bad));
   ASSERT_TRUE(channels->commands.try_push(command(command::Reset{}, command::Verb::reset, 3)));
   ASSERT_TRUE(channels->commands.try_push(command(command::Stop{}, command::Verb::stop, 4)));
-  test::g_sim_now_ns += 1'000'000;
-  loop.cycle(Tick{test::g_sim_now_ns, test::g_sim_now_ns, 0, false});
+  rig.cycle();
 
   std::vector<std::uint64_t> acked;
   std::vector<std::uint8_t> results;
@@ -164,20 +177,14 @@ TEST(ControlLoop, EveryCommandOfACycleIsAcknowledgedInAStatusOfItsOwn) {
 // A stop behind a full queue acts in the first cycle; what was queued before it is rejected as superseded
 // (never applied after the stop), what came after it is applied as usual.
 TEST(ControlLoop, AStopOvertakesAFullQueueAndSupersedesWhatCameBefore) {
-  auto channels = std::make_unique<Channels>();
-  bus::LoopbackRobotConfig robot_config;
-  robot_config.initial = test::start_pose();
-  bus::LoopbackRobot robot(robot_config, &test::sim_clock);
-  ControlLoop loop(test::rig_config(), nullptr, robot, *channels, 1000);
-  const auto run_cycle = [&] {
-    test::g_sim_now_ns += 1'000'000;
-    loop.cycle(Tick{test::g_sim_now_ns, test::g_sim_now_ns, 0, false});
-  };
+  LoopbackLoop rig;
+  auto& channels = rig.channels;
+  auto& loop = rig.loop;
   for (int i = 0; i < 5; ++i)
-    run_cycle();  // robot feedback first: arming needs it
+    rig.cycle();  // robot feedback first: arming needs it
   std::uint64_t arrival = 0;
   ASSERT_TRUE(enqueue_command(*channels, command(command::Arm{}, command::Verb::arm, 1), ++arrival));
-  run_cycle();
+  rig.cycle();
   ASSERT_EQ(loop.controller().state(), control::State::armed);
 
   // 62 commands queued (set_scheme: accepted whenever applied), then a stop, then an arm sent after it.
@@ -191,7 +198,7 @@ TEST(ControlLoop, AStopOvertakesAFullQueueAndSupersedesWhatCameBefore) {
   while (channels->status.try_pop(status)) {
   }
 
-  run_cycle();
+  rig.cycle();
   ASSERT_TRUE(channels->status.try_pop(status));
   EXPECT_EQ(status.ack.request_id, 64u) << "the stop is the first command acknowledged";
   EXPECT_EQ(status.ack.result, 1u);
@@ -200,7 +207,7 @@ TEST(ControlLoop, AStopOvertakesAFullQueueAndSupersedesWhatCameBefore) {
   std::vector<std::uint64_t> superseded;
   std::uint64_t last_acked = 64;
   for (int i = 0; i < 30; ++i)
-    run_cycle();
+    rig.cycle();
   while (channels->status.try_pop(status)) {
     if (status.ack.request_id == last_acked) continue;
     last_acked = status.ack.request_id;
@@ -244,17 +251,14 @@ TEST(CommandLanes, AStopIsQueuedWhenTheRingIsFull) {
 // operator whose command is accepted holds the controller; another's commands are refused naming the holder,
 // its stop is taken and releases the hold, after which the other operator may arm.
 TEST(ControlLoop, TakesCommandsFromOneOperatorAtATimeAndAStopFromAnyone) {
-  auto channels = std::make_unique<Channels>();
-  bus::LoopbackRobotConfig robot_config;
-  robot_config.initial = test::start_pose();
-  bus::LoopbackRobot robot(robot_config, &test::sim_clock);
-  ControlLoop loop(test::rig_config(), nullptr, robot, *channels, 1000);
+  LoopbackLoop rig;
+  auto& channels = rig.channels;
+  auto& loop = rig.loop;
   std::uint64_t arrival = 0;
   StatusSlot last;
   const auto send = [&](CommandSlot slot) {
     EXPECT_TRUE(enqueue_command(*channels, slot, ++arrival));
-    test::g_sim_now_ns += 1'000'000;
-    loop.cycle(Tick{test::g_sim_now_ns, test::g_sim_now_ns, 0, false});
+    rig.cycle();
     StatusSlot s;
     while (channels->status.try_pop(s))
       last = s;
@@ -262,8 +266,7 @@ TEST(ControlLoop, TakesCommandsFromOneOperatorAtATimeAndAStopFromAnyone) {
     return last.ack.result;
   };
   for (int i = 0; i < 5; ++i) {
-    test::g_sim_now_ns += 1'000'000;
-    loop.cycle(Tick{test::g_sim_now_ns, test::g_sim_now_ns, 0, false});  // robot feedback first
+    rig.cycle();  // robot feedback first
   }
 
   EXPECT_EQ(send(command(command::Arm{}, command::Verb::arm, 1, "alice@cell")), 1u);
@@ -312,16 +315,12 @@ TEST(CommandLanes, TheRateLimitDropsAFloodButNeverAStop) {
 // The timing report is JSON a reader can parse whatever the RT line says (quotes, a tab, a control
 // character), with the cycle counts the loop ran.
 TEST(TimingReport, IsValidJsonWithTheLoopsCountsWhateverTheRtLineHolds) {
-  auto channels = std::make_unique<Channels>();
-  bus::LoopbackRobotConfig robot_config;
-  robot_config.initial = test::start_pose();
-  bus::LoopbackRobot robot(robot_config, &test::sim_clock);
-  ControlLoop loop(test::rig_config(), nullptr, robot, *channels, 1000);
+  LoopbackLoop rig;
+  auto& loop = rig.loop;
   for (int i = 0; i < 25; ++i) {
-    test::g_sim_now_ns += 1'000'000;
-    loop.cycle(Tick{test::g_sim_now_ns, test::g_sim_now_ns, 0, false});
+    rig.cycle();
   }
-  RtReport rt;
+  rt::Report rt;
   rt.fifo = true;
   rt.text = "SCHED_FIFO \"80\"\tpinned\x01 to cpu 1";
   const std::string path =
@@ -335,25 +334,6 @@ TEST(TimingReport, IsValidJsonWithTheLoopsCountsWhateverTheRtLineHolds) {
   EXPECT_TRUE(j.at("fifo").get<bool>());
   EXPECT_EQ(j.at("cycle").at("count").get<std::uint64_t>(), 25u);
   EXPECT_EQ(j.at("period").at("count").get<std::uint64_t>(), 24u);
-}
-
-TEST(PeriodicWakeup, LateWakeUpsAreOverrunsAndMissedDeadlinesAreSkipped) {
-  PeriodicWakeup w(1'000'000, 10'000'000);
-  Tick t = w.account(10'000'050);  // 50 ns late
-  EXPECT_FALSE(t.overrun);
-  EXPECT_EQ(t.late_ns, 50);
-  t = w.account(11'000'000);
-  EXPECT_FALSE(t.overrun);
-  t = w.account(15'500'000);  // meant for 12 ms: 3.5 periods late
-  EXPECT_TRUE(t.overrun);
-  EXPECT_EQ(t.late_ns, 3'500'000);
-  EXPECT_EQ(w.skipped_periods(), 3u);
-  EXPECT_EQ(w.streak(), 1u);
-  t = w.account(16'000'100);  // the next deadline is 16 ms, not 13 ms
-  EXPECT_EQ(t.scheduled_ns, 16'000'000);
-  EXPECT_FALSE(t.overrun);
-  EXPECT_EQ(w.streak(), 0u);
-  EXPECT_EQ(w.overruns(), 1u);
 }
 
 TEST(LogHistogram, QuantilesWithinOnePercent) {
