@@ -229,7 +229,8 @@ def split_fused(node):
     return out
 
 
-def convert(model_path, out_path, outputs):
+def read_model(model_path):
+    """The model.json of a TF.js graph model, as a dict."""
     try:
         with open(model_path) as f:
             model = json.load(f)
@@ -239,6 +240,26 @@ def convert(model_path, out_path, outputs):
         raise ConversionError(f"{model_path}:{e.lineno}:{e.colno}: not valid JSON ({e.msg})")
     if model.get("format") != "graph-model" or "modelTopology" not in model:
         raise ConversionError(f"{model_path}: not a TF.js graph model (format '{model.get('format')}')")
+    return model
+
+
+def write_graph_def(graph, out_path):
+    """Writes the encoded nodes as a GraphDef, atomically (a half-written model never replaces a good one)."""
+    # GraphDef.versions = 4 (VersionDef producer = 1): OpenCV does not check it, TensorFlow tools want it.
+    graph = bytes(graph) + field_bytes(4, field_varint(1, 1087))
+    tmp = out_path + ".tmp"
+    with open(tmp, "wb") as f:
+        f.write(graph)
+    os.replace(tmp, out_path)
+
+
+def report(prog, out_path, counts):
+    summary = ", ".join(f"{n} {op}" for op, n in sorted(counts.items(), key=lambda kv: -kv[1]))
+    print(f"{prog}: wrote {out_path} ({os.path.getsize(out_path)} bytes): {summary}")
+
+
+def convert(model_path, out_path, outputs):
+    model = read_model(model_path)
     nodes = model["modelTopology"]["node"]
     by_name = {n["name"]: n for n in nodes}
     keep = reachable(by_name, outputs)
@@ -283,29 +304,28 @@ def convert(model_path, out_path, outputs):
             parts = [(node["name"], op)]
         for p in parts:
             counts[p[1]] = counts.get(p[1], 0) + 1
-    # GraphDef.versions = 4 (VersionDef producer = 1): OpenCV does not check it, TensorFlow tools want it.
-    graph += field_bytes(4, field_varint(1, 1087))
-    tmp = out_path + ".tmp"
-    with open(tmp, "wb") as f:
-        f.write(graph)
-    os.replace(tmp, out_path)
+    write_graph_def(graph, out_path)
     return counts
 
 
-def main():
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+def make_parser(doc, output_help):
+    """The command line both converters share: MODEL.json OUT.pb --output NAME..."""
+    parser = argparse.ArgumentParser(description=doc.split("\n\n")[0])
     parser.add_argument("model", help="TF.js model.json (its .bin shards beside it)")
     parser.add_argument("out", help="frozen GraphDef to write (.pb)")
-    parser.add_argument("--output", action="append", required=True,
-                        help="graph node to keep as an output (repeat); everything not feeding one is dropped")
+    parser.add_argument("--output", action="append", required=True, help=output_help)
+    return parser
+
+
+def main():
+    parser = make_parser(__doc__, "graph node to keep as an output (repeat); everything not feeding one is dropped")
     args = parser.parse_args()
     try:
         counts = convert(args.model, args.out, args.output)
     except ConversionError as e:
         print(f"tfjs_to_frozen_pb: error: {e}", file=sys.stderr)
         return 1
-    summary = ", ".join(f"{n} {op}" for op, n in sorted(counts.items(), key=lambda kv: -kv[1]))
-    print(f"tfjs_to_frozen_pb: wrote {args.out} ({os.path.getsize(args.out)} bytes): {summary}")
+    report("tfjs_to_frozen_pb", args.out, counts)
     return 0
 
 
