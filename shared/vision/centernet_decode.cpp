@@ -1,8 +1,10 @@
 #include "vision/centernet_decode.hpp"
 
-#include <algorithm>
 #include <stdexcept>
 #include <string>
+#include <utility>
+
+#include "vision/nms.hpp"
 
 namespace ildvs::vision {
 
@@ -53,11 +55,7 @@ std::vector<Detection> decode_centernet(const TensorView& hm, const TensorView& 
       }
     }
   }
-  std::stable_sort(out.begin(), out.end(),
-                   [](const Detection& a, const Detection& b) { return a.confidence > b.confidence; });
-  if (out.size() > static_cast<std::size_t>(p.max_candidates))
-    out.resize(static_cast<std::size_t>(p.max_candidates));
-  return out;
+  return most_confident(std::move(out), static_cast<std::size_t>(p.max_candidates));
 }
 
 }  // namespace ildvs::vision

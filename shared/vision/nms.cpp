@@ -13,6 +13,13 @@ double iou(const Box& a, const Box& b) {
   return inter / (a.width() * a.height() + b.width() * b.height() - inter);
 }
 
+std::vector<Detection> most_confident(std::vector<Detection> dets, std::size_t max_count) {
+  std::stable_sort(dets.begin(), dets.end(),
+                   [](const Detection& a, const Detection& b) { return a.confidence > b.confidence; });
+  if (dets.size() > max_count) dets.resize(max_count);
+  return dets;
+}
+
 std::vector<Detection> non_max_suppression(std::vector<Detection> dets, const NmsParams& p) {
   // Stable sort keeps the decoder's order among equal confidences, so results do not depend on the sort.
   std::stable_sort(dets.begin(), dets.end(),

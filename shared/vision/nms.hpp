@@ -15,6 +15,10 @@ struct NmsParams {
   std::size_t max_detections = 100;
 };
 
+// The `max_count` most confident detections, most confident first (stable among equal confidences): a
+// decoder's top-k before NMS.
+std::vector<Detection> most_confident(std::vector<Detection> detections, std::size_t max_count);
+
 // The kept detections, most confident first.
 std::vector<Detection> non_max_suppression(std::vector<Detection> detections, const NmsParams& params);
 

@@ -37,5 +37,17 @@ TEST(Nms, ThresholdIsExclusiveAndMaxDetectionsCaps) {
   EXPECT_EQ(non_max_suppression(d, {0.9, true, 1}).size(), 1u);
 }
 
+TEST(MostConfident, SortsStablyAndKeepsTheTopK) {
+  const std::vector<Detection> in{
+      {{0, 0, 1, 1}, 0, 0.2f}, {{0, 0, 1, 1}, 1, 0.9f}, {{0, 0, 1, 1}, 2, 0.2f}, {{0, 0, 1, 1}, 3, 0.5f}};
+  auto out = most_confident(in, 3);
+  ASSERT_EQ(out.size(), 3u);
+  EXPECT_EQ(out[0].class_id, 1);
+  EXPECT_EQ(out[1].class_id, 3);
+  EXPECT_EQ(out[2].class_id, 0);  // the first of the two 0.2s
+  EXPECT_EQ(most_confident(in, 10).size(), 4u);
+  EXPECT_TRUE(most_confident(in, 0).empty());
+}
+
 }  // namespace
 }  // namespace ildvs::vision
