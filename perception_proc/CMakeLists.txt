@@ -1,7 +1,7 @@
 # ildvs-perception: sources, detector adapters (OpenCV DNN, colour), config schema, sinks, the loop, main.
 # The library holds everything but main so the integration tests drive the same code in-process.
 ildvs_library(ildvs_perception
-  SOURCES perception_config.cpp frame_source.cpp sim_source.cpp pose_feed.cpp detector.cpp dnn_detectors.cpp color_detector.cpp
+  SOURCES perception_config.cpp frame_source.cpp sim_source.cpp pose_feed.cpp detector.cpp dnn_support.cpp dnn_detectors.cpp nanodet_detector.cpp color_detector.cpp
           feature_sink.cpp annotator.cpp perception_loop.cpp tracking_loop.cpp detection_worker.cpp flow_box_tracker.cpp
           dds_publisher.cpp
   DEPS ildvs_vision ildvs_config ildvs_dds ildvs_sim_render ildvs_sim_scene opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio opencv_video opencv_dnn)

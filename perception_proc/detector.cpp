@@ -12,6 +12,8 @@ std::unique_ptr<Detector> make_detector(const DetectorConfig& c) {
       return make_yolo_detector(c);
     case DetectorConfig::Kind::centernet:
       return make_centernet_detector(c);
+    case DetectorConfig::Kind::nanodet:
+      return make_nanodet_detector(c);
     case DetectorConfig::Kind::color:
       return make_color_detector(c);
   }

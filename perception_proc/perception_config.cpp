@@ -101,8 +101,9 @@ ColorConfig read_color(const Node& n) {
 
 DetectorConfig read_detector(const Node& n, const std::string& base) {
   DetectorConfig d;
-  const std::string kind = n.choice("kind", {"centernet", "yolo", "color"});
+  const std::string kind = n.choice("kind", {"centernet", "nanodet", "yolo", "color"});
   d.kind = kind == "centernet" ? DetectorConfig::Kind::centernet
+           : kind == "nanodet" ? DetectorConfig::Kind::nanodet
            : kind == "yolo"    ? DetectorConfig::Kind::yolo
                                : DetectorConfig::Kind::color;
   d.confidence = n.number_or("confidence", d.confidence, 0.0, 1.0);
@@ -137,6 +138,17 @@ DetectorConfig read_detector(const Node& n, const std::string& base) {
       n.fail("input_width", "YOLO input sizes must be multiples of 32");
     d.letterbox = n.choice_or("resize", d.layout == vision::YoloLayout::darknet ? "stretch" : "letterbox",
                               {"letterbox", "stretch"}) == "letterbox";
+  } else if (d.kind == DetectorConfig::Kind::nanodet) {
+    // The converted graph has the fixed input it was converted for (tools/fetch-models: 416 and 320); the
+    // detector checks the heads against it when it loads.
+    d.input_width = integer(n, "input_width", 416, 32, 4096);
+    d.input_height = integer(n, "input_height", d.input_width, 32, 4096);
+    if (d.input_width % 32 || d.input_height % 32)
+      n.fail("input_width", "NanoDet input sizes must be multiples of 32 (its coarsest stride)");
+    if (d.class_names.size() != 80) {
+      n.fail("names", "the NanoDet model has 80 COCO classes, '" + d.names + "' lists " +
+                          std::to_string(d.class_names.size()));
+    }
   } else {
     // The converted CenterNet graph has a fixed 512 x 512 input (see tools/centernet).
     d.input_width = d.input_height = 512;
@@ -304,6 +316,7 @@ std::string describe(const PerceptionConfig& c) {
   const auto& d = c.detector;
   s << "detector:\n  kind: "
     << (d.kind == DetectorConfig::Kind::centernet ? "centernet"
+        : d.kind == DetectorConfig::Kind::nanodet ? "nanodet"
         : d.kind == DetectorConfig::Kind::yolo    ? "yolo"
                                                   : "color")
     << "\n  confidence: " << d.confidence << "\n";

@@ -48,13 +48,13 @@ struct ColorConfig {
 };
 
 struct DetectorConfig {
-  enum class Kind { centernet, yolo, color } kind = Kind::centernet;
-  std::string model;                     // centernet: frozen .pb; yolo: .weights (darknet) or .onnx
+  enum class Kind { centernet, nanodet, yolo, color } kind = Kind::centernet;
+  std::string model;                     // centernet, nanodet: frozen .pb; yolo: .weights (darknet) or .onnx
   std::string darknet_cfg;               // yolo darknet: the .cfg
   std::string names;                     // class-names file, one per line (centernet, yolo)
   std::vector<std::string> class_names;  // read from `names` (or the color class) during validation
   vision::YoloLayout layout = vision::YoloLayout::darknet;
-  int input_width = 512;  // net input; defaults per kind (centernet 512, yolo 416)
+  int input_width = 512;  // net input; defaults per kind (centernet 512, nanodet 416, yolo 416)
   int input_height = 512;
   bool letterbox = false;   // yolo: letterbox (v5/v8 default) or stretch (darknet default)
   double confidence = 0.3;  // candidates scoring below are dropped before NMS

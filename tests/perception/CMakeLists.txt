@@ -4,7 +4,7 @@ set(ILDVS_MODELS_DIR "${PROJECT_SOURCE_DIR}/third_party_models" CACHE PATH "wher
 set(ILDVS_SAMPLE_DATA_DIR "/usr/share/doc/opencv-doc/examples/data" CACHE PATH "OpenCV sample images (opencv-doc)")
 
 ildvs_test(perception_tests
-  SOURCES darknet_test.cpp centernet_test.cpp config_test.cpp process_test.cpp dds_publish_test.cpp
+  SOURCES darknet_test.cpp centernet_test.cpp nanodet_test.cpp config_test.cpp process_test.cpp dds_publish_test.cpp
           sim_source_test.cpp flow_tracking_test.cpp
   DEPS ildvs_perception
   LABELS perception)

@@ -43,6 +43,10 @@ inline std::filesystem::path repo_config_dir() {
 inline std::filesystem::path centernet_model() {
   return models_dir() / "centernet" / "centernet.pb";
 }
+// NanoDet-g converted at a square input of `size` (tools/fetch-models makes 416 and 320).
+inline std::filesystem::path nanodet_model(int size) {
+  return models_dir() / "nanodet" / ("nanodet-" + std::to_string(size) + ".pb");
+}
 
 // The CenterNet tests need tools/fetch-models and opencv-doc. On a developer machine without them they skip
 // with the command to run; under CI (CI=true) a missing file is a failure, so CI cannot pass by skipping.
