@@ -9,7 +9,7 @@ source:
   fps: 30
   reopen_period_s: 1.0  # retry an absent or disconnected camera this often
 detector:
-  kind: centernet       # centernet | yolo | color
+  kind: centernet       # centernet | nanodet (model: ../third_party_models/nanodet/nanodet-416.pb) | yolo | color
   model: ../third_party_models/centernet/centernet.pb   # made by tools/fetch-models
   names: coco.names
   confidence: 0.3

@@ -220,7 +220,8 @@ int main(int argc, char** argv) {
                              "FPS and per-stage latency of each detector backend at 640x480.");
   args.option("--frames", frames, "timed frames per backend")
       .option("--repeat", repeat, "interleaved repetitions; the median one is reported")
-      .option("--backends", backends, "comma-separated: color, yolov2-tiny, yolov3-tiny, centernet")
+      .option("--backends", backends,
+              "comma-separated: color, yolov2-tiny, yolov3-tiny, centernet, nanodet-416, nanodet-320")
       .flag("--dds", dds, "publish through the real DDS publisher instead of a counting sink")
       .option("--modes", modes, "comma-separated tracking modes: sync (detector rate), flow (camera rate)")
       .option("--camera-fps", camera_fps, "flow mode: the rate frames are delivered at")
@@ -278,6 +279,18 @@ int main(int argc, char** argv) {
       c.detector.model = centernet_model().string();
       c.detector.class_names = read_class_names((repo_config_dir() / "coco.names").string());
       c.detector.input_width = c.detector.input_height = 512;
+      c.target.class_id = 0;  // vtest.avi shows pedestrians
+    } else if (b == "nanodet-416" || b == "nanodet-320") {
+      const int size = b == "nanodet-416" ? 416 : 320;
+      if (!fs::exists(nanodet_model(size))) {
+        std::fprintf(stderr, "bench_perception: %s missing (tools/fetch-models): skipping %s\n",
+                     nanodet_model(size).c_str(), b.c_str());
+        continue;
+      }
+      c.detector.kind = DetectorConfig::Kind::nanodet;
+      c.detector.model = nanodet_model(size).string();
+      c.detector.class_names = read_class_names((repo_config_dir() / "coco.names").string());
+      c.detector.input_width = c.detector.input_height = size;
       c.target.class_id = 0;  // vtest.avi shows pedestrians
     } else {
       std::fprintf(stderr, "bench_perception: unknown backend '%s'\n", b.c_str());
