@@ -8,6 +8,7 @@
 
 #include "config/camera_section.hpp"
 #include "config/yaml_config.hpp"
+#include "config/yaml_print.hpp"
 #include "core/box_features.hpp"
 #include "node/model.hpp"
 #include "safety/safety_gate.hpp"
@@ -23,25 +24,24 @@ using config::Node;
 constexpr double max_linear_velocity = 1.7, max_linear_acceleration = 13.0, max_linear_jerk = 6500.0;
 constexpr double max_angular_velocity = 2.5, max_angular_acceleration = 25.0, max_angular_jerk = 12500.0;
 
-int integer(const Node& n, std::string_view key, int fallback, int lo, int hi) {
-  const int v = n.get_or<int>(key, fallback);
-  if (v < lo || v > hi) {
-    n.fail(key,
-           std::to_string(v) + " is out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-  }
-  return v;
-}
+}  // namespace
 
-Eigen::Vector3d vector3(const Node& n, std::string_view key) {
-  const auto v = n.numbers(key, 3);
-  return {v[0], v[1], v[2]};
-}
+// The names each enumeration has in the file: the reader and the printer share them.
+const config::EnumNames<Scheme> kSchemes = {
+    {Scheme::dvs, "dvs"}, {Scheme::iil, "iil"}, {Scheme::ildvs, "ildvs"}};
+const config::EnumNames<SigmaSplit> kSplits = {{SigmaSplit::paper, "paper"}, {SigmaSplit::full, "full"}};
+const config::EnumNames<PrimaryLaw> kPrimaryLaws = {{PrimaryLaw::switched, "switched"},
+                                                    {PrimaryLaw::classic, "classic"}};
+const config::EnumNames<InteractionModel> kInteractions = {{InteractionModel::corner_points, "corner_points"},
+                                                           {InteractionModel::squared_box, "squared_box"}};
+const config::EnumNames<DepthPolicy::Kind> kDepthModes = {{DepthPolicy::Kind::constant, "constant"},
+                                                          {DepthPolicy::Kind::object_size, "object_size"},
+                                                          {DepthPolicy::Kind::table_plane, "table_plane"}};
 
-std::string resolve(const Node& n, const std::string& path) {
-  fs::path p(path);
-  if (p.is_relative()) p = fs::path(n.file()).parent_path() / p;
-  return fs::absolute(p).lexically_normal().string();
-}
+namespace {
+
+// Where the DDS settings are when the config has no dds.settings: beside it.
+constexpr const char* kDefaultDdsSettings = "dds.yaml";
 
 std::string number_text(double v) {
   std::ostringstream s;
@@ -57,7 +57,7 @@ safety::MotionLimits motion_limits(const Node& n, std::string_view unit, std::st
   const std::string j_key = "jerk_" + std::string(jerk_unit);
   safety::MotionLimits m;
   m.velocity_norm = n.number(v_key, 1e-6, vmax);
-  m.velocity_axis = vector3(n, axis_key);
+  m.velocity_axis = n.vector3(axis_key);
   for (int i = 0; i < 3; ++i) {
     if (!(m.velocity_axis[i] > 0.0)) n.fail(axis_key, "element " + std::to_string(i) + " must be positive");
     if (m.velocity_axis[i] > m.velocity_norm) {
@@ -78,14 +78,12 @@ void read_camera(const Node& root, ControldConfig& c) {
   k = section.intrinsics;
   c.control.scheme.ee_T_cam = section.ee_T_cam;
   const Node depth = cam.child("depth");
-  const std::string mode = depth.choice("mode", {"constant", "object_size", "table_plane"});
-  c.control.scheme.depth.kind = mode == "constant"      ? DepthPolicy::Kind::constant
-                                : mode == "object_size" ? DepthPolicy::Kind::object_size
-                                                        : DepthPolicy::Kind::table_plane;
+  auto& d = c.control.scheme.depth;
+  d.kind = depth.enumeration("mode", kDepthModes);
   // table_plane: a height in the base frame, which may be below its origin; the others: a length.
-  c.control.scheme.depth.value =
-      mode == "table_plane" ? depth.number("value_m", -10.0, 10.0) : depth.number("value_m", 1e-4, 100.0);
-  c.control.scheme.depth.min_depth_m = depth.number_or("min_depth_m", 0.01, 1e-4, 10.0);
+  d.value = d.kind == DepthPolicy::Kind::table_plane ? depth.number("value_m", -10.0, 10.0)
+                                                     : depth.number("value_m", 1e-4, 100.0);
+  d.min_depth_m = depth.number_or("min_depth_m", d.min_depth_m, 1e-4, 10.0);
   c.features.image_width = k.width;
   c.features.image_height = k.height;
 }
@@ -93,10 +91,9 @@ void read_camera(const Node& root, ControldConfig& c) {
 void read_node(const Node& root, ControldConfig& c, std::shared_ptr<const node::NodeModel>& model) {
   const auto n = root.optional_child("node");
   if (!n) return;
-  const std::string file = n->get_or<std::string>("model_file", "");
+  c.model_file = n->path_or("model_file", c.model_file);
   c.node.end_fade_s = n->number_or("end_fade_s", c.node.end_fade_s, 1e-3, 60.0);
-  if (file.empty()) return;
-  c.model_file = resolve(*n, file);
+  if (c.model_file.empty()) return;
   if (!config::is_regular_file(c.model_file)) n->fail("model_file", "no such file '" + c.model_file + "'");
   try {
     model = std::make_shared<const node::NodeModel>(node::load_model(c.model_file));
@@ -114,29 +111,22 @@ void read_node(const Node& root, ControldConfig& c, std::shared_ptr<const node::
 void read_control(const Node& root, ControldConfig& c, const node::NodeModel* model) {
   const Node n = root.child("control");
   auto& s = c.control.scheme;
-  const std::string scheme = n.choice("scheme", {"dvs", "iil", "ildvs"});
-  s.scheme = scheme == "dvs" ? Scheme::dvs : scheme == "iil" ? Scheme::iil : Scheme::ildvs;
-  s.split = n.choice_or("sigma_split", "paper", {"paper", "full"}) == "paper" ? SigmaSplit::paper
-                                                                              : SigmaSplit::full;
+  s.scheme = n.enumeration("scheme", kSchemes);
+  s.split = n.enumeration_or("sigma_split", s.split, kSplits);
   if (s.scheme != Scheme::dvs && model == nullptr)
-    n.fail("scheme", "scheme " + scheme + " needs node.model_file");
-  s.law.lambda = n.number_or("lambda", 0.5, 1e-6, 100.0);
-  s.law.e0_px = n.number_or("e0_px", 25.0, 0.0, 1e4);
-  s.law.e1_px = n.number_or("e1_px", 50.0, 0.0, 1e4);
+    n.fail("scheme", "scheme " + config::name_of(s.scheme, kSchemes) + " needs node.model_file");
+  s.law.lambda = n.number_or("lambda", s.law.lambda, 1e-6, 100.0);
+  s.law.e0_px = n.number_or("e0_px", s.law.e0_px, 0.0, 1e4);
+  s.law.e1_px = n.number_or("e1_px", s.law.e1_px, 0.0, 1e4);
   if (!(s.law.e1_px > s.law.e0_px))
     n.fail("e1_px", "must be greater than e0_px (" + number_text(s.law.e0_px) + ")");
-  s.interaction =
-      n.choice_or("interaction", "corner_points", {"corner_points", "squared_box"}) == "squared_box"
-          ? InteractionModel::squared_box
-          : InteractionModel::corner_points;
-  s.law.primary = n.choice_or("primary_law", "switched", {"switched", "classic"}) == "switched"
-                      ? PrimaryLaw::switched
-                      : PrimaryLaw::classic;
+  s.interaction = n.enumeration_or("interaction", s.interaction, kInteractions);
+  s.law.primary = n.enumeration_or("primary_law", s.law.primary, kPrimaryLaws);
   c.control.belief_gain_per_s = n.number_or("belief_gain_per_s", c.control.belief_gain_per_s, 0.0, 100.0);
   c.control.belief_position_gain_per_s =
       n.number_or("belief_position_gain_per_s", c.control.belief_position_gain_per_s, 0.0, 100.0);
-  c.control.converge_eta_px = n.number_or("converge_eta_px", 2.0, 1e-6, 1e4);
-  c.control.converge_dwell_s = n.number_or("converge_dwell_s", 0.5, 0.0, 60.0);
+  c.control.converge_eta_px = n.number_or("converge_eta_px", c.control.converge_eta_px, 1e-6, 1e4);
+  c.control.converge_dwell_s = n.number_or("converge_dwell_s", c.control.converge_dwell_s, 0.0, 60.0);
   c.desired_source = n.choice("desired_from", {"config", "model"});
   Box desired;
   if (c.desired_source == "model") {
@@ -168,14 +158,14 @@ void read_limits(const Node& root, ControldConfig& c) {
   g.angular = motion_limits(n.child("angular"), "rad_s", "rad_s2", "rad_s3", max_angular_velocity,
                             max_angular_acceleration, max_angular_jerk);
   const Node ws = n.child("workspace");
-  g.workspace.min = vector3(ws, "min_m");
-  g.workspace.max = vector3(ws, "max_m");
+  g.workspace.min = ws.vector3("min_m");
+  g.workspace.max = ws.vector3("max_m");
   for (int i = 0; i < 3; ++i) {
     if (!(g.workspace.max[i] > g.workspace.min[i])) {
       ws.fail("max_m", "element " + std::to_string(i) + " must be greater than min_m's: inconsistent limits");
     }
   }
-  g.wall_brake_fraction = n.number_or("wall_brake_fraction", 0.5, 0.01, 1.0);
+  g.wall_brake_fraction = n.number_or("wall_brake_fraction", g.wall_brake_fraction, 0.01, 1.0);
   c.control.hold_decel_s = n.number("hold_decel_s", 1e-3, 60.0);
   const double dt = c.control.period_s();
   for (const auto& [name, m] : {std::pair{"linear", g.linear}, std::pair{"angular", g.angular}}) {
@@ -190,14 +180,12 @@ void read_limits(const Node& root, ControldConfig& c) {
 }
 
 void read_dds(const Node& root, ControldConfig& c) {
-  std::string file = "dds.yaml";
   if (const auto n = root.optional_child("dds")) {
-    file = n->get_or<std::string>("settings", file);
-    c.dds_settings_file = resolve(*n, file);
+    c.dds_settings_file = n->path_or("settings", kDefaultDdsSettings);
     if (!config::is_regular_file(c.dds_settings_file))
       n->fail("settings", "no such file '" + c.dds_settings_file + "'");
   } else {
-    c.dds_settings_file = resolve(root, file);
+    c.dds_settings_file = root.resolve(kDefaultDdsSettings);
     if (!config::is_regular_file(c.dds_settings_file))
       root.fail("dds", "no dds.settings and no '" + c.dds_settings_file + "'");
   }
@@ -213,14 +201,14 @@ ControldConfig load_config(const std::string& path) {
 
   const Node loop = root.child("loop");
   c.control.rate_hz = loop.number("rate_hz", 1.0, 10000.0);
-  c.control.overrun_fault_streak =
-      static_cast<std::uint32_t>(integer(loop, "overrun_fault_streak", 20, 1, 1000000));
+  c.control.overrun_fault_streak = static_cast<std::uint32_t>(
+      loop.integer_or("overrun_fault_streak", static_cast<int>(c.control.overrun_fault_streak), 1, 1000000));
 
   if (const auto rt = root.optional_child("rt")) {
-    c.rt.priority = integer(*rt, "priority", c.rt.priority, 0, 99);
-    c.rt.cpu = integer(*rt, "cpu", c.rt.cpu, -1, 1023);
+    c.rt.priority = rt->integer_or("priority", c.rt.priority, 0, 99);
+    c.rt.cpu = rt->integer_or("cpu", c.rt.cpu, -1, 1023);
     c.rt.lock_memory = rt->get_or<bool>("lock_memory", c.rt.lock_memory);
-    c.rt.prefault_stack_kib = integer(*rt, "prefault_stack_kib", c.rt.prefault_stack_kib, 0, 65536);
+    c.rt.prefault_stack_kib = rt->integer_or("prefault_stack_kib", c.rt.prefault_stack_kib, 0, 65536);
   }
 
   read_camera(root, c);
@@ -231,16 +219,17 @@ ControldConfig load_config(const std::string& path) {
 
   const Node f = root.child("features");
   c.control.feature_timeout_s = f.number("timeout_s", 1e-3, 10.0);
-  c.features.max_age_s = f.number_or("max_age_s", 0.2, 1e-3, 10.0);
-  c.features.max_future_s = f.number_or("max_future_s", 0.005, 0.0, 1.0);
-  c.features.margin_px = f.number_or("margin_px", 2.0, 0.0, 1000.0);
+  c.features.max_age_s = f.number_or("max_age_s", c.features.max_age_s, 1e-3, 10.0);
+  c.features.max_future_s = f.number_or("max_future_s", c.features.max_future_s, 0.0, 1.0);
+  c.features.margin_px = f.number_or("margin_px", c.features.margin_px, 0.0, 1000.0);
   c.features.min_box_px = f.number_or("min_box_px", c.features.min_box_px, 0.0, 1000.0);
   c.control.predict_features = f.get_or<bool>("predict", c.control.predict_features);
-  c.control.auto_resume = f.get_or<bool>("auto_resume", false);
+  c.control.auto_resume = f.get_or<bool>("auto_resume", c.control.auto_resume);
 
   const Node robot = root.child("robot");
   c.control.feedback_timeout_s = robot.number("feedback_timeout_s", 1e-4, 10.0);
-  c.control.max_tracking_error_m = robot.number_or("max_tracking_error_m", 0.05, 1e-4, 10.0);
+  c.control.max_tracking_error_m =
+      robot.number_or("max_tracking_error_m", c.control.max_tracking_error_m, 1e-4, 10.0);
   if (c.control.feedback_timeout_s < c.control.period_s()) {
     robot.fail("feedback_timeout_s",
                "shorter than one control period (" + number_text(c.control.period_s()) + " s)");
@@ -271,12 +260,15 @@ ControldConfig load_config(const std::string& path) {
 }
 
 std::string effective_config_yaml(const ControldConfig& c) {
-  const auto vec = [](const Eigen::Vector3d& v) { return std::vector<double>{v.x(), v.y(), v.z()}; };
+  return config_yaml(c, "effective configuration of ildvs-controld, from " + c.source_file);
+}
+
+std::string config_yaml(const ControldConfig& c, const std::string& header) {
+  const auto vec = [](const Eigen::Vector3d& v) { return config::as_list(v); };
   const auto& k = c.control.scheme.camera;
   const auto& s = c.control.scheme;
   YAML::Emitter out;
-  out.SetDoublePrecision(15);  // shortest faithful text for config values (0.1, not 0.10000000000000001)
-  out << YAML::Comment("effective configuration of ildvs-controld, from " + c.source_file);
+  config::start_config_text(out);
   out << YAML::BeginMap;
   out << YAML::Key << "loop" << YAML::Value << YAML::BeginMap << YAML::Key << "rate_hz" << YAML::Value
       << c.control.rate_hz << YAML::Key << "overrun_fault_streak" << YAML::Value
@@ -288,11 +280,8 @@ std::string effective_config_yaml(const ControldConfig& c) {
   out << YAML::Key << "camera" << YAML::Value << YAML::BeginMap;
   config::emit_camera_section(out, {k, s.ee_T_cam});
   out << YAML::Key << "depth" << YAML::Value << YAML::BeginMap << YAML::Key << "mode" << YAML::Value
-      << (s.depth.kind == DepthPolicy::Kind::constant      ? "constant"
-          : s.depth.kind == DepthPolicy::Kind::object_size ? "object_size"
-                                                           : "table_plane")
-      << YAML::Key << "value_m" << YAML::Value << s.depth.value << YAML::Key << "min_depth_m" << YAML::Value
-      << s.depth.min_depth_m << YAML::EndMap;
+      << config::name_of(s.depth.kind, kDepthModes) << YAML::Key << "value_m" << YAML::Value << s.depth.value
+      << YAML::Key << "min_depth_m" << YAML::Value << s.depth.min_depth_m << YAML::EndMap;
   out << YAML::EndMap;
   if (!c.model_file.empty()) {
     out << YAML::Key << "node" << YAML::Value << YAML::BeginMap << YAML::Key << "model_file" << YAML::Value
@@ -300,13 +289,12 @@ std::string effective_config_yaml(const ControldConfig& c) {
   }
   const Box d = box_from_corners(c.control.desired);
   out << YAML::Key << "control" << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "scheme" << YAML::Value << std::string(to_string(s.scheme)) << YAML::Key
-      << "sigma_split" << YAML::Value << std::string(to_string(s.split)) << YAML::Key << "primary_law"
-      << YAML::Value << (s.law.primary == PrimaryLaw::switched ? "switched" : "classic") << YAML::Key
-      << "interaction" << YAML::Value
-      << (s.interaction == InteractionModel::squared_box ? "squared_box" : "corner_points") << YAML::Key
-      << "lambda" << YAML::Value << s.law.lambda << YAML::Key << "e0_px" << YAML::Value << s.law.e0_px
-      << YAML::Key << "e1_px" << YAML::Value << s.law.e1_px << YAML::Key << "belief_gain_per_s" << YAML::Value
+  out << YAML::Key << "scheme" << YAML::Value << config::name_of(s.scheme, kSchemes) << YAML::Key
+      << "sigma_split" << YAML::Value << config::name_of(s.split, kSplits) << YAML::Key << "primary_law"
+      << YAML::Value << config::name_of(s.law.primary, kPrimaryLaws) << YAML::Key << "interaction"
+      << YAML::Value << config::name_of(s.interaction, kInteractions) << YAML::Key << "lambda" << YAML::Value
+      << s.law.lambda << YAML::Key << "e0_px" << YAML::Value << s.law.e0_px << YAML::Key << "e1_px"
+      << YAML::Value << s.law.e1_px << YAML::Key << "belief_gain_per_s" << YAML::Value
       << c.control.belief_gain_per_s << YAML::Key << "belief_position_gain_per_s" << YAML::Value
       << c.control.belief_position_gain_per_s << YAML::Key << "converge_eta_px" << YAML::Value
       << c.control.converge_eta_px << YAML::Key << "converge_dwell_s" << YAML::Value
@@ -351,7 +339,7 @@ std::string effective_config_yaml(const ControldConfig& c) {
   out << YAML::Key << "dds" << YAML::Value << YAML::BeginMap << YAML::Key << "settings" << YAML::Value
       << c.dds_settings_file << YAML::EndMap;
   out << YAML::EndMap;
-  return std::string(out.c_str()) + "\n";
+  return config::config_text(out, header);
 }
 
 }  // namespace ildvs::controld

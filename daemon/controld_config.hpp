@@ -6,8 +6,9 @@
 #include <memory>
 #include <string>
 
-#include "bus_factory.hpp"
+#include "bus_section.hpp"
 #include "command/rate_limit.hpp"
+#include "config/yaml_config.hpp"
 #include "control/controller.hpp"
 #include "control/feature_screen.hpp"
 #include "control/node_sigma.hpp"
@@ -39,11 +40,23 @@ struct ControldConfig {
   std::shared_ptr<const node::NodeModel> model;  // loaded and checked from model_file; null when none
 };
 
+// The names of the schema's enumerations as the file spells them (the reader's and the printer's; tools that
+// take one on their command line look it up here).
+extern const config::EnumNames<Scheme> kSchemes;
+extern const config::EnumNames<SigmaSplit> kSplits;
+extern const config::EnumNames<PrimaryLaw> kPrimaryLaws;
+extern const config::EnumNames<InteractionModel> kInteractions;
+extern const config::EnumNames<DepthPolicy::Kind> kDepthModes;
+
 // Reads and validates `path`. Throws config::ConfigError (also for errors in the DDS settings or the model
 // file, naming the key that points at them).
 ControldConfig load_config(const std::string& path);
 
-// The effective configuration (every value, defaults included) as YAML that load_config accepts again.
+// The configuration (every value, defaults included) as YAML that load_config reads back to the same
+// configuration, after `header` (a comment). The one printer of this schema: --print-config, the demo's and
+// the tools' generated configs.
+std::string config_yaml(const ControldConfig& config, const std::string& header);
+// config_yaml with the header "effective configuration of ildvs-controld, from <source_file>".
 std::string effective_config_yaml(const ControldConfig& config);
 
 }  // namespace ildvs::controld

@@ -14,6 +14,7 @@
 
 #include "bus_factory.hpp"
 #include "cli/args.hpp"
+#include "config/config_location.hpp"
 #include "config/yaml_config.hpp"
 #include "control/node_sigma.hpp"
 #include "control_loop.hpp"
@@ -136,37 +137,53 @@ int run(const ControldConfig& cfg, double run_for_s, const std::string& timing_r
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string config_path = ILDVS_CONFIG_DIR "/controld.yaml";  // the installed one
-  std::string check_config;
+  std::string config_path = config::config_dir() + "/controld.yaml";
+  bool check = false;
+  bool print_config = false;
+  std::string check_config;  // the deprecated spelling of --config FILE --check --print-config
   double run_for_s = 0.0;
   std::string timing_report;
   cli::ArgParser args("ildvs-controld",
                       "The 1 kHz real-time IL-DVS control process: features and commands in over DDS, "
                       "bounded commands out to the robot bus, status out over DDS.");
-  args.option("--config", config_path, "configuration file (schema: config/controld.yaml)");
-  args.option("--check-config", check_config, "validate FILE, print the effective configuration and exit");
+  args.option(
+      "--config", config_path,
+      "configuration file (schema: config/controld.yaml; default: the checkout's for a binary of a build "
+      "tree, else the installed one)");
+  args.flag("--check", check,
+            "validate the configuration, load the model (and, with DDS security on, find this role's key "
+            "files), then exit: 0 valid, 2 not");
+  args.flag("--print-config", print_config,
+            "print the effective configuration (every value, defaults included) as YAML that --config reads "
+            "back, then exit");
+  args.option("--check-config", check_config, "deprecated: the same as --config FILE --check --print-config");
   args.option("--run-for-s", run_for_s,
               "stop by itself after this many seconds (0: run until SIGTERM/SIGINT)");
   args.option("--timing-report", timing_report, "write loop timing (JSON) to this file at exit");
-  args.epilog("Exit codes: 0 clean shutdown at rest, 1 runtime failure, 2 bad arguments or configuration.");
+  args.epilog(
+      "--check and --print-config are the same on ildvs-perception. Exit codes: 0 clean shutdown at rest (or "
+      "a "
+      "valid configuration), 1 runtime failure, 2 bad arguments or configuration.");
   if (auto code = args.parse(argc, argv)) return *code;
+  if (!check_config.empty()) {
+    log("--check-config FILE is deprecated: use --config FILE --check --print-config");
+    config_path = check_config;
+    check = print_config = true;
+  }
 
   try {
-    if (!check_config.empty()) {
-      const ControldConfig cfg = load_config(check_config);
-      // With DDS security on, the start check (the unit's ExecStartPre) also finds a missing identity file.
-      if (cfg.dds.security.enabled) {
-        try {
-          dds::require_role_files(dds::SecurityFiles{cfg.dds.security.dir}, dds::Role::controld);
-        } catch (const std::runtime_error& e) {
-          std::fprintf(stderr, "ildvs-controld: configuration error: %s\n", e.what());
-          return 2;
-        }
-      }
-      std::cout << effective_config_yaml(cfg);
-      return 0;
-    }
     const ControldConfig cfg = load_config(config_path);
+    if (check && cfg.dds.security.enabled) {
+      // With DDS security on, the start check (the unit's ExecStartPre) also finds a missing identity file.
+      try {
+        dds::require_role_files(dds::SecurityFiles{cfg.dds.security.dir}, dds::Role::controld);
+      } catch (const std::runtime_error& e) {
+        std::fprintf(stderr, "ildvs-controld: configuration error: %s\n", e.what());
+        return 2;
+      }
+    }
+    if (print_config) std::cout << effective_config_yaml(cfg);
+    if (check || print_config) return 0;
     return run(cfg, run_for_s, timing_report);
   } catch (const config::ConfigError& e) {
     std::fprintf(stderr, "ildvs-controld: configuration error: %s\n", e.what());

@@ -56,9 +56,14 @@ int main(int argc, char** argv) {
   args.option("--config", config_path, "perception YAML config (required)")
       .option("--frames", max_frames,
               "stop after this many frames (0: run until the source ends or a signal)")
-      .flag("--check", check_only, "validate the config and load the model, then exit")
-      .flag("--print-config", print_config, "print the effective configuration (defaults included) and exit")
-      .epilog("Exit codes: 0 done, 1 runtime failure, 2 bad arguments, config or model.");
+      .flag("--check", check_only,
+            "validate the configuration, load the model and open the source, then exit: 0 valid, 2 not")
+      .flag("--print-config", print_config,
+            "print the effective configuration (every value, defaults included) as YAML that --config reads "
+            "back, then exit")
+      .epilog(
+          "--check and --print-config are the same on ildvs-controld. Exit codes: 0 done (or a valid "
+          "configuration), 1 runtime failure, 2 bad arguments, config or model.");
   if (auto code = args.parse(argc, argv)) return *code;
   if (config_path.empty()) {
     std::fprintf(stderr, "ildvs-perception: --config is required\n%s", args.usage().c_str());
@@ -70,8 +75,8 @@ int main(int argc, char** argv) {
   std::unique_ptr<FrameSource> source;
   try {
     config = load_perception_config(config_path);
-    if (print_config) {
-      std::fputs(describe(config).c_str(), stdout);
+    if (print_config && !check_only) {
+      std::fputs(effective_config_yaml(config).c_str(), stdout);
       return 0;
     }
     detector = make_detector(config.detector);
@@ -80,9 +85,11 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "ildvs-perception: error: %s\n", e.what());
     return 2;
   }
-  std::fprintf(stderr, "ildvs-perception: config %s\n%s", config_path.c_str(), describe(config).c_str());
+  std::fprintf(stderr, "ildvs-perception: config %s\n%s", config_path.c_str(),
+               effective_config_yaml(config).c_str());
   std::fprintf(stderr, "ildvs-perception: detector %s\nildvs-perception: source %s\n",
                detector->describe().c_str(), source->describe().c_str());
+  if (print_config) std::fputs(effective_config_yaml(config).c_str(), stdout);
   if (check_only) return 0;
 
   std::unique_ptr<FeatureSink> sink;

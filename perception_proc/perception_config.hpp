@@ -121,8 +121,12 @@ PerceptionConfig load_perception_config(const std::string& path);
 PerceptionConfig parse_perception_config(const std::string& text, const std::string& source_name,
                                          const std::string& base_dir);
 
-// The effective configuration, defaults included, as YAML (logged at start-up so no default is silent).
-std::string describe(const PerceptionConfig& config);
+// The configuration, defaults included, as YAML that load_perception_config reads back to the same
+// configuration (paths absolute), after `header` (a comment): the one printer of this schema (--print-config,
+// the start-up log, `ildvs demo`'s generated configs).
+std::string config_yaml(const PerceptionConfig& config, const std::string& header);
+// config_yaml with the header "effective configuration of ildvs-perception, from <file>".
+std::string effective_config_yaml(const PerceptionConfig& config);
 
 // One class name per line; blank lines are errors (they would shift every index after them). Throws
 // std::runtime_error naming the file and line.

@@ -20,8 +20,8 @@ target_include_directories(ildvs_closed_loop_runs PUBLIC ${CMAKE_CURRENT_SOURCE_
                                                          ${CMAKE_CURRENT_SOURCE_DIR}/ildvs/evaluate
                                                          ${CMAKE_CURRENT_SOURCE_DIR}/ildvs/fault)
 target_link_libraries(ildvs_closed_loop_runs PUBLIC
-  ildvs_eval ildvs_controld_shell ildvs_perception ildvs_demo ildvs_dds ildvs_node ildvs_sim_scene ildvs_plot ildvs_fileio
-  ildvs_safety
+  ildvs_eval ildvs_controld_config ildvs_controld_shell ildvs_perception_config ildvs_perception ildvs_demo ildvs_dds ildvs_node ildvs_sim_scene ildvs_plot ildvs_fileio
+  ildvs_safety ildvs_detector_faults_config
   ildvs_cli yaml-cpp opencv_core)
 ildvs_defaults(ildvs_closed_loop_runs)
 

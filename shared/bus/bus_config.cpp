@@ -115,9 +115,19 @@ void emit_bus_settings(YAML::Emitter& out, const BusSettings& s) {
   out << YAML::EndMap;
 }
 
-BusSettings parse_bus_config(const config::Node& b, double cycle_rate_hz) {
+BusSettings default_bus_settings(double cycle_rate_hz) {
   BusSettings s;
   s.cycle_rate_hz = cycle_rate_hz;
+  // Always complete (the Panda, nodes 1..n), so a tool can switch the protocol on its command line.
+  s.joint.chain = kinematics::franka_panda();
+  s.joint.node_ids.clear();
+  for (int i = 0; i < s.joint.chain.dof(); ++i)
+    s.joint.node_ids.push_back(static_cast<std::uint8_t>(i + 1));
+  return s;
+}
+
+BusSettings parse_bus_config(const config::Node& b, double cycle_rate_hz) {
+  BusSettings s = default_bus_settings(cycle_rate_hz);
   s.transport.kind =
       b.choice("backend", {"socketcan", "udp"}) == "udp" ? TransportKind::udp : TransportKind::socketcan;
   s.transport.interface = b.get_or<std::string>("interface", s.transport.interface);
@@ -132,18 +142,20 @@ BusSettings parse_bus_config(const config::Node& b, double cycle_rate_hz) {
   s.transport.receive_buffer_bytes = static_cast<int>(
       b.number_or("receive_buffer_bytes", s.transport.receive_buffer_bytes, 65536, 64 << 20));
   s.protocol = b.choice("protocol", {"pose", "joint"}) == "joint" ? Protocol::joint : Protocol::pose;
-  s.can_fd = b.get_or<bool>("can_fd", false);
-  s.bitrates.nominal_bps = b.number_or("bitrate", 1e6, 10e3, 1e6);
+  s.can_fd = b.get_or<bool>("can_fd", s.can_fd);
+  s.bitrates.nominal_bps = b.number_or("bitrate", s.bitrates.nominal_bps, 10e3, 1e6);
   if (s.can_fd) {
     s.bitrates.data_bps = b.number("data_bitrate", s.bitrates.nominal_bps, 12e6);
   } else if (b.has("data_bitrate")) {
     b.fail("data_bitrate", "only used with can_fd: true");
   }
   s.max_load = b.number_or("max_load", s.max_load, 0.05, 1.0);
-  s.feedback_timeout_ns = static_cast<std::int64_t>(b.number_or("feedback_timeout_ms", 20, 1, 10000) * 1e6);
-  s.heartbeat_period_s = b.number_or("heartbeat_period_ms", 100, 1, 10000) / 1e3;
-  s.heartbeat_timeout_ns =
-      static_cast<std::int64_t>(b.number_or("heartbeat_timeout_ms", 300, 1, 60000) * 1e6);
+  const auto ms = [](std::int64_t ns) { return static_cast<double>(ns) / 1e6; };
+  s.feedback_timeout_ns = static_cast<std::int64_t>(
+      b.number_or("feedback_timeout_ms", ms(s.feedback_timeout_ns), 1, 10000) * 1e6);
+  s.heartbeat_period_s = b.number_or("heartbeat_period_ms", s.heartbeat_period_s * 1e3, 1, 10000) / 1e3;
+  s.heartbeat_timeout_ns = static_cast<std::int64_t>(
+      b.number_or("heartbeat_timeout_ms", ms(s.heartbeat_timeout_ns), 1, 60000) * 1e6);
   if (s.heartbeat_timeout_ns <= static_cast<std::int64_t>(s.heartbeat_period_s * 1e9)) {
     b.fail("heartbeat_timeout_ms", "must exceed heartbeat_period_ms (CiA 301 recommends about 3 periods)");
   }
@@ -155,8 +167,7 @@ BusSettings parse_bus_config(const config::Node& b, double cycle_rate_hz) {
     s.pose.robot_node = static_cast<std::uint8_t>(p->number_or("robot_node", s.pose.robot_node, 1, 127));
   }
   const auto j = b.optional_child("joint");
-  {  // always complete (Panda, nodes 1..n by default), so a tool can switch the protocol on its command line
-    s.joint.chain = kinematics::franka_panda();
+  {
     if (j && j->has("kinematics")) s.joint.chain = parse_kinematics(j->child("kinematics"));
     s.joint.node_ids.clear();
     if (j && j->has("node_ids")) {
@@ -171,8 +182,8 @@ BusSettings parse_bus_config(const config::Node& b, double cycle_rate_hz) {
         s.joint.node_ids.push_back(static_cast<std::uint8_t>(i + 1));
     }
     if (j) {
-      s.joint.counts_per_rad =
-          j->number_or("counts_per_revolution", 524288, 16, 1 << 30) / (2 * std::numbers::pi);
+      if (j->has("counts_per_revolution"))
+        s.joint.counts_per_rad = j->number("counts_per_revolution", 16, 1 << 30) / (2 * std::numbers::pi);
       s.joint.max_tracking_error_m =
           j->number_or("max_tracking_error_m", s.joint.max_tracking_error_m, 1e-5, 1.0);
       s.joint.max_tracking_error_rad =

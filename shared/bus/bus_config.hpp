@@ -11,6 +11,11 @@
 
 namespace ildvs::bus {
 
+// What the section means with none of its optional keys: the struct's defaults, the Franka Panda's chain with
+// drive nodes 1..n, the caller's cycle rate. parse_bus_config starts from it; a tool writing a config does
+// too.
+BusSettings default_bus_settings(double cycle_rate_hz);
+
 // Reads and validates the section (`bus` is the node of the section itself). cycle_rate_hz is the control
 // loop's rate from the caller's own schema. Throws config::ConfigError naming the file, line and key,
 // including the bus-load refusal with its numbers.

@@ -49,9 +49,10 @@ Node Node::load_file(const std::string& path) {
   return parse(text.str(), path);
 }
 
-Node Node::parse(const std::string& text, const std::string& source_name) {
+Node Node::parse(const std::string& text, const std::string& source_name, const std::string& base_dir) {
   auto doc = std::make_shared<Document>();
   doc->file = source_name;
+  doc->base_dir = base_dir.empty() ? std::filesystem::path(source_name).parent_path().string() : base_dir;
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -169,6 +170,51 @@ std::vector<double> Node::numbers(std::string_view key, std::size_t count) const
     if (!std::isfinite(out.back())) fail(key, "element " + std::to_string(i) + " is not finite");
   }
   return out;
+}
+
+int Node::integer(std::string_view key, int lo, int hi) const {
+  const int v = get<int>(key);
+  if (v < lo || v > hi) {
+    fail(key,
+         std::to_string(v) + " is out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  }
+  return v;
+}
+
+int Node::integer_or(std::string_view key, int fallback, int lo, int hi) const {
+  return has(key) ? integer(key, lo, hi) : fallback;
+}
+
+Eigen::Vector3d Node::vector3(std::string_view key) const {
+  const auto v = numbers(key, 3);
+  return {v[0], v[1], v[2]};
+}
+
+Eigen::Quaterniond Node::unit_quaternion(std::string_view key) const {
+  const auto v = numbers(key, 4);
+  const Eigen::Quaterniond q(v[0], v[1], v[2], v[3]);
+  if (std::abs(q.norm() - 1.0) > 1e-6) fail(key, "quaternion (w, x, y, z) must have unit norm");
+  return q.normalized();
+}
+
+Pose Node::pose(std::string_view key) const {
+  const Node p = child(key);
+  return {p.vector3("position_m"), p.unit_quaternion("quaternion_wxyz")};
+}
+
+std::string Node::resolve(const std::string& p) const {
+  if (p.empty()) return p;
+  std::filesystem::path full(p);
+  if (full.is_relative()) full = std::filesystem::path(doc_->base_dir) / full;
+  return std::filesystem::absolute(full).lexically_normal().string();
+}
+
+std::string Node::path(std::string_view key) const {
+  return resolve(get<std::string>(key));
+}
+
+std::string Node::path_or(std::string_view key, const std::string& fallback) const {
+  return resolve(get_or<std::string>(key, fallback));
 }
 
 Node Node::child(std::string_view key) const {

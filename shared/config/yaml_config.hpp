@@ -1,19 +1,47 @@
 // Strict reading of YAML configuration: every value is asked for by key with its type (and range), every
 // error names the file, the line and the key path, and keys nobody asked for are errors rather than silently
-// ignored. Each process has one schema function over this reader (e.g. daemon/controld_config.cpp).
+// ignored. Each process has one schema over this reader (daemon/controld_config.cpp,
+// perception_proc/perception_config.cpp), and every schema takes its typed values (integers in a range,
+// vectors, unit quaternions, poses, file-relative paths, enumerations) from the getters here, so one check
+// has one implementation and one error text.
 #pragma once
 
 #include <yaml-cpp/yaml.h>
 
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <memory>
 #include <optional>
 #include <set>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
+#include "core/types.hpp"
+
 namespace ildvs::config {
+
+// The names an enumeration has in a config file, in the order --help and errors list them. The reader
+// (Node::enumeration) and the printer (name_of) take the same table, so a value is spelled once.
+template <typename E>
+using EnumNames = std::vector<std::pair<E, std::string>>;
+
+template <typename E>
+const std::string& name_of(E value, const EnumNames<E>& names) {
+  for (const auto& [v, name] : names)
+    if (v == value) return name;
+  return names.front().second;  // unreachable for a complete table
+}
+
+// The value named `name`; nullopt when no value has that name (a tool's command-line argument).
+template <typename E>
+std::optional<E> value_of(std::string_view name, const EnumNames<E>& names) {
+  for (const auto& [v, n] : names)
+    if (n == name) return v;
+  return std::nullopt;
+}
 
 // "<file>:<line>: <key>: <problem>". file, line (1-based, 0 when unknown) and key are kept for tests and
 // tools.
@@ -39,7 +67,9 @@ class Node {
  public:
   // Throws ConfigError when the file cannot be read or is not valid YAML (with the parser's line).
   static Node load_file(const std::string& path);
-  static Node parse(const std::string& text, const std::string& source_name = "<string>");
+  // base_dir: what relative paths are relative to; empty: the folder of source_name.
+  static Node parse(const std::string& text, const std::string& source_name = "<string>",
+                    const std::string& base_dir = "");
 
   bool has(std::string_view key) const;
 
@@ -58,8 +88,38 @@ class Node {
   std::string choice(std::string_view key, const std::vector<std::string>& choices) const;
   std::string choice_or(std::string_view key, std::string fallback,
                         const std::vector<std::string>& choices) const;
+  // An integer in [lo, hi]; inclusive bounds.
+  int integer(std::string_view key, int lo, int hi) const;
+  int integer_or(std::string_view key, int fallback, int lo, int hi) const;
+  // One of `choices`.
+  template <typename E>
+  E enumeration(std::string_view key, const EnumNames<E>& names) const {
+    std::vector<std::string> choices;
+    for (const auto& [v, name] : names)
+      choices.push_back(name);
+    const std::string picked = choice(key, choices);
+    for (const auto& [v, name] : names)
+      if (name == picked) return v;
+    return names.front().first;  // unreachable: choice() accepted one of the names
+  }
+  template <typename E>
+  E enumeration_or(std::string_view key, E fallback, const EnumNames<E>& names) const {
+    return has(key) ? enumeration(key, names) : fallback;
+  }
   // A fixed-length list of numbers.
   std::vector<double> numbers(std::string_view key, std::size_t count) const;
+  // [x, y, z].
+  Eigen::Vector3d vector3(std::string_view key) const;
+  // [w, x, y, z] of unit norm (to 1e-6; returned normalised).
+  Eigen::Quaterniond unit_quaternion(std::string_view key) const;
+  // A map {position_m: [x, y, z], quaternion_wxyz: [w, x, y, z]}.
+  Pose pose(std::string_view key) const;
+  // A path; a relative one is taken relative to the folder of the file (the base folder given to parse).
+  // The result is absolute and normal; an empty value stays empty (it means "none").
+  std::string path(std::string_view key) const;
+  std::string path_or(std::string_view key, const std::string& fallback) const;
+  // The same resolution for a path that is not a value of this file (a schema's default file name).
+  std::string resolve(const std::string& path) const;
 
   // A required map child; optional_child for an optional one.
   Node child(std::string_view key) const;
@@ -86,6 +146,7 @@ class Node {
  private:
   struct Document {
     std::string file;
+    std::string base_dir;
     std::set<std::string> consumed;
   };
   Node(std::shared_ptr<Document> doc, YAML::Node node, std::string path);

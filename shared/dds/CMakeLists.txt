@@ -8,12 +8,10 @@ idlc_generate(TARGET ildvs_msgs_idl FILES ${CMAKE_CURRENT_SOURCE_DIR}/idl/ildvs_
 
 ildvs_library(ildvs_dds
   SOURCES error.cpp qos.cpp layout.cpp topics.cpp settings.cpp security.cpp security_mode.cpp network_scope.cpp entity.cpp sample_json.cpp rate_stats.cpp record_file.cpp
-  DEPS CycloneDDS::ddsc nlohmann_json::nlohmann_json ildvs_config ildvs_command ildvs_clock)
+  DEPS CycloneDDS::ddsc nlohmann_json::nlohmann_json ildvs_config ildvs_command ildvs_clock yaml-cpp)
 # The generated C is compiled once, here, with its own (C) flags; consumers get its header through ildvs_dds.
 target_link_libraries(ildvs_dds PRIVATE ildvs_msgs_idl)
 target_include_directories(ildvs_dds PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
-target_compile_definitions(ildvs_dds PRIVATE ILDVS_SOURCE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config"
-  ILDVS_BUILD_DIR="${PROJECT_BINARY_DIR}" ILDVS_CONFIG_DIR="${ILDVS_CONFIG_DIR}")
 
 # DDS Security: the plugins of Debian's Cyclone DDS sit in a private library folder, so they are found here, at
 # configure time, and given to the C++ as full paths (security.cpp; Cyclone dlopens them per participant).

@@ -29,8 +29,11 @@ struct Settings {
 Settings read_settings(const config::Node& root);
 Settings load_settings(const std::string& yaml_path);
 
-// The settings file a tool uses when none is given: $ILDVS_DDS_CONFIG; else, for a binary run from its build
-// tree, the config/dds.yaml of its checkout; else the installed ILDVS_CONFIG_DIR/dds.yaml (/etc/ildvs).
+// The settings as a file read_settings reads back to the same settings (paths absolute), after `header`.
+std::string settings_yaml(const Settings& settings, const std::string& header);
+
+// The settings file a tool uses when none is given: $ILDVS_DDS_CONFIG; else dds.yaml in config::config_dir()
+// (for a binary run from its build tree the checkout's config/, else the installed /etc/ildvs).
 std::string default_settings_path();
 
 }  // namespace ildvs::dds

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "config/camera_section.hpp"
+#include "config/yaml_print.hpp"
 
 namespace ildvs::sim {
 namespace {
@@ -72,8 +73,7 @@ void read_cup(const Node& object, const Scene& scene, SceneObject& o) {
   }
   if (const auto opening = object.optional_child("opening")) {
     const CupOpening expected = *cup_opening(scene);
-    const auto c = opening->numbers("centre_m", 3);
-    if ((Eigen::Vector3d(c[0], c[1], c[2]) - expected.centre_m).norm() > kDerivedTolerance) {
+    if ((opening->vector3("centre_m") - expected.centre_m).norm() > kDerivedTolerance) {
       std::ostringstream why;
       why << "does not match the cup (position_m and table.height_m + size_m[2] give ["
           << expected.centre_m.x() << ", " << expected.centre_m.y() << ", " << expected.centre_m.z()
@@ -106,8 +106,8 @@ void emit_cup(YAML::Emitter& out, const Scene& scene) {
   const CupOpening opening = *cup_opening(scene);
   out << YAML::Key << "opening" << YAML::Comment("derived: the circle inside the rim, base frame");
   out << YAML::Value << YAML::BeginMap << YAML::Key << "centre_m" << YAML::Value << YAML::Flow
-      << std::vector<double>{opening.centre_m.x(), opening.centre_m.y(), opening.centre_m.z()} << YAML::Key
-      << "radius_m" << YAML::Value << opening.radius_m << YAML::EndMap;
+      << config::as_list(opening.centre_m) << YAML::Key << "radius_m" << YAML::Value << opening.radius_m
+      << YAML::EndMap;
 }
 
 }  // namespace
@@ -130,15 +130,14 @@ SimWorld read_sim_world(const Node& root) {
   SceneObject& o = w.scene.object;
   const Node object = root.child("object");
   o.shape = shape_of(object.choice("shape", {"box", "cylinder", "cup"}));
-  const auto size = object.numbers("size_m", 3);
-  o.size_m = Eigen::Vector3d(size[0], size[1], size[2]);
+  o.size_m = object.vector3("size_m");
   if (!(o.size_m.array() > 1e-4).all() || !(o.size_m.array() < 10.0).all())
     object.fail("size_m", "every extent must be in (0.0001, 10) m");
   if (o.shape != ObjectShape::box && o.size_m.x() != o.size_m.y())
     object.fail("size_m", std::string("a ") + shape_name(o.shape) +
                               "'s first two extents are its diameter and must be equal");
   o.position_m = vector2(object, "position_m");
-  o.yaw_rad = object.number_or("yaw_rad", 0.0, -10.0, 10.0);
+  o.yaw_rad = object.number_or("yaw_rad", o.yaw_rad, -10.0, 10.0);
   o.colour = colour(object, "colour_bgr", o.colour);
   if (o.shape == ObjectShape::cup) {
     read_cup(object, w.scene, o);
@@ -151,8 +150,7 @@ SimWorld read_sim_world(const Node& root) {
 
   if (const auto light = root.optional_child("light")) {
     if (light->has("towards_light")) {
-      const auto v = light->numbers("towards_light", 3);
-      const Eigen::Vector3d d(v[0], v[1], v[2]);
+      const Eigen::Vector3d d = light->vector3("towards_light");
       if (!(d.norm() > 1e-9)) light->fail("towards_light", "must not be zero");
       w.scene.light.towards_light = d.normalized();
     }
@@ -185,24 +183,18 @@ std::string sim_world_yaml(const SimWorld& w, const std::string& header) {
   const SceneObject& o = w.scene.object;
   out << YAML::Key << "object" << YAML::Value << YAML::BeginMap << YAML::Key << "shape" << YAML::Value
       << shape_name(o.shape) << YAML::Key << "size_m" << YAML::Value << YAML::Flow
-      << std::vector<double>{o.size_m.x(), o.size_m.y(), o.size_m.z()} << YAML::Key << "position_m"
-      << YAML::Value << YAML::Flow << std::vector<double>{o.position_m.x(), o.position_m.y()} << YAML::Key
-      << "yaw_rad" << YAML::Value << o.yaw_rad << YAML::Key << "colour_bgr" << YAML::Value << YAML::Flow
-      << list(o.colour);
+      << config::as_list(o.size_m) << YAML::Key << "position_m" << YAML::Value << YAML::Flow
+      << std::vector<double>{o.position_m.x(), o.position_m.y()} << YAML::Key << "yaw_rad" << YAML::Value
+      << o.yaw_rad << YAML::Key << "colour_bgr" << YAML::Value << YAML::Flow << list(o.colour);
   if (o.shape == ObjectShape::cup) emit_cup(out, w.scene);
   out << YAML::EndMap;
   const Light& l = w.scene.light;
   out << YAML::Key << "light" << YAML::Value << YAML::BeginMap << YAML::Key << "towards_light" << YAML::Value
-      << YAML::Flow << std::vector<double>{l.towards_light.x(), l.towards_light.y(), l.towards_light.z()}
-      << YAML::Key << "ambient" << YAML::Value << l.ambient << YAML::EndMap;
+      << YAML::Flow << config::as_list(l.towards_light) << YAML::Key << "ambient" << YAML::Value << l.ambient
+      << YAML::EndMap;
   out << YAML::Key << "background_bgr" << YAML::Value << YAML::Flow << list(w.scene.background);
   out << YAML::EndMap;
-  std::ostringstream text;
-  std::istringstream lines(header);
-  for (std::string line; std::getline(lines, line);)
-    text << "# " << line << "\n";
-  text << out.c_str() << "\n";
-  return text.str();
+  return config::config_text(out, header);
 }
 
 }  // namespace ildvs::sim

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "config/config_location.hpp"
 #include "live_run.hpp"
 #include "node/model.hpp"
 #include "supervised_process.hpp"
@@ -12,12 +13,6 @@ namespace ildvs::tools {
 
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
-
-std::string self_path() {
-  std::error_code ec;
-  const auto p = fs::read_symlink("/proc/self/exe", ec);
-  return ec ? std::string("ildvs") : p.string();
-}
 
 std::string ensure_model(const std::string& model, const std::string& demos_file,
                          const std::string& log_path) {
@@ -33,7 +28,8 @@ std::string ensure_model(const std::string& model, const std::string& demos_file
                  demos_file.c_str());
   }
   fs::create_directories(fs::path(model).parent_path());
-  SupervisedProcess train("ildvs train", {self_path(), "train", demos_file, "--out", model, "--quiet"},
+  SupervisedProcess train("ildvs train",
+                          {config::self_executable("ildvs"), "train", demos_file, "--out", model, "--quiet"},
                           log_path);
   const auto code = train.wait(10min);
   if (code != 0 || !fs::exists(model)) {

@@ -11,7 +11,4 @@ namespace ildvs::tools {
 std::string ensure_model(const std::string& model, const std::string& demos_file,
                          const std::string& log_path);
 
-// This executable (for running its own subcommands as child processes).
-std::string self_path();
-
 }  // namespace ildvs::tools

@@ -142,7 +142,7 @@ int evaluate_main(int argc, char** argv) {
     return 2;
   }
   if (print_config) {
-    std::printf("%s", describe(plan.config).c_str());
+    std::printf("%s", effective_config_yaml(plan.config).c_str());
     return 0;
   }
   try {

@@ -33,6 +33,7 @@ struct EvaluateConfig {
 
 // Throws config::ConfigError naming the file, line and key.
 EvaluateConfig load_evaluate_config(const std::string& path);
-std::string describe(const EvaluateConfig& config);
+// Every value, defaults included, as YAML that load_evaluate_config reads back to the same config.
+std::string effective_config_yaml(const EvaluateConfig& config);
 
 }  // namespace ildvs::tools::evaluate

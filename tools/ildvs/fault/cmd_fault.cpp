@@ -12,6 +12,7 @@
 
 #include "cli/args.hpp"
 #include "cli/progress.hpp"
+#include "config/config_location.hpp"
 #include "fault_catalog.hpp"
 #include "fault_report.hpp"
 #include "fileio/atomic_file.hpp"
@@ -22,12 +23,6 @@ namespace ildvs::tools {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string self_path() {
-  char buf[4096];
-  const ssize_t n = ::readlink("/proc/self/exe", buf, sizeof buf - 1);
-  return n > 0 ? std::string(buf, static_cast<std::size_t>(n)) : "ildvs";
-}
 
 int list_main(int argc, char** argv) {
   bool quick = false;
@@ -88,7 +83,7 @@ int run_main(int argc, char** argv) {
   env.controld = ILDVS_CONTROLD_PATH;
   env.perception = ILDVS_PERCEPTION_PATH;
   env.simrobot = ILDVS_SIMROBOT_PATH;
-  env.ildvs = self_path();
+  env.ildvs = config::self_executable("ildvs");
   fs::create_directories(out);
   const std::string out_dir = fs::absolute(out).lexically_normal().string();
   topic::install_stop_handlers();
