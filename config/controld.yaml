@@ -1,6 +1,7 @@
-# ildvs-controld configuration (schema: daemon/controld_config.cpp; `ildvs-controld --check-config FILE` prints
-# the effective values). Units are in the key names. Unknown keys, wrong types, out-of-range or inconsistent values
-# are errors that name the key and line; nothing is silently defaulted that is not printed by --check-config.
+# ildvs-controld configuration (schema: daemon/controld_config.cpp; `ildvs-controld --config FILE --print-config`
+# prints the effective values, `--check` validates). Units are in the key names. Unknown keys, wrong types,
+# out-of-range or inconsistent values are errors that name the key and line; nothing is silently defaulted that is
+# not printed by --print-config.
 
 loop:
   rate_hz: 1000               # control rate; the robot is commanded every period

@@ -119,8 +119,8 @@ else
 fi
 
 # ExecStartPre of ildvs-controld.service on the installed configuration.
-under_mdwe "$P/bin/ildvs-controld" --check-config "$root$confdir/controld.yaml" >"$root/check.log" 2>&1 ||
-  fail "ildvs-controld --check-config $confdir/controld.yaml: $(tail -3 "$root/check.log")"
+under_mdwe "$P/bin/ildvs-controld" --config "$root$confdir/controld.yaml" --check >"$root/check.log" 2>&1 ||
+  fail "ildvs-controld --config $confdir/controld.yaml --check: $(tail -3 "$root/check.log")"
 # ExecStartPre of ildvs-perception.service: the installed perception.yaml names the installed detector (made by
 # tools/fetch-models, which tools/test runs); without it the check must fail with exit 2 and name the model.
 model=$prefix/share/ildvs/third_party_models/centernet/centernet.pb

@@ -134,16 +134,16 @@ done
 grep -q "PKCS7_verify:signature failure" "$dir/tampered.log" || fail "tampered: no signature failure in the log"
 grep -q "Certificate not valid: error: certificate signature failure; subject: /CN=controld" "$dir/foreign.log" ||
   fail "foreign: no certificate failure in the log"
-# The start check (--check-config, the unit's ExecStartPre) names a missing identity file.
+# The start check (--check, the unit's ExecStartPre) names a missing identity file.
 cp -a "$dir/sec" "$dir/keyless"
 rm "$dir/keyless/controld/identity_key.pem"
 configs keyless "$dir/keyless"
-"$controld" --check-config "$dir/keyless-controld.yaml" >/dev/null 2>"$dir/keyless.log"
+"$controld" --config "$dir/keyless-controld.yaml" --check >/dev/null 2>"$dir/keyless.log"
 code=$?
-[ "$code" -eq 2 ] || fail "--check-config without controld's key exited $code, expected 2"
+[ "$code" -eq 2 ] || fail "--check without controld's key exited $code, expected 2"
 grep -q "identity 'controld' needs $dir/keyless/controld/identity_key.pem" "$dir/keyless.log" ||
   fail "keyless: $(cat "$dir/keyless.log")"
-"$controld" --check-config "$dir/secure-controld.yaml" >/dev/null 2>&1 || fail "--check-config of the secured config"
+"$controld" --config "$dir/secure-controld.yaml" --check >/dev/null 2>&1 || fail "--check of the secured config"
 grep -q "controld/permissions.p7s: tampered" "$dir/tampered-check.log" || fail "check: $(cat "$dir/tampered-check.log")"
 grep -q "controld/identity_cert.pem: signed by another CA" "$dir/foreign-check.log" ||
   fail "check: $(cat "$dir/foreign-check.log")"

@@ -19,7 +19,7 @@ Outcome check_config(const std::string& name, const std::function<void(ConfigFil
   edit(files);
   const std::string path = files.write();
   if (corrupt_text) corrupt_text(path);
-  const RunResult r = run({ILDVS_CONTROLD, "--check-config", path}, 30s);
+  const RunResult r = run({ILDVS_CONTROLD, "--config", path, "--check"}, 30s);
   return {r.exit_code, r.err, r.out};
 }
 
@@ -27,14 +27,15 @@ TEST(ControldConfig, ShippedConfigIsValidAndItsEffectiveConfigReadsBackTheSame) 
   TempDir dir("config-roundtrip");
   ConfigFiles files(dir, 1);
   const std::string path = files.write();
-  const RunResult first = run({ILDVS_CONTROLD, "--check-config", path}, 30s);
+  const RunResult first = run({ILDVS_CONTROLD, "--config", path, "--print-config"}, 30s);
   ASSERT_EQ(first.exit_code, 0) << first.err;
   const std::string effective = first.out;
   EXPECT_NE(effective.find("rate_hz: 1000"), std::string::npos);
   EXPECT_NE(effective.find("hold_decel_s: 0.5"), std::string::npos);
   EXPECT_NE(effective.find("auto_resume: false"), std::string::npos);  // defaults are printed, not hidden
   std::ofstream(dir.file("effective.yaml")) << effective;
-  const RunResult second = run({ILDVS_CONTROLD, "--check-config", dir.file("effective.yaml")}, 30s);
+  const RunResult second =
+      run({ILDVS_CONTROLD, "--config", dir.file("effective.yaml"), "--print-config"}, 30s);
   ASSERT_EQ(second.exit_code, 0) << second.err;
   // The comment line names the source file; everything else must match.
   const auto body = [](const std::string& s) { return s.substr(s.find('\n')); };
@@ -47,13 +48,14 @@ TEST(ControldConfig, ARobotBusSectionReadsBackTheSame) {
   files.set("bus",
             "{backend: udp, udp: {local_port: 47300, peer_port: 47301}, protocol: joint, can_fd: true,"
             " data_bitrate: 5000000}");
-  const RunResult first = run({ILDVS_CONTROLD, "--check-config", files.write()}, 30s);
+  const RunResult first = run({ILDVS_CONTROLD, "--config", files.write(), "--print-config"}, 30s);
   ASSERT_EQ(first.exit_code, 0) << first.err;
   EXPECT_NE(first.out.find("protocol: joint"), std::string::npos) << first.out;
   EXPECT_NE(first.out.find("node_ids: [1, 2, 3, 4, 5, 6, 7]"), std::string::npos)
       << first.out;  // defaults shown
   std::ofstream(dir.file("effective.yaml")) << first.out;
-  const RunResult second = run({ILDVS_CONTROLD, "--check-config", dir.file("effective.yaml")}, 30s);
+  const RunResult second =
+      run({ILDVS_CONTROLD, "--config", dir.file("effective.yaml"), "--print-config"}, 30s);
   ASSERT_EQ(second.exit_code, 0) << second.err;
   const auto body = [](const std::string& s) { return s.substr(s.find('\n')); };
   EXPECT_EQ(body(second.out), body(first.out));
@@ -63,12 +65,13 @@ TEST(ControldConfig, ATablePlaneDepthTakesAHeightBelowTheBaseAndReadsBackTheSame
   TempDir dir("config-plane");
   ConfigFiles files(dir, 1);
   files.set("camera.depth", "{mode: table_plane, value_m: -0.25}");
-  const RunResult first = run({ILDVS_CONTROLD, "--check-config", files.write()}, 30s);
+  const RunResult first = run({ILDVS_CONTROLD, "--config", files.write(), "--print-config"}, 30s);
   ASSERT_EQ(first.exit_code, 0) << first.err;
   EXPECT_NE(first.out.find("mode: table_plane"), std::string::npos) << first.out;
   EXPECT_NE(first.out.find("value_m: -0.25"), std::string::npos) << first.out;
   std::ofstream(dir.file("effective.yaml")) << first.out;
-  const RunResult second = run({ILDVS_CONTROLD, "--check-config", dir.file("effective.yaml")}, 30s);
+  const RunResult second =
+      run({ILDVS_CONTROLD, "--config", dir.file("effective.yaml"), "--print-config"}, 30s);
   ASSERT_EQ(second.exit_code, 0) << second.err;
   // A length stays a length: the same value under object_size is refused, naming the key.
   const auto r = check_config(
@@ -160,6 +163,48 @@ TEST(ControldConfig, CorruptModelFileExits2WithTheLoadersReason) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.stderr_text.find("node.model_file:"), std::string::npos) << r.stderr_text;
   EXPECT_NE(r.stderr_text.find("magic"), std::string::npos) << r.stderr_text;
+}
+
+TEST(ControldConfig, CheckValidatesSilentlyAndPrintConfigPrintsTheSameWithOrWithoutIt) {
+  TempDir dir("config-cli");
+  const std::string path = ConfigFiles(dir, 1).write();
+  const auto with = [&path](std::vector<std::string> flags) {
+    flags.insert(flags.begin(), {ILDVS_CONTROLD, "--config", path});
+    const RunResult r = run(flags, 30s);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return r.out;
+  };
+  EXPECT_EQ(with({"--check"}), "");
+  const std::string printed = with({"--print-config"});
+  EXPECT_EQ(printed.rfind("# effective configuration of ildvs-controld, from ", 0), 0u) << printed;
+  EXPECT_EQ(with({"--check", "--print-config"}), printed);
+}
+
+TEST(ControldConfig, TheDeprecatedCheckConfigIsCheckPlusPrintConfig) {
+  TempDir dir("config-alias");
+  ConfigFiles files(dir, 1);
+  const std::string path = files.write();
+  const RunResult alias = run({ILDVS_CONTROLD, "--check-config", path}, 30s);
+  ASSERT_EQ(alias.exit_code, 0) << alias.err;
+  EXPECT_NE(alias.err.find("--check-config FILE is deprecated: use --config FILE --check --print-config"),
+            std::string::npos)
+      << alias.err;
+  const RunResult current = run({ILDVS_CONTROLD, "--config", path, "--check", "--print-config"}, 30s);
+  ASSERT_EQ(current.exit_code, 0) << current.err;
+  EXPECT_EQ(alias.out, current.out);
+  files.set("loop.rate_hz", "-1000");
+  const RunResult bad = run({ILDVS_CONTROLD, "--check-config", files.write()}, 30s);
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("loop.rate_hz: -1000 is out of range"), std::string::npos) << bad.err;
+}
+
+TEST(ControldConfig, HelpDocumentsTheOneCliOfBothProcesses) {
+  const RunResult help = run({ILDVS_CONTROLD, "--help"}, 30s);
+  ASSERT_EQ(help.exit_code, 0) << help.err;
+  for (const char* option : {"--check ", "--print-config", "--check-config", "--config"})
+    EXPECT_NE(help.out.find(option), std::string::npos) << option << " in\n" << help.out;
+  EXPECT_NE(help.out.find("deprecated"), std::string::npos) << help.out;
+  EXPECT_NE(help.out.find("the same on ildvs-perception"), std::string::npos) << help.out;
 }
 
 TEST(ControldConfig, BadArgumentsExit2) {

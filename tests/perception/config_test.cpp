@@ -3,6 +3,7 @@
 #include <fstream>
 
 #include "perception_config.hpp"
+#include "support/same_fields.hpp"
 #include "test_files.hpp"
 
 namespace ildvs::perception {
@@ -52,7 +53,8 @@ TEST_F(PerceptionConfigTest, ReadsAYoloConfigWithDefaultsAndResolvesPathsAgainst
   EXPECT_EQ(c.target.class_id, 1);
   EXPECT_EQ(c.filter_window, 50);
   EXPECT_EQ(c.publish.kind, PublishConfig::Kind::dds);
-  EXPECT_NE(describe(c).find("class: mouse (id 1)"), std::string::npos) << describe(c);
+  EXPECT_NE(effective_config_yaml(c).find("class: mouse  # id 1"), std::string::npos)
+      << effective_config_yaml(c);
 }
 
 TEST_F(PerceptionConfigTest, TrackingDefaultsToSyncAndReadsTheFlowSection) {
@@ -66,7 +68,8 @@ TEST_F(PerceptionConfigTest, TrackingDefaultsToSyncAndReadsTheFlowSection) {
   EXPECT_EQ(c.tracking.max_coast_frames, 12);
   EXPECT_EQ(c.tracking.max_points, 40);
   EXPECT_EQ(c.tracking.min_points, 5);
-  EXPECT_NE(describe(c).find("tracking:\n  mode: flow\n  min_iou: 0.4"), std::string::npos) << describe(c);
+  EXPECT_NE(effective_config_yaml(c).find("tracking:\n  mode: flow\n  min_iou: 0.4"), std::string::npos)
+      << effective_config_yaml(c);
   EXPECT_NE(error_of(std::string(kYolo) + "tracking: {mode: kcf}\n").find("perception.yaml:9: tracking.mode"),
             std::string::npos)
       << error_of(std::string(kYolo) + "tracking: {mode: kcf}\n");
@@ -134,12 +137,91 @@ TEST_F(PerceptionConfigTest, ColorDetectorNeedsNoModelAndWrapsHue) {
       std::string::npos);
 }
 
+#define NF(x) ILDVS_NUMBER_FIELD(a, b, x)
+#define TF(x) ILDVS_TEXT_FIELD(a, b, x)
+
+// Every field the schema reads, read from two files.
+void expect_same(const PerceptionConfig& a, const PerceptionConfig& b) {
+  test::expect_same_numbers({NF(camera_id), NF(source.kind), NF(source.width), NF(source.height),
+                             NF(source.fps), NF(source.loop), NF(source.pace_fps), NF(source.reopen_period_s),
+                             NF(source.sim.pose_from), NF(source.sim.pose_timeout_s), NF(detector.kind),
+                             NF(detector.layout)});
+  test::expect_same_numbers({NF(detector.input_width), NF(detector.input_height), NF(detector.letterbox),
+                             NF(detector.confidence), NF(detector.nms_iou), NF(detector.threads),
+                             NF(detector.color.hue_min), NF(detector.color.hue_max),
+                             NF(detector.color.sat_min), NF(detector.color.sat_max),
+                             NF(detector.color.val_min), NF(detector.color.val_max)});
+  test::expect_same_numbers({NF(detector.color.min_area_px), NF(target.class_id), NF(target.min_confidence),
+                             NF(target.max_misses), NF(target.min_iou), NF(filter_window),
+                             NF(faults.corner_jitter_px), NF(faults.aspect_jitter),
+                             NF(faults.dropout_probability), NF(faults.false_positive_probability),
+                             NF(faults.seed), NF(tracking.mode)});
+  test::expect_same_numbers({NF(tracking.min_iou), NF(tracking.max_coast_frames), NF(tracking.max_points),
+                             NF(tracking.min_points), NF(tracking.detector_delay_s), NF(output.annotate),
+                             NF(output.annotate_every), NF(publish.kind), NF(stats_period_s)});
+  test::expect_same_texts({TF(source.device), TF(source.path), TF(source.sim.scene), TF(detector.model),
+                           TF(detector.darknet_cfg), TF(detector.names), TF(detector.color.class_name),
+                           TF(target.class_name), TF(output.annotate_path), TF(output.features_log),
+                           TF(publish.dds_settings)});
+  EXPECT_EQ(a.detector.class_names, b.detector.class_names);
+  EXPECT_EQ(a.output.desired_corners, b.output.desired_corners);
+}
+
+// The printed text after its header line (which names the file it was read from).
+std::string body(const std::string& printed) {
+  return printed.substr(printed.find('\n'));
+}
+
+// What the printer writes, the reader reads back to the same configuration (every source and detector kind).
+TEST_F(PerceptionConfigTest, ThePrintedConfigReadsBackTheSame) {
+  std::ofstream(dir_.path() / "model.onnx") << "x";
+  std::ofstream(dir_.path() / "clip.avi") << "x";
+  const std::vector<std::string> configs = {
+      std::string(kYolo) + "tracking: {mode: flow, min_iou: 0.4, max_coast_frames: 12}\nfilter_window: 7\n",
+      "source: {kind: video, path: clip.avi, loop: true, pace_fps: 12.5}\n"
+      "detector: {kind: yolo, layout: yolov8, model: model.onnx, names: classes.names, input_width: 320,"
+      " input_height: 256, resize: stretch, threads: 3, nms_iou: 0.5}\n"
+      "target: {class: cup, min_confidence: 0.6, max_misses: 9, min_iou: 0.1}\n"
+      "output: {annotate: video, annotate_path: out.avi, annotate_every: 3, desired_corners: [1, 2, 3, 4, 5, "
+      "6, 7,"
+      " 8], features_log: log.jsonl}\n"
+      "faults: {corner_jitter_px: 2, aspect_jitter: 0.1, dropout_probability: 0.2, seed: 99}\n"
+      "publish: {kind: none}\nstats_period_s: 0\ncamera_id: 3\n",
+      "source: {kind: camera, device: /dev/video7, width: 320, height: 240, fps: 60, reopen_period_s: 0.5}\n"
+      "detector: {kind: color, confidence: 0.5, color: {hue_min: 170, hue_max: 8, sat_min: 10, val_max: 200,"
+      " min_area_px: 50, class_name: red_marker}}\n"
+      "target: {class: red_marker}\n",
+  };
+  for (const auto& yaml : configs) {
+    SCOPED_TRACE(yaml);
+    const PerceptionConfig first = parse(yaml);
+    const std::string printed = effective_config_yaml(first);
+    const PerceptionConfig second =
+        parse_perception_config(printed, "printed.yaml", "/nowhere");  // paths absolute
+    expect_same(first, second);
+    EXPECT_EQ(body(effective_config_yaml(second)), body(printed));
+  }
+}
+
+TEST_F(PerceptionConfigTest, TheShippedSimConfigReadsBackTheSame) {
+  const PerceptionConfig first = load_perception_config((repo_config_dir() / "perception-sim.yaml").string());
+  EXPECT_EQ(first.source.sim.scene, (repo_config_dir() / "sim/mouse.yaml").string());
+  const std::string printed = effective_config_yaml(first);
+  const PerceptionConfig second = parse_perception_config(printed, "printed.yaml", "/nowhere");
+  expect_same(first, second);
+  EXPECT_EQ(body(effective_config_yaml(second)), body(printed));
+}
+
 TEST_F(PerceptionConfigTest, TheShippedDefaultConfigIsValidOnceTheModelIsFetched) {
   ILDVS_REQUIRE_FILE(centernet_model());
   const PerceptionConfig c = load_perception_config((repo_config_dir() / "perception.yaml").string());
   EXPECT_EQ(c.detector.kind, DetectorConfig::Kind::centernet);
   EXPECT_EQ(c.target.class_name, "cup");
   EXPECT_EQ(c.target.class_id, 41);  // COCO index of cup
+  // Its effective config reads back the same.
+  const PerceptionConfig again = parse_perception_config(effective_config_yaml(c), "printed.yaml", "/");
+  expect_same(c, again);
+  EXPECT_EQ(body(effective_config_yaml(again)), body(effective_config_yaml(c)));
 }
 
 }  // namespace

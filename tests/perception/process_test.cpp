@@ -74,6 +74,51 @@ TEST(PerceptionProcess, HelpExitsZeroAndBadArgumentsExitTwo) {
   EXPECT_EQ(WEXITSTATUS(std::system((std::string(ILDVS_PERCEPTION_BIN) + " 2>/dev/null").c_str())), 2);
 }
 
+// stdout of `ildvs-perception ARGS` (stderr to err.txt in `dir`), with its exit code.
+std::pair<int, std::string> run_stdout(const fs::path& dir, const std::string& args) {
+  const fs::path out = dir / "stdout.txt";
+  const int status = std::system((std::string(ILDVS_PERCEPTION_BIN) + " " + args + " >" + out.string() +
+                                  " 2>" + (dir / "err.txt").string())
+                                     .c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out)};
+}
+
+TEST(PerceptionProcess, CheckAndPrintConfigAreTheOneCliOfBothProcesses) {
+  TempDir dir;
+  fs::create_directories(dir.path() / "frames");
+  cv::imwrite((dir.path() / "frames" / "00.png").string(),
+              frame_with_marker(100, 100));  // --check opens the source
+  std::ofstream(dir.path() / "p.yaml") << "source: {kind: images, path: frames}\n"
+                                       << kColorDetector << "tracking: {mode: flow, max_points: 32}\n";
+  const std::string config = (dir.path() / "p.yaml").string();
+  const auto [check_code, check_out] = run_stdout(dir.path(), "--config " + config + " --check");
+  EXPECT_EQ(check_code, 0) << slurp(dir.path() / "err.txt");
+  EXPECT_EQ(check_out, "");
+  // The effective config is logged on stderr as the same YAML.
+  EXPECT_TRUE(has(slurp(dir.path() / "err.txt"), "tracking:\n  mode: flow\n"))
+      << slurp(dir.path() / "err.txt");
+  const auto [print_code, printed] = run_stdout(dir.path(), "--config " + config + " --print-config");
+  ASSERT_EQ(print_code, 0) << slurp(dir.path() / "err.txt");
+  EXPECT_TRUE(has(printed, "  path: " + (dir.path() / "frames").string() + "\n")) << printed;
+  EXPECT_TRUE(has(printed, "  max_points: 32\n")) << printed;
+  // What it prints reads back to the same configuration, printed the same.
+  std::ofstream(dir.path() / "printed.yaml") << printed;
+  const auto [again_code, again] = run_stdout(
+      dir.path(), "--config " + (dir.path() / "printed.yaml").string() + " --check --print-config");
+  ASSERT_EQ(again_code, 0) << slurp(dir.path() / "err.txt");
+  EXPECT_EQ(again.substr(again.find('\n')), printed.substr(printed.find('\n')));
+  std::ofstream(dir.path() / "p.yaml") << "source: {kind: images, path: frames}\n"
+                                       << kColorDetector << "filter_window: 0\n";
+  const auto [bad_code, bad_out] = run_stdout(dir.path(), "--config " + config + " --check");
+  EXPECT_EQ(bad_code, 2);
+  EXPECT_TRUE(has(slurp(dir.path() / "err.txt"), "filter_window: 0 is out of range [1, 512]"))
+      << slurp(dir.path() / "err.txt");
+  const auto [help_code, help] = run_stdout(dir.path(), "--help");
+  EXPECT_EQ(help_code, 0);
+  EXPECT_TRUE(has(help, "--check ") && has(help, "--print-config") && has(help, "the same on ildvs-controld"))
+      << help;
+}
+
 TEST(PerceptionProcess, MissingModelFileIsAStartupErrorNamingKeyAndPath) {
   TempDir dir;
   fs::create_directories(dir.path() / "frames");

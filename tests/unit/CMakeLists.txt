@@ -3,6 +3,15 @@ ildvs_test(test_core
   SOURCES test_vs_law.cpp test_interaction.cpp test_so3.cpp test_frames.cpp test_box_features.cpp test_schemes.cpp
           test_feature_transport.cpp
   DEPS ildvs_core LABELS unit)
+# The strict YAML reader's typed getters, the printers' helpers and where the configuration directory is.
+ildvs_test(test_config SOURCES test_config_getters.cpp DEPS ildvs_config LABELS unit)
+target_compile_definitions(test_config PRIVATE ILDVS_TEST_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config"
+  ILDVS_INSTALLED_CONFIG_DIR="${ILDVS_CONFIG_DIR}")
+# Each schema's printer against its reader on the shipped configs, and `ildvs demo`'s run configs through the schemas.
+ildvs_test(test_config_roundtrip SOURCES test_config_roundtrip.cpp test_demo_configs.cpp DEPS ildvs_closed_loop_runs
+           LABELS unit)
+target_compile_definitions(test_config_roundtrip PRIVATE ILDVS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(test_config_roundtrip PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 ildvs_test(test_eval SOURCES test_eval.cpp DEPS ildvs_eval LABELS unit)
 ildvs_test(test_sim SOURCES test_closed_loop.cpp test_scene_fit.cpp DEPS ildvs_sim LABELS unit)
 # The simulated camera: scene geometry against hand-computed projections, rendered pixels against it.

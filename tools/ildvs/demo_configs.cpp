@@ -121,6 +121,7 @@ DemoConfigFiles write_demo_configs(const DemoConfigInputs& in) {
   // A transient perception stall (this is a shared machine) holds and then resumes instead of ending the run.
   c.control.auto_resume = true;
   if (in.rt_priority >= 0) c.rt.priority = in.rt_priority;
+  if (in.rt_cpu >= 0) c.rt.cpu = in.rt_cpu;
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = Eigen::Vector3d::Constant(-1e9);
   for (const auto& path : in.task.paths) {
     for (const auto& p : path) {

@@ -39,6 +39,7 @@ struct DemoConfigInputs {
   // bus.feedback_timeout_ms; else the template's)
   double bus_feedback_timeout_s = 0.0;
   int rt_priority = -1;  // ≥ 0: rt.priority (0: SCHED_OTHER, for a one-CPU guest); else the template's
+  int rt_cpu = -1;       // ≥ 0: rt.cpu, the CPU the control thread is pinned to; else the template's
   vision::DetectorFaults faults;     // injected by perception (off unless any() is true)
   bool annotate = true;              // perception writes annotated frames (frames_dir)
   std::string model_file;            // absolute; empty for dvs

@@ -41,16 +41,6 @@ std::string pose_text(const Pose& pose) {
   return s.str();
 }
 
-// rt.cpu in a run's controld.yaml (written by write_demo_configs with the template's "cpu: -1").
-void pin_control_thread(const std::string& path, int cpu) {
-  std::ifstream in(path);
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const auto at = text.find("cpu: -1");
-  if (at == std::string::npos) throw std::runtime_error(path + ": no rt.cpu to set");
-  text.replace(at, 7, "cpu: " + std::to_string(cpu));
-  std::ofstream(path) << text;
-}
-
 }  // namespace
 
 FaultEnv make_fault_env(const std::string& source_dir, const std::string& dds_settings, int domain) {
@@ -109,8 +99,8 @@ FaultRig::FaultRig(const FaultEnv& env, const RigSpec& spec) : env_(env), spec_(
     in.bus_feedback_timeout_s = spec.feedback_timeout_s;
   }
   in.rt_priority = spec.rt_priority;
+  in.rt_cpu = spec.controller_cpu;
   files_ = write_demo_configs(in);
-  if (spec.controller_cpu >= 0) pin_control_thread(files_.controld, spec.controller_cpu);
   config_ = controld::load_config(files_.controld);
   settings_ = dds::load_settings(files_.dds);
   op_ = std::make_unique<DemoOperator>(settings_, spec.dir + "/status.jsonl");
