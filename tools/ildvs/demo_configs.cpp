@@ -178,8 +178,10 @@ DemoConfigFiles write_demo_configs(const DemoConfigInputs& in) {
 
   // Every file through its schema's checks before any process starts (a bad one names its file, line and
   // key).
-  (void)controld::load_config(f.controld);
-  (void)perception::load_perception_config(f.perception);
+  if (in.check_written) {
+    (void)controld::load_config(f.controld);
+    (void)perception::load_perception_config(f.perception);
+  }
   return f;
 }
 

@@ -44,6 +44,9 @@ struct DemoConfigInputs {
   bool annotate = true;              // perception writes annotated frames (frames_dir)
   std::string model_file;            // absolute; empty for dvs
   double workspace_margin_m = 0.15;  // the workspace: every demonstration's box grown by this
+  // Read every written file back through its schema (model file included) before returning; off only for a
+  // fault that hands the process a file it must refuse itself.
+  bool check_written = true;
 };
 
 struct DemoConfigFiles {

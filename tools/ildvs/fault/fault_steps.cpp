@@ -106,6 +106,7 @@ DemoConfigFiles configs_only(const FaultEnv& env, const std::string& dir, const 
                              const std::string& model) {
   DemoConfigInputs in = fault_config_inputs(env, dir, scheme);
   in.model_file = model;
+  in.check_written = false;  // the startup faults hand ildvs-controld a model it must refuse itself
   return write_demo_configs(in);
 }
 
