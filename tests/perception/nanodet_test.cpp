@@ -115,7 +115,13 @@ TEST_F(NanoDetConfig, DefaultsTo416AndTakesAnotherSize) {
   c = parse_perception_config(yaml(", input_width: 320", coco()), "p.yaml", dir_.path().string());
   EXPECT_EQ(c.detector.input_width, 320);
   EXPECT_EQ(c.detector.input_height, 320);  // square unless told
-  EXPECT_NE(describe(c).find("kind: nanodet"), std::string::npos);
+  // The printer writes what the reader takes back (a 320 graph stays 320).
+  const std::string printed = effective_config_yaml(c);
+  EXPECT_NE(printed.find("kind: nanodet"), std::string::npos) << printed;
+  const auto again = parse_perception_config(printed, "printed.yaml", "/");
+  EXPECT_EQ(again.detector.kind, DetectorConfig::Kind::nanodet);
+  EXPECT_EQ(again.detector.input_width, 320);
+  EXPECT_EQ(again.detector.input_height, 320);
 }
 
 TEST_F(NanoDetConfig, BadSizeOrClassCountNamesTheKey) {
