@@ -1,4 +1,4 @@
-// The loop's timing since start as JSON, for the jitter benchmark (tools/bench-controld).
+// The loop's timing since start as JSON, for the jitter benchmark (tools/scripts/bench-controld).
 #pragma once
 
 #include <string>

@@ -91,7 +91,7 @@ class YoloDetector final : public Detector {
 
 class CenterNetDetector final : public Detector {
  public:
-  // Output names given by tools/centernet/fetch-and-convert (the model's own head names).
+  // Output names given by tools/fetch-models (the model's own head names).
   static constexpr const char* heatmap_output = "tower_0/keypoints";
   static constexpr const char* distances_output = "tower_0/wh";
 
@@ -101,7 +101,7 @@ class CenterNetDetector final : public Detector {
     for (const char* name : {heatmap_output, distances_output}) {
       if (net_.getLayerId(name) < 0) {
         throw std::runtime_error(c.model + ": no layer '" + name +
-                                 "': not a graph made by tools/centernet/fetch-and-convert");
+                                 "': not a graph made by tools/fetch-models");
       }
     }
     params_ = {static_cast<int>(c.class_names.size()), 4, static_cast<float>(c.confidence), 100};

@@ -145,7 +145,7 @@ DetectorConfig read_detector(const Node& n) {
                           std::to_string(d.class_names.size()));
     }
   } else {
-    // The converted CenterNet graph has a fixed 512 x 512 input (see tools/centernet).
+    // The converted CenterNet graph has a fixed 512 x 512 input (see tools/models/tfjs_to_frozen_pb.py).
     d.input_width = d.input_height = 512;
     if (d.class_names.size() != 80) {
       n.fail("names", "the CenterNet model has 80 COCO classes, '" + d.names + "' lists " +

@@ -9,17 +9,16 @@ ildvs_defaults(ildvs_tool_bus)
 # too: run configs, the operator seat, process supervision, a live run over the real processes, the model
 # cache, and the evaluation's plan, run modes and report.
 add_library(ildvs_closed_loop_runs STATIC
-  ildvs/demo_configs.cpp ildvs/demo_operator.cpp ildvs/supervised_process.cpp ildvs/live_run.cpp
-  ildvs/model_cache.cpp ildvs/topic_common.cpp
+  ildvs/runs/demo_configs.cpp ildvs/runs/demo_operator.cpp ildvs/runs/supervised_process.cpp
+  ildvs/runs/live_run.cpp ildvs/runs/model_cache.cpp ildvs/topic/topic_common.cpp
   ildvs/evaluate/evaluate_config.cpp ildvs/evaluate/plan.cpp ildvs/evaluate/inprocess_run.cpp
   ildvs/evaluate/hil_run.cpp ildvs/evaluate/host_timing.cpp ildvs/evaluate/run_metrics.cpp ildvs/evaluate/report.cpp
   ildvs/fault/scripted_features.cpp ildvs/fault/fault_rig.cpp ildvs/fault/motion_check.cpp
   ildvs/fault/fault_steps.cpp ildvs/fault/faults_features.cpp ildvs/fault/faults_processes.cpp
   ildvs/fault/faults_commands.cpp ildvs/fault/faults_bus.cpp ildvs/fault/faults_files.cpp
   ildvs/fault/fault_catalog.cpp ildvs/fault/fault_report.cpp)
-target_include_directories(ildvs_closed_loop_runs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/ildvs
-                                                         ${CMAKE_CURRENT_SOURCE_DIR}/ildvs/evaluate
-                                                         ${CMAKE_CURRENT_SOURCE_DIR}/ildvs/fault)
+# Includes name their folder under ildvs/ ("runs/live_run.hpp", "evaluate/plan.hpp").
+target_include_directories(ildvs_closed_loop_runs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/ildvs)
 target_link_libraries(ildvs_closed_loop_runs PUBLIC
   ildvs_eval ildvs_controld_config ildvs_controld_shell ildvs_perception_config ildvs_perception ildvs_demo ildvs_dds ildvs_wire ildvs_node ildvs_sim_scene ildvs_plot ildvs_fileio
   ildvs_safety ildvs_detector_faults_config ildvs_process ildvs_rt
@@ -36,15 +35,18 @@ target_include_directories(ildvs_security_setup PUBLIC ${CMAKE_CURRENT_SOURCE_DI
 target_link_libraries(ildvs_security_setup PUBLIC OpenSSL::Crypto ildvs_dds ildvs_fileio ildvs_cli)
 ildvs_defaults(ildvs_security_setup)
 
-# The `ildvs` operator tool: one executable, one subcommand per file under ildvs/ (`topic` is a family of
-# topic_<verb>.cpp files behind cmd_topic.cpp; `evaluate` lives in ildvs/evaluate/).
+# The `ildvs` operator tool: one executable; the dispatcher (main, subcommands, verb_table) at the top of ildvs/,
+# one folder per subcommand family (demo/, topic/, node/, sim/, bus/, evaluate/, fault/, security/), and runs/
+# for what the closed-loop families share.
 ildvs_executable(ildvs
-  SOURCES ildvs/main.cpp ildvs/subcommands.cpp ildvs/cmd_sim.cpp ildvs/cmd_bus_check.cpp
-          ildvs/cmd_topic.cpp ildvs/topic_list.cpp ildvs/topic_echo.cpp ildvs/topic_hz.cpp
-          ildvs/topic_record.cpp ildvs/topic_pub.cpp
-          ildvs/cmd_train.cpp ildvs/cmd_rollout.cpp ildvs/cmd_node_check.cpp ildvs/node_cli.cpp ildvs/node_plots.cpp
-          ildvs/cmd_demo.cpp ildvs/demo_report.cpp ildvs/cmd_fit_scene.cpp ildvs/evaluate/cmd_evaluate.cpp
-          ildvs/fault/cmd_fault.cpp ildvs/security/cmd_security.cpp ildvs/verb_table.cpp
+  SOURCES ildvs/main.cpp ildvs/subcommands.cpp ildvs/verb_table.cpp
+          ildvs/sim/cmd_sim.cpp ildvs/sim/cmd_fit_scene.cpp ildvs/bus/cmd_bus_check.cpp
+          ildvs/topic/cmd_topic.cpp ildvs/topic/topic_list.cpp ildvs/topic/topic_echo.cpp ildvs/topic/topic_hz.cpp
+          ildvs/topic/topic_record.cpp ildvs/topic/topic_pub.cpp
+          ildvs/node/cmd_train.cpp ildvs/node/cmd_rollout.cpp ildvs/node/cmd_node_check.cpp ildvs/node/node_cli.cpp
+          ildvs/node/node_plots.cpp
+          ildvs/demo/cmd_demo.cpp ildvs/demo/demo_report.cpp ildvs/evaluate/cmd_evaluate.cpp
+          ildvs/fault/cmd_fault.cpp ildvs/security/cmd_security.cpp
   DEPS ildvs_closed_loop_runs ildvs_security_setup ildvs_sim ildvs_cli ildvs_plot ildvs_dds ildvs_command ildvs_tool_bus
        ildvs_node_train ildvs_demo ildvs_sim_scene ildvs_camera_config yaml-cpp opencv_core opencv_imgproc
        opencv_imgcodecs)
@@ -56,8 +58,8 @@ target_compile_definitions(ildvs PRIVATE
   ILDVS_SIMROBOT_PATH="$<TARGET_FILE:ildvs-simrobot>")
 add_dependencies(ildvs ildvs-controld ildvs-perception ildvs-simrobot)
 
-# One-way features latency between two processes, for tools/bench-dds-latency.
-ildvs_executable(ildvs-dds-latency SOURCES bench/dds_latency.cpp DEPS ildvs_dds ildvs_cli ildvs_rt ildvs_stats)
+# One-way features latency between two processes, for tools/scripts/bench-dds-latency.
+ildvs_executable(ildvs-dds-latency SOURCES dds_latency/dds_latency.cpp DEPS ildvs_dds ildvs_cli ildvs_rt ildvs_stats)
 
 # ildvs-simrobot: a simulated arm on the robot bus (both backends, both protocols, fault injection).
 ildvs_executable(ildvs-simrobot SOURCES simrobot/main.cpp DEPS ildvs_tool_bus ildvs_robot_sim)

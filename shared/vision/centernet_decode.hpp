@@ -1,4 +1,4 @@
-// Decoding of the CenterNet heads (MobileNetV3-CenterNet of @vladmandic/human, after the tools/centernet
+// Decoding of the CenterNet heads (MobileNetV3-CenterNet of @vladmandic/human, after the tools/models
 // conversion): a C x H x W class heatmap (sigmoid scores) and a 4 x H x W map of distances in net-input
 // pixels from the cell centre to the box's left, top, right and bottom edges, at `stride` net pixels per
 // cell. A detection is a heatmap cell that is a local maximum of its 3 x 3 neighbourhood in its class (the

@@ -12,7 +12,7 @@ ildvs_benchmark(bench_node SOURCES bench_node.cpp DEPS ildvs_node)
 # NODE training: one iteration's gradient (Euler, RK4; batch of 4 or 2 demonstrations), one Adam step.
 ildvs_benchmark(bench_node_train SOURCES bench_node_train.cpp DEPS ildvs_node_train)
 target_compile_definitions(bench_node_train PRIVATE ILDVS_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
-# A NODE model file of the paper's size for tools/bench-controld (timing only).
+# A NODE model file of the paper's size for tools/scripts/bench-controld (timing only).
 ildvs_executable(make_bench_model SOURCES make_bench_model.cpp DEPS ildvs_node ildvs_cli)
 # Not Google Benchmark: whole frames through the perception loop, reported as a table (docs/benchmarks.md).
 ildvs_executable(bench_perception SOURCES bench_perception.cpp DEPS ildvs_perception ildvs_cli)

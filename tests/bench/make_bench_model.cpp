@@ -1,8 +1,8 @@
 // make_bench_model: writes a NODE model file of the paper's size (10-256-256-10, ReLU) for the control-loop
-// benchmark (tools/bench-controld) while no trained model ships with the repository. The hidden layers have
-// small pseudo-random weights and the output layer is zero: every layer is still evaluated each step, so the
-// cost is that of a trained model of this size, while σ = 0 keeps the benchmark's closed loop in view for as
-// long as it runs (timing only; never use it to move a robot).
+// benchmark (tools/scripts/bench-controld) while no trained model ships with the repository. The hidden
+// layers have small pseudo-random weights and the output layer is zero: every layer is still evaluated each
+// step, so the cost is that of a trained model of this size, while σ = 0 keeps the benchmark's closed loop in
+// view for as long as it runs (timing only; never use it to move a robot).
 #include <cmath>
 #include <cstdio>
 #include <random>

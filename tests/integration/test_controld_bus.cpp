@@ -77,7 +77,7 @@ void exchange(const std::string& name, const std::string& bus_fields) {
   ASSERT_FALSE(stats.empty()) << x.robot_out;
   const long commands = std::stol(stats.at("commands"));
   // Every period the daemon ran produced one command, seen in sequence by the robot... How many periods ran
-  // in 3 s of wall time is the scheduler's business, not asserted here (tools/bench-controld measures it).
+  // in 3 s of wall time is the scheduler's business, not asserted here (tools/scripts/bench-controld does).
   std::printf("%ld commands in 3 s\n", commands);
   EXPECT_GT(commands, 0);
   EXPECT_EQ(stats.at("syncs"), stats.at("commands"));

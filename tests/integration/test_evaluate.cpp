@@ -11,14 +11,14 @@
 #include <stdexcept>
 
 #include "eval/metrics.hpp"
-#include "hil_run.hpp"
-#include "inprocess_run.hpp"
-#include "model_cache.hpp"
+#include "evaluate/hil_run.hpp"
+#include "evaluate/inprocess_run.hpp"
+#include "evaluate/plan.hpp"
+#include "evaluate/report.hpp"
 #include "node/model.hpp"
 #include "node_train/demo_csv.hpp"
 #include "node_train/trainer.hpp"
-#include "plan.hpp"
-#include "report.hpp"
+#include "runs/model_cache.hpp"
 #include "support/test_domain.hpp"
 
 namespace ildvs::tools::evaluate {

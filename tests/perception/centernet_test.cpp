@@ -1,4 +1,4 @@
-// The real CenterNet (MobileNetV3, COCO) converted by tools/centernet, on real photos from opencv-doc.
+// The real CenterNet (MobileNetV3, COCO) converted by tools/models, on real photos from opencv-doc.
 // Expected boxes were drawn by hand around the objects in the photos; the detector must find each class with
 // an IoU of at least 0.6 against them. A handful of frames only (~150 ms each on 2 cores).
 #include <gtest/gtest.h>

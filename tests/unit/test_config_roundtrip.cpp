@@ -12,7 +12,7 @@
 #include "config/yaml_config.hpp"
 #include "controld_config.hpp"
 #include "dds/settings.hpp"
-#include "evaluate_config.hpp"
+#include "evaluate/evaluate_config.hpp"
 #include "sim/scene_file.hpp"
 #include "support/same_fields.hpp"
 

@@ -9,9 +9,9 @@
 #include "core/box_features.hpp"
 #include "dds/settings.hpp"
 #include "demo/demo_task.hpp"
-#include "demo_configs.hpp"
 #include "node_train/demo_csv.hpp"
 #include "perception_config.hpp"
+#include "runs/demo_configs.hpp"
 
 namespace ildvs::tools {
 namespace {

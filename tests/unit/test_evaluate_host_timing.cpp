@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "control/state.hpp"
-#include "host_timing.hpp"
+#include "evaluate/host_timing.hpp"
 
 namespace ildvs::tools::evaluate {
 namespace {

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "motion_check.hpp"
+#include "fault/motion_check.hpp"
 
 namespace ildvs::tools::fault {
 namespace {

@@ -171,10 +171,10 @@ TEST(ShippedSimWorlds, OneCameraWithTheAuthorsIntrinsicsAndOneTable) {
 
 // The target is rms ≤ 5 px and worst ≤ 20 px for both tasks. The mouse meets it. The cup does not:
 // its recorded boxes are not those of any rigid object (the best convex hull of 80 free points under the
-// fitted hand-eye leaves 17 px rms on the box edges inside the image, tools/sim-box-bound, and at the fixed
-// final poses of demonstrations 1 and 3 the box still moves by 70 and 45 px), see docs/sim.md. These bounds
-// are the numbers reached (cup rms 17.98, worst 92.4), so a regression of the world files or the fit shows
-// here.
+// fitted hand-eye leaves 17 px rms on the box edges inside the image, tools/scripts/sim-box-bound, and at the
+// fixed final poses of demonstrations 1 and 3 the box still moves by 70 and 45 px), see docs/sim.md. These
+// bounds are the numbers reached (cup rms 17.98, worst 92.4), so a regression of the world files or the fit
+// shows here.
 TEST(ShippedSimWorlds, FitTheShippedDemonstrationsAtTheNumbersTheirHeadersState) {
   const Residuals mouse =
       residuals(load_sim_world(kConfig + "/sim/mouse.yaml"), ILDVS_SOURCE_DIR "/data/demos/mouse_train.csv");

@@ -17,11 +17,11 @@
 #include "hil_run.hpp"
 #include "host_timing.hpp"
 #include "inprocess_run.hpp"
-#include "model_cache.hpp"
 #include "plan.hpp"
 #include "report.hpp"
+#include "runs/model_cache.hpp"
 #include "subcommands.hpp"
-#include "topic_common.hpp"
+#include "topic/topic_common.hpp"
 
 namespace ildvs::tools {
 namespace {

@@ -8,8 +8,8 @@
 #include "control/state.hpp"
 #include "core/box_features.hpp"
 #include "dds/wire_pose.hpp"
-#include "live_run.hpp"
 #include "run_metrics.hpp"
+#include "runs/live_run.hpp"
 #include "wire/status_codes.hpp"
 
 namespace ildvs::tools::evaluate {

@@ -1,6 +1,6 @@
 // `ildvs evaluate --mode hil`: one run over the real processes, as on the robot PC: ildvs-perception on the
 // sim camera, ildvs-controld at 1 kHz (its RT thread SCHED_FIFO where permitted), both over Cyclone DDS, and
-// ildvs-simrobot on the UDP robot bus in the pose protocol, in real time (tools/ildvs/live_run.hpp). The
+// ildvs-simrobot on the UDP robot bus in the pose protocol, in real time (tools/ildvs/runs/live_run.hpp). The
 // trace comes from rt/ildvs/status (100 Hz), the metrics from the final measured pose, as in process.
 #pragma once
 

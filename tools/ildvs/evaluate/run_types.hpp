@@ -8,9 +8,9 @@
 #include "control/state.hpp"
 #include "core/types.hpp"
 #include "demo/demo_task.hpp"
-#include "demo_configs.hpp"
 #include "eval/drop_model.hpp"
 #include "eval/protocol.hpp"
+#include "runs/demo_configs.hpp"
 #include "sim/scene_file.hpp"
 
 namespace ildvs::tools::evaluate {

@@ -17,7 +17,7 @@
 #include "fault_report.hpp"
 #include "fileio/atomic_file.hpp"
 #include "subcommands.hpp"
-#include "topic_common.hpp"
+#include "topic/topic_common.hpp"
 
 namespace ildvs::tools {
 namespace {

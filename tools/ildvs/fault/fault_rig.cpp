@@ -9,8 +9,8 @@
 #include "bus/free_udp_ports.hpp"
 #include "core/box_features.hpp"
 #include "core/frames.hpp"
-#include "live_run.hpp"
 #include "node_train/demo_csv.hpp"
+#include "runs/live_run.hpp"
 #include "sim/box_camera.hpp"
 
 namespace ildvs::tools::fault {

@@ -11,11 +11,11 @@
 
 #include "controld_config.hpp"
 #include "demo/demo_task.hpp"
-#include "demo_configs.hpp"
-#include "demo_operator.hpp"
+#include "runs/demo_configs.hpp"
+#include "runs/demo_operator.hpp"
+#include "runs/supervised_process.hpp"
 #include "scripted_features.hpp"
 #include "sim/scene_file.hpp"
-#include "supervised_process.hpp"
 
 namespace ildvs::tools::fault {
 

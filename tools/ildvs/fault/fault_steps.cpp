@@ -2,7 +2,7 @@
 
 #include <optional>
 
-#include "live_run.hpp"
+#include "runs/live_run.hpp"
 #include "wire/status_codes.hpp"
 
 namespace ildvs::tools::fault {

@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "demo_operator.hpp"
+#include "runs/demo_operator.hpp"
 #include "safety/safety_gate.hpp"
 
 namespace ildvs::tools::fault {
