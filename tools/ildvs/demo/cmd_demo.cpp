@@ -72,67 +72,85 @@ struct Options {
   bool quiet = false;
 };
 
-// Starts, waits, reports. Returns the exit code.
-int run(const Options& o, const topic::DdsOptions& dds_options) {
-  // The task: demonstrations and the world fitted to them.
-  const std::string demos_file = o.source_dir + "/data/demos/" + o.task + "_train.csv";
-  const std::string world_file = fs::absolute(o.source_dir + "/config/sim/" + o.task + ".yaml").string();
+// The task: demonstrations, the world fitted to them, and the demonstration to reproduce.
+struct DemoInputs {
+  std::string demos_file;
+  std::string world_file;
   node::DemoSet demos;
   sim::SimWorld world;
+  demo::DemoTask task;
+};
+
+// nullopt after saying why on stderr (bad input: exit 2).
+std::optional<DemoInputs> load_task(const Options& o) {
+  DemoInputs in;
+  in.demos_file = o.source_dir + "/data/demos/" + o.task + "_train.csv";
+  in.world_file = fs::absolute(o.source_dir + "/config/sim/" + o.task + ".yaml").string();
   try {
-    demos = node::load_demo_csv(demos_file);
-    world = sim::load_sim_world(world_file);
+    in.demos = node::load_demo_csv(in.demos_file);
+    in.world = sim::load_sim_world(in.world_file);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "ildvs demo: %s\n", e.what());
-    return 2;
+    return std::nullopt;
   }
-  const auto& cam = world.camera.intrinsics;
-  demo::DemoTask task;
+  const auto& cam = in.world.camera.intrinsics;
   try {
-    task = demo::make_demo_task(demos, o.demo, cam.width, cam.height, o.start_step);
+    in.task = demo::make_demo_task(in.demos, o.demo, cam.width, cam.height, o.start_step);
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "ildvs demo: --demo/--start-step: %s\n", e.what());
-    return 2;
+    return std::nullopt;
   }
   if (o.goal == "rendered") {
-    const auto box = demo::rendered_goal_box(task, world);
+    const auto box = demo::rendered_goal_box(in.task, in.world);
     if (!box) {
       std::fprintf(
           stderr,
           "ildvs demo: --goal rendered: the object is not in view from demonstration %d's final pose\n",
           o.demo);
-      return 2;
+      return std::nullopt;
     }
-    task.desired_box_px = *box;
+    in.task.desired_box_px = *box;
   }
   // A goal cut by the image border is the shipped cup task's (every demonstration ends with the cup at the
   // right and bottom edges): accepted, and said, since its squared box reaches beyond the image.
-  if (const auto borders = control::borders_touched(task.final_raw_box_px, cam.width, cam.height, 2.0)) {
+  if (const auto borders = control::borders_touched(in.task.final_raw_box_px, cam.width, cam.height, 2.0)) {
     std::printf("ildvs demo: the goal's detector box touches the image border (%s): a truncated goal\n",
                 control::border_names(borders).c_str());
   }
-  fs::create_directories(o.out);
-  const std::string out = fs::absolute(o.out).lexically_normal().string();
+  return in;
+}
+
+// The output folder, absolute, without a previous run's frames.
+std::string prepare_out_dir(const std::string& out_option) {
+  fs::create_directories(out_option);
+  const std::string out = fs::absolute(out_option).lexically_normal().string();
   fs::remove_all(fs::path(out) / "frames");
+  return out;
+}
 
-  // The NODE model: trained by our own trainer when it is missing or cannot be used.
-  std::string model;
-  if (o.scheme != "dvs") {
-    model = fs::absolute(o.model.empty() ? "models/" + o.task + ".node" : o.model).string();
-    if (const std::string error = ensure_model(model, demos_file, out + "/train.log"); !error.empty()) {
-      std::fprintf(stderr, "ildvs demo: %s\n", error.c_str());
-      return 1;
-    }
+// The NODE model's path ("" for the dvs scheme, which has none), trained by our own trainer when it is
+// missing or cannot be used; nullopt after saying why on stderr.
+std::optional<std::string> demo_model(const Options& o, const std::string& demos_file,
+                                      const std::string& out) {
+  if (o.scheme == "dvs") return std::string();
+  const std::string model = fs::absolute(o.model.empty() ? "models/" + o.task + ".node" : o.model).string();
+  if (const std::string error = ensure_model(model, demos_file, out + "/train.log"); !error.empty()) {
+    std::fprintf(stderr, "ildvs demo: %s\n", error.c_str());
+    return std::nullopt;
   }
+  return model;
+}
 
+DemoConfigFiles write_configs(const Options& o, const topic::DdsOptions& dds_options, const DemoInputs& task,
+                              const std::string& out, const std::string& model) {
   DemoConfigInputs in;
   in.out_dir = out;
   in.config_dir = o.source_dir + "/config";
   in.dds_settings = dds_options.settings_path;
   in.domain = dds_options.domain;
-  in.world_file = world_file;
-  in.world = world;
-  in.task = task;
+  in.world_file = task.world_file;
+  in.world = task.world;
+  in.task = task.task;
   in.class_name = o.task;
   in.scheme = o.scheme;
   in.sigma_split = o.sigma_split;
@@ -146,7 +164,11 @@ int run(const Options& o, const topic::DdsOptions& dds_options) {
       o.task.c_str(), o.demo, o.start_step, o.scheme.c_str(), o.sigma_split.c_str(),
       model.empty() ? "" : ", model ", model.c_str(), files.controld.c_str(), files.perception.c_str());
   std::fflush(stdout);
+  return files;
+}
 
+// Both processes over DDS until converged, a fault or the timeout, with a progress line a second.
+LiveRunResult servo(const Options& o, const DemoConfigFiles& files, const std::string& out) {
   LiveRunConfig live;
   live.files = files;
   live.out_dir = out;
@@ -164,15 +186,12 @@ int run(const Options& o, const topic::DdsOptions& dds_options) {
   };
   std::printf("ildvs demo: servoing (timeout %.0f s)\n", o.timeout_s);
   std::fflush(stdout);
-  const LiveRunResult run = run_live(live);
-  if (!run.started) {
-    std::fprintf(stderr, "ildvs demo: %s\n", run.error.c_str());
-    return 1;
-  }
-  const std::string outcome = run.outcome == "duration" ? "timeout" : run.outcome;
-  std::printf("ildvs demo: %s; ildvs-controld exit %d, ildvs-perception exit %d%s\n", outcome.c_str(),
-              run.controld_exit, run.perception_exit, run.killed ? " (a process had to be killed)" : "");
+  return run_live(live);
+}
 
+// The run's status history as summary points; samples with a state code this build does not know are left
+// out, and counted on stderr.
+std::vector<demo::StatusPoint> status_points(const LiveRunResult& run) {
   std::vector<demo::StatusPoint> points;
   std::size_t unknown_states = 0;
   for (const auto& received : run.history) {
@@ -187,27 +206,34 @@ int run(const Options& o, const topic::DdsOptions& dds_options) {
                  "ildvs demo: %zu status samples with an unknown state code left out of the summary\n",
                  unknown_states);
   }
-  const demo::RunSummary summary = demo::summarise_run(points, task.goal);
-  std::printf("\n%s", demo::format_summary(summary).c_str());
-  // The cup task's measure: where the held object would fall if the gripper opened now (ildvs evaluate's drop
-  // model, config/evaluate.yaml).
-  if (const auto opening = sim::cup_opening(world.scene); opening && !points.empty()) {
-    try {
-      const auto ec = evaluate::load_evaluate_config(o.source_dir + "/config/evaluate.yaml");
-      const eval::DropModel m{opening->radius_m, opening->rim_width_m,
-                              opening->centre_m.z() - world.scene.table.height_m, ec.object_radius_m,
-                              ec.tool_offset_m};
-      const eval::DropResult d = eval::score_drop(points.back().measured, opening->centre_m.head<2>(),
-                                                  world.scene.table.height_m, m);
-      std::printf(
-          "  a dropped object would land %.1f cm from the cup's axis (opening radius %.1f cm): %s, %g %%\n",
-          100.0 * d.distance_m, 100.0 * m.cup_inner_radius_m, std::string(eval::to_string(d.outcome)).c_str(),
-          d.score_pct);
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "ildvs demo: no drop score: %s\n", e.what());
-    }
-  }
+  return points;
+}
 
+// The cup task's measure: where the held object would fall if the gripper opened now (ildvs evaluate's drop
+// model, config/evaluate.yaml). Nothing for a world without a cup or a run without status.
+void print_drop_score(const Options& o, const sim::SimWorld& world,
+                      const std::vector<demo::StatusPoint>& points) {
+  const auto opening = sim::cup_opening(world.scene);
+  if (!opening || points.empty()) return;
+  try {
+    const auto ec = evaluate::load_evaluate_config(o.source_dir + "/config/evaluate.yaml");
+    const eval::DropModel m{opening->radius_m, opening->rim_width_m,
+                            opening->centre_m.z() - world.scene.table.height_m, ec.object_radius_m,
+                            ec.tool_offset_m};
+    const eval::DropResult d =
+        eval::score_drop(points.back().measured, opening->centre_m.head<2>(), world.scene.table.height_m, m);
+    std::printf(
+        "  a dropped object would land %.1f cm from the cup's axis (opening radius %.1f cm): %s, %g %%\n",
+        100.0 * d.distance_m, 100.0 * m.cup_inner_radius_m, std::string(eval::to_string(d.outcome)).c_str(),
+        d.score_pct);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ildvs demo: no drop score: %s\n", e.what());
+  }
+}
+
+// out/demo/demo.png and, when the perception process wrote frames, frames.png.
+void write_plots(const Options& o, const demo::DemoTask& task, const DemoConfigFiles& files,
+                 const std::vector<demo::StatusPoint>& points, const std::string& out) {
   DemoPlotInputs plot;
   plot.title = "ildvs demo: " + o.task + " task, demonstration " + std::to_string(o.demo) + ", " + o.scheme;
   plot.e0_px = files.e0_px;
@@ -218,6 +244,31 @@ int run(const Options& o, const topic::DdsOptions& dds_options) {
   const bool frames = write_frames_png(out + "/frames.png", files.frames_dir);
   std::printf("\nwrote %s/demo.png%s, %s/status.jsonl, logs in %s\n", out.c_str(),
               frames ? (", " + out + "/frames.png").c_str() : "", out.c_str(), out.c_str());
+}
+
+// Sets up, servos, reports. Returns the exit code.
+int run(const Options& o, const topic::DdsOptions& dds_options) {
+  const std::optional<DemoInputs> task = load_task(o);
+  if (!task) return 2;
+  const std::string out = prepare_out_dir(o.out);
+  const std::optional<std::string> model = demo_model(o, task->demos_file, out);
+  if (!model) return 1;
+  const DemoConfigFiles files = write_configs(o, dds_options, *task, out, *model);
+
+  const LiveRunResult run = servo(o, files, out);
+  if (!run.started) {
+    std::fprintf(stderr, "ildvs demo: %s\n", run.error.c_str());
+    return 1;
+  }
+  const std::string outcome = run.outcome == "duration" ? "timeout" : run.outcome;
+  std::printf("ildvs demo: %s; ildvs-controld exit %d, ildvs-perception exit %d%s\n", outcome.c_str(),
+              run.controld_exit, run.perception_exit, run.killed ? " (a process had to be killed)" : "");
+
+  const std::vector<demo::StatusPoint> points = status_points(run);
+  const demo::RunSummary summary = demo::summarise_run(points, task->task.goal);
+  std::printf("\n%s", demo::format_summary(summary).c_str());
+  print_drop_score(o, task->world, points);
+  write_plots(o, task->task, files, points, out);
   const bool clean =
       outcome == "converged" && summary.faults == 0 && run.controld_exit == 0 && run.perception_exit == 0;
   return clean ? 0 : 1;
