@@ -1,6 +1,6 @@
 // Field-by-field description of the wire structs (name, IDL type, offset, array length, string bound), so
 // JSON encoding, `ildvs topic echo` and the ROS 2 mirror test work on one table per type instead of
-// hand-written code per field. tests/unit/test_dds_schema.cpp checks each table against the IDL and the ROS 2
+// hand-written code per field. tests/unit/dds_schema_test.cpp checks each table against the IDL and the ROS 2
 // .msg files.
 #pragma once
 

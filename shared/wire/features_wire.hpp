@@ -1,5 +1,5 @@
 // The features sample on the wire: the one conversion between the core's FeatureSample and the wire type
-// msg::Features (field for field, tests/unit/test_features_wire.cpp), and its one JSON form (perception's
+// msg::Features (field for field, tests/unit/features_wire_test.cpp), and its one JSON form (perception's
 // features log, `ildvs topic echo`, record and replay): the wire type's, lossless (dds/sample_json.hpp).
 #pragma once
 

@@ -6,7 +6,7 @@ target_include_directories(ildvs_test_support PUBLIC ${PROJECT_SOURCE_DIR}/tests
 # A test fake of the controller's command/status side, for `ildvs topic pub` until ildvs-controld exists.
 ildvs_executable(ildvs_test_fake_controller SOURCES fake_controller.cpp DEPS ildvs_dds ildvs_command)
 
-ildvs_test(test_topic_tools SOURCES test_topic_tools.cpp DEPS ildvs_dds ildvs_test_support LABELS integration)
+ildvs_test(test_topic_tools SOURCES topic_tools_test.cpp DEPS ildvs_dds ildvs_test_support LABELS integration)
 add_dependencies(test_topic_tools ildvs ildvs_test_fake_controller)
 target_compile_definitions(test_topic_tools PRIVATE
   ILDVS_TOOL="$<TARGET_FILE:ildvs>"
@@ -27,9 +27,9 @@ function(ildvs_controld_test name)
   add_dependencies(${name} ildvs-controld scripted_perception ildvs-simrobot)
 endfunction()
 
-ildvs_controld_test(test_controld_config test_controld_config.cpp)
-ildvs_controld_test(test_controld_loop test_controld_loop.cpp)
-ildvs_controld_test(test_controld_bus test_controld_bus.cpp)
+ildvs_controld_test(test_controld_config controld_config_test.cpp)
+ildvs_controld_test(test_controld_loop controld_loop_test.cpp)
+ildvs_controld_test(test_controld_bus controld_bus_test.cpp)
 target_link_libraries(test_controld_bus PRIVATE ildvs_bus_io)
 
 # Real processes talking over the user-space UDP bus transport (the SocketCAN equivalent is tests/socketcan).
@@ -77,7 +77,7 @@ set_tests_properties(package_install_purge PROPERTIES LABELS "integration;packag
 
 # `ildvs evaluate`'s claims on the rendered sim, in process and over the real processes. One gtest process for
 # every case (the NODE models are trained once, at its start), minutes long: not under the sanitizers.
-ildvs_executable(test_evaluate SOURCES test_evaluate.cpp DEPS ildvs_closed_loop_runs ildvs_node_train GTest::gtest_main)
+ildvs_executable(test_evaluate SOURCES evaluate_test.cpp DEPS ildvs_closed_loop_runs ildvs_node_train GTest::gtest_main)
 target_compile_definitions(test_evaluate PRIVATE
   ILDVS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   ILDVS_TEST_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/evaluate_work"

@@ -25,7 +25,7 @@ namespace {
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 
-// The field-for-field mapping to the wire is tests/unit/test_features_wire.cpp's (shared/wire). What is
+// The field-for-field mapping to the wire is tests/unit/features_wire_test.cpp's (shared/wire). What is
 // perception's: a label too long for the wire never gets into a sample (so never onto the wire), and a
 // detector whose class names cannot all be carried is refused before the first frame.
 TEST(FeaturesWire, RejectsALabelTooLongForTheWire) {

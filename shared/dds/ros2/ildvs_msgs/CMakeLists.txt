@@ -1,5 +1,5 @@
 # ROS 2 package with ildvs's message types, for ROS 2 users (colcon build in a ROS 2 workspace; not part of the
-# ildvs build). The .msg files mirror shared/dds/idl/ildvs_msgs.idl; tests/unit/test_dds_schema.cpp keeps them equal.
+# ildvs build). The .msg files mirror shared/dds/idl/ildvs_msgs.idl; tests/unit/dds_schema_test.cpp keeps them equal.
 cmake_minimum_required(VERSION 3.8)
 project(ildvs_msgs)
 
