@@ -8,7 +8,7 @@
 
 namespace ildvs::controld {
 
-std::unique_ptr<bus::RobotBus> make_robot_bus(const BusConfig& c) {
+std::unique_ptr<bus::RobotBus> open_controld_bus(const BusConfig& c) {
   if (c.backend == "loopback") return std::make_unique<bus::LoopbackRobot>(c.loopback);
   return bus::make_robot_bus(c.hardware);
 }

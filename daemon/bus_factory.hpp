@@ -10,8 +10,10 @@
 
 namespace ildvs::controld {
 
-// Builds the configured backend; throws std::runtime_error when it cannot be opened.
-std::unique_ptr<bus::RobotBus> make_robot_bus(const BusConfig& config);
+// Opens the backend `config` selects: the in-process loopback robot, or a hardware transport through
+// bus::make_robot_bus (shared/bus, from the hardware BusSettings). Throws std::runtime_error when it cannot be
+// opened.
+std::unique_ptr<bus::RobotBus> open_controld_bus(const BusConfig& config);
 
 // "412031 frames sent, 824062 received, 0 errors, no faults": the bus's counters, for the exit log line.
 std::string describe_health(const bus::BusHealth& health);

@@ -40,7 +40,7 @@ int run(const ControldConfig& cfg, double run_for_s, const std::string& timing_r
   rt::Report rt;
   rt::lock_memory(cfg.rt.lock_memory, rt);
 
-  std::unique_ptr<bus::RobotBus> robot = make_robot_bus(cfg.bus);
+  std::unique_ptr<bus::RobotBus> robot = open_controld_bus(cfg.bus);
   std::unique_ptr<control::NodeSigma> sigma;
   if (cfg.model) sigma = std::make_unique<control::NodeSigma>(*cfg.model, cfg.node);
   // A goal cut by the image border is legitimate (the shipped cup task ends so): say so, it explains a
