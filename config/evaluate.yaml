@@ -27,9 +27,9 @@ inprocess:
   perception_latency_s: 0.025  # capture → controller (the real processes: 20–30 ms with the sim camera)
   workers: 2                   # runs in parallel (one per core)
 
-hil:                          # --mode hil: the real processes, in real time, on this machine
+hil:                          # --mode hil: the real processes, in real time, on the local host
   feedback_timeout_s: 0.05    # the controller's robot-feedback watchdog over the UDP bus (config/controld.yaml: 0.02
-                              # for the robot PC); on the shared 2-core VM 1 run in 6-12 faulted at 0.021 s with 0.02
+                              # for the robot PC, which a loaded host without an RT kernel misses: docs/paper.md)
                               # (0: keep controld.yaml's)
 
 drop:                         # the cup task's success (Table 1): the object falls from the release point onto the

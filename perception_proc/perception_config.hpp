@@ -59,7 +59,7 @@ struct DetectorConfig {
   bool letterbox = false;   // yolo: letterbox (v5/v8 default) or stretch (darknet default)
   double confidence = 0.3;  // candidates scoring below are dropped before NMS
   double nms_iou = 0.45;
-  int threads = 2;  // OpenCV worker threads (the machines here have 2 cores)
+  int threads = 2;  // OpenCV worker threads: one per core of a 2-core host (docs/benchmarks.md)
   ColorConfig color;
 };
 

@@ -67,7 +67,7 @@ set_tests_properties(installed_system PROPERTIES LABELS "integration;install" TI
 add_test(NAME unit_exposure COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unit_exposure_test.sh ${PROJECT_BINARY_DIR} 3.0)
 set_tests_properties(unit_exposure PROPERTIES LABELS "integration;install;units" TIMEOUT 60)
 
-# tools/package, then dpkg -i, the start checks as the service users, dpkg -r and dpkg -P on this machine (root
+# tools/package, then dpkg -i, the start checks as the service users, dpkg -r and dpkg -P on the local host (root
 # only; skipped otherwise, exit 77). RUN_SERIAL: it installs into the real /usr and /etc. Not under the
 # sanitizers: the package is the same whatever the build, and stripping ASan binaries proves nothing more.
 add_test(NAME package_install_purge

@@ -1,5 +1,5 @@
 #!/bin/sh
-# The robot bus over the user-space UDP transport, between real processes on this machine (no CAN needed):
+# The robot bus over the user-space UDP transport, between real processes on one host (no CAN needed):
 # ildvs bus-check (bus::make_robot_bus, which the daemon opens its hardware bus with) against ildvs-simrobot on
 # both protocols, then the fault injections of ildvs-simrobot each becoming the fault bit the issue names. Usage: bus_udp_test.sh BUILD SOURCE.
 set -u

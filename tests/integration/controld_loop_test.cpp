@@ -164,7 +164,7 @@ TEST(ControldProcess, StartBeforeArmIsRefusedAndUnknownVerbsAreRejected) {
 // (naming the holder) until its stop, always taken, releases the hold; a flood of commands is cut at the rate
 // limit, counted, and the stop after it still acts.
 TEST(ControldProcess, OneOperatorAtATimeAStopFromAnyoneAndAFloodIsRateLimited) {
-  // A slow refill, so what the limit admits does not depend on how fast this machine runs the test.
+  // A slow refill, so what the limit admits does not depend on how fast the host runs the test.
   ControldRig rig("authority", [](ConfigFiles& f) {
     f.set("commands.rate_limit_per_s", "0.1").set("commands.burst", "5");
   });

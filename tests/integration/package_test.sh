@@ -1,5 +1,5 @@
 #!/bin/sh
-# The Debian package on this machine: tools/package builds it from BUILD; dpkg -i installs it; the service users,
+# The Debian package on the local host: tools/package builds it from BUILD; dpkg -i installs it; the service users,
 # directories, conffiles and units are what docs/deploy.md says; each unit's ExecStartPre check passes as its own
 # service user on the installed configuration (the detector set-up step included, when the checkout has the
 # model); the perception user can neither signal nor read the daemon, nor read its key; dpkg -r keeps the

@@ -195,8 +195,8 @@ TEST(TopicTools, RecordThenReplayPreservesContentOrderAndPacing) {
               p50, p95, worst);
   // The replay paces: it spreads the samples over the recording's span instead of sending them in a burst
   // (a burst spans a few ms; the recording about 0.5 s). How closely it follows the recorded times is a
-  // timing, printed above and kept in docs/benchmarks.md, not asserted: on a shared 2-core CI machine the
-  // median error was 0.89 ms in one run and 0.2 ms in others.
+  // timing, printed above and kept in docs/dds.md, not asserted: on a shared host it varies from run to run
+  // with the load.
   const double original_span_ms =
       static_cast<double>(original.entries.back().t_ns - original.entries.front().t_ns) * 1e-6;
   const double replayed_span_ms =

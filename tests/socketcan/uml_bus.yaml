@@ -1,6 +1,6 @@
 # The bus inside the user-mode Linux guest (tests/socketcan). Timeouts are 10 s on purpose: the guest is one
-# virtual CPU on a shared 2-core VM, every syscall costs ptrace round trips, and under load its processes stall
-# for seconds (measured here: a 13 s stage took 3 min of wall time at load average 9). These tests count lost
+# virtual CPU on a shared host, every syscall costs ptrace round trips, and under load its processes stall
+# for seconds (the stage's wall times under load are in docs/can.md). These tests count lost
 # frames, they do not time anything; the timeouts themselves are tested on the FakeBus (tests/unit).
 bus:
   backend: socketcan
