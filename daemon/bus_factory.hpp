@@ -11,8 +11,8 @@
 namespace ildvs::controld {
 
 // Opens the backend `config` selects: the in-process loopback robot, or a hardware transport through
-// bus::make_robot_bus (shared/bus, from the hardware BusSettings). Throws std::runtime_error when it cannot be
-// opened.
+// bus::make_robot_bus (shared/bus, from the hardware BusSettings). Throws std::runtime_error when it cannot
+// be opened.
 std::unique_ptr<bus::RobotBus> open_controld_bus(const BusConfig& config);
 
 // "412031 frames sent, 824062 received, 0 errors, no faults": the bus's counters, for the exit log line.

@@ -145,9 +145,9 @@ bool ControlLoop::cycle(const Tick& tick) noexcept {
   in.bus = bus_.health();
   in.overrun_streak = streak_;
 
-  const std::int64_t s0 = monotonic_ns();
+  const std::int64_t s0 = clock::monotonic_ns();
   const control::CycleOutput out = controller_.step(in);
-  const std::int64_t step_ns = monotonic_ns() - s0;
+  const std::int64_t step_ns = clock::monotonic_ns() - s0;
   stats_.step.record(step_ns);
   if (controller_.state() == control::State::servoing) stats_.servo_step.record(step_ns);
   bus_.send(out.command);
@@ -167,7 +167,7 @@ bool ControlLoop::cycle(const Tick& tick) noexcept {
   if (cycles_ % status_every_ == 0 || st.transition.count != last_transition_ || ack_.count != last_ack_) {
     push_status();
   }
-  stats_.cycle.record(monotonic_ns() - t0);
+  stats_.cycle.record(clock::monotonic_ns() - t0);
   return !(shutdown_started_ && controller_.at_rest());
 }
 

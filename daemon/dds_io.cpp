@@ -98,8 +98,8 @@ void DdsInput::take_commands() {
   msg::Command wire{};
   while (commands_.take(wire)) {
     channels_.counters.commands_received.fetch_add(1, std::memory_order_relaxed);
-    CommandSlot slot = command_from_wire(wire, ildvs::realtime_ns(), command_limits_);
-    if (!admit_command(command_rate_, slot, ildvs::monotonic_ns())) {
+    CommandSlot slot = command_from_wire(wire, ildvs::clock::realtime_ns(), command_limits_);
+    if (!admit_command(command_rate_, slot, ildvs::clock::monotonic_ns())) {
       channels_.counters.commands_rate_limited.fetch_add(1, std::memory_order_relaxed);
       if (run_rate_limited_++ == 0) {
         std::fprintf(
@@ -173,7 +173,7 @@ std::string StatusPublisher::summary() const {
 }
 
 void StatusPublisher::publish(const StatusSlot& s) {
-  status_to_wire(s, channels_.counters, ++seq_, ildvs::realtime_ns(), *wire_);
+  status_to_wire(s, channels_.counters, ++seq_, ildvs::clock::realtime_ns(), *wire_);
   writer_.write(*wire_);
   const auto& c = s.control;
   if (c.transition.count != last_transition_) {

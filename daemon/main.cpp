@@ -80,7 +80,7 @@ int run(const ControldConfig& cfg, double run_for_s, const std::string& timing_r
                           .cpu = cfg.rt.cpu,
                           .prefault_stack_bytes = static_cast<std::size_t>(cfg.rt.prefault_stack_kib) * 1024},
                          rt);
-    PeriodicWakeup wakeup(period_ns, monotonic_ns() + period_ns);
+    PeriodicWakeup wakeup(period_ns, clock::monotonic_ns() + period_ns);
     loop->run(wakeup, cfg.control.hold_decel_s + 1.0);
   });
 

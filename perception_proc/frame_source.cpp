@@ -18,8 +18,8 @@ namespace {
 namespace fs = std::filesystem;
 
 void stamp(Frame& f) {
-  f.stamp_ns = realtime_ns();
-  f.capture_mono_ns = monotonic_ns();
+  f.stamp_ns = clock::realtime_ns();
+  f.capture_mono_ns = clock::monotonic_ns();
 }
 
 class CameraSource final : public FrameSource {
@@ -32,12 +32,12 @@ class CameraSource final : public FrameSource {
     if (!cap_.isOpened()) {
       // Retry on a fixed period rather than spinning; the loop publishes one explicit invalid sample per
       // attempt.
-      const std::int64_t now = monotonic_ns();
+      const std::int64_t now = clock::monotonic_ns();
       const auto period = static_cast<std::int64_t>(c_.reopen_period_s * 1e9);
       if (last_attempt_ns_ != 0 && now - last_attempt_ns_ < period) {
         std::this_thread::sleep_for(std::chrono::nanoseconds(period - (now - last_attempt_ns_)));
       }
-      last_attempt_ns_ = monotonic_ns();
+      last_attempt_ns_ = clock::monotonic_ns();
       if (!open()) {
         stamp(f);
         return {ReadStatus::error, "camera " + c_.device + ": " + open_error_};

@@ -49,7 +49,7 @@ std::unique_ptr<FrameSource> make_frame_source(const SourceConfig& config,
 
 // The clocks of the samples (CLOCK_REALTIME for stamp_ns, CLOCK_MONOTONIC for capture_mono_ns), shared with
 // the DDS layer so both sides of the wire read the same clocks.
-using ildvs::monotonic_ns;
-using ildvs::realtime_ns;
+using ildvs::clock::monotonic_ns;
+using ildvs::clock::realtime_ns;
 
 }  // namespace ildvs::perception

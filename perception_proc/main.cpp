@@ -120,7 +120,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   FrameLoop& loop = *loop_owner;
-  const std::int64_t start = monotonic_ns();
+  const std::int64_t start = ildvs::clock::monotonic_ns();
   std::int64_t last_stats = start;
   std::string last_logged_error;
   while (!stop_requested.load() &&
@@ -135,13 +135,13 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "ildvs-perception: target lost (seq %llu)\n",
                    static_cast<unsigned long long>(loop.last_report().features.seq));
     }
-    const std::int64_t now = monotonic_ns();
+    const std::int64_t now = ildvs::clock::monotonic_ns();
     if (config.stats_period_s > 0 &&
         now - last_stats > static_cast<std::int64_t>(config.stats_period_s * 1e9)) {
       log_stats(loop, static_cast<double>(now - start) * 1e-9);
       last_stats = now;
     }
   }
-  log_stats(loop, static_cast<double>(monotonic_ns() - start) * 1e-9);
+  log_stats(loop, static_cast<double>(ildvs::clock::monotonic_ns() - start) * 1e-9);
   return 0;
 }

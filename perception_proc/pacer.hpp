@@ -15,7 +15,7 @@ class Pacer {
   explicit Pacer(double fps) : period_ns_(fps > 0.0 ? static_cast<std::int64_t>(1e9 / fps) : 0) {}
   void wait() {
     if (period_ns_ == 0) return;
-    const std::int64_t now = ildvs::monotonic_ns();
+    const std::int64_t now = ildvs::clock::monotonic_ns();
     if (next_ns_ == 0 || now > next_ns_ + period_ns_) next_ns_ = now;  // first frame, or fell behind: restart
     std::this_thread::sleep_for(std::chrono::nanoseconds(next_ns_ - now));
     next_ns_ += period_ns_;

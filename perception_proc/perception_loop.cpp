@@ -58,10 +58,10 @@ PerceptionLoop::PerceptionLoop(const PerceptionConfig& c, FrameSource& source, D
 
 PerceptionLoop::Step PerceptionLoop::step() {
   last_error_.clear();
-  const std::int64_t t0 = monotonic_ns();
+  const std::int64_t t0 = clock::monotonic_ns();
   const ReadResult read = source_.read(frame_);
   if (read.status == ReadStatus::end) return Step::end;
-  const std::int64_t t1 = monotonic_ns();
+  const std::int64_t t1 = clock::monotonic_ns();
 
   std::vector<vision::Detection> detections;
   DetectorTiming timing;
@@ -91,7 +91,7 @@ PerceptionLoop::Step PerceptionLoop::step() {
   }
   if (config_.faults.any() && read.status == ReadStatus::frame)
     faults_.apply(detections, config_.target.class_id, width_, height_);
-  const std::int64_t t2 = monotonic_ns();
+  const std::int64_t t2 = clock::monotonic_ns();
 
   // A frame without a measurement (read or detector error) counts as a miss, like a frame without the target.
   const vision::TrackUpdate track = tracker_.update(detections);
@@ -101,10 +101,10 @@ PerceptionLoop::Step PerceptionLoop::step() {
       width_, height_};
   last_ = make_report(info, f, detector_.class_names());
   last_.error = last_error_;
-  const std::int64_t t3 = monotonic_ns();
+  const std::int64_t t3 = clock::monotonic_ns();
 
   publish_counted(sink_, last_, counters_, last_error_);
-  const std::int64_t t4 = monotonic_ns();
+  const std::int64_t t4 = clock::monotonic_ns();
 
   if (read.status == ReadStatus::frame) {
     latency_.add(vision::Stage::capture, t1 - t0);

@@ -43,7 +43,7 @@ class StatusPoseFeed final : public PoseFeed {
 class FixedPoseFeed final : public PoseFeed {
  public:
   explicit FixedPoseFeed(const Pose& p) : pose_(p) {}
-  std::optional<TimedPose> latest() override { return TimedPose{pose_, ildvs::realtime_ns()}; }
+  std::optional<TimedPose> latest() override { return TimedPose{pose_, ildvs::clock::realtime_ns()}; }
   std::string describe() const override { return "fixed pose"; }
 
  private:

@@ -19,8 +19,8 @@ class SimFrameSource final : public FrameSource {
     f.index = index_++;
     f.origin = "sim";
     const auto pose = poses_->latest();
-    f.stamp_ns = realtime_ns();
-    f.capture_mono_ns = monotonic_ns();
+    f.stamp_ns = clock::realtime_ns();
+    f.capture_mono_ns = clock::monotonic_ns();
     if (!pose) return {ReadStatus::error, "sim: no robot pose yet (waiting for " + poses_->describe() + ")"};
     const double age_s = static_cast<double>(f.stamp_ns - pose->stamp_ns) * 1e-9;
     if (age_s > c_.sim.pose_timeout_s) {

@@ -109,10 +109,10 @@ vision::TrackUpdate TrackingLoop::on_detection(DetectionResult r) {
 
 FrameLoop::Step TrackingLoop::step() {
   last_error_.clear();
-  const std::int64_t t0 = monotonic_ns();
+  const std::int64_t t0 = clock::monotonic_ns();
   const ReadResult read = source_.read(frame_);
   if (read.status == ReadStatus::end) return Step::end;
-  const std::int64_t t1 = monotonic_ns();
+  const std::int64_t t1 = clock::monotonic_ns();
 
   std::optional<vision::TrackUpdate> detected;  // the target tracker's update, when a detection finished
   std::optional<Box> box;
@@ -178,9 +178,9 @@ FrameLoop::Step TrackingLoop::step() {
   last_.features.tracked = last_.features.valid;
   last_.error = last_error_;
   counters_.tracked += last_.features.tracked ? 1 : 0;
-  const std::int64_t t2 = monotonic_ns();
+  const std::int64_t t2 = clock::monotonic_ns();
   publish_counted(sink_, last_, counters_, last_error_);
-  const std::int64_t t3 = monotonic_ns();
+  const std::int64_t t3 = clock::monotonic_ns();
 
   if (read.status == ReadStatus::frame) {
     latency_.add(vision::Stage::capture, t1 - t0);

@@ -36,7 +36,7 @@ DriveState drive_state(std::uint16_t sw) {
   return DriveState::not_ready_to_switch_on;
 }
 
-constexpr EnumName<DriveState> drive_state_names[] = {
+constexpr names::EnumName<DriveState> drive_state_names[] = {
     {DriveState::not_ready_to_switch_on, "not ready to switch on"},
     {DriveState::switch_on_disabled, "switch on disabled"},
     {DriveState::ready_to_switch_on, "ready to switch on"},
@@ -45,10 +45,10 @@ constexpr EnumName<DriveState> drive_state_names[] = {
     {DriveState::quick_stop_active, "quick stop active"},
     {DriveState::fault_reaction_active, "fault reaction active"},
     {DriveState::fault, "fault"}};
-static_assert(enum_names_complete(drive_state_names, DriveState::fault));
+static_assert(names::enum_names_complete(drive_state_names, DriveState::fault));
 
 const char* to_string(DriveState s) {
-  return enum_name(drive_state_names, s).data();
+  return names::enum_name(drive_state_names, s).data();
 }
 
 std::uint16_t controlword_towards_enabled(DriveState s) {

@@ -1,11 +1,11 @@
-// The time source of the bus engines: ildvs::monotonic_ns by default; tests pass their own ClockFn to drive
-// timeouts.
+// The time source of the bus engines: ildvs::clock::monotonic_ns by default; tests pass their own ClockFn to
+// drive timeouts.
 #pragma once
 
 #include "clock/clock.hpp"
 
 namespace ildvs::bus {
 
-using ildvs::ClockFn;
+using ildvs::clock::ClockFn;
 
 }  // namespace ildvs::bus

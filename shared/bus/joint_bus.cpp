@@ -11,7 +11,7 @@ namespace {
 constexpr int kPollBudget = 256;
 }  // namespace
 
-JointBus::JointBus(FrameTransport& transport, const BusSettings& settings, ClockFn clock)
+JointBus::JointBus(FrameTransport& transport, const BusSettings& settings, clock::ClockFn clock)
     : link_(transport), settings_(settings), clock_(clock), n_(settings.joint.chain.dof()) {
   for (int i = 0; i < n_; ++i)
     drives_[i].node = settings_.joint.node_ids[i];

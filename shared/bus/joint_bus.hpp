@@ -21,7 +21,8 @@ namespace ildvs::bus {
 class JointBus final : public RobotBus {
  public:
   // The transport must outlive the bus. settings must pass check_settings().
-  JointBus(FrameTransport& transport, const BusSettings& settings, ClockFn clock = monotonic_ns);
+  JointBus(FrameTransport& transport, const BusSettings& settings,
+           clock::ClockFn clock = clock::monotonic_ns);
 
   bool send(const RobotCommand& command) noexcept override;
   bool poll(RobotFeedback& out) noexcept override;
@@ -47,7 +48,7 @@ class JointBus final : public RobotBus {
 
   FrameLink link_;
   BusSettings settings_;
-  ClockFn clock_;
+  clock::ClockFn clock_;
   int n_ = 0;
   std::array<Drive, kinematics::kMaxJoints> drives_{};
   kinematics::JointVector q_actual_;

@@ -4,7 +4,7 @@
 
 namespace ildvs::bus {
 
-LoopbackRobot::LoopbackRobot(const LoopbackRobotConfig& config, ClockFn clock)
+LoopbackRobot::LoopbackRobot(const LoopbackRobotConfig& config, clock::ClockFn clock)
     : config_(config), clock_(clock), start_ns_(clock()), last_ns_(start_ns_), measured_(config.initial) {}
 
 bool LoopbackRobot::send(const RobotCommand& command) noexcept {

@@ -26,7 +26,7 @@ struct LoopbackRobotConfig {
 
 class LoopbackRobot final : public RobotBus {
  public:
-  explicit LoopbackRobot(const LoopbackRobotConfig& config, ClockFn clock = &monotonic_ns);
+  explicit LoopbackRobot(const LoopbackRobotConfig& config, clock::ClockFn clock = &clock::monotonic_ns);
 
   bool send(const RobotCommand& command) noexcept override;
   bool poll(RobotFeedback& out) noexcept override;
@@ -39,7 +39,7 @@ class LoopbackRobot final : public RobotBus {
   void advance(std::int64_t now_ns) noexcept;
 
   LoopbackRobotConfig config_;
-  ClockFn clock_;
+  clock::ClockFn clock_;
   std::int64_t start_ns_;
   std::int64_t last_ns_;
   Pose measured_;

@@ -9,7 +9,7 @@ namespace {
 constexpr int kPollBudget = 256;
 }  // namespace
 
-PoseBus::PoseBus(FrameTransport& transport, const BusSettings& settings, ClockFn clock)
+PoseBus::PoseBus(FrameTransport& transport, const BusSettings& settings, clock::ClockFn clock)
     : link_(transport), settings_(settings), clock_(clock), assembler_(settings.can_fd) {}
 
 bool PoseBus::send(const RobotCommand& command) noexcept {

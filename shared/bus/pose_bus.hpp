@@ -15,7 +15,7 @@ namespace ildvs::bus {
 class PoseBus final : public RobotBus {
  public:
   // The transport must outlive the bus.
-  PoseBus(FrameTransport& transport, const BusSettings& settings, ClockFn clock = monotonic_ns);
+  PoseBus(FrameTransport& transport, const BusSettings& settings, clock::ClockFn clock = clock::monotonic_ns);
 
   bool send(const RobotCommand& command) noexcept override;
   bool poll(RobotFeedback& out) noexcept override;
@@ -27,7 +27,7 @@ class PoseBus final : public RobotBus {
 
   FrameLink link_;
   BusSettings settings_;
-  ClockFn clock_;
+  clock::ClockFn clock_;
   pose::FeedbackAssembler assembler_;
   CounterCheck feedback_counter_;
   std::uint8_t command_counter_ = 0;

@@ -72,7 +72,7 @@ Received receive_with_metadata(int fd, void* buffer, std::size_t size, StampMapp
       r.has_drops = true;
     }
   }
-  if (!stamped) r.stamp_ns = monotonic_ns();
+  if (!stamped) r.stamp_ns = clock::monotonic_ns();
   return r;
 }
 

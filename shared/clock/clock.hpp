@@ -7,7 +7,7 @@
 #include <ctime>
 #include <limits>
 
-namespace ildvs {
+namespace ildvs::clock {
 
 using ClockFn = std::int64_t (*)() noexcept;
 
@@ -40,4 +40,4 @@ inline std::int64_t realtime_ns() noexcept {
   return detail::clock_ns(CLOCK_REALTIME);
 }
 
-}  // namespace ildvs
+}  // namespace ildvs::clock

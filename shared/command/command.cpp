@@ -198,13 +198,13 @@ ValidationResult validate_command(const CommandText& t, std::int64_t now_ns, con
       list += (list.empty() ? "" : ", ") + std::string(v);
     return fail("unknown verb " + quoted(t.verb) + " (expected one of " + list + ")");
   }
-  const std::int64_t age_ns = elapsed_ns(now_ns, t.stamp_ns);
+  const std::int64_t age_ns = clock::elapsed_ns(now_ns, t.stamp_ns);
   const double age_s = static_cast<double>(age_ns) * 1e-9;
   if (age_ns > limits.max_age_ns) {
     return fail(std::string(to_string(*verb)) + ": command is " + number_text(age_s) + " s old (at most " +
                 number_text(static_cast<double>(limits.max_age_ns) * 1e-9) + " s): not applied");
   }
-  if (elapsed_ns(t.stamp_ns, now_ns) > limits.max_future_ns) {
+  if (clock::elapsed_ns(t.stamp_ns, now_ns) > limits.max_future_ns) {
     return fail(std::string(to_string(*verb)) + ": command is stamped " + number_text(-age_s) +
                 " s in the future (sender's clock is off): not applied");
   }

@@ -65,7 +65,7 @@ void Controller::latch_fault(Reason reason, std::string_view detail) {
 
 bool Controller::features_fresh() const {
   return features_present_ && features_.valid &&
-         seconds(elapsed_ns(now_ns_, features_.capture_mono_ns)) <= config_.feature_timeout_s;
+         seconds(clock::elapsed_ns(now_ns_, features_.capture_mono_ns)) <= config_.feature_timeout_s;
 }
 
 Ack Controller::refuse(std::string_view why) const {
@@ -89,7 +89,8 @@ Ack Controller::arm() {
     return refuse(status_.state == State::fault ? "in fault: reset first" : "not idle");
   }
   if (!gate_.at_rest()) return refuse("still decelerating");
-  if (!have_feedback_ || seconds(elapsed_ns(now_ns_, feedback_.stamp_ns)) > config_.feedback_timeout_s) {
+  if (!have_feedback_ ||
+      seconds(clock::elapsed_ns(now_ns_, feedback_.stamp_ns)) > config_.feedback_timeout_s) {
     return refuse("no fresh robot feedback");
   }
   if (bus_faults_ != bus::bus_fault_none) return refuse("robot bus reports a fault: reset first");
@@ -176,7 +177,8 @@ void Controller::watchdogs(const CycleInput& in) {
     latch_fault(Reason::non_finite, "robot feedback pose");
     return;
   }
-  const double feedback_age = have_feedback_ ? seconds(elapsed_ns(now_ns_, feedback_.stamp_ns)) : INFINITY;
+  const double feedback_age =
+      have_feedback_ ? seconds(clock::elapsed_ns(now_ns_, feedback_.stamp_ns)) : INFINITY;
   if (feedback_age > config_.feedback_timeout_s) {
     detail.append("feedback age ")
         .append(feedback_age, 3)
@@ -381,7 +383,9 @@ CycleOutput Controller::step(const CycleInput& in) {
       transition(State::hold, Reason::target_lost);
     } else {
       detail.append("feature age ")
-          .append(features_present_ ? seconds(elapsed_ns(now_ns_, features_.capture_mono_ns)) : INFINITY, 4)
+          .append(
+              features_present_ ? seconds(clock::elapsed_ns(now_ns_, features_.capture_mono_ns)) : INFINITY,
+              4)
           .append(" s > ")
           .append(config_.feature_timeout_s, 3)
           .append(" s");
@@ -434,9 +438,10 @@ CycleOutput Controller::step(const CycleInput& in) {
   status_.twist_cmd = out.command.velocity_base;
   status_.commanded = gate_.target();
   status_.measured = feedback_.measured;
-  status_.feature_age_s = features_present_ ? seconds(elapsed_ns(now_ns_, features_.capture_mono_ns)) : -1.0;
+  status_.feature_age_s =
+      features_present_ ? seconds(clock::elapsed_ns(now_ns_, features_.capture_mono_ns)) : -1.0;
   status_.features_valid = features_present_ && features_.valid;
-  status_.feedback_age_s = have_feedback_ ? seconds(elapsed_ns(now_ns_, feedback_.stamp_ns)) : -1.0;
+  status_.feedback_age_s = have_feedback_ ? seconds(clock::elapsed_ns(now_ns_, feedback_.stamp_ns)) : -1.0;
   status_.last_feature_seq = features_present_ ? features_.seq : 0;
   ++status_.robot_commands_sent;
   return out;

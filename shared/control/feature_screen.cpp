@@ -39,7 +39,7 @@ std::string_view to_string(Verdict v) {
 Verdict screen_features(const FeatureSample& s, std::int64_t now_ns, std::uint64_t last_sequence,
                         const FeatureLimits& limits) {
   if (s.seq <= last_sequence) return Verdict::sequence_regressed;
-  const double age_s = static_cast<double>(elapsed_ns(now_ns, s.capture_mono_ns)) * 1e-9;
+  const double age_s = static_cast<double>(clock::elapsed_ns(now_ns, s.capture_mono_ns)) * 1e-9;
   if (age_s < -limits.max_future_s) return Verdict::future_stamped;
   if (age_s > limits.max_age_s) return Verdict::too_old;
   if (!s.valid) return s.frames_in_filter > 0 ? Verdict::missed : Verdict::target_lost;

@@ -11,7 +11,8 @@ FeatureSourceArbiter::Admission FeatureSourceArbiter::admit(std::uint64_t writer
     return Admission::source;
   }
   // Any sample from the source, accepted by the screening or not, is a sign of life: only silence hands over.
-  if (source_ != 0 && elapsed_ns(now_ns, last_heard_ns_) < takeover_ns_) return Admission::second_writer;
+  if (source_ != 0 && clock::elapsed_ns(now_ns, last_heard_ns_) < takeover_ns_)
+    return Admission::second_writer;
   if (source_ != 0) ++changes_;
   source_ = writer;
   last_heard_ns_ = now_ns;
@@ -21,7 +22,7 @@ FeatureSourceArbiter::Admission FeatureSourceArbiter::admit(std::uint64_t writer
 }
 
 bool FeatureSourceArbiter::rebase_if_stuck(std::int64_t now_ns) noexcept {
-  if (source_ == 0 || last_sequence_ == 0 || elapsed_ns(now_ns, last_accepted_ns_) < takeover_ns_)
+  if (source_ == 0 || last_sequence_ == 0 || clock::elapsed_ns(now_ns, last_accepted_ns_) < takeover_ns_)
     return false;
   last_sequence_ = 0;
   ++rebases_;

@@ -47,16 +47,16 @@ enum FaultBit : std::uint32_t {
   fault_internal = 1u << 31,  // law or NODE failure, tracking error
 };
 
-inline constexpr EnumName<State> state_names[] = {
+inline constexpr names::EnumName<State> state_names[] = {
     {State::idle, "idle"},           {State::armed, "armed"}, {State::servoing, "servoing"},
     {State::converged, "converged"}, {State::hold, "hold"},   {State::fault, "fault"}};
-static_assert(enum_names_complete(state_names, State::fault));
+static_assert(names::enum_names_complete(state_names, State::fault));
 
 constexpr std::string_view to_string(State s) {
-  return enum_name(state_names, s);
+  return names::enum_name(state_names, s);
 }
 
-inline constexpr EnumName<Reason> reason_names[] = {
+inline constexpr names::EnumName<Reason> reason_names[] = {
     {Reason::none, "none"},
     {Reason::startup, "startup"},
     {Reason::arm_command, "arm command"},
@@ -78,10 +78,10 @@ inline constexpr EnumName<Reason> reason_names[] = {
     {Reason::shutdown, "shutdown"},
     {Reason::imitation_done, "imitation done"},
     {Reason::node_envelope, "NODE belief outside its envelope"}};
-static_assert(enum_names_complete(reason_names, Reason::node_envelope));
+static_assert(names::enum_names_complete(reason_names, Reason::node_envelope));
 
 constexpr std::string_view to_string(Reason r) {
-  return enum_name(reason_names, r);
+  return names::enum_name(reason_names, r);
 }
 
 constexpr FaultBit fault_bit_for(Reason r) {

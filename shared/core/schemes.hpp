@@ -59,12 +59,12 @@ struct SchemeOutput {
 
 SchemeOutput compute_scheme(const SchemeInput& input, const SchemeParams& params);
 
-inline constexpr EnumName<Scheme> scheme_names[] = {
+inline constexpr names::EnumName<Scheme> scheme_names[] = {
     {Scheme::dvs, "dvs"}, {Scheme::iil, "iil"}, {Scheme::ildvs, "ildvs"}};
-static_assert(enum_names_complete(scheme_names, Scheme::ildvs));
+static_assert(names::enum_names_complete(scheme_names, Scheme::ildvs));
 
 constexpr std::string_view to_string(Scheme s) {
-  return enum_name(scheme_names, s);
+  return names::enum_name(scheme_names, s);
 }
 
 constexpr std::string_view to_string(SigmaSplit s) {

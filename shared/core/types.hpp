@@ -41,15 +41,15 @@ enum class Status : std::uint8_t {
   non_finite_output,   // numerical breakdown; never expected, still never propagated
 };
 
-inline constexpr EnumName<Status> status_names[] = {{Status::ok, "ok"},
-                                                    {Status::non_finite_input, "non-finite input"},
-                                                    {Status::invalid_parameters, "invalid parameters"},
-                                                    {Status::bad_depth, "bad depth"},
-                                                    {Status::non_finite_output, "non-finite output"}};
-static_assert(enum_names_complete(status_names, Status::non_finite_output));
+inline constexpr names::EnumName<Status> status_names[] = {{Status::ok, "ok"},
+                                                           {Status::non_finite_input, "non-finite input"},
+                                                           {Status::invalid_parameters, "invalid parameters"},
+                                                           {Status::bad_depth, "bad depth"},
+                                                           {Status::non_finite_output, "non-finite output"}};
+static_assert(names::enum_names_complete(status_names, Status::non_finite_output));
 
 constexpr std::string_view to_string(Status s) {
-  return enum_name(status_names, s);
+  return names::enum_name(status_names, s);
 }
 
 }  // namespace ildvs

@@ -77,14 +77,15 @@ LawResult translation_law(const CornerFeatures& error, const InteractionMatrix& 
                           const Eigen::Vector3d& sigma_v, const Eigen::Vector3d& omega,
                           const LawParams& params, const Eigen::Vector3d& hidden_v = Eigen::Vector3d::Zero());
 
-inline constexpr EnumName<LawBranch> law_branch_names[] = {{LawBranch::none, "none"},
-                                                           {LawBranch::classic, "classic"},
-                                                           {LawBranch::large_projection, "large_projection"},
-                                                           {LawBranch::blended, "blended"}};
-static_assert(enum_names_complete(law_branch_names, LawBranch::blended));
+inline constexpr names::EnumName<LawBranch> law_branch_names[] = {
+    {LawBranch::none, "none"},
+    {LawBranch::classic, "classic"},
+    {LawBranch::large_projection, "large_projection"},
+    {LawBranch::blended, "blended"}};
+static_assert(names::enum_names_complete(law_branch_names, LawBranch::blended));
 
 constexpr std::string_view to_string(LawBranch b) {
-  return enum_name(law_branch_names, b);
+  return names::enum_name(law_branch_names, b);
 }
 
 }  // namespace ildvs

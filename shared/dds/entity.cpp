@@ -144,7 +144,7 @@ bool RawReader::take_raw(void* sample, SampleInfo* info) {
     if (!si.valid_data) continue;
     if (info) {
       info->source_stamp_ns = si.source_timestamp;
-      info->received_mono_ns = monotonic_ns();
+      info->received_mono_ns = clock::monotonic_ns();
       info->writer = si.publication_handle;
     }
     return true;

@@ -139,26 +139,26 @@ std::string format_duration_ns(std::int64_t ns) {
 const char* to_string(Reliability r) {
   return r == Reliability::reliable ? "reliable" : "best_effort";
 }
-constexpr EnumName<Durability> durability_names[] = {{Durability::volatile_, "volatile"},
-                                                     {Durability::transient_local, "transient_local"},
-                                                     {Durability::transient, "transient"},
-                                                     {Durability::persistent, "persistent"}};
-static_assert(enum_names_complete(durability_names, Durability::persistent));
+constexpr names::EnumName<Durability> durability_names[] = {{Durability::volatile_, "volatile"},
+                                                            {Durability::transient_local, "transient_local"},
+                                                            {Durability::transient, "transient"},
+                                                            {Durability::persistent, "persistent"}};
+static_assert(names::enum_names_complete(durability_names, Durability::persistent));
 
 const char* to_string(Durability d) {
-  return enum_name(durability_names, d, "?").data();
+  return names::enum_name(durability_names, d, "?").data();
 }
 const char* to_string(History h) {
   return h == History::keep_last ? "keep_last" : "keep_all";
 }
-constexpr EnumName<Liveliness> liveliness_names[] = {
+constexpr names::EnumName<Liveliness> liveliness_names[] = {
     {Liveliness::automatic, "automatic"},
     {Liveliness::manual_by_participant, "manual_by_participant"},
     {Liveliness::manual_by_topic, "manual_by_topic"}};
-static_assert(enum_names_complete(liveliness_names, Liveliness::manual_by_topic));
+static_assert(names::enum_names_complete(liveliness_names, Liveliness::manual_by_topic));
 
 const char* to_string(Liveliness l) {
-  return enum_name(liveliness_names, l, "?").data();
+  return names::enum_name(liveliness_names, l, "?").data();
 }
 
 std::string describe(const QosProfile& p) {

@@ -8,19 +8,19 @@
 namespace ildvs::dds {
 
 namespace {
-constexpr EnumName<Role> role_table[] = {{Role::controld, "controld"},
-                                         {Role::perception, "perception"},
-                                         {Role::operator_, "operator"},
-                                         {Role::observer, "observer"}};
-static_assert(enum_names_complete(role_table, Role::observer));
+constexpr names::EnumName<Role> role_table[] = {{Role::controld, "controld"},
+                                                {Role::perception, "perception"},
+                                                {Role::operator_, "operator"},
+                                                {Role::observer, "observer"}};
+static_assert(names::enum_names_complete(role_table, Role::observer));
 }  // namespace
 
 std::string_view role_name(Role role) {
-  return enum_name(role_table, role, "?");
+  return names::enum_name(role_table, role, "?");
 }
 
 std::optional<Role> parse_role(std::string_view name) {
-  return enum_value(role_table, name);
+  return names::enum_value(role_table, name);
 }
 
 std::string role_names() {

@@ -8,18 +8,18 @@
 namespace ildvs::demo {
 namespace {
 
-Box box_px(const node::DemoSample& s, double w, double h) {
+Box box_px(const node_train::DemoSample& s, double w, double h) {
   const auto& b = s.bbox_normalised;
   return {b[0] * w, b[1] * h, b[2] * w, b[3] * h};
 }
 
-Pose pose(const node::DemoSample& s) {
+Pose pose(const node_train::DemoSample& s) {
   return {s.position_m, s.orientation};
 }
 
 }  // namespace
 
-DemoTask make_demo_task(const node::DemoSet& demos, int index, double w, double h, int start_step) {
+DemoTask make_demo_task(const node_train::DemoSet& demos, int index, double w, double h, int start_step) {
   if (index < 0 || index >= static_cast<int>(demos.demos.size())) {
     throw std::invalid_argument(demos.source + ": no demonstration " + std::to_string(index) +
                                 " (the file has " + std::to_string(demos.demos.size()) +
@@ -63,7 +63,7 @@ double goal_margin_px(const DemoTask& t, double w, double h) {
   return std::min({b.u_min, b.v_min, w - b.u_max, h - b.v_max});
 }
 
-std::vector<sim::ViewSample> view_samples(const node::DemoSet& demos, double w, double h, int stride,
+std::vector<sim::ViewSample> view_samples(const node_train::DemoSet& demos, double w, double h, int stride,
                                           int lag) {
   if (stride < 1) throw std::invalid_argument("view_samples: stride must be at least 1");
   std::vector<sim::ViewSample> out;

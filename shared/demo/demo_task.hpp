@@ -26,8 +26,8 @@ struct DemoTask {
 };
 
 // Throws std::invalid_argument naming the index or step when it is out of range.
-DemoTask make_demo_task(const node::DemoSet& demos, int demo_index, double image_width, double image_height,
-                        int start_step = 0);
+DemoTask make_demo_task(const node_train::DemoSet& demos, int demo_index, double image_width,
+                        double image_height, int start_step = 0);
 
 // The desired box as the simulated camera sees it from the demonstrated final pose: the visible part of the
 // object's silhouette, squared. In the simulation this is the goal consistent with the demonstrated pose (a
@@ -43,7 +43,7 @@ double goal_margin_px(const DemoTask& task, double image_width, double image_hei
 // Every `stride`-th sample of every demonstration (and each one's last) as a view: pose and raw box in
 // pixels. With pose_lag_steps = L the box of step i is paired with the pose of step i − L (the first pose
 // before step L): a box that was recorded L samples late.
-std::vector<sim::ViewSample> view_samples(const node::DemoSet& demos, double image_width, double image_height,
-                                          int stride, int pose_lag_steps = 0);
+std::vector<sim::ViewSample> view_samples(const node_train::DemoSet& demos, double image_width,
+                                          double image_height, int stride, int pose_lag_steps = 0);
 
 }  // namespace ildvs::demo

@@ -38,14 +38,14 @@ DropResult score_drop(const Pose& base_T_ee, const Eigen::Vector2d& cup_axis_xy,
 // Valid: finite, radii and height positive, the object smaller than the opening.
 bool is_valid(const DropModel& model);
 
-inline constexpr EnumName<DropOutcome> drop_outcome_names[] = {{DropOutcome::clean, "clean"},
-                                                               {DropOutcome::rim, "rim"},
-                                                               {DropOutcome::miss, "miss"},
-                                                               {DropOutcome::too_low, "too low"}};
-static_assert(enum_names_complete(drop_outcome_names, DropOutcome::too_low));
+inline constexpr names::EnumName<DropOutcome> drop_outcome_names[] = {{DropOutcome::clean, "clean"},
+                                                                      {DropOutcome::rim, "rim"},
+                                                                      {DropOutcome::miss, "miss"},
+                                                                      {DropOutcome::too_low, "too low"}};
+static_assert(names::enum_names_complete(drop_outcome_names, DropOutcome::too_low));
 
 constexpr std::string_view to_string(DropOutcome o) {
-  return enum_name(drop_outcome_names, o);
+  return names::enum_name(drop_outcome_names, o);
 }
 
 }  // namespace ildvs::eval

@@ -8,7 +8,7 @@
 #include <optional>
 #include <string_view>
 
-namespace ildvs {
+namespace ildvs::names {
 
 template <class E>
 struct EnumName {
@@ -41,4 +41,4 @@ constexpr std::optional<E> enum_value(const EnumName<E> (&table)[N], std::string
   return std::nullopt;
 }
 
-}  // namespace ildvs
+}  // namespace ildvs::names

@@ -24,14 +24,14 @@ namespace ildvs::node {
 // The three blocks of the state, for saying which one left the envelope.
 enum class StateBlock : std::uint8_t { none, features, position, orientation };
 
-inline constexpr EnumName<StateBlock> state_block_names[] = {{StateBlock::none, "none"},
-                                                             {StateBlock::features, "features"},
-                                                             {StateBlock::position, "position"},
-                                                             {StateBlock::orientation, "orientation"}};
-static_assert(enum_names_complete(state_block_names, StateBlock::orientation));
+inline constexpr names::EnumName<StateBlock> state_block_names[] = {{StateBlock::none, "none"},
+                                                                    {StateBlock::features, "features"},
+                                                                    {StateBlock::position, "position"},
+                                                                    {StateBlock::orientation, "orientation"}};
+static_assert(names::enum_names_complete(state_block_names, StateBlock::orientation));
 
 constexpr std::string_view to_string(StateBlock b) {
-  return enum_name(state_block_names, b);
+  return names::enum_name(state_block_names, b);
 }
 
 // The block state dimension i (0 … kStateSize − 1) belongs to.

@@ -3,7 +3,7 @@
 #include <Eigen/Core>
 #include <cmath>
 
-namespace ildvs::node {
+namespace ildvs::node_train {
 
 Adam::Adam(std::size_t n, AdamOptions options) : o_(options), m_(n, 0.0f), v_(n, 0.0f) {}
 
@@ -28,4 +28,4 @@ void Adam::update(float* params, const float* g, std::size_t begin, std::size_t 
   p -= step_size_ * m / (v.sqrt() / bias2_sqrt_ + eps);
 }
 
-}  // namespace ildvs::node
+}  // namespace ildvs::node_train

@@ -5,7 +5,7 @@
 #include <cstddef>
 #include <vector>
 
-namespace ildvs::node {
+namespace ildvs::node_train {
 
 struct AdamOptions {
   double learning_rate = 5e-4;
@@ -35,4 +35,4 @@ class Adam {
   float bias2_sqrt_ = 1.0f;
 };
 
-}  // namespace ildvs::node
+}  // namespace ildvs::node_train

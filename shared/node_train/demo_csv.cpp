@@ -7,7 +7,7 @@
 #include <optional>
 #include <string_view>
 
-namespace ildvs::node {
+namespace ildvs::node_train {
 namespace {
 
 enum Column : std::size_t {
@@ -195,4 +195,4 @@ DemoSet load_demo_csv(const std::string& path) {
   return parse_demo_csv(in, path);
 }
 
-}  // namespace ildvs::node
+}  // namespace ildvs::node_train

@@ -13,7 +13,7 @@
 
 #include "core/types.hpp"
 
-namespace ildvs::node {
+namespace ildvs::node_train {
 
 struct DemoSample {
   Eigen::Vector4d bbox_normalised =
@@ -48,4 +48,4 @@ DemoSet parse_demo_csv(std::istream& in, const std::string& source);
 DemoSet load_demo_csv(
     const std::string& path);  // throws DemoFormatError (also when the file cannot be opened)
 
-}  // namespace ildvs::node
+}  // namespace ildvs::node_train

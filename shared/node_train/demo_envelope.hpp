@@ -5,7 +5,7 @@
 #include "node/envelope.hpp"
 #include "node_train/preprocess.hpp"
 
-namespace ildvs::node {
+namespace ildvs::node_train {
 
 // How far beyond the demonstrations' range σ fades to zero, per block.
 struct EnvelopeMargins {
@@ -15,6 +15,6 @@ struct EnvelopeMargins {
 };
 
 // Throws std::invalid_argument for a non-positive or non-finite margin, or data without samples.
-StateEnvelope demo_envelope(const TrainingData& data, const EnvelopeMargins& margins);
+node::StateEnvelope demo_envelope(const TrainingData& data, const EnvelopeMargins& margins);
 
-}  // namespace ildvs::node
+}  // namespace ildvs::node_train

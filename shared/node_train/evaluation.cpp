@@ -4,15 +4,15 @@
 
 #include "core/so3.hpp"
 
-namespace ildvs::node {
+namespace ildvs::node_train {
 
-std::vector<NodeStep> rollout(const NodeModel& model, const StateMap& map, const StateVector& x0,
-                              int samples) {
-  NodeIntegrator node(model, map);
+std::vector<node::NodeStep> rollout(const node::NodeModel& model, const node::StateMap& map,
+                                    const node::StateVector& x0, int samples) {
+  node::NodeIntegrator node(model, map);
   if (node.reset_state(x0) != Status::ok) throw std::invalid_argument("rollout start is not finite");
-  std::vector<NodeStep> out;
+  std::vector<node::NodeStep> out;
   out.reserve(static_cast<std::size_t>(std::max(samples, 1)));
-  NodeStep first;
+  node::NodeStep first;
   first.belief_base_T_ee = map.pose(x0);
   first.belief_features = map.features(x0);
   out.push_back(first);
@@ -27,10 +27,10 @@ RolloutError final_pose_error(const Pose& reached, const Pose& demonstrated) {
           orientation_error(reached.orientation, demonstrated.orientation)};
 }
 
-std::vector<RolloutError> demo_rollout_errors(const NodeModel& model, const TrainingData& data) {
+std::vector<RolloutError> demo_rollout_errors(const node::NodeModel& model, const TrainingData& data) {
   std::vector<RolloutError> errors;
   for (int i = 0; i < data.demo_count(); ++i) {
-    const StateMap& map = data.demo_maps[static_cast<std::size_t>(i)];
+    const node::StateMap& map = data.demo_maps[static_cast<std::size_t>(i)];
     const StateTrajectory& demo = data.demos[static_cast<std::size_t>(i)];
     const auto traj = rollout(model, map, demo.col(0), static_cast<int>(demo.cols()));
     errors.push_back(final_pose_error(traj.back().belief_base_T_ee, map.pose(demo.col(demo.cols() - 1))));
@@ -38,4 +38,4 @@ std::vector<RolloutError> demo_rollout_errors(const NodeModel& model, const Trai
   return errors;
 }
 
-}  // namespace ildvs::node
+}  // namespace ildvs::node_train

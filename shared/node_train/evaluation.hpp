@@ -9,12 +9,12 @@
 #include "node/node_integrator.hpp"
 #include "node_train/preprocess.hpp"
 
-namespace ildvs::node {
+namespace ildvs::node_train {
 
 // `samples` belief states (the first is x0), one demonstration period apart (dt = 1/f_demo, i.e. one training
 // step Δτ), integrated by NodeIntegrator with the given state map.
-std::vector<NodeStep> rollout(const NodeModel& model, const StateMap& map, const StateVector& x0,
-                              int samples);
+std::vector<node::NodeStep> rollout(const node::NodeModel& model, const node::StateMap& map,
+                                    const node::StateVector& x0, int samples);
 
 struct RolloutError {
   double position_cm = 0.0;  // ‖p_T − p̂_T‖
@@ -25,6 +25,6 @@ struct RolloutError {
 RolloutError final_pose_error(const Pose& reached, const Pose& demonstrated);
 
 // For every demonstration: roll out over its length from its first sample and compare the final poses.
-std::vector<RolloutError> demo_rollout_errors(const NodeModel& model, const TrainingData& data);
+std::vector<RolloutError> demo_rollout_errors(const node::NodeModel& model, const TrainingData& data);
 
-}  // namespace ildvs::node
+}  // namespace ildvs::node_train

@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-namespace ildvs::node {
+namespace ildvs::node_train {
 
 ForkJoin::ForkJoin(int threads) : threads_(threads), errors_(static_cast<std::size_t>(std::max(threads, 1))) {
   if (threads < 1) throw std::invalid_argument("ForkJoin needs at least one thread");
@@ -67,4 +67,4 @@ void ForkJoin::worker(int index) {
   }
 }
 
-}  // namespace ildvs::node
+}  // namespace ildvs::node_train

@@ -9,7 +9,7 @@
 #include <thread>
 #include <vector>
 
-namespace ildvs::node {
+namespace ildvs::node_train {
 
 class ForkJoin {
  public:
@@ -37,4 +37,4 @@ class ForkJoin {
   bool stop_ = false;
 };
 
-}  // namespace ildvs::node
+}  // namespace ildvs::node_train

@@ -8,7 +8,7 @@
 #include "core/rng.hpp"
 #include "core/so3.hpp"
 
-namespace ildvs::node {
+namespace ildvs::node_train {
 namespace {
 
 constexpr int kMaxRefusedInARow = 1000;
@@ -78,4 +78,4 @@ PerturbedStarts perturbed_starts(const DemoSet& set, double image_width, double 
   return out;
 }
 
-}  // namespace ildvs::node
+}  // namespace ildvs::node_train

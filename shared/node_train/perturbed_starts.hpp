@@ -20,7 +20,7 @@
 #include "core/box_features.hpp"
 #include "node_train/demo_csv.hpp"
 
-namespace ildvs::node {
+namespace ildvs::node_train {
 
 struct PerturbationOptions {
   int starts_per_demo = 200;
@@ -53,4 +53,4 @@ struct PerturbedStarts {
 PerturbedStarts perturbed_starts(const DemoSet& demos, double image_width, double image_height,
                                  const BoxFromPose& box_at, const PerturbationOptions& options);
 
-}  // namespace ildvs::node
+}  // namespace ildvs::node_train

@@ -6,7 +6,7 @@
 
 #include "core/so3.hpp"
 
-namespace ildvs::node {
+namespace ildvs::node_train {
 namespace {
 
 // r is continuous only while q_g⁻¹ ⊗ q stays away from a half turn, where Log switches hemisphere.
@@ -36,9 +36,9 @@ TrainingData preprocess(const DemoSet& set, const PreprocessOptions& o) {
 
   for (std::size_t i = 0; i < set.demos.size(); ++i) {
     const Demonstration& d = set.demos[i];
-    StateMap map = data.map;
-    if (o.goal_mode == GoalMode::per_demo) map.goal = finals[i];
-    StateTrajectory x(kStateSize, static_cast<Eigen::Index>(d.samples.size()));
+    node::StateMap map = data.map;
+    if (o.goal_mode == node::GoalMode::per_demo) map.goal = finals[i];
+    StateTrajectory x(node::kStateSize, static_cast<Eigen::Index>(d.samples.size()));
     for (std::size_t k = 0; k < d.samples.size(); ++k) {
       const DemoSample& s = d.samples[k];
       if (angle_between_deg(s.orientation, map.goal) > kMaxAngleFromGoalDeg) {
@@ -61,4 +61,4 @@ TrainingData preprocess(const DemoSet& set, const PreprocessOptions& o) {
   return data;
 }
 
-}  // namespace ildvs::node
+}  // namespace ildvs::node_train

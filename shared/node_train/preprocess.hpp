@@ -11,22 +11,22 @@
 #include "node/state_map.hpp"
 #include "node_train/demo_csv.hpp"
 
-namespace ildvs::node {
+namespace ildvs::node_train {
 
 struct PreprocessOptions {
   double image_width = 640.0;  // the shipped data's detector image, pixels
   double image_height = 480.0;
   double rate_hz = 40.0;  // demonstration sampling rate f_demo
-  GoalMode goal_mode = GoalMode::task_mean;
+  node::GoalMode goal_mode = node::GoalMode::task_mean;
 };
 
-using StateTrajectory = Eigen::Matrix<double, kStateSize, Eigen::Dynamic>;  // one column per sample
+using StateTrajectory = Eigen::Matrix<double, node::kStateSize, Eigen::Dynamic>;  // one column per sample
 
 struct TrainingData {
   std::string source;
   PreprocessOptions options;
-  StateMap map;  // the model's: q_g = mean of the demos' final orientations
-  std::vector<StateMap>
+  node::StateMap map;  // the model's: q_g = mean of the demos' final orientations
+  std::vector<node::StateMap>
       demo_maps;  // the map each demonstration was converted with (= map unless per-demo goals)
   std::vector<StateTrajectory> demos;
   Box desired_box_px;  // mean of the demos' final squared boxes
@@ -42,4 +42,4 @@ Box squared_box_px(const DemoSample& s, double image_width, double image_height)
 // step where an orientation is so far (> 170°) from the goal that r would jump between hemispheres.
 TrainingData preprocess(const DemoSet& demos, const PreprocessOptions& options);
 
-}  // namespace ildvs::node
+}  // namespace ildvs::node_train

@@ -9,10 +9,10 @@
 #include "node/node_integrator.hpp"
 #include "node_train/fork_join.hpp"
 
-namespace ildvs::node {
+namespace ildvs::node_train {
 namespace {
 
-StartOutcome run_one(const NodeModel& model, NodeIntegrator& node, const DemoSet& demos,
+StartOutcome run_one(const node::NodeModel& model, node::NodeIntegrator& node, const DemoSet& demos,
                      const PerturbedStart& s, double dt, long periods, const RobustnessOptions& o) {
   StartOutcome out;
   out.demo = s.demo;
@@ -22,7 +22,7 @@ StartOutcome run_one(const NodeModel& model, NodeIntegrator& node, const DemoSet
     return out;
   }
   auto look = [&](double t) {
-    const EnvelopeCheck c = check_envelope(model.envelope, node.state());
+    const node::EnvelopeCheck c = node::check_envelope(model.envelope, node.state());
     out.min_weight = std::min(out.min_weight, c.weight);
     out.outside_bounds = out.outside_bounds || !c.inside;
     if (c.weight <= 0.0 && !out.left_envelope) {
@@ -32,7 +32,7 @@ StartOutcome run_one(const NodeModel& model, NodeIntegrator& node, const DemoSet
     }
   };
   look(0.0);
-  NodeStep step;
+  node::NodeStep step;
   for (long k = 1; k <= periods; ++k) {
     step = node.step(dt);
     if (step.status != Status::ok) {
@@ -75,13 +75,13 @@ double quantile(std::vector<double> v, double q) {
 
 }  // namespace
 
-std::vector<StartOutcome> run_starts(const NodeModel& model, const DemoSet& demos,
+std::vector<StartOutcome> run_starts(const node::NodeModel& model, const DemoSet& demos,
                                      const std::vector<PerturbedStart>& starts, const RobustnessOptions& o,
                                      const std::function<void(std::size_t)>& progress) {
   const double dt = o.dt_s > 0.0 ? o.dt_s : 1.0 / model.demo_rate_hz;
   const double duration = o.duration_s > 0.0 ? o.duration_s : (model.demo_samples - 1.0) / model.demo_rate_hz;
   if (!std::isfinite(dt) || !std::isfinite(duration) || o.dt_s < 0.0 || o.duration_s < 0.0 ||
-      dt * model.tau_per_second() > NodeIntegrator::kMaxSubsteps * model.tau_step() * (1.0 + 1e-9)) {
+      dt * model.tau_per_second() > node::NodeIntegrator::kMaxSubsteps * model.tau_step() * (1.0 + 1e-9)) {
     throw std::invalid_argument("robustness: bad period or duration");
   }
   if (o.threads < 1) throw std::invalid_argument("robustness: threads must be at least 1");
@@ -95,7 +95,7 @@ std::vector<StartOutcome> run_starts(const NodeModel& model, const DemoSet& demo
   ForkJoin pool(threads);
   // Chunks so that progress is reported while the work goes on; each start's result depends only on itself.
   const std::size_t chunk = static_cast<std::size_t>(threads) * 8;
-  std::vector<NodeIntegrator> nodes;
+  std::vector<node::NodeIntegrator> nodes;
   for (int i = 0; i < threads; ++i)
     nodes.emplace_back(model);
   for (std::size_t begin = 0; begin < starts.size(); begin += chunk) {
@@ -130,4 +130,4 @@ RobustnessSummary summarise(const std::vector<StartOutcome>& outcomes, int demo)
   return s;
 }
 
-}  // namespace ildvs::node
+}  // namespace ildvs::node_train

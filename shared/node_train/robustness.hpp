@@ -14,7 +14,7 @@
 #include "node_train/evaluation.hpp"
 #include "node_train/perturbed_starts.hpp"
 
-namespace ildvs::node {
+namespace ildvs::node_train {
 
 struct RobustnessOptions {
   double dt_s = 0.0;        // integration period; 0: one demonstration sample (the training step)
@@ -44,13 +44,13 @@ struct StartOutcome {
   bool outside_bounds = false;
   bool left_envelope = false;
   double left_at_s = 0.0;
-  StateBlock left_block = StateBlock::none;
+  node::StateBlock left_block = node::StateBlock::none;
   bool failed = false;  // a step reported a Status other than ok
 };
 
 // One outcome per start, in the order of `starts`; results do not depend on `threads`. progress(done) is
 // called from the calling thread. Throws std::invalid_argument for bad options.
-std::vector<StartOutcome> run_starts(const NodeModel& model, const DemoSet& demos,
+std::vector<StartOutcome> run_starts(const node::NodeModel& model, const DemoSet& demos,
                                      const std::vector<PerturbedStart>& starts,
                                      const RobustnessOptions& options,
                                      const std::function<void(std::size_t)>& progress = {});
@@ -69,4 +69,4 @@ struct RobustnessSummary {
 // Over the outcomes whose demo is `demo` (−1: all).
 RobustnessSummary summarise(const std::vector<StartOutcome>& outcomes, int demo = -1);
 
-}  // namespace ildvs::node
+}  // namespace ildvs::node_train

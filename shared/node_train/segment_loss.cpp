@@ -2,21 +2,22 @@
 
 #include <stdexcept>
 
-namespace ildvs::node {
+namespace ildvs::node_train {
 
 template <typename Scalar>
 SegmentLoss<Scalar>::SegmentLoss(const std::vector<int>& sizes, int batch, int segment_length,
-                                 OdeMethod method)
+                                 node::OdeMethod method)
     : sizes_(sizes),
       batch_(batch),
       segment_(segment_length),
       method_(method),
-      stages_(method == OdeMethod::euler ? 1 : 4),
+      stages_(method == node::OdeMethod::euler ? 1 : 4),
       layers_(static_cast<int>(sizes.size()) - 1) {
   if (batch < 1 || segment_length < 2)
     throw std::invalid_argument("segment loss needs batch ≥ 1 and ≥ 2 samples");
-  if (sizes.size() < 2 || sizes.front() != kStateSize || sizes.back() != kStateSize) {
-    throw std::invalid_argument("NODE network must map the state to its rate, has " + describe_sizes(sizes));
+  if (sizes.size() < 2 || sizes.front() != node::kStateSize || sizes.back() != node::kStateSize) {
+    throw std::invalid_argument("NODE network must map the state to its rate, has " +
+                                node::describe_sizes(sizes));
   }
   const Eigen::Index cols = static_cast<Eigen::Index>(segment_length - 1) * stages_ * batch;
   for (int l = 0; l <= layers_; ++l)
@@ -24,11 +25,11 @@ SegmentLoss<Scalar>::SegmentLoss(const std::vector<int>& sizes, int batch, int s
   delta_.emplace_back();  // no cotangent slot for the input
   for (int l = 1; l <= layers_; ++l)
     delta_.emplace_back(Matrix::Zero(sizes[l], cols));
-  states_ = Matrix::Zero(kStateSize, static_cast<Eigen::Index>(segment_length) * batch);
+  states_ = Matrix::Zero(node::kStateSize, static_cast<Eigen::Index>(segment_length) * batch);
   for (Matrix* m : {&adjoint_, &cot_, &grad_in_, &tmp_})
-    *m = Matrix::Zero(kStateSize, batch);
+    *m = Matrix::Zero(node::kStateSize, batch);
   for (Matrix& m : stage_grad_)
-    m = Matrix::Zero(kStateSize, batch);
+    m = Matrix::Zero(node::kStateSize, batch);
 }
 
 template <typename Scalar>
@@ -43,25 +44,25 @@ const Scalar* SegmentLoss<Scalar>::transposed(int l) const {
 }
 
 template <typename Scalar>
-void SegmentLoss<Scalar>::forward(const MlpParams<Scalar>& p, int e) {
+void SegmentLoss<Scalar>::forward(const node::MlpParams<Scalar>& p, int e) {
   for (int l = 0; l < layers_; ++l) {
-    mlp_layer_forward(p, l, slot_data(act_[l], e), batch_, slot_data(act_[l + 1], e), transposed(l));
+    node::mlp_layer_forward(p, l, slot_data(act_[l], e), batch_, slot_data(act_[l + 1], e), transposed(l));
   }
 }
 
 template <typename Scalar>
-void SegmentLoss<Scalar>::backward(const MlpParams<Scalar>& p, int e, const Matrix& c,
+void SegmentLoss<Scalar>::backward(const node::MlpParams<Scalar>& p, int e, const Matrix& c,
                                    Matrix* input_cotangent) {
   slot(delta_[layers_], e) = c;
   // Through layer l (W_l: act_[l] → act_[l+1]) and, for l ≥ 1, the ReLU that produced act_[l]: ReLU'(z) =
   // [act > 0].
   auto through = [&](int l, const Scalar* mask, Scalar* out) {
     if (const Scalar* wt = transposed(l)) {
-      dense::backward_transposed(wt, sizes_[l + 1], sizes_[l], slot_data(delta_[l + 1], e), batch_, mask,
-                                 out);
+      node::dense::backward_transposed(wt, sizes_[l + 1], sizes_[l], slot_data(delta_[l + 1], e), batch_,
+                                       mask, out);
     } else {
-      dense::backward(p.weight(l).data(), sizes_[l + 1], sizes_[l], slot_data(delta_[l + 1], e), batch_, mask,
-                      out);
+      node::dense::backward(p.weight(l).data(), sizes_[l + 1], sizes_[l], slot_data(delta_[l + 1], e), batch_,
+                            mask, out);
     }
   };
   for (int l = layers_ - 1; l >= 1; --l)
@@ -70,21 +71,21 @@ void SegmentLoss<Scalar>::backward(const MlpParams<Scalar>& p, int e, const Matr
 }
 
 template <typename Scalar>
-Scalar SegmentLoss<Scalar>::evaluate(const MlpParams<Scalar>& p, std::span<const Trajectory* const> demos,
-                                     int t0, Scalar h, MlpParams<Scalar>* gradient,
-                                     const Matrix* start_offset) {
+Scalar SegmentLoss<Scalar>::evaluate(const node::MlpParams<Scalar>& p,
+                                     std::span<const Trajectory* const> demos, int t0, Scalar h,
+                                     node::MlpParams<Scalar>* gradient, const Matrix* start_offset) {
   if (static_cast<int>(demos.size()) != batch_) throw std::invalid_argument("segment loss: wrong batch size");
   if (p.sizes() != sizes_) {
     throw std::invalid_argument("segment loss: network does not match the buffers");
   }
-  transpose_narrow_layers(p, transposed_);
+  node::transpose_narrow_layers(p, transposed_);
   for (int b = 0; b < batch_; ++b) {
     if (t0 < 0 || t0 + segment_ > demos[b]->cols())
       throw std::invalid_argument("segment loss: t0 out of range");
     states_.col(b) = demos[b]->col(t0);
   }
   if (start_offset) {
-    if (start_offset->rows() != kStateSize || start_offset->cols() != batch_)
+    if (start_offset->rows() != node::kStateSize || start_offset->cols() != batch_)
       throw std::invalid_argument("segment loss: start offset must be one state per demonstration");
     states_.leftCols(batch_) += *start_offset;
   }
@@ -95,7 +96,7 @@ Scalar SegmentLoss<Scalar>::evaluate(const MlpParams<Scalar>& p, std::span<const
 
   // Forward: the segment, keeping every stage's activations.
   for (int k = 0; k < steps; ++k) {
-    if (method_ == OdeMethod::euler) {
+    if (method_ == node::OdeMethod::euler) {
       slot(act_[0], k) = state(k);
       forward(p, k);
       state(k + 1) = state(k) + h * slot(rates, k);
@@ -130,7 +131,7 @@ Scalar SegmentLoss<Scalar>::evaluate(const MlpParams<Scalar>& p, std::span<const
           states_.col(static_cast<Eigen::Index>(k + 1) * batch_ + b) - demos[b]->col(t0 + k + 1);
     }
     const bool need_input = k > 0;  // dL/dx̂_0 is not needed: x̂_0 is data
-    if (method_ == OdeMethod::euler) {
+    if (method_ == node::OdeMethod::euler) {
       // x_{k+1} = x_k + h·f(x_k)
       cot_ = h * adjoint_;
       backward(p, k, cot_, need_input ? &grad_in_ : nullptr);
@@ -152,9 +153,9 @@ Scalar SegmentLoss<Scalar>::evaluate(const MlpParams<Scalar>& p, std::span<const
   }
   // Weight gradients of all steps, stages and demonstrations at once.
   for (int l = 0; l < layers_; ++l) {
-    dense::weight_gradient(delta_[l + 1].data(), sizes_[l + 1], act_[l].data(), sizes_[l],
-                           static_cast<int>(act_[l].cols()), gradient->weight(l).data(),
-                           gradient->bias(l).data());
+    node::dense::weight_gradient(delta_[l + 1].data(), sizes_[l + 1], act_[l].data(), sizes_[l],
+                                 static_cast<int>(act_[l].cols()), gradient->weight(l).data(),
+                                 gradient->bias(l).data());
   }
   return loss;
 }
@@ -162,4 +163,4 @@ Scalar SegmentLoss<Scalar>::evaluate(const MlpParams<Scalar>& p, std::span<const
 template class SegmentLoss<float>;
 template class SegmentLoss<double>;
 
-}  // namespace ildvs::node
+}  // namespace ildvs::node_train

@@ -15,35 +15,35 @@
 #include "node/model.hpp"
 #include "node/state_map.hpp"
 
-namespace ildvs::node {
+namespace ildvs::node_train {
 
 template <typename Scalar>
 class SegmentLoss {
  public:
   using Matrix =
       Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;  // column-major: one sample per column
-  using Trajectory = Eigen::Matrix<Scalar, kStateSize, Eigen::Dynamic>;
+  using Trajectory = Eigen::Matrix<Scalar, node::kStateSize, Eigen::Dynamic>;
 
   // Buffers for `batch` demonstrations, segments of `segment_length` samples (≥ 2), network widths `sizes`.
-  SegmentLoss(const std::vector<int>& sizes, int batch, int segment_length, OdeMethod method);
+  SegmentLoss(const std::vector<int>& sizes, int batch, int segment_length, node::OdeMethod method);
 
   // The loss of the segments starting at t0 of each trajectory in `demos` (exactly `batch` of them, each with
   // at least t0 + segment_length samples). When `gradient` is given (same widths as `params`) it is
   // overwritten with dL/dθ. When `start_offset` is given (kStateSize × batch), the integration starts from
   // x_{t0} + offset instead of x_{t0}, the targets stay the demonstrations' samples (noise augmentation).
-  Scalar evaluate(const MlpParams<Scalar>& params, std::span<const Trajectory* const> demos, int t0, Scalar h,
-                  MlpParams<Scalar>* gradient, const Matrix* start_offset = nullptr);
+  Scalar evaluate(const node::MlpParams<Scalar>& params, std::span<const Trajectory* const> demos, int t0,
+                  Scalar h, node::MlpParams<Scalar>* gradient, const Matrix* start_offset = nullptr);
 
   int batch() const { return batch_; }
   int segment_length() const { return segment_; }
-  OdeMethod method() const { return method_; }
+  node::OdeMethod method() const { return method_; }
 
  private:
   // Network forward on evaluation slot e (columns e·B … e·B + B − 1); input already in act_[0].
-  void forward(const MlpParams<Scalar>& p, int e);
+  void forward(const node::MlpParams<Scalar>& p, int e);
   // Vector–Jacobian product at slot e: cotangent `c` of the rates; stores every layer's output cotangent in
   // delta_ and, if `input_cotangent` is given, writes Jᵀc there.
-  void backward(const MlpParams<Scalar>& p, int e, const Matrix& c, Matrix* input_cotangent);
+  void backward(const node::MlpParams<Scalar>& p, int e, const Matrix& c, Matrix* input_cotangent);
   auto slot(Matrix& m, int e) { return m.middleCols(static_cast<Eigen::Index>(e) * batch_, batch_); }
   Scalar* slot_data(Matrix& m, int e);
   const Scalar* transposed(int l) const;
@@ -51,13 +51,13 @@ class SegmentLoss {
   std::vector<int> sizes_;
   int batch_;
   int segment_;
-  OdeMethod method_;
+  node::OdeMethod method_;
   int stages_;
   int layers_;
   std::vector<Matrix> act_;  // act_[0]: inputs; act_[l]: output of layer l − 1 (ReLU'd; the rates for l = L)
   std::vector<Matrix> delta_;  // delta_[l]: dL/d(pre-activation output of layer l − 1), l = 1 … L
   Matrix states_;              // x̂_k, k = 0 … S − 1
-  std::vector<typename MlpParams<Scalar>::Matrix>
+  std::vector<typename node::MlpParams<Scalar>::Matrix>
       transposed_;  // Wᵀ of narrow-input layers, refreshed per call
   Matrix adjoint_, cot_, stage_grad_[4], grad_in_, tmp_;
 };
@@ -65,4 +65,4 @@ class SegmentLoss {
 extern template class SegmentLoss<float>;
 extern template class SegmentLoss<double>;
 
-}  // namespace ildvs::node
+}  // namespace ildvs::node_train

@@ -12,15 +12,15 @@
 #include "node_train/fork_join.hpp"
 #include "node_train/segment_loss.hpp"
 
-namespace ildvs::node {
+namespace ildvs::node_train {
 namespace {
 
 using Trajectory = SegmentLoss<float>::Trajectory;
 
 std::vector<int> network_sizes(const TrainOptions& o) {
-  std::vector<int> sizes{kStateSize};
+  std::vector<int> sizes{node::kStateSize};
   sizes.insert(sizes.end(), o.hidden.begin(), o.hidden.end());
-  sizes.push_back(kStateSize);
+  sizes.push_back(node::kStateSize);
   return sizes;
 }
 
@@ -54,7 +54,7 @@ int first_demo(int i, int n, int demos) {
 std::vector<Trajectory> float_demos(const TrainingData& data, int hold = 0) {
   std::vector<Trajectory> out;
   for (const auto& d : data.demos) {
-    Trajectory t(kStateSize, d.cols() + hold);
+    Trajectory t(node::kStateSize, d.cols() + hold);
     t.leftCols(d.cols()) = d.cast<float>();
     for (int k = 0; k < hold; ++k)
       t.col(d.cols() + k) = d.col(d.cols() - 1).cast<float>();
@@ -64,11 +64,12 @@ std::vector<Trajectory> float_demos(const TrainingData& data, int hold = 0) {
 }
 
 // The largest offset of each state dimension (state units) for the start noise.
-Eigen::Matrix<float, kStateSize, 1> noise_amplitudes(const StartNoise& n, const StateMap& map) {
-  Eigen::Matrix<float, kStateSize, 1> a;
-  a.segment<4>(kFeatureOffset).setConstant(static_cast<float>(n.features));
-  a.segment<3>(kPositionOffset).setConstant(static_cast<float>(map.position_scale * n.position_cm / 100.0));
-  a.segment<3>(kOrientationOffset)
+Eigen::Matrix<float, node::kStateSize, 1> noise_amplitudes(const StartNoise& n, const node::StateMap& map) {
+  Eigen::Matrix<float, node::kStateSize, 1> a;
+  a.segment<4>(node::kFeatureOffset).setConstant(static_cast<float>(n.features));
+  a.segment<3>(node::kPositionOffset)
+      .setConstant(static_cast<float>(map.position_scale * n.position_cm / 100.0));
+  a.segment<3>(node::kOrientationOffset)
       .setConstant(
           static_cast<float>(map.orientation_scale * 0.5 * n.orientation_deg * std::numbers::pi / 180.0));
   return a;
@@ -85,8 +86,8 @@ double learning_rate_scale(const TrainOptions& o, std::uint64_t it) {
 
 }  // namespace
 
-MlpParams<float> initial_network(const TrainOptions& o) {
-  MlpParams<float> p(network_sizes(o));
+node::MlpParams<float> initial_network(const TrainOptions& o) {
+  node::MlpParams<float> p(network_sizes(o));
   Rng rng(o.seed);
   for (int l = 0; l < p.layer_count(); ++l) {
     const double bound = 1.0 / std::sqrt(static_cast<double>(p.sizes()[l]));
@@ -100,8 +101,8 @@ MlpParams<float> initial_network(const TrainOptions& o) {
   return p;
 }
 
-double mean_segment_loss(const MlpParams<float>& network, const TrainingData& data, int segment_length,
-                         OdeMethod method, int threads) {
+double mean_segment_loss(const node::MlpParams<float>& network, const TrainingData& data, int segment_length,
+                         node::OdeMethod method, int threads) {
   const std::vector<Trajectory> demos = float_demos(data);
   std::vector<const Trajectory*> all;
   for (const auto& d : demos)
@@ -124,8 +125,9 @@ double mean_segment_loss(const MlpParams<float>& network, const TrainingData& da
   return total / starts;
 }
 
-NodeModel make_model(const MlpParams<float>& network, const TrainingData& data, const TrainOptions& o) {
-  NodeModel m;
+node::NodeModel make_model(const node::MlpParams<float>& network, const TrainingData& data,
+                           const TrainOptions& o) {
+  node::NodeModel m;
   m.network = network;
   m.method = o.method;
   m.state = data.map;
@@ -138,7 +140,7 @@ NodeModel make_model(const MlpParams<float>& network, const TrainingData& data, 
   auto& t = m.training;
   t.dataset = std::filesystem::path(data.source).filename().string();
   t.goal_mode = data.options.goal_mode;
-  if (t.goal_mode == GoalMode::per_demo) {
+  if (t.goal_mode == node::GoalMode::per_demo) {
     for (const auto& map : data.demo_maps)
       t.demo_goals.push_back(map.goal);
   }
@@ -160,11 +162,11 @@ TrainResult train(const TrainingData& data, const TrainOptions& o, const TrainPr
   const int threads = std::min(o.threads, data.demo_count());
   const int demo_count = data.demo_count();
   const std::vector<Trajectory> demos = float_demos(data, o.goal_hold);
-  MlpParams<float> params = initial_network(o);
+  node::MlpParams<float> params = initial_network(o);
 
   struct Worker {
     SegmentLoss<float> loss;
-    MlpParams<float> gradient;
+    node::MlpParams<float> gradient;
     std::vector<const Trajectory*> demos;
     SegmentLoss<float>::Matrix offsets;  // start noise of its demonstrations
     float value = 0.0f;
@@ -173,9 +175,9 @@ TrainResult train(const TrainingData& data, const TrainOptions& o, const TrainPr
   for (int i = 0; i < threads; ++i) {
     const int lo = first_demo(i, threads, demo_count), hi = first_demo(i + 1, threads, demo_count);
     Worker w{SegmentLoss<float>(params.sizes(), hi - lo, o.segment_length, o.method),
-             MlpParams<float>(params.sizes()),
+             node::MlpParams<float>(params.sizes()),
              {},
-             SegmentLoss<float>::Matrix::Zero(kStateSize, hi - lo),
+             SegmentLoss<float>::Matrix::Zero(node::kStateSize, hi - lo),
              0.0f};
     for (int d = lo; d < hi; ++d)
       w.demos.push_back(&demos[static_cast<std::size_t>(d)]);
@@ -193,7 +195,7 @@ TrainResult train(const TrainingData& data, const TrainOptions& o, const TrainPr
   // Start noise: a third stream, so the starts (and with zero noise, the whole run) are as without it.
   Rng noise_rng(o.seed ^ 0x0A15E0A15E0A15EULL);
   const bool noisy = o.start_noise.any();
-  const Eigen::Matrix<float, kStateSize, 1> amplitude = noise_amplitudes(o.start_noise, data.map);
+  const Eigen::Matrix<float, node::kStateSize, 1> amplitude = noise_amplitudes(o.start_noise, data.map);
   const int starts = data.samples() + o.goal_hold - o.segment_length + 1;
   const float h = static_cast<float>(1.0 / (data.samples() - 1));
   const std::size_t n = params.size();
@@ -204,7 +206,7 @@ TrainResult train(const TrainingData& data, const TrainOptions& o, const TrainPr
     if (noisy) {  // drawn here, demonstration by demonstration, so the draws do not depend on the threads
       for (auto& w : workers) {
         for (Eigen::Index b = 0; b < w.offsets.cols(); ++b) {
-          for (int j = 0; j < kStateSize; ++j)
+          for (int j = 0; j < node::kStateSize; ++j)
             w.offsets(j, b) = amplitude[j] * static_cast<float>(noise_rng.uniform(-1.0, 1.0));
         }
       }
@@ -242,4 +244,4 @@ TrainResult train(const TrainingData& data, const TrainOptions& o, const TrainPr
   return result;
 }
 
-}  // namespace ildvs::node
+}  // namespace ildvs::node_train

@@ -15,7 +15,7 @@
 #include "node_train/demo_envelope.hpp"
 #include "node_train/preprocess.hpp"
 
-namespace ildvs::node {
+namespace ildvs::node_train {
 
 // Noise augmentation (issue 11): every segment starts off its demonstration by an offset drawn uniformly in
 // [−a, a] for each state dimension, a per block as given here; the targets stay the demonstration's samples,
@@ -29,7 +29,7 @@ struct StartNoise {
 
 struct TrainOptions {
   std::vector<int> hidden{256, 256};  // hidden widths; the network is 10 → hidden… → 10
-  OdeMethod method = OdeMethod::euler;
+  node::OdeMethod method = node::OdeMethod::euler;
   int segment_length = 30;  // T_s samples per segment (≥ 2, ≤ T)
   std::uint64_t iterations = 20000;
   double learning_rate = 5e-4;
@@ -47,30 +47,31 @@ struct TrainOptions {
 };
 
 struct TrainResult {
-  NodeModel model;
+  node::NodeModel model;
   std::vector<float> loss;  // the training loss of every iteration (its random segment)
   double seconds = 0.0;     // wall time of the iterations (not stored in the model, which stays reproducible)
 };
 
 // Called after every iteration from the training thread with (iterations done, that iteration's loss, the
 // network as it is now: for checkpoints and evaluation during training).
-using TrainProgress = std::function<void(std::uint64_t, double, const MlpParams<float>&)>;
+using TrainProgress = std::function<void(std::uint64_t, double, const node::MlpParams<float>&)>;
 
 // Throws std::invalid_argument for options that do not fit the data.
 TrainResult train(const TrainingData& data, const TrainOptions& options, const TrainProgress& progress = {});
 
 // The untrained network the trainer starts from: weights and biases uniform in ±1/√fan_in (PyTorch's Linear
 // default), drawn from Rng(seed) layer by layer, W before b.
-MlpParams<float> initial_network(const TrainOptions& options);
+node::MlpParams<float> initial_network(const TrainOptions& options);
 
 // The training loss averaged over every segment start t₀ = 0 … T − T_s (all demonstrations at once, as one
 // iteration sees them): the figure of merit that does not depend on which starts an iteration happened to
 // draw.
-double mean_segment_loss(const MlpParams<float>& network, const TrainingData& data, int segment_length,
-                         OdeMethod method, int threads = 1);
+double mean_segment_loss(const node::MlpParams<float>& network, const TrainingData& data, int segment_length,
+                         node::OdeMethod method, int threads = 1);
 
 // Wraps a trained network with everything the run time needs from the data (scales, goal, time, s*, the
 // state envelope).
-NodeModel make_model(const MlpParams<float>& network, const TrainingData& data, const TrainOptions& options);
+node::NodeModel make_model(const node::MlpParams<float>& network, const TrainingData& data,
+                           const TrainOptions& options);
 
-}  // namespace ildvs::node
+}  // namespace ildvs::node_train

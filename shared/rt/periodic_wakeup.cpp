@@ -20,7 +20,7 @@ PeriodicWakeup::PeriodicWakeup(std::int64_t period_ns, std::int64_t start_ns)
 
 Tick PeriodicWakeup::wait() noexcept {
   sleep_until(next_ns_);
-  return account(monotonic_ns());
+  return account(clock::monotonic_ns());
 }
 
 Tick PeriodicWakeup::account(std::int64_t now_ns) noexcept {

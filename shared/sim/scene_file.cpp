@@ -36,12 +36,12 @@ std::vector<double> list(const Bgr& c) {
   return {double(c.b), double(c.g), double(c.r)};
 }
 
-constexpr EnumName<ObjectShape> object_shape_names[] = {
+constexpr names::EnumName<ObjectShape> object_shape_names[] = {
     {ObjectShape::box, "box"}, {ObjectShape::cylinder, "cylinder"}, {ObjectShape::cup, "cup"}};
-static_assert(enum_names_complete(object_shape_names, ObjectShape::cup));
+static_assert(names::enum_names_complete(object_shape_names, ObjectShape::cup));
 
 const char* shape_name(ObjectShape s) {
-  return enum_name(object_shape_names, s, "box").data();
+  return names::enum_name(object_shape_names, s, "box").data();
 }
 
 ObjectShape shape_of(const std::string& name) {

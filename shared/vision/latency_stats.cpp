@@ -8,15 +8,15 @@
 
 namespace ildvs::vision {
 
-constexpr EnumName<Stage> stage_names[] = {{Stage::capture, "capture"},
-                                           {Stage::inference, "inference"},
-                                           {Stage::post, "post"},
-                                           {Stage::publish, "publish"},
-                                           {Stage::total, "total"}};
-static_assert(enum_names_complete(stage_names, Stage::total));
+constexpr names::EnumName<Stage> stage_names[] = {{Stage::capture, "capture"},
+                                                  {Stage::inference, "inference"},
+                                                  {Stage::post, "post"},
+                                                  {Stage::publish, "publish"},
+                                                  {Stage::total, "total"}};
+static_assert(names::enum_names_complete(stage_names, Stage::total));
 
 std::string_view to_string(Stage s) {
-  return enum_name(stage_names, s);
+  return names::enum_name(stage_names, s);
 }
 
 LatencyStats::LatencyStats(std::size_t capacity) : capacity_(capacity) {

@@ -7,15 +7,15 @@
 
 namespace ildvs::vision {
 
-constexpr EnumName<TrackState> track_state_names[] = {{TrackState::searching, "searching"},
-                                                      {TrackState::acquired, "acquired"},
-                                                      {TrackState::tracking, "tracking"},
-                                                      {TrackState::missed, "missed"},
-                                                      {TrackState::lost, "lost"}};
-static_assert(enum_names_complete(track_state_names, TrackState::lost));
+constexpr names::EnumName<TrackState> track_state_names[] = {{TrackState::searching, "searching"},
+                                                             {TrackState::acquired, "acquired"},
+                                                             {TrackState::tracking, "tracking"},
+                                                             {TrackState::missed, "missed"},
+                                                             {TrackState::lost, "lost"}};
+static_assert(names::enum_names_complete(track_state_names, TrackState::lost));
 
 std::string_view to_string(TrackState s) {
-  return enum_name(track_state_names, s);
+  return names::enum_name(track_state_names, s);
 }
 
 TargetTracker::TargetTracker(TrackerParams p) : params_(std::move(p)) {

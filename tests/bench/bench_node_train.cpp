@@ -11,6 +11,7 @@
 namespace {
 
 using namespace ildvs::node;
+using namespace ildvs::node_train;
 
 const TrainingData& cup() {
   static const TrainingData data = preprocess(load_demo_csv(ILDVS_DATA_DIR "/demos/cup_train.csv"), {});

@@ -7,8 +7,8 @@
 // does not depend on the weights' values. CenterNet runs the real converted model (tools/fetch-models).
 //
 // Backends run interleaved, --repeat times; each row is the repetition with the median total latency. Ratios
-// are to yolov2-tiny (the paper's detector) measured in the same run, which the shared machine's load moves
-// less than absolute figures.
+// are to yolov2-tiny (the paper's detector) measured in the same run, which a shared host's load moves less
+// than absolute figures.
 //
 // --modes sync,flow adds rows for the decoupled loop (tracking mode flow): frames are delivered at the
 // camera's 30 fps (--camera-fps), detection runs in its own thread, and the rows report published features
@@ -49,8 +49,8 @@ class MemorySource final : public FrameSource {
     pacer_.wait();
     f.image = frames_[next_++ % frames_.size()];
     f.index = next_;
-    f.stamp_ns = realtime_ns();
-    f.capture_mono_ns = monotonic_ns();
+    f.stamp_ns = clock::realtime_ns();
+    f.capture_mono_ns = clock::monotonic_ns();
     return {ReadStatus::frame, {}};
   }
   std::string describe() const override { return "memory"; }
@@ -187,10 +187,10 @@ Result measure(const std::string& name, const PerceptionConfig& config, const st
   const bool flow = config.tracking.mode == TrackingConfig::Mode::flow;
   MemorySource camera(frames, flow ? camera_fps : 0.0);
   const std::unique_ptr<FrameLoop> timed = make_frame_loop(config, camera, *detector, sink, nullptr);
-  const std::int64_t t0 = monotonic_ns();
+  const std::int64_t t0 = clock::monotonic_ns();
   for (int i = 0; i < count; ++i)
     timed->step();
-  const double seconds = static_cast<double>(monotonic_ns() - t0) * 1e-9;
+  const double seconds = static_cast<double>(clock::monotonic_ns() - t0) * 1e-9;
   const auto& l = timed->latency();
   return {name + (flow ? " +flow" : ""),
           count / seconds,

@@ -7,8 +7,8 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   std::istringstream in(std::string(reinterpret_cast<const char*>(data), size));
   try {
-    (void)ildvs::node::parse_demo_csv(in, "fuzz.csv");
-  } catch (const ildvs::node::DemoFormatError&) {
+    (void)ildvs::node_train::parse_demo_csv(in, "fuzz.csv");
+  } catch (const ildvs::node_train::DemoFormatError&) {
   }
   return 0;
 }

@@ -118,7 +118,7 @@ class Operator {
   std::uint64_t send(const std::string& verb, const std::string& args = "") {
     msg::Command c{};
     c.seq = ++seq_;
-    c.stamp_ns = ildvs::realtime_ns();
+    c.stamp_ns = ildvs::clock::realtime_ns();
     // Unique across the operators of a test: status carries the last acknowledgement, so two operators' equal
     // ids would each see the other's.
     static std::atomic<std::uint64_t> next_request{1000};

@@ -40,9 +40,10 @@ std::string model_for(const std::string& task) {
   } catch (const node::ModelFormatError&) {
     // a model of an older format from an earlier build: train again
   }
-  const node::DemoSet demos =
-      node::load_demo_csv(std::string(ILDVS_SOURCE_DIR) + "/data/demos/" + task + "_train.csv");
-  const node::TrainResult r = node::train(node::preprocess(demos, {}), node::TrainOptions{});
+  const node_train::DemoSet demos =
+      node_train::load_demo_csv(std::string(ILDVS_SOURCE_DIR) + "/data/demos/" + task + "_train.csv");
+  const node_train::TrainResult r =
+      node_train::train(node_train::preprocess(demos, {}), node_train::TrainOptions{});
   node::save_model(r.model, path);
   return path;
 }

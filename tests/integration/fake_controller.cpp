@@ -57,16 +57,16 @@ int main(int argc, char** argv) {
   status.scheme = ildvs_msgs_msg_Status_Constants_SCHEME_ILDVS;
   std::printf("ready\n");
   std::fflush(stdout);
-  std::int64_t next_status = ildvs::monotonic_ns();
+  std::int64_t next_status = ildvs::clock::monotonic_ns();
   while (!g_stop) {
-    ws.wait(std::chrono::nanoseconds(std::max<std::int64_t>(0, next_status - ildvs::monotonic_ns())));
+    ws.wait(std::chrono::nanoseconds(std::max<std::int64_t>(0, next_status - ildvs::clock::monotonic_ns())));
     msg::Command c{};
     while (commands.take(c)) {
       ++status.commands_received;
       status.last_command_seq = c.seq;
       status.ack_request_id = c.request_id;
       msg::set_text_truncated(status.ack_verb, msg::text(c.verb));
-      const auto r = command::validate_command(dds::command_text(c), ildvs::realtime_ns());
+      const auto r = command::validate_command(dds::command_text(c), ildvs::clock::realtime_ns());
       if (r.ok()) {
         apply(*r.command, status);
         status.ack_result = ildvs_msgs_msg_Status_Constants_ACK_ACCEPTED;
@@ -79,9 +79,9 @@ int main(int argc, char** argv) {
       std::printf("command %s '%s': %s\n", c.verb, c.args, r.ok() ? "accepted" : r.error.c_str());
       std::fflush(stdout);
     }
-    if (ildvs::monotonic_ns() >= next_status) {
+    if (ildvs::clock::monotonic_ns() >= next_status) {
       ++status.seq;
-      status.stamp_ns = ildvs::realtime_ns();
+      status.stamp_ns = ildvs::clock::realtime_ns();
       status_writer.write(status);
       next_status += 20'000'000;  // 50 Hz
     }

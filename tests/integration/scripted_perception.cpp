@@ -102,7 +102,7 @@ int main(int argc, char** argv) {
 
     const auto start = std::chrono::steady_clock::now();
     const auto period_ns = static_cast<std::int64_t>(1e9 / rate_hz);
-    std::int64_t next = ildvs::monotonic_ns();
+    std::int64_t next = ildvs::clock::monotonic_ns();
     bool have_pose = false;
     Pose measured;
     std::uint64_t seq = first_seq - 1;  // the first sample is numbered first_seq (wraps after 2⁶⁴−1)
@@ -143,8 +143,8 @@ int main(int argc, char** argv) {
       }
       const auto publish = [&](msg::Features& s) {
         s.seq = ++seq;
-        s.stamp_ns = ildvs::realtime_ns();
-        s.capture_mono_ns = ildvs::monotonic_ns();
+        s.stamp_ns = ildvs::clock::realtime_ns();
+        s.capture_mono_ns = ildvs::clock::monotonic_ns();
         writer.write(s);
       };
       if (!injected && !kinds.empty() && elapsed >= inject_after_s) {
@@ -153,8 +153,8 @@ int main(int argc, char** argv) {
           for (int i = 0; i < inject_count; ++i) {
             msg::Features bad = f;
             bad.seq = ++seq;
-            bad.stamp_ns = ildvs::realtime_ns();
-            bad.capture_mono_ns = ildvs::monotonic_ns();
+            bad.stamp_ns = ildvs::clock::realtime_ns();
+            bad.capture_mono_ns = ildvs::clock::monotonic_ns();
             bad.valid = true;
             if (kind == "nan") bad.filtered_corners[2] = std::numeric_limits<double>::quiet_NaN();
             if (kind == "out_of_range") {  // a detector box far outside the image, and its corners

@@ -71,7 +71,7 @@ TEST(SimSource, ColourDetectorFindsTheRenderedObjectWhereTheGeometryPutsIt) {
     for (const double roll : {0.0, 0.7, 2.0}) {
       for (const double dx : {-0.06, 0.0, 0.05}) {
         const Pose ee = ee_above(w, Eigen::Vector3d(0.52 + dx, -0.355 + dx / 2, height), roll);
-        poses->pose = TimedPose{ee, realtime_ns()};
+        poses->pose = TimedPose{ee, clock::realtime_ns()};
         Frame f;
         ASSERT_EQ(source->read(f).status, ReadStatus::frame);
         ASSERT_EQ(f.image.cols, 640);
@@ -100,7 +100,7 @@ TEST(SimSource, NoPoseOrAStalePoseIsAnErrorFrameNamingWhy) {
   EXPECT_EQ(r.status, ReadStatus::error);
   EXPECT_NE(r.error.find("no robot pose yet"), std::string::npos) << r.error;
   poses->pose = TimedPose{Pose{Eigen::Vector3d(0.5, -0.35, 0.4), Eigen::Quaterniond::Identity()},
-                          realtime_ns() - 300'000'000};
+                          clock::realtime_ns() - 300'000'000};
   r = source->read(f);
   EXPECT_EQ(r.status, ReadStatus::error);
   EXPECT_NE(r.error.find("0.3"), std::string::npos) << r.error;

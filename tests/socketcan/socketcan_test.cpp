@@ -37,8 +37,8 @@ namespace {
 
 // Receives with a deadline (frames on vcan arrive at once; the deadline only bounds a failing test).
 bool receive_within(FrameTransport& t, CanFrame& out, int timeout_ms = 2000) {
-  const std::int64_t until = monotonic_ns() + std::int64_t{timeout_ms} * 1'000'000;
-  while (monotonic_ns() < until) {
+  const std::int64_t until = clock::monotonic_ns() + std::int64_t{timeout_ms} * 1'000'000;
+  while (clock::monotonic_ns() < until) {
     if (t.receive(out) == RxResult::frame) return true;
     t.wait_readable(10);
   }
@@ -64,11 +64,11 @@ TEST(SocketCan, ClassicFdAndExtendedFramesRoundTripWithKernelTimestamps) {
                                         data_frame(0x102, 32, true), data_frame(0x1ABCDE, 4, false, true),
                                         data_frame(0x181, 64, true)};
   for (const auto& f : frames) {
-    const std::int64_t before = monotonic_ns();
+    const std::int64_t before = clock::monotonic_ns();
     ASSERT_EQ(tx.send(f), TxResult::sent);
     CanFrame got;
     ASSERT_TRUE(receive_within(rx, got));
-    const std::int64_t after = monotonic_ns();
+    const std::int64_t after = clock::monotonic_ns();
     EXPECT_TRUE(same_wire_frame(f, got)) << "id 0x" << std::hex << f.id;
     // The kernel stamp, moved to CLOCK_MONOTONIC, lies between the write and the read (give or take the
     // width of the clock-offset measurement, which a preempted guest can stretch to milliseconds).
@@ -297,14 +297,14 @@ TEST(SocketCan, CandumpSeesExactlyTheFramesBothProtocolsSent) {
 
   SocketCanTransport raw({"vcan0", true, {}, 0, 1 << 20, false});
   // candump gives no sign that it is listening: send probes (id 0x7FE) until one shows up in its output.
-  const std::int64_t until = monotonic_ns() + 10'000'000'000;
+  const std::int64_t until = clock::monotonic_ns() + 10'000'000'000;
   std::uint8_t probe = 0;
   CanFrame p = data_frame(0x7FE, 1);
   do {
     p.data[0] = ++probe;
     raw.send(p);
     raw.wait_readable(20);
-  } while (!dump_contains(dump, 0x7FE, probe) && monotonic_ns() < until);
+  } while (!dump_contains(dump, 0x7FE, probe) && clock::monotonic_ns() < until);
   ASSERT_TRUE(dump_contains(dump, 0x7FE, probe)) << "candump did not start";
 
   RecordingTransport recorder(raw);
@@ -327,8 +327,8 @@ TEST(SocketCan, CandumpSeesExactlyTheFramesBothProtocolsSent) {
   p = data_frame(0x7FE, 1);
   p.data[0] = 0xEE;  // end marker
   raw.send(p);
-  const std::int64_t end_until = monotonic_ns() + 10'000'000'000;
-  while (!dump_contains(dump, 0x7FE, 0xEE) && monotonic_ns() < end_until)
+  const std::int64_t end_until = clock::monotonic_ns() + 10'000'000'000;
+  while (!dump_contains(dump, 0x7FE, 0xEE) && clock::monotonic_ns() < end_until)
     raw.wait_readable(20);
   kill(pid, SIGINT);
   int status = 0;

@@ -1,7 +1,8 @@
 // Box squaring, corner and NODE features (docs/design.md §3.1) and the moving-average filter.
+#include "core/box_features.hpp"
+
 #include <gtest/gtest.h>
 
-#include "core/box_features.hpp"
 #include "core/moving_average.hpp"
 #include "test_helpers.hpp"
 

@@ -1,11 +1,11 @@
 // Command validation: every verb with good and bad arguments, stale and future commands, and error texts that
 // name what is wrong.
+#include "command/command.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstdint>
 #include <limits>
-
-#include "command/command.hpp"
 
 namespace ildvs::command {
 namespace {

@@ -1,13 +1,14 @@
 // The controller's state machine and watchdogs in a simulated closed loop (control_rig.hpp): numbers that
 // could be wrong — when a transition happens, how fast the twist reaches zero, what is refused — not just
 // that it runs.
+#include "control/controller.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 #include <vector>
 
-#include "control/controller.hpp"
 #include "control_rig.hpp"
 #include "core/so3.hpp"
 

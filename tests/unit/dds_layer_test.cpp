@@ -23,7 +23,7 @@ TEST(DdsLayer, WriterAndReaderExchangeAFeaturesSampleExactly) {
 
   msg::Features f{};
   f.seq = 12;
-  f.stamp_ns = realtime_ns();
+  f.stamp_ns = clock::realtime_ns();
   f.valid = true;
   ASSERT_TRUE(msg::set_text(f.class_label, "cup"));
   f.class_id = 41;

@@ -1,5 +1,7 @@
 // `ildvs demo`'s run configs: the shipped templates read by the schemas, changed as structs, written by the
 // schemas' printers, and accepted by the schemas again with the task's values in place.
+#include "demo_configs.hpp"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -9,7 +11,6 @@
 #include "core/box_features.hpp"
 #include "dds/settings.hpp"
 #include "demo/demo_task.hpp"
-#include "demo_configs.hpp"
 #include "node_train/demo_csv.hpp"
 #include "perception_config.hpp"
 
@@ -32,7 +33,7 @@ class DemoConfigsTest : public ::testing::Test {
     in_.world_file = kSource + "/config/sim/mouse.yaml";
     in_.world = sim::load_sim_world(in_.world_file);
     const auto& cam = in_.world.camera.intrinsics;
-    in_.task = demo::make_demo_task(node::load_demo_csv(kSource + "/data/demos/mouse_train.csv"), 0,
+    in_.task = demo::make_demo_task(node_train::load_demo_csv(kSource + "/data/demos/mouse_train.csv"), 0,
                                     cam.width, cam.height);
     in_.class_name = "mouse";
     in_.scheme = "dvs";

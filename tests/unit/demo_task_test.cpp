@@ -1,17 +1,17 @@
 // The demo task's goal margin: how far the desired box (the demonstration's last box, squared) lies inside
 // the image. The shipped mouse task ends well inside; the cup task ends with the cup cut by the image border.
-#include <gtest/gtest.h>
-
 #include "demo/demo_task.hpp"
+
+#include <gtest/gtest.h>
 
 namespace ildvs::demo {
 namespace {
 
-node::DemoSet one_demo_ending_at(const Eigen::Vector4d& bbox_normalised) {
-  node::DemoSet set;
+node_train::DemoSet one_demo_ending_at(const Eigen::Vector4d& bbox_normalised) {
+  node_train::DemoSet set;
   set.source = "synthetic.csv";
-  node::Demonstration d;
-  node::DemoSample s;
+  node_train::Demonstration d;
+  node_train::DemoSample s;
   s.bbox_normalised = Eigen::Vector4d(0.4, 0.4, 0.6, 0.6);
   d.samples.push_back(s);
   s.bbox_normalised = bbox_normalised;
@@ -37,8 +37,8 @@ TEST(DemoTask, GoalMarginIsNegativeWhenTheSquaredBoxReachesOutside) {
 }
 
 TEST(DemoTask, ShippedCupDemonstrationsEndOnTheImageBorderAndTheMouseOnesInside) {
-  const node::DemoSet cup = node::load_demo_csv(ILDVS_DATA_DIR "/demos/cup_train.csv");
-  const node::DemoSet mouse = node::load_demo_csv(ILDVS_DATA_DIR "/demos/mouse_train.csv");
+  const node_train::DemoSet cup = node_train::load_demo_csv(ILDVS_DATA_DIR "/demos/cup_train.csv");
+  const node_train::DemoSet mouse = node_train::load_demo_csv(ILDVS_DATA_DIR "/demos/mouse_train.csv");
   for (int d = 0; d < 4; ++d) {
     EXPECT_LT(goal_margin_px(make_demo_task(cup, d, 640, 480), 640, 480), 1.0) << "cup demo " << d;
     EXPECT_GT(goal_margin_px(make_demo_task(mouse, d, 640, 480), 640, 480), 100.0) << "mouse demo " << d;
@@ -46,11 +46,11 @@ TEST(DemoTask, ShippedCupDemonstrationsEndOnTheImageBorderAndTheMouseOnesInside)
 }
 
 // Seven samples whose x position is their step (cm) and whose box u_min is 10 px per step.
-node::DemoSet seven_steps() {
-  node::DemoSet set;
-  node::Demonstration d;
+node_train::DemoSet seven_steps() {
+  node_train::DemoSet set;
+  node_train::Demonstration d;
   for (int i = 0; i < 7; ++i) {
-    node::DemoSample s;
+    node_train::DemoSample s;
     s.position_m = Eigen::Vector3d(0.01 * i, 0.0, 0.3);
     s.bbox_normalised = Eigen::Vector4d(10.0 * i / 640, 0.25, 0.75, 0.75);
     d.samples.push_back(s);

@@ -1,9 +1,10 @@
+#include "control/feature_screen.hpp"
+
 #include <gtest/gtest.h>
 
 #include <limits>
 
 #include "clock/clock.hpp"
-#include "control/feature_screen.hpp"
 #include "control/feature_source.hpp"
 #include "core/box_features.hpp"
 
@@ -40,9 +41,9 @@ FeatureSample good() {
 TEST(FeatureScreen, StampsAtTheEndsOfTheRangeAreTooOldOrFutureNotWrapped) {
   constexpr auto lowest = std::numeric_limits<std::int64_t>::min();
   constexpr auto highest = std::numeric_limits<std::int64_t>::max();
-  EXPECT_EQ(elapsed_ns(now, lowest), highest);
-  EXPECT_EQ(elapsed_ns(lowest, now), lowest);
-  EXPECT_EQ(elapsed_ns(now, now - 5), 5);
+  EXPECT_EQ(clock::elapsed_ns(now, lowest), highest);
+  EXPECT_EQ(clock::elapsed_ns(lowest, now), lowest);
+  EXPECT_EQ(clock::elapsed_ns(now, now - 5), 5);
   FeatureSample s = good();
   s.capture_mono_ns = lowest;
   EXPECT_EQ(screen_features(s, now, 4, limits()), Verdict::too_old);

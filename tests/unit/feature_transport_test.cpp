@@ -1,9 +1,10 @@
 // Corners carried through a camera displacement (core/feature_transport.hpp), against what the camera really
 // sees after the motion.
+#include "core/feature_transport.hpp"
+
 #include <gtest/gtest.h>
 
 #include "core/box_features.hpp"
-#include "core/feature_transport.hpp"
 #include "core/frames.hpp"
 #include "core/so3.hpp"
 #include "test_helpers.hpp"

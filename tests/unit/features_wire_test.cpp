@@ -1,5 +1,7 @@
 // The one conversion of a features sample to and from the wire, and its JSON: every field both ways, the
 // extremes of every type, exact doubles and escaped control characters.
+#include "wire/features_wire.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,7 +13,6 @@
 #include "dds/layout.hpp"
 #include "dds/sample_json.hpp"
 #include "support/random_sample.hpp"
-#include "wire/features_wire.hpp"
 
 namespace ildvs::wire {
 namespace {

@@ -1,7 +1,8 @@
 // Frame changes of twists between camera, end effector and base (core/frames.hpp).
+#include "core/frames.hpp"
+
 #include <gtest/gtest.h>
 
-#include "core/frames.hpp"
 #include "core/so3.hpp"
 #include "test_helpers.hpp"
 

@@ -1,11 +1,12 @@
 // The point-feature interaction matrix against finite differences of real projections (docs/design.md §3.2).
+#include "core/interaction.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "core/box_features.hpp"
 #include "core/frames.hpp"
-#include "core/interaction.hpp"
 #include "test_helpers.hpp"
 
 namespace ildvs {

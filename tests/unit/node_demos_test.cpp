@@ -8,7 +8,7 @@
 #include "node_train/demo_csv.hpp"
 #include "node_train/preprocess.hpp"
 
-namespace ildvs::node {
+namespace ildvs::node_train {
 namespace {
 
 const std::string kHeader =
@@ -111,7 +111,7 @@ TEST(Preprocess, SquaresBoxesInPixelsAndScalesTheState) {
                         "0,0,0.1,0.2,0.3,0.5,10,20,30,1,0,0,0\n0,1,0.1,0.2,0.3,0.5,11,20,30,1,0,0,0\n");
   const TrainingData data = preprocess(parse_demo_csv(in, "x.csv"), {});
   ASSERT_EQ(data.demo_count(), 1);
-  const StateVector x = data.demos[0].col(0);
+  const node::StateVector x = data.demos[0].col(0);
   // Box 64..192 × 96..240 px (128 × 144) → square of side 144 around (128, 168): u 56..200, v 96..240.
   EXPECT_NEAR(x[0], 100.0 * 56.0 / 640.0, 1e-12);
   EXPECT_NEAR(x[1], 100.0 * 96.0 / 480.0, 1e-12);
@@ -128,7 +128,7 @@ TEST(Preprocess, GoalIsTheMeanFinalOrientationOrEachDemosOwn) {
   PreprocessOptions o;
   const DemoSet set = load_demo_csv(ILDVS_DATA_DIR "/demos/cup_train.csv");
   const TrainingData mean = preprocess(set, o);
-  o.goal_mode = GoalMode::per_demo;
+  o.goal_mode = node::GoalMode::per_demo;
   const TrainingData own = preprocess(set, o);
   double max_final_r = 0.0;
   for (int i = 0; i < 4; ++i) {
@@ -161,4 +161,4 @@ TEST(Preprocess, QuaternionSignDoesNotMatter) {
 }
 
 }  // namespace
-}  // namespace ildvs::node
+}  // namespace ildvs::node_train

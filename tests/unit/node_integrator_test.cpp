@@ -1,12 +1,13 @@
 // NodeIntegrator: the state map, the time scaling and the SI twist σ, checked against the belief it
 // integrates.
+#include "node/node_integrator.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "core/frames.hpp"
 #include "core/so3.hpp"
-#include "node/node_integrator.hpp"
 #include "node_test_model.hpp"
 
 namespace ildvs::node {

@@ -14,7 +14,7 @@
 #include "node_train/preprocess.hpp"
 #include "node_train/robustness.hpp"
 
-namespace ildvs::node {
+namespace ildvs::node_train {
 namespace {
 
 const DemoSet& cup_set() {
@@ -108,13 +108,13 @@ TEST(PerturbedStarts, StartsThatSeeNoObjectAreDrawnAgain) {
 
 // A model whose flow is the linear attractor towards the task goal. Of the envelope only the position block
 // is bounded (the demonstrations' range, 10 cm margin), so a runaway is known to leave through it.
-NodeModel attractor(double k_per_tau) {
+node::NodeModel attractor(double k_per_tau) {
   const TrainingData data = preprocess(cup_set(), {});
-  NodeModel m = test::attractor_model(data.desired_box_px, task_goal(cup_set()), k_per_tau);
+  node::NodeModel m = test::attractor_model(data.desired_box_px, task_goal(cup_set()), k_per_tau);
   m.demo_samples = 500;
   m.demo_rate_hz = 40.0;
-  const StateEnvelope demos = demo_envelope(data, {25.0, 10.0, 20.0});
-  for (int i = kPositionOffset; i < kOrientationOffset; ++i) {
+  const node::StateEnvelope demos = demo_envelope(data, {25.0, 10.0, 20.0});
+  for (int i = node::kPositionOffset; i < node::kOrientationOffset; ++i) {
     m.envelope.lower[i] = demos.lower[i];
     m.envelope.upper[i] = demos.upper[i];
     m.envelope.margin[i] = demos.margin[i];
@@ -128,7 +128,7 @@ TEST(Robustness, AnAttractorReachesTheTaskGoalFromEveryStart) {
   const PerturbedStarts s = perturbed_starts(cup_set(), 640, 480, fake_box, po);
   RobustnessOptions ro;
   ro.common_goal = task_goal(cup_set());
-  const NodeModel model = attractor(8.0);  // e^-8: the offsets shrink to 3e-4 by tau = 1
+  const node::NodeModel model = attractor(8.0);  // e^-8: the offsets shrink to 3e-4 by tau = 1
   const auto outcomes = run_starts(model, cup_set(), s.starts, ro);
   ASSERT_EQ(outcomes.size(), 40u);
   for (const auto& o : outcomes) {
@@ -164,7 +164,7 @@ TEST(Robustness, ARunawayFlowLeavesTheEnvelopeAndIsFlagged) {
     EXPECT_FALSE(o.reached);
     EXPECT_TRUE(o.left_envelope);
     EXPECT_EQ(o.min_weight, 0.0);
-    EXPECT_EQ(o.left_block, StateBlock::position);
+    EXPECT_EQ(o.left_block, node::StateBlock::position);
     EXPECT_GT(o.left_at_s, 0.0);
     EXPECT_LT(o.left_at_s, 12.5);
   }
@@ -181,7 +181,7 @@ TEST(Robustness, OutcomesDoNotDependOnThreadsOrPeriod) {
   RobustnessOptions one, three;
   one.threads = 1;
   three.threads = 3;
-  const NodeModel model = attractor(2.0);
+  const node::NodeModel model = attractor(2.0);
   const auto a = run_starts(model, cup_set(), s.starts, one);
   const auto b = run_starts(model, cup_set(), s.starts, three);
   ASSERT_EQ(a.size(), b.size());
@@ -201,4 +201,4 @@ TEST(Robustness, OutcomesDoNotDependOnThreadsOrPeriod) {
 }
 
 }  // namespace
-}  // namespace ildvs::node
+}  // namespace ildvs::node_train

@@ -13,7 +13,7 @@
 #include "node_train/segment_loss.hpp"
 #include "node_train/trainer.hpp"
 
-namespace ildvs::node {
+namespace ildvs::node_train {
 namespace {
 
 const TrainingData& cup() {
@@ -26,10 +26,10 @@ const TrainingData& cup() {
 // gradient by only ~1e-5), so the check also runs with a large step, where every term counts. Its larger
 // excursions put more ReLU inputs near zero, so it takes a smaller difference step (no unit may switch within
 // ±eps; first-layer inputs are ~100); at h = 1/499 the larger step keeps round-off (~1e-16·L/eps) down.
-void check_gradient(OdeMethod method, double h, double relative_eps) {
+void check_gradient(node::OdeMethod method, double h, double relative_eps) {
   TrainOptions o;
   o.hidden = {24, 24};
-  const MlpParams<double> params = initial_network(o).cast<double>();
+  const node::MlpParams<double> params = initial_network(o).cast<double>();
   const int segment = 12, t0 = 150;
   std::vector<SegmentLoss<double>::Trajectory> demos;
   std::vector<const SegmentLoss<double>::Trajectory*> ptrs;
@@ -38,7 +38,7 @@ void check_gradient(OdeMethod method, double h, double relative_eps) {
   for (const auto& d : demos)
     ptrs.push_back(&d);
   SegmentLoss<double> loss(params.sizes(), 4, segment, method);
-  MlpParams<double> grad(params.sizes());
+  node::MlpParams<double> grad(params.sizes());
   const double l0 = loss.evaluate(params, ptrs, t0, h, &grad);
   ASSERT_GT(l0, 1.0);
 
@@ -59,7 +59,7 @@ void check_gradient(OdeMethod method, double h, double relative_eps) {
     double diff2 = 0.0, norm2 = 0.0;
     const std::size_t stride = std::max<std::size_t>(1, g.count / 40);  // about 40 entries of each group
     for (std::size_t i = g.offset; i < g.offset + g.count; i += stride) {
-      MlpParams<double> p = params;
+      node::MlpParams<double> p = params;
       const double eps = relative_eps * std::max(1.0, std::abs(p.data()[i]));
       p.data()[i] = params.data()[i] + eps;
       const double up = loss.evaluate(p, ptrs, t0, h, nullptr);
@@ -75,19 +75,19 @@ void check_gradient(OdeMethod method, double h, double relative_eps) {
 }
 
 TEST(SegmentGradient, EulerMatchesFiniteDifferences) {
-  check_gradient(OdeMethod::euler, 1.0 / 499.0, 1e-6);
-  check_gradient(OdeMethod::euler, 0.1, 1e-7);
+  check_gradient(node::OdeMethod::euler, 1.0 / 499.0, 1e-6);
+  check_gradient(node::OdeMethod::euler, 0.1, 1e-7);
 }
 TEST(SegmentGradient, Rk4MatchesFiniteDifferences) {
-  check_gradient(OdeMethod::rk4, 1.0 / 499.0, 1e-6);
-  check_gradient(OdeMethod::rk4, 0.1, 1e-7);
+  check_gradient(node::OdeMethod::rk4, 1.0 / 499.0, 1e-6);
+  check_gradient(node::OdeMethod::rk4, 0.1, 1e-7);
 }
 
 TEST(SegmentGradient, FloatAgreesWithDouble) {
   TrainOptions o;
   o.hidden = {64, 64};
-  const MlpParams<float> pf = initial_network(o);
-  const MlpParams<double> pd = pf.cast<double>();
+  const node::MlpParams<float> pf = initial_network(o);
+  const node::MlpParams<double> pd = pf.cast<double>();
   std::vector<SegmentLoss<float>::Trajectory> df;
   std::vector<const SegmentLoss<float>::Trajectory*> pfs;
   std::vector<const SegmentLoss<double>::Trajectory*> pds;
@@ -95,10 +95,10 @@ TEST(SegmentGradient, FloatAgreesWithDouble) {
     df.emplace_back(d.cast<float>());
   for (std::size_t i = 0; i < df.size(); ++i)
     pfs.push_back(&df[i]), pds.push_back(&cup().demos[i]);
-  SegmentLoss<float> lf(pf.sizes(), 4, 30, OdeMethod::euler);
-  SegmentLoss<double> ld(pd.sizes(), 4, 30, OdeMethod::euler);
-  MlpParams<float> gf(pf.sizes());
-  MlpParams<double> gd(pd.sizes());
+  SegmentLoss<float> lf(pf.sizes(), 4, 30, node::OdeMethod::euler);
+  SegmentLoss<double> ld(pd.sizes(), 4, 30, node::OdeMethod::euler);
+  node::MlpParams<float> gf(pf.sizes());
+  node::MlpParams<double> gd(pd.sizes());
   const double a = lf.evaluate(pf, pfs, 10, 1.0f / 499.0f, &gf);
   const double b = ld.evaluate(pd, pds, 10, 1.0 / 499.0, &gd);
   EXPECT_NEAR(a / b, 1.0, 1e-5);
@@ -145,11 +145,11 @@ TEST(Adam, LearningRateScaleShortensTheStep) {
 TEST(SegmentLoss, StartOffsetIsTheSameAsAMovedFirstSample) {
   TrainOptions o;
   o.hidden = {16, 16};
-  const MlpParams<double> params = initial_network(o).cast<double>();
+  const node::MlpParams<double> params = initial_network(o).cast<double>();
   const int t0 = 200, segment = 10;
-  SegmentLoss<double>::Matrix offset(kStateSize, 4);
+  SegmentLoss<double>::Matrix offset(node::kStateSize, 4);
   for (int b = 0; b < 4; ++b) {
-    for (int i = 0; i < kStateSize; ++i)
+    for (int i = 0; i < node::kStateSize; ++i)
       offset(i, b) = 0.5 * (i + 1) * (b % 2 ? 1.0 : -1.0);
   }
   std::vector<SegmentLoss<double>::Trajectory> moved;
@@ -160,8 +160,8 @@ TEST(SegmentLoss, StartOffsetIsTheSameAsAMovedFirstSample) {
   }
   for (int b = 0; b < 4; ++b)
     plain.push_back(&cup().demos[static_cast<std::size_t>(b)]), shifted.push_back(&moved[b]);
-  SegmentLoss<double> loss(params.sizes(), 4, segment, OdeMethod::euler);
-  MlpParams<double> g_offset(params.sizes()), g_moved(params.sizes()), g_plain(params.sizes());
+  SegmentLoss<double> loss(params.sizes(), 4, segment, node::OdeMethod::euler);
+  node::MlpParams<double> g_offset(params.sizes()), g_moved(params.sizes()), g_plain(params.sizes());
   const double with_offset = loss.evaluate(params, plain, t0, 1.0 / 499.0, &g_offset, &offset);
   const double with_moved = loss.evaluate(params, shifted, t0, 1.0 / 499.0, &g_moved);
   const double without = loss.evaluate(params, plain, t0, 1.0 / 499.0, &g_plain);
@@ -169,7 +169,7 @@ TEST(SegmentLoss, StartOffsetIsTheSameAsAMovedFirstSample) {
   EXPECT_NE(with_offset, without);
   for (std::size_t i = 0; i < g_offset.size(); ++i)
     ASSERT_DOUBLE_EQ(g_offset.data()[i], g_moved.data()[i]) << i;
-  const SegmentLoss<double>::Matrix wrong = SegmentLoss<double>::Matrix::Zero(kStateSize, 3);
+  const SegmentLoss<double>::Matrix wrong = SegmentLoss<double>::Matrix::Zero(node::kStateSize, 3);
   EXPECT_THROW(loss.evaluate(params, plain, t0, 1.0 / 499.0, nullptr, &wrong), std::invalid_argument);
 }
 
@@ -180,12 +180,12 @@ TEST(Trainer, RobustRecipeOptionsEachChangeTheModel) {
   o.hidden = {16, 16};
   o.iterations = 40;
   o.threads = 1;
-  const auto recipe = encode_model(train(cup(), o).model);
+  const auto recipe = node::encode_model(train(cup(), o).model);
   TrainOptions authors = o;
   authors.start_noise = {};
   authors.goal_hold = 0;
   authors.lr_decay = 0.0;
-  const NodeModel plain = train(cup(), authors).model;
+  const node::NodeModel plain = train(cup(), authors).model;
   EXPECT_EQ(plain.training.goal_hold, 0u);
   EXPECT_EQ(plain.training.noise_position_cm, 0.0);
   TrainOptions a = authors, b = authors, c = authors;
@@ -193,9 +193,9 @@ TEST(Trainer, RobustRecipeOptionsEachChangeTheModel) {
   b.goal_hold = o.goal_hold;
   c.lr_decay = o.lr_decay;
   for (const TrainOptions* changed : {&a, &b, &c})
-    EXPECT_NE(encode_model(train(cup(), *changed).model), encode_model(plain));
-  EXPECT_NE(recipe, encode_model(plain));
-  const NodeModel m = decode_model(recipe, "memory");
+    EXPECT_NE(node::encode_model(train(cup(), *changed).model), node::encode_model(plain));
+  EXPECT_NE(recipe, node::encode_model(plain));
+  const node::NodeModel m = node::decode_model(recipe, "memory");
   EXPECT_EQ(m.training.noise_features, 5.0);
   EXPECT_EQ(m.training.noise_position_cm, 2.0);
   EXPECT_EQ(m.training.noise_orientation_deg, 3.75);
@@ -208,8 +208,8 @@ TEST(Trainer, ModelCarriesTheDemonstrationsEnvelope) {
   o.hidden = {8};
   o.iterations = 1;
   o.envelope = {25.0, 10.0, 20.0};
-  const NodeModel m = train(cup(), o).model;
-  StateVector lo = StateVector::Constant(1e300), hi = StateVector::Constant(-1e300);
+  const node::NodeModel m = train(cup(), o).model;
+  node::StateVector lo = node::StateVector::Constant(1e300), hi = node::StateVector::Constant(-1e300);
   for (const auto& d : cup().demos) {
     lo = lo.cwiseMin(d.rowwise().minCoeff());
     hi = hi.cwiseMax(d.rowwise().maxCoeff());
@@ -226,7 +226,7 @@ TEST(Trainer, ModelCarriesTheDemonstrationsEnvelope) {
   // Every demonstration sample is inside.
   for (const auto& d : cup().demos) {
     for (Eigen::Index k = 0; k < d.cols(); ++k)
-      ASSERT_TRUE(check_envelope(m.envelope, d.col(k)).inside) << k;
+      ASSERT_TRUE(node::check_envelope(m.envelope, d.col(k)).inside) << k;
   }
 }
 
@@ -252,15 +252,15 @@ TEST(Trainer, SameSeedAndThreadsGiveTheSameModelBytes) {
   o.iterations = 60;
   for (const int threads : {1, 2}) {
     o.threads = threads;
-    const auto a = encode_model(train(cup(), o).model);
-    const auto b = encode_model(train(cup(), o).model);
+    const auto a = node::encode_model(train(cup(), o).model);
+    const auto b = node::encode_model(train(cup(), o).model);
     EXPECT_EQ(a, b) << threads << " thread(s)";
   }
   o.threads = 2;
   const auto two = train(cup(), o).model;
   o.seed += 1;
   const auto other_seed = train(cup(), o).model;
-  EXPECT_NE(encode_model(two), encode_model(other_seed));
+  EXPECT_NE(node::encode_model(two), node::encode_model(other_seed));
 }
 
 TEST(Trainer, RejectsOptionsThatDoNotFitTheData) {
@@ -286,4 +286,4 @@ TEST(Trainer, RejectsOptionsThatDoNotFitTheData) {
 }
 
 }  // namespace
-}  // namespace ildvs::node
+}  // namespace ildvs::node_train

@@ -5,13 +5,14 @@
 // from each demonstration's first sample must end within 10 cm of its final position and 10° of the task's
 // goal orientation q_g. The demos move 20–35 cm and turn 80–106°, so a broken gradient, a units mistake or a
 // wrong time scale fails here. (Orientation against q_g, not each demo's own: the cup demos end up to 23°
-// apart and a model trained with start noise ends them all near the mean; measured 0.5–5.0° from q_g.)
+// apart and a model trained with start noise ends them all near the mean.)
 //
 // Robustness (issue 11, a reduced `ildvs node-check`): 20 perturbed starts per demonstration (5 cm ball,
-// 15° ball, the box from config/sim/<task>.yaml). Measured with this schedule: 91 % (mouse, each demo's final
-// pose) and 90 % (cup, the task goal) of rollouts end within 5 cm and 10°; the authors' recipe (no start
-// noise) reaches 20–30 %, at 3000 iterations as at 20000. At least 70 % must, and a rollout that reaches the
-// goal may have left the envelope only at its start (a box at the image border, beyond the margin).
+// 15° ball, the box from config/sim/<task>.yaml). At least 70 % of rollouts must end within 5 cm and 10° (of
+// each demo's final pose for mouse, of the task goal for cup): well above the authors' recipe without start
+// noise, well below what this schedule reaches (the figures are in docs/node.md, Tests). A rollout that
+// reaches the goal may have left the envelope only at its start (a box at the image border, beyond the
+// margin).
 #include <gtest/gtest.h>
 
 #include <map>
@@ -26,7 +27,7 @@
 #include "node_train/trainer.hpp"
 #include "sim/scene_file.hpp"
 
-namespace ildvs::node {
+namespace ildvs::node_train {
 namespace {
 
 struct Trained {
@@ -72,7 +73,7 @@ void check_learning(const std::string& task) {
 
 void check_robustness(const std::string& task, bool against_task_goal) {
   const Trained& t = trained(task);
-  const NodeModel& model = t.result.model;
+  const node::NodeModel& model = t.result.model;
   const sim::SimWorld world = sim::load_sim_world(std::string(ILDVS_CONFIG_DIR "/sim/") + task + ".yaml");
   const BoxFromPose box_at = [&](const Pose& base_T_ee) -> std::optional<Box> {  // as ildvs node-check
     const auto& c = world.camera;
@@ -95,11 +96,11 @@ void check_robustness(const std::string& task, bool against_task_goal) {
     const auto& o = outcomes[i];
     if (!o.left_envelope || !o.reached) continue;
     // Reached the goal and still left the envelope: only when the start itself was beyond it.
-    NodeIntegrator node(model);
+    node::NodeIntegrator node(model);
     const auto& s = starts.starts[i];
     ASSERT_EQ(node.reset(node_features(square(s.box_px), model.image_width, model.image_height), s.base_T_ee),
               Status::ok);
-    EXPECT_EQ(check_envelope(model.envelope, node.state()).weight, 0.0) << task << " start " << i;
+    EXPECT_EQ(node::check_envelope(model.envelope, node.state()).weight, 0.0) << task << " start " << i;
     EXPECT_EQ(o.left_at_s, 0.0) << task << " start " << i;
   }
   std::printf(
@@ -126,4 +127,4 @@ TEST(NodeTraining, MouseReducedScheduleReachesTheGoalFromPerturbedStarts) {
 }
 
 }  // namespace
-}  // namespace ildvs::node
+}  // namespace ildvs::node_train

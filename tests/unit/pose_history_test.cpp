@@ -1,11 +1,12 @@
 // The controller's measured-pose history (control/pose_history.hpp) and σ's fade (control/sigma_weight.hpp,
 // control/node_sigma.hpp).
+#include "control/pose_history.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "control/node_sigma.hpp"
-#include "control/pose_history.hpp"
 #include "control/sigma_weight.hpp"
 #include "core/so3.hpp"
 #include "node_test_model.hpp"

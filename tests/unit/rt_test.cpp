@@ -29,7 +29,7 @@ TEST(AbsoluteSleep, DeadlinesBecomeSecondsAndNanoseconds) {
 
 TEST(AbsoluteSleep, ADeadlineInThePastReturnsAtOnce) {
   // No duration is asserted: only that a past deadline is reached, not slept through for a period.
-  EXPECT_EQ(sleep_until_or_signal(monotonic_ns() - 1'000'000'000), Woke::at_deadline);
+  EXPECT_EQ(sleep_until_or_signal(clock::monotonic_ns() - 1'000'000'000), Woke::at_deadline);
   sleep_until(0);
 }
 

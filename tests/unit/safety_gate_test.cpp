@@ -1,11 +1,11 @@
+#include "safety/safety_gate.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <random>
-
-#include "safety/safety_gate.hpp"
 
 namespace ildvs::safety {
 namespace {

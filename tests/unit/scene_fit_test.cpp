@@ -1,6 +1,8 @@
 // Levenberg–Marquardt on problems with known minima, and the scene fit recovering known objects and one
 // hand-eye from boxes seen along demonstration-like approaches (a mouse-like box seen from above, a cup with
 // a handle seen from the side to above), and the per-demo, per-quarter residual report.
+#include "sim/scene_fit.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,7 +11,6 @@
 #include "core/so3.hpp"
 #include "sim/fit_report.hpp"
 #include "sim/least_squares.hpp"
-#include "sim/scene_fit.hpp"
 #include "sim_views.hpp"
 #include "test_helpers.hpp"
 

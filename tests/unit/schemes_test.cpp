@@ -1,9 +1,10 @@
 // DVS, IIL and IL-DVS with the paper and full split of σ (docs/design.md §3.4), through compute_scheme.
+#include "core/schemes.hpp"
+
 #include <gtest/gtest.h>
 
 #include "core/box_features.hpp"
 #include "core/frames.hpp"
-#include "core/schemes.hpp"
 #include "test_helpers.hpp"
 
 namespace ildvs {

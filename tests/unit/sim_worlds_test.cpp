@@ -115,7 +115,7 @@ struct Residuals {
 };
 
 Residuals residuals(const SimWorld& world, const std::string& demos_csv) {
-  const auto views = demo::view_samples(node::load_demo_csv(demos_csv), 640, 480, 5);
+  const auto views = demo::view_samples(node_train::load_demo_csv(demos_csv), 640, 480, 5);
   const ObjectSilhouette object(world.scene);
   Residuals r;
   double sq = 0.0;

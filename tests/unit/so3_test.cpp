@@ -1,10 +1,11 @@
 // Quaternion / SO(3) maps (docs/design.md §3.5): the half-angle Log/Exp, rotation vectors, the right
 // Jacobian, ε.
+#include "core/so3.hpp"
+
 #include <gtest/gtest.h>
 
 #include <numbers>
 
-#include "core/so3.hpp"
 #include "test_helpers.hpp"
 
 namespace ildvs {

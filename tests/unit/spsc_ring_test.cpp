@@ -1,10 +1,10 @@
+#include "ipc/spsc_ring.hpp"
+
 #include <gtest/gtest.h>
 
 #include <array>
 #include <cstdint>
 #include <thread>
-
-#include "ipc/spsc_ring.hpp"
 
 namespace ildvs::ipc {
 namespace {

@@ -1,10 +1,10 @@
 // The status codes on the wire: each enumerator has its own code, every code back gives the enumerator, and
 // every code no enumerator has (all 256 of a uint8 are tried) is rejected rather than cast.
+#include "wire/status_codes.hpp"
+
 #include <gtest/gtest.h>
 
 #include <set>
-
-#include "wire/status_codes.hpp"
 
 namespace ildvs::wire {
 namespace {

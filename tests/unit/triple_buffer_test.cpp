@@ -1,10 +1,10 @@
+#include "ipc/triple_buffer.hpp"
+
 #include <gtest/gtest.h>
 
 #include <array>
 #include <cstdint>
 #include <thread>
-
-#include "ipc/triple_buffer.hpp"
 
 namespace ildvs::ipc {
 namespace {

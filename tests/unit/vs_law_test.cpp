@@ -1,12 +1,13 @@
 // The primary-task laws of docs/design.md §3.3: the large-projection property, the projector, the switch, the
 // guard.
+#include "core/vs_law.hpp"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/SVD>
 #include <cmath>
 #include <limits>
 
-#include "core/vs_law.hpp"
 #include "test_helpers.hpp"
 
 namespace ildvs {

@@ -56,7 +56,7 @@ int run_sub(const Options& o) {
   reader.on_data_available([&](dds::RawReader& r) {
     msg::Features f{};
     while (r.take_raw(&f)) {
-      const std::int64_t now = ildvs::monotonic_ns();
+      const std::int64_t now = ildvs::clock::monotonic_ns();
       if (f.seq > o.warmup && latency_us.size() < latency_us.capacity()) {
         latency_us.push_back(static_cast<double>(now - f.capture_mono_ns) * 1e-3);
       }
@@ -90,13 +90,13 @@ int run_pub(const Options& o) {
   f.image_height = 480;
   (void)msg::set_text(f.class_label, "cup");
   const auto period = static_cast<std::int64_t>(1e9 / o.rate);
-  std::int64_t next = ildvs::monotonic_ns() + period;
+  std::int64_t next = ildvs::clock::monotonic_ns() + period;
   for (std::uint64_t seq = 1; seq <= o.warmup + o.count; ++seq) {
     rt::sleep_until(next);
     next += period;
     f.seq = seq;
-    f.stamp_ns = ildvs::realtime_ns();
-    f.capture_mono_ns = ildvs::monotonic_ns();
+    f.stamp_ns = ildvs::clock::realtime_ns();
+    f.capture_mono_ns = ildvs::clock::monotonic_ns();
     writer.write(f);
   }
   return 0;

@@ -104,7 +104,7 @@ int bus_check_main(int argc, char** argv) {
   bus::RobotFeedback fb;
   bool have = false, ready = false;
   std::uint64_t sent = 0;
-  std::int64_t t = ildvs::monotonic_ns();
+  std::int64_t t = ildvs::clock::monotonic_ns();
   const std::int64_t deadline = t + static_cast<std::int64_t>(wait_s * 1e9);
   while (!ready && t < deadline) {
     t += period;
@@ -115,7 +115,7 @@ int bus_check_main(int argc, char** argv) {
     if (ready) break;
     if (have) hold.target = fb.measured;
     hold.sequence = sent++;
-    hold.stamp_ns = ildvs::monotonic_ns();
+    hold.stamp_ns = ildvs::clock::monotonic_ns();
     send_ns[sent % kRing] = hold.stamp_ns;
     bus->send(hold);
   }
@@ -143,7 +143,7 @@ int bus_check_main(int argc, char** argv) {
   std::uint64_t ran = 0;
   std::int64_t fault_cycle = -1;
   // A cycle more than a period late is an overrun; the missed deadlines are skipped, never run in a burst.
-  rt::PeriodicWakeup wakeup(period, ildvs::monotonic_ns() + period);
+  rt::PeriodicWakeup wakeup(period, ildvs::clock::monotonic_ns() + period);
   for (std::uint64_t k = 0; k < cycles; ++k) {
     const rt::Tick tick = wakeup.wait();
     const std::int64_t woke = tick.now_ns;
@@ -162,8 +162,8 @@ int bus_check_main(int argc, char** argv) {
     if (expected_bit != 0 && (faults & expected_bit)) break;
   }
   // Drain: the last commands' feedback is still on its way; stop as soon as everything is answered.
-  const std::int64_t drain_until = ildvs::monotonic_ns() + static_cast<std::int64_t>(drain_s * 1e9);
-  while (fb.sequence < sent && ildvs::monotonic_ns() < drain_until) {
+  const std::int64_t drain_until = ildvs::clock::monotonic_ns() + static_cast<std::int64_t>(drain_s * 1e9);
+  while (fb.sequence < sent && ildvs::clock::monotonic_ns() < drain_until) {
     if (!bus->poll(fb)) {
       const timespec ms{0, 1'000'000};
       nanosleep(&ms, nullptr);

@@ -77,10 +77,10 @@ int run(const Options& o, const topic::DdsOptions& dds_options) {
   // The task: demonstrations and the world fitted to them.
   const std::string demos_file = o.source_dir + "/data/demos/" + o.task + "_train.csv";
   const std::string world_file = fs::absolute(o.source_dir + "/config/sim/" + o.task + ".yaml").string();
-  node::DemoSet demos;
+  node_train::DemoSet demos;
   sim::SimWorld world;
   try {
-    demos = node::load_demo_csv(demos_file);
+    demos = node_train::load_demo_csv(demos_file);
     world = sim::load_sim_world(world_file);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "ildvs demo: %s\n", e.what());

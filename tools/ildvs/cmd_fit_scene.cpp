@@ -219,7 +219,7 @@ int fit_scene_main(int argc, char** argv) {
         if (!(h > 0.0 && h < 2.0)) throw std::invalid_argument("--object-height must be in (0, 2) m");
         p.size_m.z() = h;
       }
-      const node::DemoSet demos = node::load_demo_csv(demo_paths[i]);
+      const node_train::DemoSet demos = node_train::load_demo_csv(demo_paths[i]);
       t.views = demo::view_samples(demos, camera.width, camera.height, stride, pose_lag);
     }
   } catch (const std::exception& e) {

@@ -25,7 +25,7 @@ namespace fs = std::filesystem;
 
 // The sim camera's box for an end-effector pose, in pixels of the model's image (the world's image may be
 // another size with the same field of view).
-node::BoxFromPose sim_box(const sim::SimWorld& world, double image_width, double image_height) {
+node_train::BoxFromPose sim_box(const sim::SimWorld& world, double image_width, double image_height) {
   return [&world, image_width, image_height](const Pose& base_T_ee) -> std::optional<Box> {
     const auto& c = world.camera;
     const auto box = sim::visible_box(world.scene, c.intrinsics, compose(base_T_ee, c.ee_T_cam));
@@ -35,15 +35,15 @@ node::BoxFromPose sim_box(const sim::SimWorld& world, double image_width, double
   };
 }
 
-void print_row(const std::string& name, const node::RobustnessSummary& s) {
+void print_row(const std::string& name, const node_train::RobustnessSummary& s) {
   std::printf(
       "| %s | %d | %.1f %% (%d) | %d | %d | %.2f cm, %.2f deg | %.2f cm, %.2f deg | %.2f cm, %.2f deg |\n",
       name.c_str(), s.starts, 100.0 * s.reached_fraction(), s.reached, s.left, s.unflagged, s.median_cm,
       s.median_deg, s.p95_cm, s.p95_deg, s.max_cm, s.max_deg);
 }
 
-void write_outcomes_csv(const std::string& path, const std::vector<node::PerturbedStart>& starts,
-                        const std::vector<node::StartOutcome>& outcomes) {
+void write_outcomes_csv(const std::string& path, const std::vector<node_train::PerturbedStart>& starts,
+                        const std::vector<node_train::StartOutcome>& outcomes) {
   std::ofstream out(path);
   if (!out) throw std::runtime_error("cannot write '" + path + "'");
   out << "demo,index,offset_cm,offset_deg,u_min_px,v_min_px,u_max_px,v_max_px,end_x_cm,end_y_cm,end_z_cm,"
@@ -107,7 +107,7 @@ int node_check_main(int argc, char** argv) {
   if (auto rc = args.parse(argc, argv)) return *rc;
 
   node::NodeModel model;
-  node::DemoSet demos;
+  node_train::DemoSet demos;
   sim::SimWorld world;
   try {
     if (demos_csv.empty()) throw std::invalid_argument("--demos is required");
@@ -126,7 +126,7 @@ int node_check_main(int argc, char** argv) {
                                   std::to_string(node::NodeIntegrator::kMaxSubsteps / model.demo_rate_hz) +
                                   " s");
     }
-    demos = node::load_demo_csv(demos_csv);
+    demos = node_train::load_demo_csv(demos_csv);
     if (world_path.empty())
       world_path = std::string(ILDVS_SOURCE_DIR) + "/config/sim/" + task_name(demos_csv) + ".yaml";
     world = sim::load_sim_world(world_path);
@@ -135,28 +135,28 @@ int node_check_main(int argc, char** argv) {
     return 2;
   }
 
-  const node::BoxFromPose box_at = sim_box(world, model.image_width, model.image_height);
-  node::PerturbationOptions po;
+  const node_train::BoxFromPose box_at = sim_box(world, model.image_width, model.image_height);
+  node_train::PerturbationOptions po;
   po.starts_per_demo = starts;
   po.position_radius_m = radius_cm / 100.0;
   po.angle_deg = angle_deg;
   po.seed = seed;
-  node::PerturbationOptions unperturbed;
+  node_train::PerturbationOptions unperturbed;
   unperturbed.starts_per_demo = 1;
   unperturbed.position_radius_m = 0.0;
   unperturbed.angle_deg = 0.0;
-  node::RobustnessOptions ro;
+  node_train::RobustnessOptions ro;
   ro.dt_s = dt;
   ro.duration_s = duration;
   ro.max_position_cm = max_cm;
   ro.max_angle_deg = max_deg;
   ro.threads = threads;
-  if (goal == "task") ro.common_goal = node::task_goal(demos);
+  if (goal == "task") ro.common_goal = node_train::task_goal(demos);
 
-  node::PerturbedStarts perturbed, own;
+  node_train::PerturbedStarts perturbed, own;
   try {
-    perturbed = node::perturbed_starts(demos, model.image_width, model.image_height, box_at, po);
-    own = node::perturbed_starts(demos, model.image_width, model.image_height, box_at, unperturbed);
+    perturbed = node_train::perturbed_starts(demos, model.image_width, model.image_height, box_at, po);
+    own = node_train::perturbed_starts(demos, model.image_width, model.image_height, box_at, unperturbed);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "ildvs node-check: %s (world %s)\n", e.what(), world_path.c_str());
     return 2;
@@ -173,15 +173,15 @@ int node_check_main(int argc, char** argv) {
       angle_deg, world_path.c_str(), perturbed.rejected);
   std::fflush(stdout);
 
-  std::vector<node::StartOutcome> outcomes, own_outcomes;
+  std::vector<node_train::StartOutcome> outcomes, own_outcomes;
   try {
     std::optional<cli::ProgressBar> bar;
     if (!quiet) bar.emplace("rollouts", perturbed.starts.size());
-    outcomes = node::run_starts(model, demos, perturbed.starts, ro, [&](std::size_t done) {
+    outcomes = node_train::run_starts(model, demos, perturbed.starts, ro, [&](std::size_t done) {
       if (bar) bar->update(done);
     });
     if (bar) bar->finish();
-    own_outcomes = node::run_starts(model, demos, own.starts, ro);
+    own_outcomes = node_train::run_starts(model, demos, own.starts, ro);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "ildvs node-check: %s\n", e.what());
     return 2;
@@ -193,8 +193,8 @@ int node_check_main(int argc, char** argv) {
       "| starts | n | reached | left envelope | missed, not flagged | median end error | p95 | max |\n"
       "|---|---|---|---|---|---|---|---|\n");
   for (int d = 0; d < static_cast<int>(demos.demos.size()); ++d)
-    print_row("demo " + std::to_string(d), node::summarise(outcomes, d));
-  const node::RobustnessSummary all = node::summarise(outcomes);
+    print_row("demo " + std::to_string(d), node_train::summarise(outcomes, d));
+  const node_train::RobustnessSummary all = node_train::summarise(outcomes);
   print_row("all", all);
   std::printf("training starts (unperturbed):");
   double mean_cm = 0.0, mean_deg = 0.0;

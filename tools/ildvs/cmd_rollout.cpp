@@ -81,7 +81,7 @@ int rollout_main(int argc, char** argv) {
                       {},
                       {}});
     } else {
-      const node::DemoSet set = node::load_demo_csv(demos_csv);
+      const node_train::DemoSet set = node_train::load_demo_csv(demos_csv);
       const int count = static_cast<int>(set.demos.size());
       if (demo < -1 || demo >= count) {
         throw std::invalid_argument("--demo must be -1 or in [0, " + std::to_string(count - 1) + "]");
@@ -99,7 +99,7 @@ int rollout_main(int argc, char** argv) {
         const auto& samples = set.demos[static_cast<std::size_t>(i)].samples;
         node::StateMap map = model.state;
         if (own_goals) map.goal = t.demo_goals[static_cast<std::size_t>(i)];
-        const Box box = node::squared_box_px(samples.front(), model.image_width, model.image_height);
+        const Box box = node_train::squared_box_px(samples.front(), model.image_width, model.image_height);
         const Pose start{samples.front().position_m, samples.front().orientation};
         Run r{"demo " + std::to_string(i),
               map,
@@ -147,7 +147,7 @@ int rollout_main(int argc, char** argv) {
                 100 * end.position.y(), 100 * end.position.z(),
                 angle_between_deg(end.orientation, model.state.goal));
     if (r.demonstrated_end) {
-      const auto e = node::final_pose_error(end, *r.demonstrated_end);
+      const auto e = node_train::final_pose_error(end, *r.demonstrated_end);
       std::printf("; demonstration ends %.2f cm and %.2f deg away", e.position_cm, e.angle_deg);
     }
     std::printf("\n");

@@ -36,7 +36,7 @@ void write_loss_csv(const std::string& path, const std::vector<float>& loss) {
 }
 
 void write_rollout_png(const std::string& path, const node::NodeModel& model,
-                       const node::TrainingData& data) {
+                       const node_train::TrainingData& data) {
   std::vector<PoseTrack> tracks;
   const double dt = 1.0 / model.demo_rate_hz;
   Eigen::Vector3d goal_position = Eigen::Vector3d::Zero();
@@ -45,7 +45,7 @@ void write_rollout_png(const std::string& path, const node::NodeModel& model,
     const auto& map = data.demo_maps[static_cast<std::size_t>(i)];
     PoseTrack shown{"demo " + std::to_string(i), {}, {}, static_cast<std::size_t>(i), false};
     PoseTrack rolled{i == 0 ? "rollouts (dashed)" : "", {}, {}, static_cast<std::size_t>(i), true};
-    const auto traj = node::rollout(model, map, demo.col(0), static_cast<int>(demo.cols()));
+    const auto traj = node_train::rollout(model, map, demo.col(0), static_cast<int>(demo.cols()));
     for (Eigen::Index k = 0; k < demo.cols(); ++k) {
       shown.time_s.push_back(static_cast<double>(k) * dt);
       shown.poses.push_back(map.pose(demo.col(k)));
@@ -68,7 +68,7 @@ int train_main(int argc, char** argv) {
       "ildvs train",
       "Trains the NODE of IL-DVS on kinesthetic demonstrations (a CSV as in data/demos/) and writes\n"
       "the model file, the loss curve (CSV, PNG) and demonstrations against open-loop rollouts (PNG).");
-  const node::TrainOptions defaults;
+  const node_train::TrainOptions defaults;
   auto triple = [](double a, double b, double c) {
     char text[96];
     std::snprintf(text, sizeof text, "%g,%g,%g", a, b, c);
@@ -115,8 +115,8 @@ int train_main(int argc, char** argv) {
   if (auto rc = args.parse(argc, argv)) return *rc;
   if (out.empty()) out = "models/" + task_name(csv) + ".node";
 
-  node::TrainOptions options;
-  node::TrainingData data;
+  node_train::TrainOptions options;
+  node_train::TrainingData data;
   try {
     options.hidden = parse_widths(hidden, "--hidden");
     options.method = method == "euler" ? node::OdeMethod::euler : node::OdeMethod::rk4;
@@ -138,12 +138,12 @@ int train_main(int argc, char** argv) {
     if (!(m[0] > 0) || !(m[1] > 0) || !(m[2] > 0))
       throw std::invalid_argument("--envelope-margin: margins must be positive");
     options.envelope = {m[0], m[1], m[2]};
-    node::PreprocessOptions pre;
+    node_train::PreprocessOptions pre;
     pre.image_width = width;
     pre.image_height = height;
     pre.rate_hz = rate;
     pre.goal_mode = goal == "mean" ? node::GoalMode::task_mean : node::GoalMode::per_demo;
-    data = node::preprocess(node::load_demo_csv(csv), pre);
+    data = node_train::preprocess(node_train::load_demo_csv(csv), pre);
     if (segment < 2 || segment > data.samples()) {
       throw std::invalid_argument("--segment must be in [2, " + std::to_string(data.samples()) + "]");
     }
@@ -174,19 +174,20 @@ int train_main(int argc, char** argv) {
               goal_hold, margins.c_str());
   std::fflush(stdout);
 
-  node::TrainResult result;
+  node_train::TrainResult result;
   {
     std::FILE* bar_stream = quiet ? nullptr : stderr;
     std::optional<cli::ProgressBar> bar;
     if (bar_stream) bar.emplace("training", iterations, bar_stream);
     double running = 0.0;
     char detail[64];
-    result = node::train(data, options, [&](std::uint64_t done, double loss, const node::MlpParams<float>&) {
-      running = done == 1 ? loss : 0.99 * running + 0.01 * loss;
-      if (!bar) return;
-      std::snprintf(detail, sizeof detail, "loss %.4g", running);
-      bar->update(done, detail);
-    });
+    result =
+        node_train::train(data, options, [&](std::uint64_t done, double loss, const node::MlpParams<float>&) {
+          running = done == 1 ? loss : 0.99 * running + 0.01 * loss;
+          if (!bar) return;
+          std::snprintf(detail, sizeof detail, "loss %.4g", running);
+          bar->update(done, detail);
+        });
     if (bar) bar->finish(detail);
   }
   const auto& t = result.model.training;
@@ -194,7 +195,7 @@ int train_main(int argc, char** argv) {
               1e3 * result.seconds / static_cast<double>(iterations));
   std::printf("mean segment loss over all %d starts: %.6g untrained -> %.6g trained (%.1fx lower)\n",
               data.samples() - segment + 1, t.initial_loss, t.final_loss, t.initial_loss / t.final_loss);
-  print_rollout_errors(node::demo_rollout_errors(result.model, data));
+  print_rollout_errors(node_train::demo_rollout_errors(result.model, data));
 
   const fs::path parent = fs::path(out).parent_path();
   if (!parent.empty()) fs::create_directories(parent);

@@ -19,7 +19,8 @@ DemoOperator::DemoOperator(const dds::Settings& settings, const std::string& rec
       record_(record_path),
       record_path_(record_path) {
   if (!record_) throw std::runtime_error(record_path + ": cannot write the status recording");
-  record_ << dds::record_header_line({&dds::topic_spec(dds::TopicId::status)}, ildvs::realtime_ns()) << '\n';
+  record_ << dds::record_header_line({&dds::topic_spec(dds::TopicId::status)}, ildvs::clock::realtime_ns())
+          << '\n';
   waitset_.attach(status_.data_condition(), 1);
   waitset_.attach(features_.data_condition(), 2);
 }
@@ -85,7 +86,7 @@ std::optional<msg::Status> DemoOperator::command(const std::string& verb, std::c
   mark();
   msg::Command c{};
   c.seq = ++seq_;
-  c.stamp_ns = ildvs::realtime_ns();
+  c.stamp_ns = ildvs::clock::realtime_ns();
   c.request_id = (static_cast<std::uint64_t>(getpid()) << 20) + seq_;
   (void)msg::set_text(c.verb, verb);
   (void)msg::set_text(c.args, args);

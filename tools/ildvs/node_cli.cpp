@@ -58,7 +58,7 @@ std::vector<double> parse_numbers(const std::string& text, std::size_t count, co
   return values;
 }
 
-void print_rollout_errors(const std::vector<node::RolloutError>& errors) {
+void print_rollout_errors(const std::vector<node_train::RolloutError>& errors) {
   double p = 0.0, a = 0.0;
   std::printf("open-loop rollouts from each demonstration's first sample, final pose error:\n");
   for (std::size_t i = 0; i < errors.size(); ++i) {

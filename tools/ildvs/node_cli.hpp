@@ -19,6 +19,6 @@ std::vector<int> parse_widths(const std::string& text, const std::string& option
 std::vector<double> parse_numbers(const std::string& text, std::size_t count, const std::string& option);
 
 // Prints one line per demonstration and the mean: final position and orientation error of its rollout.
-void print_rollout_errors(const std::vector<node::RolloutError>& errors);
+void print_rollout_errors(const std::vector<node_train::RolloutError>& errors);
 
 }  // namespace ildvs::tools

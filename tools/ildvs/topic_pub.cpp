@@ -73,9 +73,9 @@ int pub_main(int argc, char** argv) {
   if (!msg::set_text(cmd.args, arg_text)) throw std::invalid_argument("arguments longer than 255 characters");
   if (sender.empty() || !msg::set_text(cmd.sender, sender))
     throw std::invalid_argument("--sender must be 1 to 63 characters");
-  cmd.stamp_ns = ildvs::realtime_ns();
+  cmd.stamp_ns = ildvs::clock::realtime_ns();
   if (!no_check) {
-    const auto checked = command::validate_command(dds::command_text(cmd), ildvs::realtime_ns());
+    const auto checked = command::validate_command(dds::command_text(cmd), ildvs::clock::realtime_ns());
     if (!checked.ok()) {
       std::fprintf(stderr, "ildvs topic pub: %s (not sent)\n", checked.error.c_str());
       return 2;
@@ -98,7 +98,7 @@ int pub_main(int argc, char** argv) {
     return kExitNoAck;
   }
   cmd.stamp_ns =
-      ildvs::realtime_ns();  // again: matching took time, and the controller rejects stale commands
+      ildvs::clock::realtime_ns();  // again: matching took time, and the controller rejects stale commands
   writer.write(cmd);
   std::printf("sent %s%s%s (request %llu)\n", verb.c_str(), arg_text.empty() ? "" : " ", arg_text.c_str(),
               static_cast<unsigned long long>(cmd.request_id));

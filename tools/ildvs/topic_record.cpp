@@ -113,7 +113,7 @@ int record_main(int argc, char** argv) {
     ws.attach(readers.back()->data_condition(), static_cast<dds_attach_t>(readers.size()));
   }
   RecordingFile out(out_path, force);
-  out.line(dds::record_header_line(topics, ildvs::realtime_ns()));
+  out.line(dds::record_header_line(topics, ildvs::clock::realtime_ns()));
   out.flush(true);
   auto next_sync = std::chrono::steady_clock::now() + std::chrono::seconds(1);
   std::fprintf(stderr, "ildvs topic record: recording %zu topic(s) to %s\n", topics.size(), out_path.c_str());
@@ -241,8 +241,8 @@ int replay_main(int argc, char** argv) {
   lateness_us.reserve(rec.entries.size());
   // Start a little ahead so that the first sample waits like every other one (no bias from a first write that
   // did not sleep).
-  const std::int64_t t0 = ildvs::monotonic_ns() + 5'000'000;
-  if (restamp) dds::restamp(rec, ildvs::realtime_ns() + 5'000'000, t0);
+  const std::int64_t t0 = ildvs::clock::monotonic_ns() + 5'000'000;
+  if (restamp) dds::restamp(rec, ildvs::clock::realtime_ns() + 5'000'000, t0);
   std::size_t done = 0;
   for (const auto& e : rec.entries) {
     if (stop_requested()) break;
@@ -251,7 +251,7 @@ int replay_main(int argc, char** argv) {
     }
     if (stop_requested()) break;
     writers[static_cast<std::size_t>(e.topic->id)]->write_raw(e.sample.data());
-    lateness_us.push_back(static_cast<double>(ildvs::monotonic_ns() - target) * 1e-3);
+    lateness_us.push_back(static_cast<double>(ildvs::clock::monotonic_ns() - target) * 1e-3);
     progress.update(++done);
   }
   progress.finish();

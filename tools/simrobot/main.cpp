@@ -178,7 +178,7 @@ int run(int argc, char** argv) {
         robot->on_frame(f, out);
       }
     }
-    now = ildvs::monotonic_ns();
+    now = ildvs::clock::monotonic_ns();
     robot->tick(now, out);
     if (after(inj.silent_after_s)) robot->faults().silent = true;
     if (!emcy_sent && settings.protocol == bus::Protocol::joint && after(inj.emcy_after_s)) {

@@ -27,7 +27,7 @@ std::string world_path(const PlanOptions& o, std::size_t position_index) {
 TaskSetup load_task(const PlanOptions& o) {
   TaskSetup t;
   t.task = o.task;
-  t.demos = node::load_demo_csv(o.source_dir + "/data/demos/" + o.task + "_train.csv");
+  t.demos = node_train::load_demo_csv(o.source_dir + "/data/demos/" + o.task + "_train.csv");
   t.world_file = fs::absolute(o.source_dir + "/config/sim/" + o.task + ".yaml").lexically_normal().string();
   t.world = sim::load_sim_world(t.world_file);
   const auto& cam = t.world.camera.intrinsics;

@@ -19,7 +19,7 @@ namespace ildvs::tools::evaluate {
 // 0), the world fitted to them and the NODE model.
 struct TaskSetup {
   std::string task;  // mouse | cup
-  node::DemoSet demos;
+  node_train::DemoSet demos;
   demo::DemoTask goal_demo;
   sim::SimWorld world;
   std::string world_file;

@@ -50,7 +50,7 @@ FaultEnv make_fault_env(const std::string& source_dir, const std::string& dds_se
   env.domain = domain;
   env.world_file = fs::absolute(source_dir + "/config/sim/mouse.yaml").string();
   env.world = sim::load_sim_world(env.world_file);
-  const node::DemoSet demos = node::load_demo_csv(source_dir + "/data/demos/mouse_train.csv");
+  const node_train::DemoSet demos = node_train::load_demo_csv(source_dir + "/data/demos/mouse_train.csv");
   const auto& cam = env.world.camera.intrinsics;
   env.task = demo::make_demo_task(demos, 0, cam.width, cam.height);
   return env;

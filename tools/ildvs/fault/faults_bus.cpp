@@ -115,7 +115,7 @@ FaultResult can_error_frame(const FaultEnv& env, const std::string& dir, canid_t
     auto& op = rig.op();
     const std::size_t from = op.history().size();
     op.mark();
-    const std::int64_t t0 = realtime_ns();
+    const std::int64_t t0 = clock::realtime_ns();
     if (std::string e = send_error_frame("vcan0", class_bits, data1); !e.empty()) throw std::runtime_error(e);
     const auto fault = op.wait_status([](const msg::Status& s) { return s.state == FAULT; }, 5s);
     watch(op, 300ms);

@@ -33,7 +33,7 @@ FaultResult command_storm_then_stop(const FaultEnv& env, const std::string& dir)
     for (int i = 1; i <= kStorm; ++i) {
       c.seq = static_cast<std::uint64_t>(i);
       c.request_id = base + c.seq;
-      c.stamp_ns = realtime_ns();
+      c.stamp_ns = clock::realtime_ns();
       (void)msg::set_text(c.verb,
                           "start");  // refused while servoing; applied after the stop, it would restart
       writer.write(c);
@@ -42,7 +42,7 @@ FaultResult command_storm_then_stop(const FaultEnv& env, const std::string& dir)
     c.request_id = base + c.seq;
     (void)msg::set_text(c.verb, "stop");
     op.mark();
-    c.stamp_ns = realtime_ns();
+    c.stamp_ns = clock::realtime_ns();
     writer.write(c);
     const std::uint64_t id = c.request_id;
     const auto ack = op.wait_status([id](const msg::Status& s) { return s.ack_request_id == id; }, 5s);
@@ -128,7 +128,7 @@ FaultResult clock_step(const FaultEnv& env, const std::string& dir) {
       msg::Command c{};
       c.seq = step > 0 ? 1 : 2;
       c.request_id = base + c.seq;
-      c.stamp_ns = realtime_ns() + step;
+      c.stamp_ns = clock::realtime_ns() + step;
       (void)msg::set_text(c.verb, "stop");
       (void)msg::set_text(c.sender, "ildvs fault: stepped clock");
       op.mark();

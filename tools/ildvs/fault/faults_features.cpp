@@ -164,12 +164,12 @@ FaultResult second_writer(const FaultEnv& env, const std::string& dir) {
     if (!sample) throw std::runtime_error("no features sample to copy");
     const msg::Status before = latest(op);
     const std::size_t from = op.history().size();
-    const std::int64_t t0 = realtime_ns();
+    const std::int64_t t0 = clock::realtime_ns();
     for (int i = 0; i < 20; ++i) {  // a writer numbering from 2^64 - 1, at 100 Hz for 0.2 s
       msg::Features f = *sample;
       f.seq = std::numeric_limits<std::uint64_t>::max();
-      f.stamp_ns = realtime_ns();
-      f.capture_mono_ns = monotonic_ns();
+      f.stamp_ns = clock::realtime_ns();
+      f.capture_mono_ns = clock::monotonic_ns();
       writer.write(f);
       op.pump(10ms);
     }
@@ -199,12 +199,12 @@ FaultResult features_stall(const FaultEnv& env, const std::string& dir) {
     const bool auto_resume = rig.controller_config().control.auto_resume;
     const std::size_t from = op.history().size();
     op.mark();
-    const std::int64_t t0 = realtime_ns();
+    const std::int64_t t0 = clock::realtime_ns();
     rig.scripted().set_silent(true);
     const auto hold = op.wait_status([](const msg::Status& s) { return s.state == HOLD; }, 3s);
     watch(op, 500ms);
     const std::size_t back = op.history().size();
-    const std::int64_t t1 = realtime_ns();
+    const std::int64_t t1 = clock::realtime_ns();
     rig.scripted().set_silent(false);
     watch(op, 500ms);
     const msg::Status* resumed =

@@ -26,7 +26,7 @@ FaultResult perception_signal(const FaultEnv& env, const std::string& dir, int s
     auto& op = rig.op();
     const std::size_t from = op.history().size();
     op.mark();
-    const std::int64_t t0 = realtime_ns();
+    const std::int64_t t0 = clock::realtime_ns();
     ::kill(rig.perception().pid(), signal);
     const auto fault = op.wait_status([](const msg::Status& s) { return s.state == FAULT; }, 5s);
     if (cont) {
@@ -171,7 +171,7 @@ FaultResult cpu_hog_rt(const FaultEnv& env, const std::string& dir) {
     const msg::Status before = latest(op);
     const std::size_t from = op.history().size();
     op.mark();
-    const std::int64_t t0 = realtime_ns();
+    const std::int64_t t0 = clock::realtime_ns();
     if (std::string e = hog_cpu(0, 400ms); !e.empty()) {
       r.skipped = e;
       return;

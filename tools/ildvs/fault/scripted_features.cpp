@@ -69,7 +69,7 @@ void ScriptedFeatures::run() {
   // and the hold that followed was not the fault under test. Not permitted (no CAP_SYS_NICE): as it is.
   rt::Report ignored;
   rt::configure_thread({.priority = 40}, ignored);
-  std::int64_t next = monotonic_ns();
+  std::int64_t next = clock::monotonic_ns();
   msg::Features previous{};
   while (!stop_) {
     next += period_ns_.load();
@@ -78,8 +78,8 @@ void ScriptedFeatures::run() {
     if (silent_ || !good_sample(f)) continue;
     const auto publish = [&](msg::Features& s) {
       s.seq = ++seq_;
-      s.stamp_ns = realtime_ns();
-      s.capture_mono_ns = monotonic_ns();
+      s.stamp_ns = clock::realtime_ns();
+      s.capture_mono_ns = clock::monotonic_ns();
     };
     publish(f);
     if (injection_left_ > 0) {
@@ -88,7 +88,7 @@ void ScriptedFeatures::run() {
         std::lock_guard lock(mutex_);
         mutation_(bad, previous);
       }
-      if (injected_at_ns_ == 0) injected_at_ns_ = realtime_ns();
+      if (injected_at_ns_ == 0) injected_at_ns_ = clock::realtime_ns();
       writer_.write(bad);
       ++published_;
       --injection_left_;
