@@ -112,7 +112,7 @@ bool warm_up(bus::RobotBus& bus, const bus::BusSettings& settings, std::int64_t 
   const std::uint32_t all_drives = (1u << settings.joint.chain.dof()) - 1u;
   bus::RobotCommand hold;
   bool have = false, ready = false;
-  std::int64_t t = ildvs::monotonic_ns();
+  std::int64_t t = ildvs::clock::monotonic_ns();
   const std::int64_t deadline = t + static_cast<std::int64_t>(wait_s * 1e9);
   while (!ready && t < deadline) {
     t += period;
@@ -123,7 +123,7 @@ bool warm_up(bus::RobotBus& bus, const bus::BusSettings& settings, std::int64_t 
     if (ready) break;
     if (have) hold.target = fb.measured;
     hold.sequence = times.sent++;
-    hold.stamp_ns = ildvs::monotonic_ns();
+    hold.stamp_ns = ildvs::clock::monotonic_ns();
     times.record(hold.stamp_ns);
     bus.send(hold);
   }
@@ -163,7 +163,7 @@ CycleResults run_cycles(bus::RobotBus& bus, const CheckOptions& o, std::int64_t 
   std::fflush(stdout);
 
   // A cycle more than a period late is an overrun; the missed deadlines are skipped, never run in a burst.
-  rt::PeriodicWakeup wakeup(period, ildvs::monotonic_ns() + period);
+  rt::PeriodicWakeup wakeup(period, ildvs::clock::monotonic_ns() + period);
   for (std::uint64_t k = 0; k < o.cycles; ++k) {
     const rt::Tick tick = wakeup.wait();
     const std::int64_t woke = tick.now_ns;
@@ -188,8 +188,8 @@ CycleResults run_cycles(bus::RobotBus& bus, const CheckOptions& o, std::int64_t 
 
 // The last commands' feedback is still on its way: poll until everything is answered or `drain_s` passed.
 void drain(bus::RobotBus& bus, bus::RobotFeedback& fb, std::uint64_t sent, double drain_s) {
-  const std::int64_t drain_until = ildvs::monotonic_ns() + static_cast<std::int64_t>(drain_s * 1e9);
-  while (fb.sequence < sent && ildvs::monotonic_ns() < drain_until) {
+  const std::int64_t drain_until = ildvs::clock::monotonic_ns() + static_cast<std::int64_t>(drain_s * 1e9);
+  while (fb.sequence < sent && ildvs::clock::monotonic_ns() < drain_until) {
     if (!bus.poll(fb)) {
       const timespec ms{0, 1'000'000};
       nanosleep(&ms, nullptr);

@@ -76,7 +76,7 @@ struct Options {
 struct DemoInputs {
   std::string demos_file;
   std::string world_file;
-  node::DemoSet demos;
+  node_train::DemoSet demos;
   sim::SimWorld world;
   demo::DemoTask task;
 };
@@ -87,7 +87,7 @@ std::optional<DemoInputs> load_task(const Options& o) {
   in.demos_file = o.source_dir + "/data/demos/" + o.task + "_train.csv";
   in.world_file = fs::absolute(o.source_dir + "/config/sim/" + o.task + ".yaml").string();
   try {
-    in.demos = node::load_demo_csv(in.demos_file);
+    in.demos = node_train::load_demo_csv(in.demos_file);
     in.world = sim::load_sim_world(in.world_file);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "ildvs demo: %s\n", e.what());
