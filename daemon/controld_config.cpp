@@ -26,18 +26,6 @@ constexpr double max_angular_velocity = 2.5, max_angular_acceleration = 25.0, ma
 
 }  // namespace
 
-// The names each enumeration has in the file: the reader and the printer share them.
-const config::EnumNames<Scheme> kSchemes = {
-    {Scheme::dvs, "dvs"}, {Scheme::iil, "iil"}, {Scheme::ildvs, "ildvs"}};
-const config::EnumNames<SigmaSplit> kSplits = {{SigmaSplit::paper, "paper"}, {SigmaSplit::full, "full"}};
-const config::EnumNames<PrimaryLaw> kPrimaryLaws = {{PrimaryLaw::switched, "switched"},
-                                                    {PrimaryLaw::classic, "classic"}};
-const config::EnumNames<InteractionModel> kInteractions = {{InteractionModel::corner_points, "corner_points"},
-                                                           {InteractionModel::squared_box, "squared_box"}};
-const config::EnumNames<DepthPolicy::Kind> kDepthModes = {{DepthPolicy::Kind::constant, "constant"},
-                                                          {DepthPolicy::Kind::object_size, "object_size"},
-                                                          {DepthPolicy::Kind::table_plane, "table_plane"}};
-
 namespace {
 
 // Where the DDS settings are when the config has no dds.settings: beside it.
@@ -79,7 +67,7 @@ void read_camera(const Node& root, ControldConfig& c) {
   c.control.scheme.ee_T_cam = section.ee_T_cam;
   const Node depth = cam.child("depth");
   auto& d = c.control.scheme.depth;
-  d.kind = depth.enumeration("mode", kDepthModes);
+  d.kind = depth.enumeration("mode", depth_kind_names);
   // table_plane: a height in the base frame, which may be below its origin; the others: a length.
   d.value = d.kind == DepthPolicy::Kind::table_plane ? depth.number("value_m", -10.0, 10.0)
                                                      : depth.number("value_m", 1e-4, 100.0);
@@ -111,17 +99,17 @@ void read_node(const Node& root, ControldConfig& c, std::shared_ptr<const node::
 void read_control(const Node& root, ControldConfig& c, const node::NodeModel* model) {
   const Node n = root.child("control");
   auto& s = c.control.scheme;
-  s.scheme = n.enumeration("scheme", kSchemes);
-  s.split = n.enumeration_or("sigma_split", s.split, kSplits);
+  s.scheme = n.enumeration("scheme", scheme_names);
+  s.split = n.enumeration_or("sigma_split", s.split, sigma_split_names);
   if (s.scheme != Scheme::dvs && model == nullptr)
-    n.fail("scheme", "scheme " + config::name_of(s.scheme, kSchemes) + " needs node.model_file");
+    n.fail("scheme", "scheme " + config::name_of(s.scheme, scheme_names) + " needs node.model_file");
   s.law.lambda = n.number_or("lambda", s.law.lambda, 1e-6, 100.0);
   s.law.e0_px = n.number_or("e0_px", s.law.e0_px, 0.0, 1e4);
   s.law.e1_px = n.number_or("e1_px", s.law.e1_px, 0.0, 1e4);
   if (!(s.law.e1_px > s.law.e0_px))
     n.fail("e1_px", "must be greater than e0_px (" + number_text(s.law.e0_px) + ")");
-  s.interaction = n.enumeration_or("interaction", s.interaction, kInteractions);
-  s.law.primary = n.enumeration_or("primary_law", s.law.primary, kPrimaryLaws);
+  s.interaction = n.enumeration_or("interaction", s.interaction, interaction_model_names);
+  s.law.primary = n.enumeration_or("primary_law", s.law.primary, primary_law_names);
   c.control.belief_gain_per_s = n.number_or("belief_gain_per_s", c.control.belief_gain_per_s, 0.0, 100.0);
   c.control.belief_position_gain_per_s =
       n.number_or("belief_position_gain_per_s", c.control.belief_position_gain_per_s, 0.0, 100.0);
@@ -280,8 +268,8 @@ std::string config_yaml(const ControldConfig& c, const std::string& header) {
   out << YAML::Key << "camera" << YAML::Value << YAML::BeginMap;
   config::emit_camera_section(out, {k, s.ee_T_cam});
   out << YAML::Key << "depth" << YAML::Value << YAML::BeginMap << YAML::Key << "mode" << YAML::Value
-      << config::name_of(s.depth.kind, kDepthModes) << YAML::Key << "value_m" << YAML::Value << s.depth.value
-      << YAML::Key << "min_depth_m" << YAML::Value << s.depth.min_depth_m << YAML::EndMap;
+      << config::name_of(s.depth.kind, depth_kind_names) << YAML::Key << "value_m" << YAML::Value
+      << s.depth.value << YAML::Key << "min_depth_m" << YAML::Value << s.depth.min_depth_m << YAML::EndMap;
   out << YAML::EndMap;
   if (!c.model_file.empty()) {
     out << YAML::Key << "node" << YAML::Value << YAML::BeginMap << YAML::Key << "model_file" << YAML::Value
@@ -289,12 +277,12 @@ std::string config_yaml(const ControldConfig& c, const std::string& header) {
   }
   const Box d = box_from_corners(c.control.desired);
   out << YAML::Key << "control" << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "scheme" << YAML::Value << config::name_of(s.scheme, kSchemes) << YAML::Key
-      << "sigma_split" << YAML::Value << config::name_of(s.split, kSplits) << YAML::Key << "primary_law"
-      << YAML::Value << config::name_of(s.law.primary, kPrimaryLaws) << YAML::Key << "interaction"
-      << YAML::Value << config::name_of(s.interaction, kInteractions) << YAML::Key << "lambda" << YAML::Value
-      << s.law.lambda << YAML::Key << "e0_px" << YAML::Value << s.law.e0_px << YAML::Key << "e1_px"
-      << YAML::Value << s.law.e1_px << YAML::Key << "belief_gain_per_s" << YAML::Value
+  out << YAML::Key << "scheme" << YAML::Value << config::name_of(s.scheme, scheme_names) << YAML::Key
+      << "sigma_split" << YAML::Value << config::name_of(s.split, sigma_split_names) << YAML::Key
+      << "primary_law" << YAML::Value << config::name_of(s.law.primary, primary_law_names) << YAML::Key
+      << "interaction" << YAML::Value << config::name_of(s.interaction, interaction_model_names) << YAML::Key
+      << "lambda" << YAML::Value << s.law.lambda << YAML::Key << "e0_px" << YAML::Value << s.law.e0_px
+      << YAML::Key << "e1_px" << YAML::Value << s.law.e1_px << YAML::Key << "belief_gain_per_s" << YAML::Value
       << c.control.belief_gain_per_s << YAML::Key << "belief_position_gain_per_s" << YAML::Value
       << c.control.belief_position_gain_per_s << YAML::Key << "converge_eta_px" << YAML::Value
       << c.control.converge_eta_px << YAML::Key << "converge_dwell_s" << YAML::Value

@@ -40,14 +40,6 @@ struct ControldConfig {
   std::shared_ptr<const node::NodeModel> model;  // loaded and checked from model_file; null when none
 };
 
-// The names of the schema's enumerations as the file spells them (the reader's and the printer's; tools that
-// take one on their command line look it up here).
-extern const config::EnumNames<Scheme> kSchemes;
-extern const config::EnumNames<SigmaSplit> kSplits;
-extern const config::EnumNames<PrimaryLaw> kPrimaryLaws;
-extern const config::EnumNames<InteractionModel> kInteractions;
-extern const config::EnumNames<DepthPolicy::Kind> kDepthModes;
-
 // Reads and validates `path`. Throws config::ConfigError (also for errors in the DDS settings or the model
 // file, naming the key that points at them).
 ControldConfig load_config(const std::string& path);

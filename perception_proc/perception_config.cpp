@@ -16,29 +16,24 @@ namespace {
 namespace fs = std::filesystem;
 using config::Node;
 
-const config::EnumNames<SourceConfig::Kind> kSourceKinds = {{SourceConfig::Kind::camera, "camera"},
-                                                            {SourceConfig::Kind::video, "video"},
-                                                            {SourceConfig::Kind::images, "images"},
-                                                            {SourceConfig::Kind::sim, "sim"}};
-const config::EnumNames<SimSourceConfig::PoseFrom> kPoseFrom = {{SimSourceConfig::PoseFrom::status, "status"},
-                                                                {SimSourceConfig::PoseFrom::fixed, "fixed"}};
-const config::EnumNames<DetectorConfig::Kind> kDetectorKinds = {
-    {DetectorConfig::Kind::centernet, "centernet"},
-    {DetectorConfig::Kind::nanodet, "nanodet"},
-    {DetectorConfig::Kind::yolo, "yolo"},
-    {DetectorConfig::Kind::color, "color"}};
-const config::EnumNames<vision::YoloLayout> kYoloLayouts = {{vision::YoloLayout::darknet, "darknet"},
-                                                            {vision::YoloLayout::yolov5, "yolov5"},
-                                                            {vision::YoloLayout::yolov8, "yolov8"}};
-const config::EnumNames<bool> kResize = {{true, "letterbox"},
-                                         {false, "stretch"}};  // DetectorConfig::letterbox
-const config::EnumNames<TrackingConfig::Mode> kTrackingModes = {{TrackingConfig::Mode::sync, "sync"},
-                                                                {TrackingConfig::Mode::flow, "flow"}};
-const config::EnumNames<OutputConfig::Annotate> kAnnotate = {{OutputConfig::Annotate::none, "none"},
-                                                             {OutputConfig::Annotate::images, "images"},
-                                                             {OutputConfig::Annotate::video, "video"}};
-const config::EnumNames<PublishConfig::Kind> kPublishKinds = {{PublishConfig::Kind::dds, "dds"},
-                                                              {PublishConfig::Kind::none, "none"}};
+constexpr EnumName<SourceConfig::Kind> kSourceKinds[] = {{SourceConfig::Kind::camera, "camera"},
+                                                         {SourceConfig::Kind::video, "video"},
+                                                         {SourceConfig::Kind::images, "images"},
+                                                         {SourceConfig::Kind::sim, "sim"}};
+constexpr EnumName<SimSourceConfig::PoseFrom> kPoseFrom[] = {{SimSourceConfig::PoseFrom::status, "status"},
+                                                             {SimSourceConfig::PoseFrom::fixed, "fixed"}};
+constexpr EnumName<DetectorConfig::Kind> kDetectorKinds[] = {{DetectorConfig::Kind::centernet, "centernet"},
+                                                             {DetectorConfig::Kind::nanodet, "nanodet"},
+                                                             {DetectorConfig::Kind::yolo, "yolo"},
+                                                             {DetectorConfig::Kind::color, "color"}};
+constexpr EnumName<bool> kResize[] = {{true, "letterbox"}, {false, "stretch"}};  // DetectorConfig::letterbox
+constexpr EnumName<TrackingConfig::Mode> kTrackingModes[] = {{TrackingConfig::Mode::sync, "sync"},
+                                                             {TrackingConfig::Mode::flow, "flow"}};
+constexpr EnumName<OutputConfig::Annotate> kAnnotate[] = {{OutputConfig::Annotate::none, "none"},
+                                                          {OutputConfig::Annotate::images, "images"},
+                                                          {OutputConfig::Annotate::video, "video"}};
+constexpr EnumName<PublishConfig::Kind> kPublishKinds[] = {{PublishConfig::Kind::dds, "dds"},
+                                                           {PublishConfig::Kind::none, "none"}};
 
 // A path that must name an existing regular file (models, names) or directory.
 std::string existing(const Node& n, std::string_view key, bool directory = false) {
@@ -118,13 +113,14 @@ DetectorConfig read_detector(const Node& n) {
   d.nms_iou = n.number_or("nms_iou", d.nms_iou, 0.0, 1.0);
   d.threads = n.integer_or("threads", d.threads, 1, 64);
   if (d.kind == DetectorConfig::Kind::yolo) {
-    d.layout = n.enumeration("layout", kYoloLayouts);
+    d.layout = n.enumeration("layout", vision::yolo_layout_names);
     const bool onnx = d.model.size() >= 5 && d.model.compare(d.model.size() - 5, 5, ".onnx") == 0;
     if (d.layout == vision::YoloLayout::darknet) {
       if (onnx) n.fail("model", "layout darknet needs Darknet .weights, not an ONNX file");
       d.darknet_cfg = existing(n, "darknet_cfg");
     } else if (!onnx) {
-      n.fail("model", "layout " + config::name_of(d.layout, kYoloLayouts) + " needs an ONNX export (.onnx)");
+      n.fail("model", "layout " + config::name_of(d.layout, vision::yolo_layout_names) +
+                          " needs an ONNX export (.onnx)");
     }
     const int default_size = d.layout == vision::YoloLayout::darknet ? 416 : 640;
     d.input_width = n.integer_or("input_width", default_size, 32, 4096);
@@ -324,7 +320,7 @@ std::string config_yaml(const PerceptionConfig& c, const std::string& header) {
     key("model") << d.model;
     key("names") << d.names << YAML::Comment(std::to_string(d.class_names.size()) + " classes");
     if (d.kind == DetectorConfig::Kind::yolo) {
-      key("layout") << config::name_of(d.layout, kYoloLayouts);
+      key("layout") << config::name_of(d.layout, vision::yolo_layout_names);
       if (!d.darknet_cfg.empty()) key("darknet_cfg") << d.darknet_cfg;
       key("input_width") << d.input_width;
       key("input_height") << d.input_height;

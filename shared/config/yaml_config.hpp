@@ -20,27 +20,36 @@
 #include <vector>
 
 #include "core/types.hpp"
+#include "names/enum_names.hpp"
 
 namespace ildvs::config {
 
-// The names an enumeration has in a config file, in the order --help and errors list them. The reader
-// (Node::enumeration) and the printer (name_of) take the same table, so a value is spelled once.
-template <typename E>
-using EnumNames = std::vector<std::pair<E, std::string>>;
-
-template <typename E>
-const std::string& name_of(E value, const EnumNames<E>& names) {
-  for (const auto& [v, name] : names)
-    if (v == value) return name;
-  return names.front().second;  // unreachable for a complete table
+// The names an enumeration has in a config file are an `EnumName` table (names/enum_names.hpp), in the order
+// --help and errors list them: the core's own for its enums (scheme_names, depth_kind_names, ...), a schema's
+// for its own. The reader (Node::enumeration) and the printer (name_of) take the same table, so a value is
+// spelled once. Tables here may be in any order and of any type (a bool: letterbox / stretch).
+template <typename E, std::size_t N>
+std::string name_of(E value, const EnumName<E> (&names)[N]) {
+  for (const auto& e : names)
+    if (e.value == value) return std::string(e.name);
+  return std::string(names[0].name);  // unreachable for a complete table
 }
 
 // The value named `name`; nullopt when no value has that name (a tool's command-line argument).
-template <typename E>
-std::optional<E> value_of(std::string_view name, const EnumNames<E>& names) {
-  for (const auto& [v, n] : names)
-    if (n == name) return v;
+template <typename E, std::size_t N>
+std::optional<E> value_of(std::string_view name, const EnumName<E> (&names)[N]) {
+  for (const auto& e : names)
+    if (e.name == name) return e.value;
   return std::nullopt;
+}
+
+// "a, b, c": the names, for an error message.
+template <typename E, std::size_t N>
+std::string names_list(const EnumName<E> (&names)[N]) {
+  std::string list;
+  for (const auto& e : names)
+    list += (list.empty() ? "" : ", ") + std::string(e.name);
+  return list;
 }
 
 // "<file>:<line>: <key>: <problem>". file, line (1-based, 0 when unknown) and key are kept for tests and
@@ -92,18 +101,16 @@ class Node {
   int integer(std::string_view key, int lo, int hi) const;
   int integer_or(std::string_view key, int fallback, int lo, int hi) const;
   // One of `choices`.
-  template <typename E>
-  E enumeration(std::string_view key, const EnumNames<E>& names) const {
+  template <typename E, std::size_t N>
+  E enumeration(std::string_view key, const EnumName<E> (&names)[N]) const {
     std::vector<std::string> choices;
-    for (const auto& [v, name] : names)
-      choices.push_back(name);
+    for (const auto& e : names)
+      choices.emplace_back(e.name);
     const std::string picked = choice(key, choices);
-    for (const auto& [v, name] : names)
-      if (name == picked) return v;
-    return names.front().first;  // unreachable: choice() accepted one of the names
+    return *value_of(picked, names);  // choice() accepted one of the names
   }
-  template <typename E>
-  E enumeration_or(std::string_view key, E fallback, const EnumNames<E>& names) const {
+  template <typename E, std::size_t N>
+  E enumeration_or(std::string_view key, E fallback, const EnumName<E> (&names)[N]) const {
     return has(key) ? enumeration(key, names) : fallback;
   }
   // A fixed-length list of numbers.

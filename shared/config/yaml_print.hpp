@@ -1,6 +1,7 @@
 // Writing a schema's effective configuration back as YAML its reader accepts: numbers in their shortest
 // faithful text, vectors and quaternions as flow lists in the order the reader takes them, a header comment.
-// Each schema's printer is built from these and from the same EnumNames tables its reader uses.
+// Each schema's printer is built from these and from the same EnumName tables (names/enum_names.hpp) its
+// reader uses.
 #pragma once
 
 #include <yaml-cpp/yaml.h>

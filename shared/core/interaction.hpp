@@ -4,6 +4,7 @@
 #include "core/box_features.hpp"
 #include "core/camera.hpp"
 #include "core/types.hpp"
+#include "names/enum_names.hpp"
 
 namespace ildvs {
 
@@ -26,6 +27,11 @@ struct DepthPolicy {
   static DepthPolicy from_object_size(double size_m) { return {Kind::object_size, size_m}; }
   static DepthPolicy on_table_plane(double plane_z_m) { return {Kind::table_plane, plane_z_m}; }
 };
+inline constexpr EnumName<DepthPolicy::Kind> depth_kind_names[] = {
+    {DepthPolicy::Kind::constant, "constant"},
+    {DepthPolicy::Kind::object_size, "object_size"},
+    {DepthPolicy::Kind::table_plane, "table_plane"}};
+static_assert(enum_names_complete(depth_kind_names, DepthPolicy::Kind::table_plane));
 
 // The 2×6 interaction matrix of one point at normalised (x, y) and depth Z, in normalised units.
 Eigen::Matrix<double, 2, 6> point_interaction_normalised(double x, double y, double z);
@@ -80,6 +86,9 @@ enum class InteractionModel : std::uint8_t {
   // of being "corrected" by a model that believes the pinned corners move.
   squared_box,
 };
+inline constexpr EnumName<InteractionModel> interaction_model_names[] = {
+    {InteractionModel::corner_points, "corner_points"}, {InteractionModel::squared_box, "squared_box"}};
+static_assert(enum_names_complete(interaction_model_names, InteractionModel::squared_box));
 
 // The squared_box model: `raw` the detector's box (pixels), an edge within `border_tolerance_px` of the image
 // border it faces counts as clipped. Depth from the policy applied to the squared box.

@@ -67,8 +67,12 @@ constexpr std::string_view to_string(Scheme s) {
   return enum_name(scheme_names, s);
 }
 
+inline constexpr EnumName<SigmaSplit> sigma_split_names[] = {{SigmaSplit::paper, "paper"},
+                                                             {SigmaSplit::full, "full"}};
+static_assert(enum_names_complete(sigma_split_names, SigmaSplit::full));
+
 constexpr std::string_view to_string(SigmaSplit s) {
-  return s == SigmaSplit::paper ? "paper" : "full";
+  return enum_name(sigma_split_names, s);
 }
 
 }  // namespace ildvs

@@ -12,6 +12,9 @@ enum class PrimaryLaw : std::uint8_t {
   switched,  // large projection far from the goal, classic near it (the IL-DVS law)
   classic,   // classic IBVS only; σ is then (nearly) ignored with 8 features of full rank
 };
+inline constexpr EnumName<PrimaryLaw> primary_law_names[] = {{PrimaryLaw::switched, "switched"},
+                                                             {PrimaryLaw::classic, "classic"}};
+static_assert(enum_names_complete(primary_law_names, PrimaryLaw::classic));
 
 struct LawParams {
   double lambda = 0.5;  // gain, 1/s

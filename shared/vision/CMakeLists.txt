@@ -3,4 +3,4 @@
 ildvs_library(ildvs_vision
   SOURCES image_mapping.cpp nms.cpp tensor_view.cpp yolo_decode.cpp centernet_decode.cpp nanodet_decode.cpp target_tracker.cpp
           feature_pipeline.cpp latency_stats.cpp detector_faults.cpp box_handoff.cpp
-  DEPS ildvs_core ildvs_stats)
+  DEPS ildvs_core ildvs_names ildvs_stats)

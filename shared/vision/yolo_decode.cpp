@@ -38,10 +38,6 @@ Layout layout_of(const TensorView& t, const YoloDecodeParams& p) {
 
 }  // namespace
 
-constexpr EnumName<YoloLayout> yolo_layout_names[] = {
-    {YoloLayout::darknet, "darknet"}, {YoloLayout::yolov5, "yolov5"}, {YoloLayout::yolov8, "yolov8"}};
-static_assert(enum_names_complete(yolo_layout_names, YoloLayout::yolov8));
-
 std::string_view to_string(YoloLayout l) {
   return enum_name(yolo_layout_names, l);
 }

@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "names/enum_names.hpp"
 #include "vision/detection.hpp"
 #include "vision/image_mapping.hpp"
 #include "vision/tensor_view.hpp"
@@ -17,6 +18,9 @@
 namespace ildvs::vision {
 
 enum class YoloLayout { darknet, yolov5, yolov8 };
+inline constexpr EnumName<YoloLayout> yolo_layout_names[] = {
+    {YoloLayout::darknet, "darknet"}, {YoloLayout::yolov5, "yolov5"}, {YoloLayout::yolov8, "yolov8"}};
+static_assert(enum_names_complete(yolo_layout_names, YoloLayout::yolov8));
 
 // "darknet", "yolov5", "yolov8"; parse returns false for anything else.
 std::string_view to_string(YoloLayout layout);

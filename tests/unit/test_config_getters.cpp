@@ -100,7 +100,7 @@ TEST(ConfigGetters, PathsAreRelativeToTheFileOrTheGivenFolder) {
 }
 
 enum class Colour { red, green };
-const EnumNames<Colour> kColours = {{Colour::red, "red"}, {Colour::green, "green"}};
+constexpr EnumName<Colour> kColours[] = {{Colour::red, "red"}, {Colour::green, "green"}};
 
 TEST(ConfigGetters, EnumerationsAreReadAndPrintedFromOneTable) {
   const Node n = parse("colour: green\nother: blue\nnumber: 3\n");

@@ -22,13 +22,10 @@ void save(const std::string& path, const std::string& text) {
   if (!out || !(out << text)) throw std::runtime_error(path + ": cannot write");
 }
 
-template <typename E>
-E named(const std::string& what, const std::string& name, const config::EnumNames<E>& names) {
+template <typename E, std::size_t N>
+E named(const std::string& what, const std::string& name, const EnumName<E> (&names)[N]) {
   if (const auto v = config::value_of(name, names)) return *v;
-  std::string list;
-  for (const auto& [value, n] : names)
-    list += (list.empty() ? "" : ", ") + n;
-  throw std::invalid_argument(what + " '" + name + "': expected one of " + list);
+  throw std::invalid_argument(what + " '" + name + "': expected one of " + config::names_list(names));
 }
 
 // The controller's corners' depth for the task's object (docs/design.md §3.2).
@@ -111,10 +108,10 @@ DemoConfigFiles write_demo_configs(const DemoConfigInputs& in) {
     c.bus.loopback.initial = start;
   }
   const Box& g = in.task.desired_box_px;
-  scheme.scheme = named("scheme", in.scheme, controld::kSchemes);
-  scheme.split = named("sigma split", in.sigma_split, controld::kSplits);
+  scheme.scheme = named("scheme", in.scheme, scheme_names);
+  scheme.split = named("sigma split", in.sigma_split, sigma_split_names);
   if (!in.interaction.empty())
-    scheme.interaction = named("interaction", in.interaction, controld::kInteractions);
+    scheme.interaction = named("interaction", in.interaction, interaction_model_names);
   c.desired_source = "config";
   c.control.desired = corner_features(g);
   c.model_file = in.model_file;
