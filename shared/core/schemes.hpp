@@ -67,8 +67,12 @@ constexpr std::string_view to_string(Scheme s) {
   return names::enum_name(scheme_names, s);
 }
 
+inline constexpr names::EnumName<SigmaSplit> sigma_split_names[] = {{SigmaSplit::paper, "paper"},
+                                                             {SigmaSplit::full, "full"}};
+static_assert(names::enum_names_complete(sigma_split_names, SigmaSplit::full));
+
 constexpr std::string_view to_string(SigmaSplit s) {
-  return s == SigmaSplit::paper ? "paper" : "full";
+  return names::enum_name(sigma_split_names, s);
 }
 
 }  // namespace ildvs
