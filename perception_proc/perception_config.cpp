@@ -17,23 +17,25 @@ namespace fs = std::filesystem;
 using config::Node;
 
 constexpr names::EnumName<SourceConfig::Kind> kSourceKinds[] = {{SourceConfig::Kind::camera, "camera"},
-                                                         {SourceConfig::Kind::video, "video"},
-                                                         {SourceConfig::Kind::images, "images"},
-                                                         {SourceConfig::Kind::sim, "sim"}};
-constexpr names::EnumName<SimSourceConfig::PoseFrom> kPoseFrom[] = {{SimSourceConfig::PoseFrom::status, "status"},
-                                                             {SimSourceConfig::PoseFrom::fixed, "fixed"}};
-constexpr names::EnumName<DetectorConfig::Kind> kDetectorKinds[] = {{DetectorConfig::Kind::centernet, "centernet"},
-                                                             {DetectorConfig::Kind::nanodet, "nanodet"},
-                                                             {DetectorConfig::Kind::yolo, "yolo"},
-                                                             {DetectorConfig::Kind::color, "color"}};
-constexpr names::EnumName<bool> kResize[] = {{true, "letterbox"}, {false, "stretch"}};  // DetectorConfig::letterbox
+                                                                {SourceConfig::Kind::video, "video"},
+                                                                {SourceConfig::Kind::images, "images"},
+                                                                {SourceConfig::Kind::sim, "sim"}};
+constexpr names::EnumName<SimSourceConfig::PoseFrom> kPoseFrom[] = {
+    {SimSourceConfig::PoseFrom::status, "status"}, {SimSourceConfig::PoseFrom::fixed, "fixed"}};
+constexpr names::EnumName<DetectorConfig::Kind> kDetectorKinds[] = {
+    {DetectorConfig::Kind::centernet, "centernet"},
+    {DetectorConfig::Kind::nanodet, "nanodet"},
+    {DetectorConfig::Kind::yolo, "yolo"},
+    {DetectorConfig::Kind::color, "color"}};
+constexpr names::EnumName<bool> kResize[] = {{true, "letterbox"},
+                                             {false, "stretch"}};  // DetectorConfig::letterbox
 constexpr names::EnumName<TrackingConfig::Mode> kTrackingModes[] = {{TrackingConfig::Mode::sync, "sync"},
-                                                             {TrackingConfig::Mode::flow, "flow"}};
+                                                                    {TrackingConfig::Mode::flow, "flow"}};
 constexpr names::EnumName<OutputConfig::Annotate> kAnnotate[] = {{OutputConfig::Annotate::none, "none"},
-                                                          {OutputConfig::Annotate::images, "images"},
-                                                          {OutputConfig::Annotate::video, "video"}};
+                                                                 {OutputConfig::Annotate::images, "images"},
+                                                                 {OutputConfig::Annotate::video, "video"}};
 constexpr names::EnumName<PublishConfig::Kind> kPublishKinds[] = {{PublishConfig::Kind::dds, "dds"},
-                                                           {PublishConfig::Kind::none, "none"}};
+                                                                  {PublishConfig::Kind::none, "none"}};
 
 // A path that must name an existing regular file (models, names) or directory.
 std::string existing(const Node& n, std::string_view key, bool directory = false) {

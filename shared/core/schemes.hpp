@@ -68,7 +68,7 @@ constexpr std::string_view to_string(Scheme s) {
 }
 
 inline constexpr names::EnumName<SigmaSplit> sigma_split_names[] = {{SigmaSplit::paper, "paper"},
-                                                             {SigmaSplit::full, "full"}};
+                                                                    {SigmaSplit::full, "full"}};
 static_assert(names::enum_names_complete(sigma_split_names, SigmaSplit::full));
 
 constexpr std::string_view to_string(SigmaSplit s) {

@@ -13,7 +13,7 @@ enum class PrimaryLaw : std::uint8_t {
   classic,   // classic IBVS only; σ is then (nearly) ignored with 8 features of full rank
 };
 inline constexpr names::EnumName<PrimaryLaw> primary_law_names[] = {{PrimaryLaw::switched, "switched"},
-                                                             {PrimaryLaw::classic, "classic"}};
+                                                                    {PrimaryLaw::classic, "classic"}};
 static_assert(names::enum_names_complete(primary_law_names, PrimaryLaw::classic));
 
 struct LawParams {

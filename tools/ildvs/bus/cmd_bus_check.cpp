@@ -1,8 +1,8 @@
-// `ildvs bus-check`: drives a real RobotBus (make_robot_bus, the daemon's factory) at the control rate
-// against a robot on the bus (ildvs-simrobot or the real arm) and reports what a deployment needs to know:
-// every command answered, no frame lost, no fault, loop timing, and the command → feedback round
-// trip. The loop is the daemon's in miniature: absolute-time sleeps, nothing allocated or printed between the
-// first and last cycle.
+// `ildvs bus-check`: drives a real RobotBus (bus::make_robot_bus, which the daemon's open_controld_bus calls)
+// at the control rate against a robot on the bus (ildvs-simrobot or the real arm) and reports what a
+// deployment needs to know: every command answered, no frame lost, no fault, loop timing, and the command →
+// feedback round trip. The loop is the daemon's in miniature: absolute-time sleeps, nothing allocated or
+// printed between the first and last cycle.
 #include <cmath>
 #include <cstdio>
 #include <ctime>

@@ -8,7 +8,7 @@
 // 60 % steeper than the gate allows). So the acceleration is the exact mean over at least 8 cycles, which the
 // gate's per-cycle bound also bounds, and is judged; the jerk, a difference of such means over windows of
 // unequal length, is only approximate and reported, not judged. The gate's per-cycle bounds themselves are
-// unit-tested on every cycle (tests/unit/test_safety_gate.cpp).
+// unit-tested on every cycle (tests/unit/safety_gate_test.cpp).
 #pragma once
 
 #include <cstddef>
