@@ -1,6 +1,6 @@
 // `ildvs demo`'s run configs: the shipped templates read by the schemas, changed as structs, written by the
 // schemas' printers, and accepted by the schemas again with the task's values in place.
-#include "demo_configs.hpp"
+#include "runs/demo_configs.hpp"
 
 #include <gtest/gtest.h>
 
