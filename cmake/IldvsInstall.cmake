@@ -8,7 +8,8 @@
 #   lib/tmpfiles.d/ildvs.conf    the state, log and security directories, and ILDVS_CONFIG_DIR copied from the
 #                                defaults if it is missing (an edited one is never overwritten)
 #   share/ildvs/config/          the default configuration (never edited in place)
-#   share/ildvs/third_party_models/centernet/   the converted detector, when tools/fetch-models has made it
+#   share/ildvs/third_party_models/{nanodet,centernet}/   the converted detectors, when tools/fetch-models has
+#                                made them (perception.yaml names nanodet/nanodet-416.pb)
 #   share/doc/ildvs/             README and docs/
 #
 # The Debian package (`tools/package`, cmake/IldvsPackage.cmake), the components Runtime and Deb, prefix /usr: the
@@ -74,7 +75,7 @@ install(FILES ${_local}/ildvs-controld.service ${_local}/ildvs-perception.servic
 install(FILES ${_local}/ildvs.conf DESTINATION lib/tmpfiles.d COMPONENT Local)
 install(FILES ${ILDVS_INSTALLED_CONFIG_FILES} ${_local}/perception.yaml
   DESTINATION ${CMAKE_INSTALL_DATADIR}/ildvs/config COMPONENT Local)
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/third_party_models/centernet
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/third_party_models/nanodet ${PROJECT_SOURCE_DIR}/third_party_models/centernet
   DESTINATION ${CMAKE_INSTALL_DATADIR}/ildvs/third_party_models OPTIONAL COMPONENT Local)
 
 # Deb: only the package installs it (EXCLUDE_FROM_ALL keeps it out of `cmake --install`).

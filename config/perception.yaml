@@ -1,4 +1,4 @@
-# ildvs-perception default configuration: USB camera, CenterNet (COCO), a cup as the target, features over DDS.
+# ildvs-perception default configuration: USB camera, NanoDet-g (COCO), a cup as the target, features over DDS.
 # Relative paths are relative to this file. Every key and its range: docs/perception.md.
 camera_id: 0
 source:
@@ -9,8 +9,8 @@ source:
   fps: 30
   reopen_period_s: 1.0  # retry an absent or disconnected camera this often
 detector:
-  kind: centernet       # centernet | nanodet (model: ../third_party_models/nanodet/nanodet-416.pb) | yolo | color
-  model: ../third_party_models/centernet/centernet.pb   # made by tools/fetch-models
+  kind: nanodet         # nanodet | centernet (model: ../third_party_models/centernet/centernet.pb) | yolo | color
+  model: ../third_party_models/nanodet/nanodet-416.pb   # made by tools/fetch-models (also nanodet-320.pb)
   names: coco.names
   confidence: 0.3
   nms_iou: 0.45
@@ -22,8 +22,9 @@ target:
   min_iou: 0.2          # overlap with the last box that still counts as the same object
 filter_window: 50       # N-frame moving average of the squared corners (the paper's 50)
 tracking:
-  mode: flow            # sync: detect every frame (features at the detector's 4-8 fps) | flow: publish every
+  mode: flow            # sync: detect every frame (features at the detector's rate) | flow: publish every
                         # camera frame, detect in a thread on the newest one, optical flow in between
+                        # (this pair's rates on 2 cores: docs/benchmarks.md, "Perception")
   min_iou: 0.3          # a tracked box overlapping its frame's detection less than this is dropped
   max_coast_frames: 30  # frames a box may be carried without a detection
 output:

@@ -1,11 +1,13 @@
-// Detector output decoding: any tensor shape and values (NaN and Inf included) through the three YOLO layouts
-// and the CenterNet heads give detections with finite boxes, or a shape error; never a crash.
+// Detector output decoding: any tensor shape and values (NaN and Inf included) through the three YOLO
+// layouts, the CenterNet heads and the NanoDet heads (the default detector) give detections with finite
+// boxes, or a shape error; never a crash.
 #include <cmath>
 #include <stdexcept>
 #include <vector>
 
 #include "fuzz_input.hpp"
 #include "vision/centernet_decode.hpp"
+#include "vision/nanodet_decode.hpp"
 #include "vision/yolo_decode.hpp"
 
 using namespace ildvs::vision;
@@ -56,6 +58,34 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     check_centernet_shapes(heatmap, distances, cp);
     for (const Detection& d : decode_centernet(heatmap, distances, cp, mapping)) {
+      if (!(std::isfinite(d.box.u_min) && std::isfinite(d.box.v_max))) __builtin_trap();
+    }
+  } catch (const std::invalid_argument&) {
+  }
+
+  // NanoDet: one to three heads [1, C + 4 (R + 1) (or a wrong count), H, W] with their strides, from the
+  // rest.
+  NanoDetParams np;
+  np.num_classes = 1 + in.take<std::uint8_t>() % 6;
+  np.reg_max = in.take<std::uint8_t>() % 12;
+  np.max_candidates = 1 + in.take<std::uint8_t>() % 64;
+  const int head_count = 1 + in.take<std::uint8_t>() % 3;
+  std::vector<std::vector<float>> head_values(static_cast<std::size_t>(head_count));
+  std::vector<NanoDetHead> heads;
+  for (auto& values_of_head : head_values) {
+    const auto shape = in.take<std::uint8_t>();
+    const int hh = 1 + shape % 8, ww = 1 + (shape >> 3) % 8;
+    const int wanted = np.num_classes + 4 * (np.reg_max + 1);
+    const int head_channels = (shape & 0x80) ? 1 + in.take<std::uint8_t>() % 64 : wanted;
+    values_of_head.resize(static_cast<std::size_t>(head_channels * hh * ww));
+    for (auto& v : values_of_head)
+      v = in.take<float>();
+    heads.push_back(
+        {TensorView{values_of_head, {1, head_channels, hh, ww}, 4}, in.take<std::uint8_t>() % 40});
+  }
+  try {
+    check_nanodet_heads(heads, np);
+    for (const Detection& d : decode_nanodet(heads, np, mapping)) {
       if (!(std::isfinite(d.box.u_min) && std::isfinite(d.box.v_max))) __builtin_trap();
     }
   } catch (const std::invalid_argument&) {

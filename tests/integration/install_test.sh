@@ -118,7 +118,7 @@ under_mdwe "$P/bin/ildvs-controld" --config "$root$confdir/controld.yaml" --chec
   fail "ildvs-controld --config $confdir/controld.yaml --check: $(tail -3 "$root/check.log")"
 # ExecStartPre of ildvs-perception.service: the installed perception.yaml names the installed detector (made by
 # tools/fetch-models, which tools/test runs); without it the check must fail with exit 2 and name the model.
-model=$prefix/share/ildvs/third_party_models/centernet/centernet.pb
+model=$prefix/share/ildvs/third_party_models/nanodet/nanodet-416.pb
 grep -q "model: $model" "$root$confdir/perception.yaml" ||
   fail "the installed perception.yaml does not name the installed model $model"
 sed "s#$model#$root$model#" "$root$confdir/perception.yaml" >"$root$confdir/perception-staged.yaml"
@@ -127,7 +127,7 @@ rc=$?
 if [ -f "$root$model" ]; then
   [ "$rc" -eq 0 ] || fail "ildvs-perception --check with the installed model: exit $rc: $(tail -3 "$root/check.log")"
 else
-  [ "$rc" -eq 2 ] && grep -q "centernet" "$root/check.log" ||
+  [ "$rc" -eq 2 ] && grep -q "nanodet-416.pb" "$root/check.log" ||
     fail "ildvs-perception --check without the model: exit $rc, expected 2 naming it: $(tail -3 "$root/check.log")"
 fi
 

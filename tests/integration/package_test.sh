@@ -107,7 +107,7 @@ dpkg-query -W -f='${Conffiles}\n' ildvs | awk 'NF { print $1 }' | sort >"$work/c
 grep "^$confdir/." "$work/files" | sort >"$work/etc_files"
 cmp -s "$work/conffiles" "$work/etc_files" || fail "conffiles differ from the files in $confdir: $(diff "$work/conffiles" "$work/etc_files")"
 [ "$(wc -l <"$work/conffiles")" -ge 8 ] || fail "only $(wc -l <"$work/conffiles") conffiles: $(cat "$work/conffiles")"
-grep -q "model: $model_dir/centernet/centernet.pb" "$confdir/perception.yaml" ||
+grep -q "model: $model_dir/nanodet/nanodet-416.pb" "$confdir/perception.yaml" ||
   fail "$confdir/perception.yaml does not name the model under $model_dir"
 for f in /usr/share/doc/ildvs/copyright /usr/share/doc/ildvs/changelog.gz /usr/share/doc/ildvs/deploy.md \
   /usr/lib/sysusers.d/ildvs.conf /usr/lib/tmpfiles.d/ildvs.conf; do
@@ -131,14 +131,14 @@ fi
 # Perception's: without the detector it must refuse (2) naming it; after the documented set-up step it passes.
 runuser -u ildvs-perception -- $(cat "$work/ildvs-perception.pre") >"$work/check.log" 2>&1
 rc=$?
-[ "$rc" -eq 2 ] && grep -q centernet "$work/check.log" ||
+[ "$rc" -eq 2 ] && grep -q nanodet-416.pb "$work/check.log" ||
   fail "perception's ExecStartPre without the model: exit $rc, expected 2 naming it: $(tail -2 "$work/check.log")"
-if [ -f "$S/third_party_models/centernet/centernet.pb" ]; then
-  mkdir -p "$model_dir" && cp -r "$S/third_party_models/centernet" "$model_dir/"
+if [ -f "$S/third_party_models/nanodet/nanodet-416.pb" ]; then
+  mkdir -p "$model_dir" && cp -r "$S/third_party_models/nanodet" "$model_dir/"
   runuser -u ildvs-perception -- $(cat "$work/ildvs-perception.pre") >"$work/check.log" 2>&1 ||
     fail "perception's ExecStartPre as ildvs-perception with the model in $model_dir: $(tail -3 "$work/check.log")"
 else
-  echo "note: no $S/third_party_models/centernet (tools/fetch-models): perception's check with the model not run"
+  echo "note: no $S/third_party_models/nanodet (tools/fetch-models): perception's check with the model not run"
 fi
 
 # Separate users: perception can neither signal a process of the daemon's user nor read its /proc files (the

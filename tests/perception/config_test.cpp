@@ -213,9 +213,12 @@ TEST_F(PerceptionConfigTest, TheShippedSimConfigReadsBackTheSame) {
 }
 
 TEST_F(PerceptionConfigTest, TheShippedDefaultConfigIsValidOnceTheModelIsFetched) {
-  ILDVS_REQUIRE_FILE(centernet_model());
+  ILDVS_REQUIRE_FILE(nanodet_model(416));
   const PerceptionConfig c = load_perception_config((repo_config_dir() / "perception.yaml").string());
-  EXPECT_EQ(c.detector.kind, DetectorConfig::Kind::centernet);
+  EXPECT_EQ(c.detector.kind, DetectorConfig::Kind::nanodet);
+  EXPECT_TRUE(std::filesystem::equivalent(c.detector.model, nanodet_model(416))) << c.detector.model;
+  EXPECT_EQ(c.detector.input_width, 416);
+  EXPECT_EQ(c.tracking.mode, TrackingConfig::Mode::flow);
   EXPECT_EQ(c.target.class_name, "cup");
   EXPECT_EQ(c.target.class_id, 41);  // COCO index of cup
   // Its effective config reads back the same.

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "perception_config.hpp"
 #include "test_files.hpp"
 
 namespace ildvs::perception {
@@ -379,6 +380,52 @@ TEST(PerceptionProcess, FlowTrackingDropsATrackedBoxThatDisagreesWithTheDetectio
     acquired = acquired || j["state"] == "acquired";
   }
   EXPECT_TRUE(restarted) << r.err;
+}
+
+// The shipped default (config/perception.yaml: NanoDet-416 with flow tracking) on a real video delivered at
+// the camera's 30 fps, a pedestrian as the target: every frame is published with its own capture time, and
+// the detector re-anchors the tracked box while frames keep coming. The rates themselves are benchmarks
+// (bench_perception, docs/benchmarks.md), not asserted here.
+TEST(PerceptionProcess, TheShippedDefaultPublishesEveryFrameOfAVideoAtCameraRate) {
+  ILDVS_REQUIRE_FILE(nanodet_model(416));
+  ILDVS_REQUIRE_FILE(sample_data_dir() / "vtest.avi");
+  TempDir dir;
+  PerceptionConfig c = load_perception_config((repo_config_dir() / "perception.yaml").string());
+  ASSERT_EQ(c.detector.kind, DetectorConfig::Kind::nanodet);
+  ASSERT_EQ(c.tracking.mode, TrackingConfig::Mode::flow);
+  c.source = SourceConfig{};
+  c.source.kind = SourceConfig::Kind::video;
+  c.source.path = (sample_data_dir() / "vtest.avi").string();
+  c.source.pace_fps = 30.0;
+  c.target.class_name = "person";
+  c.publish.kind = PublishConfig::Kind::none;
+  c.output.features_log = (dir.path() / "features.jsonl").string();
+  const int frames = 90;
+  const ProcessRun r = run(dir.path(), config_yaml(c, "the shipped default on vtest.avi"),
+                           "--frames " + std::to_string(frames));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  ASSERT_EQ(r.samples.size(), static_cast<std::size_t>(frames)) << r.err;
+  EXPECT_TRUE(has(r.err, " 0 detector errors")) << r.err;
+  const std::uint64_t detections = count_before(r.err, "detections (");
+  EXPECT_GE(detections, 2u) << r.err;
+  EXPECT_LT(detections, static_cast<std::uint64_t>(frames)) << "detection is not per frame: " << r.err;
+  std::int64_t last_capture = 0;
+  std::size_t valid = 0, tracked = 0;
+  for (std::size_t k = 0; k < r.samples.size(); ++k) {
+    const nlohmann::json& j = r.json[k];
+    EXPECT_EQ(number_after(j, "seq"), static_cast<std::int64_t>(k + 1)) << r.samples[k];
+    const std::int64_t capture = number_after(j, "capture_mono_ns");
+    EXPECT_GT(capture, last_capture) << "each sample carries its own frame's capture time: " << r.samples[k];
+    last_capture = capture;
+    if (j["valid"] != true) continue;
+    ++valid;
+    EXPECT_EQ(j["class_id"], 0) << r.samples[k];
+    EXPECT_EQ(j["image_width"], 768) << r.samples[k];
+    if (j["tracked"] == true) ++tracked;
+  }
+  // A person is in every frame of vtest.avi: once acquired, the box is carried between detections.
+  EXPECT_GE(valid, static_cast<std::size_t>(frames / 2)) << r.err;
+  EXPECT_GE(tracked, valid / 2) << r.err;
 }
 
 TEST(PerceptionProcess, CenterNetOnTheVtestVideoTracksAPedestrian) {
