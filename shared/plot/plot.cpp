@@ -2,11 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <limits>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
+#include <string_view>
+#include <vector>
+
+#include "fileio/atomic_file.hpp"
 
 namespace ildvs::plot {
 namespace {
@@ -278,13 +283,18 @@ void save_png(const Figure& f, const std::string& path) {
     std::size_t panel_colours = 0;
     draw_panel(roi, f.panels[i], panel_colours);
   }
+  // Encoded in memory and written whole (fileio): an interrupted or failed write leaves the previous picture,
+  // never a torn PNG that a viewer or a report would show as the run's.
+  std::vector<std::uint8_t> png;
   bool ok = false;
   try {
-    ok = cv::imwrite(path, img);
+    ok = cv::imencode(".png", img, png);
   } catch (const cv::Exception& e) {
-    throw std::runtime_error("cannot write plot '" + path + "': " + e.what());
+    throw std::runtime_error("cannot encode plot '" + path + "': " + e.what());
   }
-  if (!ok) throw std::runtime_error("cannot write plot '" + path + "'");
+  if (!ok) throw std::runtime_error("cannot encode plot '" + path + "'");
+  fileio::write_file_atomically(path,
+                                std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
 }
 
 }  // namespace ildvs::plot
