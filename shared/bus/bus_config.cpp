@@ -133,14 +133,14 @@ BusSettings parse_bus_config(const config::Node& b, double cycle_rate_hz) {
   s.transport.interface = b.get_or<std::string>("interface", s.transport.interface);
   if (const auto udp = b.optional_child("udp")) {
     s.transport.udp_local_port =
-        static_cast<std::uint16_t>(udp->number_or("local_port", s.transport.udp_local_port, 1024, 65535));
+        static_cast<std::uint16_t>(udp->integer_or("local_port", s.transport.udp_local_port, 1024, 65535));
     s.transport.udp_peer_port =
-        static_cast<std::uint16_t>(udp->number_or("peer_port", s.transport.udp_peer_port, 1024, 65535));
+        static_cast<std::uint16_t>(udp->integer_or("peer_port", s.transport.udp_peer_port, 1024, 65535));
     if (s.transport.udp_local_port == s.transport.udp_peer_port)
       udp->fail("peer_port", "must differ from local_port");
   }
-  s.transport.receive_buffer_bytes = static_cast<int>(
-      b.number_or("receive_buffer_bytes", s.transport.receive_buffer_bytes, 65536, 64 << 20));
+  s.transport.receive_buffer_bytes =
+      b.integer_or("receive_buffer_bytes", s.transport.receive_buffer_bytes, 65536, 64 << 20);
   s.protocol = b.choice("protocol", {"pose", "joint"}) == "joint" ? Protocol::joint : Protocol::pose;
   s.can_fd = b.get_or<bool>("can_fd", s.can_fd);
   s.bitrates.nominal_bps = b.number_or("bitrate", s.bitrates.nominal_bps, 10e3, 1e6);
@@ -164,7 +164,7 @@ BusSettings parse_bus_config(const config::Node& b, double cycle_rate_hz) {
   }
 
   if (const auto p = b.optional_child("pose")) {
-    s.pose.robot_node = static_cast<std::uint8_t>(p->number_or("robot_node", s.pose.robot_node, 1, 127));
+    s.pose.robot_node = static_cast<std::uint8_t>(p->integer_or("robot_node", s.pose.robot_node, 1, 127));
   }
   const auto j = b.optional_child("joint");
   {
@@ -190,8 +190,7 @@ BusSettings parse_bus_config(const config::Node& b, double cycle_rate_hz) {
           j->number_or("max_tracking_error_deg", s.joint.max_tracking_error_rad / kDeg, 1e-3, 90) * kDeg;
       if (const auto ik = j->optional_child("ik")) {
         s.joint.ik.damping = ik->number_or("damping", s.joint.ik.damping, 1e-6, 1.0);
-        s.joint.ik.max_iterations =
-            static_cast<int>(ik->number_or("iterations", s.joint.ik.max_iterations, 1, 100));
+        s.joint.ik.max_iterations = ik->integer_or("iterations", s.joint.ik.max_iterations, 1, 100);
       }
     }
   }

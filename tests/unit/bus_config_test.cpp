@@ -66,6 +66,14 @@ TEST(BusConfig, BadValuesNameTheKey) {
       "test.yaml:4: bus.heartbeat_timeout_ms: must exceed heartbeat_period_ms (CiA 301 recommends about 3 "
       "periods)");
   EXPECT_EQ(error_of(head + "  bitrat: 500000\n"), "test.yaml:4: bus.bitrat: unknown key");
+  // Integer keys refuse a fraction instead of truncating it (a port 5000.5 is not port 5000).
+  for (const std::string& key : {std::string("udp: {local_port: 5000.5, peer_port: 5001}"),
+                                 std::string("udp: {local_port: 5000, peer_port: 5001.5}"),
+                                 std::string("receive_buffer_bytes: 70000.5")}) {
+    const std::string e = error_of(head + "  " + key + "\n");
+    EXPECT_EQ(e.rfind("test.yaml:4: bus.", 0), 0u) << key << ": " << e;
+    EXPECT_NE(e.find("integer"), std::string::npos) << key << ": " << e;
+  }
   EXPECT_EQ(error_of("bus:\n  backend: udp\n  protocol: joint\n  can_fd: true\n  data_bitrate: 5000000\n"
                      "  joint:\n    node_ids: [1, 2, 3]\n"),
             "test.yaml:7: bus.joint.node_ids: expected a list of 7 numbers");
