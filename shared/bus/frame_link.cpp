@@ -10,15 +10,11 @@ bool FrameLink::send(const CanFrame& frame) noexcept {
       ++health_.frames_sent;
       return true;
     case TxResult::queue_full:
-      health_.faults |= bus_fault_tx_overflow;
-      ++health_.errors;
-      return false;
+      return failed(bus_fault_tx_overflow);
     case TxResult::error:
       break;
   }
-  health_.faults |= bus_fault_io_error;
-  ++health_.errors;
-  return false;
+  return failed(bus_fault_io_error);
 }
 
 bool FrameLink::receive(CanFrame& out) noexcept {
@@ -28,9 +24,7 @@ bool FrameLink::receive(CanFrame& out) noexcept {
       case RxResult::empty:
         return false;
       case RxResult::error:
-        health_.faults |= bus_fault_io_error;
-        ++health_.errors;
-        return false;
+        return failed(bus_fault_io_error);
       case RxResult::frame:
         break;
     }

@@ -28,6 +28,13 @@ class FrameLink {
   void clear_faults() noexcept;
 
  private:
+  // A failed send or read: raises `fault`, counts one error; false, for the caller to return.
+  bool failed(std::uint32_t fault) noexcept {
+    raise(fault);
+    count_error();
+    return false;
+  }
+
   FrameTransport& transport_;
   BusHealth health_;
   std::uint64_t drops_at_reset_ = 0;
