@@ -24,6 +24,15 @@ bool needs_sigma(Scheme s) {
   return s != Scheme::dvs;
 }
 
+// A reason's detail that sets a measurement against its limit: "feedback age 0.150 s > 0.100 s".
+ReasonText against_limit(std::string_view what, double value, int value_digits, std::string_view relation,
+                         double limit, int limit_digits, std::string_view unit) {
+  ReasonText t;
+  t.append(what).append(" ").append(value, value_digits).append(" ").append(unit);
+  t.append(" ").append(relation).append(" ").append(limit, limit_digits).append(" ").append(unit);
+  return t;
+}
+
 }  // namespace
 
 Controller::Controller(const ControllerConfig& config, SigmaSource* sigma)
@@ -180,12 +189,9 @@ void Controller::watchdogs(const CycleInput& in) {
   const double feedback_age =
       have_feedback_ ? seconds(clock::elapsed_ns(now_ns_, feedback_.stamp_ns)) : INFINITY;
   if (feedback_age > config_.feedback_timeout_s) {
-    detail.append("feedback age ")
-        .append(feedback_age, 3)
-        .append(" s > ")
-        .append(config_.feedback_timeout_s, 3)
-        .append(" s");
-    latch_fault(Reason::feedback_timeout, detail.view());
+    latch_fault(
+        Reason::feedback_timeout,
+        against_limit("feedback age", feedback_age, 3, ">", config_.feedback_timeout_s, 3, "s").view());
     return;
   }
   if (in.bus.faults != bus::bus_fault_none) {
@@ -208,12 +214,9 @@ void Controller::watchdogs(const CycleInput& in) {
   }
   const double tracking = (gate_.target().position - feedback_.measured.position).norm();
   if (tracking > config_.max_tracking_error_m) {
-    detail.append("commanded vs measured ")
-        .append(tracking, 4)
-        .append(" m > ")
-        .append(config_.max_tracking_error_m, 4)
-        .append(" m");
-    latch_fault(Reason::tracking_error, detail.view());
+    latch_fault(Reason::tracking_error,
+                against_limit("commanded vs measured", tracking, 4, ">", config_.max_tracking_error_m, 4, "m")
+                    .view());
   }
 }
 
@@ -344,13 +347,8 @@ Twist Controller::servo() {
   if (out.law.eta < config_.converge_eta_px && imitation_over) {
     converged_for_s_ += config_.period_s();
     if (converged_for_s_ >= config_.converge_dwell_s) {
-      ReasonText detail;
-      detail.append("eta ")
-          .append(out.law.eta, 3)
-          .append(" px < ")
-          .append(config_.converge_eta_px, 3)
-          .append(" px");
-      transition(State::converged, Reason::converged, detail.view());
+      transition(State::converged, Reason::converged,
+                 against_limit("eta", out.law.eta, 3, "<", config_.converge_eta_px, 3, "px").view());
       return Twist::Zero();
     }
   } else {
@@ -378,18 +376,13 @@ CycleOutput Controller::step(const CycleInput& in) {
   // Feature-driven transitions of the servoing states.
   const bool fresh = features_fresh();
   if (status_.state == State::servoing && !fresh && uses_features()) {
-    ReasonText detail;
     if (features_present_ && !features_.valid) {
       transition(State::hold, Reason::target_lost);
     } else {
-      detail.append("feature age ")
-          .append(
-              features_present_ ? seconds(clock::elapsed_ns(now_ns_, features_.capture_mono_ns)) : INFINITY,
-              4)
-          .append(" s > ")
-          .append(config_.feature_timeout_s, 3)
-          .append(" s");
-      transition(State::hold, Reason::features_stale, detail.view());
+      const double age =
+          features_present_ ? seconds(clock::elapsed_ns(now_ns_, features_.capture_mono_ns)) : INFINITY;
+      transition(State::hold, Reason::features_stale,
+                 against_limit("feature age", age, 4, ">", config_.feature_timeout_s, 3, "s").view());
     }
   } else if (status_.state == State::hold && fresh && config_.auto_resume && uses_features() &&
              status_.transition.reason != Reason::node_envelope) {
