@@ -3,7 +3,7 @@
 # perception's code; the rest is a library too so the integration tests drive the same code in-process.
 ildvs_library(ildvs_perception_config
   SOURCES perception_config.cpp
-  DEPS ildvs_vision ildvs_config ildvs_detector_faults_config ildvs_sim_scene yaml-cpp)
+  DEPS ildvs_vision ildvs_config ildvs_detector_faults_config ildvs_sim_scene ildvs_fileio yaml-cpp)
 target_include_directories(ildvs_perception_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 ildvs_library(ildvs_perception
   SOURCES frame_source.cpp sim_source.cpp pose_feed.cpp detector.cpp dnn_support.cpp dnn_detectors.cpp nanodet_detector.cpp color_detector.cpp

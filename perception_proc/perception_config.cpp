@@ -5,10 +5,10 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include "config/detector_faults_section.hpp"
 #include "config/yaml_print.hpp"
+#include "fileio/read_file.hpp"
 
 namespace ildvs::perception {
 namespace {
@@ -256,12 +256,10 @@ PerceptionConfig parse_perception_config(const std::string& text, const std::str
 }
 
 PerceptionConfig load_perception_config(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw config::ConfigError(path, 0, "", "cannot open file");
-  std::stringstream text;
-  text << in.rdbuf();
+  const std::optional<std::string> text = fileio::read_file(path);
+  if (!text) throw config::ConfigError(path, 0, "", "cannot open file");
   const std::string base = fs::path(path).parent_path().string();
-  return parse_perception_config(text.str(), path, base.empty() ? "." : base);
+  return parse_perception_config(*text, path, base.empty() ? "." : base);
 }
 
 std::string effective_config_yaml(const PerceptionConfig& c) {

@@ -8,7 +8,7 @@ ildvs_library(ildvs_robot_interface SOURCES fault_names.cpp DEPS ildvs_core)
 ildvs_library(ildvs_bus
   SOURCES loopback_robot.cpp bit_packing.cpp can_frame.cpp e2e.cpp pose_protocol.cpp canopen.cpp emcy.cpp
           error_frames.cpp bus_load.cpp bus_settings.cpp dbc.cpp frame_link.cpp pose_bus.cpp joint_bus.cpp
-  DEPS ildvs_robot_interface ildvs_core ildvs_kinematics ildvs_clock)
+  DEPS ildvs_robot_interface ildvs_core ildvs_kinematics ildvs_clock ildvs_fileio)
 
 # The edge: SocketCAN and UDP transports, the `bus:` config section, and make_robot_bus() for the daemon.
 ildvs_library(ildvs_bus_io

@@ -6,11 +6,11 @@
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #endif
 
-#include <fstream>
 #include <regex>
 #include <sstream>
 
 #include "bus/bit_packing.hpp"
+#include "fileio/read_file.hpp"
 
 namespace ildvs::bus::dbc {
 namespace {
@@ -153,11 +153,9 @@ Database parse(const std::string& text, const std::string& source) {
 }
 
 Database load_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw DbcError(path + ": cannot open file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse(text.str(), path);
+  const std::optional<std::string> text = fileio::read_file(path);
+  if (!text) throw DbcError(path + ": cannot open file");
+  return parse(*text, path);
 }
 
 std::int64_t raw_value(const Signal& s, const CanFrame& f) {

@@ -3,8 +3,9 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
+
+#include "fileio/read_file.hpp"
 
 namespace ildvs::config {
 namespace {
@@ -42,11 +43,9 @@ bool is_regular_file(const std::string& path) {
 }
 
 Node Node::load_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path, 0, "", "cannot open file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse(text.str(), path);
+  const std::optional<std::string> text = fileio::read_file(path);
+  if (!text) throw ConfigError(path, 0, "", "cannot open file");
+  return parse(*text, path);
 }
 
 Node Node::parse(const std::string& text, const std::string& source_name, const std::string& base_dir) {

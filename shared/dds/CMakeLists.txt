@@ -8,7 +8,7 @@ idlc_generate(TARGET ildvs_msgs_idl FILES ${CMAKE_CURRENT_SOURCE_DIR}/idl/ildvs_
 
 ildvs_library(ildvs_dds
   SOURCES error.cpp qos.cpp layout.cpp topics.cpp settings.cpp security.cpp security_mode.cpp network_scope.cpp entity.cpp sample_json.cpp rate_stats.cpp record_file.cpp
-  DEPS CycloneDDS::ddsc nlohmann_json::nlohmann_json ildvs_config ildvs_command ildvs_clock ildvs_names yaml-cpp)
+  DEPS CycloneDDS::ddsc nlohmann_json::nlohmann_json ildvs_config ildvs_command ildvs_clock ildvs_names ildvs_fileio yaml-cpp)
 # The generated C is compiled once, here, with its own (C) flags; consumers get its header through ildvs_dds.
 target_link_libraries(ildvs_dds PRIVATE ildvs_msgs_idl)
 target_include_directories(ildvs_dds PUBLIC ${CMAKE_CURRENT_BINARY_DIR})

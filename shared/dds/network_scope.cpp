@@ -1,9 +1,9 @@
 #include "dds/network_scope.hpp"
 
-#include <fstream>
 #include <regex>
-#include <sstream>
 #include <stdexcept>
+
+#include "fileio/read_file.hpp"
 
 namespace ildvs::dds {
 namespace {
@@ -56,11 +56,9 @@ bool is_loopback_only_xml(const std::string& xml_text) {
 }
 
 bool is_loopback_only_config(const std::string& xml_path) {
-  std::ifstream in(xml_path);
-  if (!in) throw std::runtime_error(xml_path + ": cannot read the Cyclone DDS configuration");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return is_loopback_only_xml(text.str());
+  const std::optional<std::string> text = fileio::read_file(xml_path);
+  if (!text) throw std::runtime_error(xml_path + ": cannot read the Cyclone DDS configuration");
+  return is_loopback_only_xml(*text);
 }
 
 }  // namespace ildvs::dds

@@ -1,11 +1,11 @@
 #include "dds/record_file.hpp"
 
 #include <cstring>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "dds/sample_json.hpp"
+#include "fileio/read_file.hpp"
 
 namespace ildvs::dds {
 namespace {
@@ -153,11 +153,9 @@ void restamp(Recording& rec, std::int64_t realtime_start_ns, std::int64_t monoto
 }
 
 Recording read_recording(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw RecordError(path + ": cannot open file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_recording(text.str(), path);
+  const std::optional<std::string> text = fileio::read_file(path);
+  if (!text) throw RecordError(path + ": cannot open file");
+  return parse_recording(*text, path);
 }
 
 }  // namespace ildvs::dds
