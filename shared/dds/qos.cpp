@@ -1,10 +1,30 @@
 #include "dds/qos.hpp"
 
 #include <cstdio>
+#include <iterator>
 
 #include "names/enum_names.hpp"
 
 namespace ildvs::dds {
+namespace {
+
+// Cyclone's kinds, indexed by the enum's value: make_qos looks up, profile_from looks back.
+constexpr dds_durability_kind_t kDurabilityKinds[] = {DDS_DURABILITY_VOLATILE, DDS_DURABILITY_TRANSIENT_LOCAL,
+                                                      DDS_DURABILITY_TRANSIENT, DDS_DURABILITY_PERSISTENT};
+constexpr dds_liveliness_kind_t kLivelinessKinds[] = {
+    DDS_LIVELINESS_AUTOMATIC, DDS_LIVELINESS_MANUAL_BY_PARTICIPANT, DDS_LIVELINESS_MANUAL_BY_TOPIC};
+static_assert(std::size(kDurabilityKinds) == static_cast<std::size_t>(Durability::persistent) + 1);
+static_assert(std::size(kLivelinessKinds) == static_cast<std::size_t>(Liveliness::manual_by_topic) + 1);
+
+// The enum value whose kind is `kind`; `current` (unchanged) for a kind the table does not have.
+template <typename E, typename Kind, std::size_t N>
+E value_of_kind(const Kind (&kinds)[N], Kind kind, E current) {
+  for (std::size_t i = 0; i < N; ++i)
+    if (kinds[i] == kind) return static_cast<E>(i);
+  return current;
+}
+
+}  // namespace
 
 QosProfile features_qos(const QosTimings& t) {
   QosProfile p;
@@ -47,16 +67,11 @@ QosPtr make_qos(const QosProfile& p) {
       q.get(),
       p.reliability == Reliability::reliable ? DDS_RELIABILITY_RELIABLE : DDS_RELIABILITY_BEST_EFFORT,
       DDS_MSECS(100));
-  static constexpr dds_durability_kind_t durability[] = {DDS_DURABILITY_VOLATILE,
-                                                         DDS_DURABILITY_TRANSIENT_LOCAL,
-                                                         DDS_DURABILITY_TRANSIENT, DDS_DURABILITY_PERSISTENT};
-  dds_qset_durability(q.get(), durability[static_cast<int>(p.durability)]);
+  dds_qset_durability(q.get(), kDurabilityKinds[static_cast<int>(p.durability)]);
   dds_qset_history(q.get(), p.history == History::keep_last ? DDS_HISTORY_KEEP_LAST : DDS_HISTORY_KEEP_ALL,
                    p.depth);
   dds_qset_deadline(q.get(), p.deadline_ns);
-  static constexpr dds_liveliness_kind_t liveliness[] = {
-      DDS_LIVELINESS_AUTOMATIC, DDS_LIVELINESS_MANUAL_BY_PARTICIPANT, DDS_LIVELINESS_MANUAL_BY_TOPIC};
-  dds_qset_liveliness(q.get(), liveliness[static_cast<int>(p.liveliness)], p.lease_ns);
+  dds_qset_liveliness(q.get(), kLivelinessKinds[static_cast<int>(p.liveliness)], p.lease_ns);
   if (p.xcdr1) {
     const dds_data_representation_id_t xcdr1[] = {DDS_DATA_REPRESENTATION_XCDR1};
     dds_qset_data_representation(q.get(), 1, xcdr1);
@@ -74,22 +89,7 @@ QosProfile profile_from(const dds_qos_t* q) {
     p.reliability = rel == DDS_RELIABILITY_RELIABLE ? Reliability::reliable : Reliability::best_effort;
   }
   dds_durability_kind_t dur;
-  if (dds_qget_durability(q, &dur)) {
-    switch (dur) {
-      case DDS_DURABILITY_VOLATILE:
-        p.durability = Durability::volatile_;
-        break;
-      case DDS_DURABILITY_TRANSIENT_LOCAL:
-        p.durability = Durability::transient_local;
-        break;
-      case DDS_DURABILITY_TRANSIENT:
-        p.durability = Durability::transient;
-        break;
-      case DDS_DURABILITY_PERSISTENT:
-        p.durability = Durability::persistent;
-        break;
-    }
-  }
+  if (dds_qget_durability(q, &dur)) p.durability = value_of_kind(kDurabilityKinds, dur, p.durability);
   dds_history_kind_t hist;
   int32_t depth;
   if (dds_qget_history(q, &hist, &depth)) {
@@ -101,17 +101,7 @@ QosProfile profile_from(const dds_qos_t* q) {
   dds_liveliness_kind_t live;
   dds_duration_t lease;
   if (dds_qget_liveliness(q, &live, &lease)) {
-    switch (live) {
-      case DDS_LIVELINESS_AUTOMATIC:
-        p.liveliness = Liveliness::automatic;
-        break;
-      case DDS_LIVELINESS_MANUAL_BY_PARTICIPANT:
-        p.liveliness = Liveliness::manual_by_participant;
-        break;
-      case DDS_LIVELINESS_MANUAL_BY_TOPIC:
-        p.liveliness = Liveliness::manual_by_topic;
-        break;
-    }
+    p.liveliness = value_of_kind(kLivelinessKinds, live, p.liveliness);
     p.lease_ns = lease;
   }
   uint32_t n = 0;
