@@ -39,6 +39,15 @@ std::shared_ptr<const Entity> acquire_domain(const Settings& settings) {
   return shared;
 }
 
+// One of an entity's communication statuses, read with Cyclone's getter `get` (`call` names it in errors).
+template <typename Status>
+Status read_status(dds_return_t (*get)(dds_entity_t, Status*), dds_entity_t entity, std::string_view call,
+                   std::string_view topic) {
+  Status st{};
+  check(get(entity, &st), call, topic);
+  return st;
+}
+
 template <typename Predicate>
 bool wait_for_status(const Participant& participant, dds_entity_t entity, uint32_t status_mask,
                      std::chrono::nanoseconds timeout, Predicate done) {
@@ -114,6 +123,17 @@ Entity create_topic(const Participant& p, const TopicSpec& spec) {
       "dds_create_topic", spec.dds_name));
 }
 
+// A reader or a writer (Cyclone's `create`, named `call` in errors) on `topic` with `qos`, its status mask
+// set to `statuses`.
+using CreateEndpoint = dds_entity_t (*)(dds_entity_t, dds_entity_t, const dds_qos_t*, const dds_listener_t*);
+Entity create_endpoint(CreateEndpoint create, std::string_view call, const Participant& p,
+                       const Entity& topic, const TopicSpec& spec, const QosProfile& qos, uint32_t statuses) {
+  QosPtr q = make_qos(qos);
+  Entity e(check(create(p.handle(), topic.handle(), q.get(), nullptr), call, spec.dds_name));
+  check(dds_set_status_mask(e.handle(), statuses), "dds_set_status_mask", spec.dds_name);
+  return e;
+}
+
 }  // namespace
 
 RawReader::RawReader(const Participant& participant, const TopicSpec& spec)
@@ -121,10 +141,8 @@ RawReader::RawReader(const Participant& participant, const TopicSpec& spec)
 
 RawReader::RawReader(const Participant& participant, const TopicSpec& spec, const QosProfile& qos)
     : spec_(&spec), participant_(&participant), topic_(create_topic(participant, spec)) {
-  QosPtr q = make_qos(qos);
-  reader_ = Entity(check(dds_create_reader(participant.handle(), topic_.handle(), q.get(), nullptr),
-                         "dds_create_reader", spec.dds_name));
-  check(dds_set_status_mask(reader_.handle(), kReaderStatuses), "dds_set_status_mask", spec.dds_name);
+  reader_ = create_endpoint(dds_create_reader, "dds_create_reader", participant, topic_, spec, qos,
+                            kReaderStatuses);
   data_condition_ = Entity(check(dds_create_readcondition(reader_.handle(), DDS_ANY_STATE),
                                  "dds_create_readcondition", spec.dds_name));
 }
@@ -152,10 +170,9 @@ bool RawReader::take_raw(void* sample, SampleInfo* info) {
 }
 
 std::uint32_t RawReader::matched_writers() const {
-  dds_subscription_matched_status_t st{};
-  check(dds_get_subscription_matched_status(reader_.handle(), &st), "dds_get_subscription_matched_status",
-        spec_->dds_name);
-  return st.current_count;
+  return read_status(dds_get_subscription_matched_status, reader_.handle(),
+                     "dds_get_subscription_matched_status", spec_->dds_name)
+      .current_count;
 }
 
 bool RawReader::wait_for_writers(std::uint32_t count, std::chrono::nanoseconds timeout) const {
@@ -164,17 +181,15 @@ bool RawReader::wait_for_writers(std::uint32_t count, std::chrono::nanoseconds t
 }
 
 LivelinessState RawReader::liveliness() const {
-  dds_liveliness_changed_status_t st{};
-  check(dds_get_liveliness_changed_status(reader_.handle(), &st), "dds_get_liveliness_changed_status",
-        spec_->dds_name);
+  const auto st = read_status(dds_get_liveliness_changed_status, reader_.handle(),
+                              "dds_get_liveliness_changed_status", spec_->dds_name);
   return {static_cast<std::int32_t>(st.alive_count), static_cast<std::int32_t>(st.not_alive_count)};
 }
 
 std::uint64_t RawReader::deadline_misses() const {
-  dds_requested_deadline_missed_status_t st{};
-  check(dds_get_requested_deadline_missed_status(reader_.handle(), &st),
-        "dds_get_requested_deadline_missed_status", spec_->dds_name);
-  return st.total_count;
+  return read_status(dds_get_requested_deadline_missed_status, reader_.handle(),
+                     "dds_get_requested_deadline_missed_status", spec_->dds_name)
+      .total_count;
 }
 
 void RawReader::clear_status_changes() {
@@ -204,10 +219,8 @@ RawWriter::RawWriter(const Participant& participant, const TopicSpec& spec)
 
 RawWriter::RawWriter(const Participant& participant, const TopicSpec& spec, const QosProfile& qos)
     : spec_(&spec), participant_(&participant), topic_(create_topic(participant, spec)) {
-  QosPtr q = make_qos(qos);
-  writer_ = Entity(check(dds_create_writer(participant.handle(), topic_.handle(), q.get(), nullptr),
-                         "dds_create_writer", spec.dds_name));
-  check(dds_set_status_mask(writer_.handle(), kWriterStatuses), "dds_set_status_mask", spec.dds_name);
+  writer_ = create_endpoint(dds_create_writer, "dds_create_writer", participant, topic_, spec, qos,
+                            kWriterStatuses);
 }
 
 void RawWriter::write_raw(const void* sample) {
@@ -215,10 +228,9 @@ void RawWriter::write_raw(const void* sample) {
 }
 
 std::uint32_t RawWriter::matched_readers() const {
-  dds_publication_matched_status_t st{};
-  check(dds_get_publication_matched_status(writer_.handle(), &st), "dds_get_publication_matched_status",
-        spec_->dds_name);
-  return st.current_count;
+  return read_status(dds_get_publication_matched_status, writer_.handle(),
+                     "dds_get_publication_matched_status", spec_->dds_name)
+      .current_count;
 }
 
 bool RawWriter::wait_for_readers(std::uint32_t count, std::chrono::nanoseconds timeout) const {
