@@ -1,5 +1,7 @@
 #include "wire/status_codes.hpp"
 
+#include <iterator>
+
 namespace ildvs::wire {
 namespace {
 
@@ -21,6 +23,9 @@ static_assert(one_code_each(all_splits, split_to_wire));
 static_assert(static_cast<std::size_t>(control::State::fault) + 1 == all_states.size());
 static_assert(static_cast<std::size_t>(Scheme::ildvs) + 1 == all_schemes.size());
 static_assert(static_cast<std::size_t>(SigmaSplit::full) + 1 == all_splits.size());
+static_assert(std::size(state_codes) == all_states.size());
+static_assert(std::size(scheme_codes) == all_schemes.size());
+static_assert(std::size(split_codes) == all_splits.size());
 
 static_assert(control::fault_non_finite == ildvs_msgs_msg_Status_Constants_FAULT_NON_FINITE);
 static_assert(control::fault_feedback_timeout ==

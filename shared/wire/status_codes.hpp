@@ -21,39 +21,31 @@ inline constexpr std::array<control::State, 6> all_states{control::State::idle, 
 inline constexpr std::array<Scheme, 3> all_schemes{Scheme::dvs, Scheme::iil, Scheme::ildvs};
 inline constexpr std::array<SigmaSplit, 2> all_splits{SigmaSplit::paper, SigmaSplit::full};
 
+// Each enumerator's code, indexed by its value (status_codes.cpp asserts one distinct code each).
+inline constexpr std::uint8_t state_codes[] = {
+    ildvs_msgs_msg_Status_Constants_STATE_IDLE,     ildvs_msgs_msg_Status_Constants_STATE_ARMED,
+    ildvs_msgs_msg_Status_Constants_STATE_SERVOING, ildvs_msgs_msg_Status_Constants_STATE_CONVERGED,
+    ildvs_msgs_msg_Status_Constants_STATE_HOLD,     ildvs_msgs_msg_Status_Constants_STATE_FAULT};
+inline constexpr std::uint8_t scheme_codes[] = {ildvs_msgs_msg_Status_Constants_SCHEME_DVS,
+                                                ildvs_msgs_msg_Status_Constants_SCHEME_IIL,
+                                                ildvs_msgs_msg_Status_Constants_SCHEME_ILDVS};
+inline constexpr std::uint8_t split_codes[] = {ildvs_msgs_msg_Status_Constants_SPLIT_PAPER,
+                                               ildvs_msgs_msg_Status_Constants_SPLIT_FULL};
+
+// The code of `e`; `fallback` for a value outside the table (a corrupted enumerator).
+template <typename Enum, std::size_t N>
+constexpr std::uint8_t code_of(const std::uint8_t (&codes)[N], Enum e, std::uint8_t fallback) {
+  const auto i = static_cast<std::size_t>(e);
+  return i < N ? codes[i] : fallback;
+}
 constexpr std::uint8_t state_to_wire(control::State s) {
-  switch (s) {
-    case control::State::idle:
-      return ildvs_msgs_msg_Status_Constants_STATE_IDLE;
-    case control::State::armed:
-      return ildvs_msgs_msg_Status_Constants_STATE_ARMED;
-    case control::State::servoing:
-      return ildvs_msgs_msg_Status_Constants_STATE_SERVOING;
-    case control::State::converged:
-      return ildvs_msgs_msg_Status_Constants_STATE_CONVERGED;
-    case control::State::hold:
-      return ildvs_msgs_msg_Status_Constants_STATE_HOLD;
-    case control::State::fault:
-      return ildvs_msgs_msg_Status_Constants_STATE_FAULT;
-  }
-  return ildvs_msgs_msg_Status_Constants_STATE_FAULT;
+  return code_of(state_codes, s, ildvs_msgs_msg_Status_Constants_STATE_FAULT);
 }
-
 constexpr std::uint8_t scheme_to_wire(Scheme s) {
-  switch (s) {
-    case Scheme::dvs:
-      return ildvs_msgs_msg_Status_Constants_SCHEME_DVS;
-    case Scheme::iil:
-      return ildvs_msgs_msg_Status_Constants_SCHEME_IIL;
-    case Scheme::ildvs:
-      return ildvs_msgs_msg_Status_Constants_SCHEME_ILDVS;
-  }
-  return ildvs_msgs_msg_Status_Constants_SCHEME_DVS;
+  return code_of(scheme_codes, s, ildvs_msgs_msg_Status_Constants_SCHEME_DVS);
 }
-
 constexpr std::uint8_t split_to_wire(SigmaSplit s) {
-  return s == SigmaSplit::paper ? ildvs_msgs_msg_Status_Constants_SPLIT_PAPER
-                                : ildvs_msgs_msg_Status_Constants_SPLIT_FULL;
+  return code_of(split_codes, s, ildvs_msgs_msg_Status_Constants_SPLIT_FULL);
 }
 
 // nullopt for a code no enumerator has.
