@@ -11,27 +11,17 @@ TransportResult transport_corners(const CornerFeatures& s, const Pose& now_T_the
                                   const CameraIntrinsics& camera, const DepthPolicy& policy) {
   TransportResult out;
   if (!s.allFinite() || !now_T_then.position.allFinite() || !now_T_then.orientation.coeffs().allFinite()) {
-    out.status = Status::non_finite_input;
-    return out;
+    return failure<TransportResult>(Status::non_finite_input);
   }
-  if (!is_valid(camera)) {
-    out.status = Status::invalid_parameters;
-    return out;
-  }
+  if (!is_valid(camera)) return failure<TransportResult>(Status::invalid_parameters);
   const DepthEstimate depth = estimate_depth(s, camera, policy);
-  if (depth.status != Status::ok) {
-    out.status = depth.status;
-    return out;
-  }
+  if (depth.status != Status::ok) return failure<TransportResult>(depth.status);
   CornerFeatures moved;
   for (int i = 0; i < 4; ++i) {
     const Eigen::Vector2d n = pixel_to_normalised(camera, s.segment<2>(2 * i));
     const Eigen::Vector3d then = depth.depth_m * Eigen::Vector3d(n.x(), n.y(), 1.0);
     const auto px = project(camera, transform_point(now_T_then, then), policy.min_depth_m);
-    if (!px) {
-      out.status = Status::bad_depth;
-      return out;
-    }
+    if (!px) return failure<TransportResult>(Status::bad_depth);
     moved.segment<2>(2 * i) = *px;
   }
   // The moved quadrilateral back to an axis-aligned box (each edge the mean of its two corners: C1, C2 share
@@ -39,8 +29,8 @@ TransportResult transport_corners(const CornerFeatures& s, const Pose& now_T_the
   const Box box{0.5 * (moved(0) + moved(2)), 0.5 * (moved(1) + moved(7)), 0.5 * (moved(4) + moved(6)),
                 0.5 * (moved(3) + moved(5))};
   if (!is_valid(box)) {
-    out.status = Status::bad_depth;  // the motion folded the box over: it cannot be what the camera sees
-    return out;
+    // The motion folded the box over: it cannot be what the camera sees.
+    return failure<TransportResult>(Status::bad_depth);
   }
   out.corners = corner_features(square(box));
   return out;

@@ -61,18 +61,11 @@ InteractionResult corner_interaction(const CornerFeatures& s, const CameraIntrin
                                      const DepthPolicy& policy) {
   InteractionResult out;
   if (!is_valid(c) || !std::isfinite(policy.min_depth_m) || !(policy.min_depth_m > 0.0)) {
-    out.status = Status::invalid_parameters;
-    return out;
+    return failure<InteractionResult>(Status::invalid_parameters);
   }
-  if (!s.allFinite()) {
-    out.status = Status::non_finite_input;
-    return out;
-  }
+  if (!s.allFinite()) return failure<InteractionResult>(Status::non_finite_input);
   const DepthEstimate depth = estimate_depth(s, c, policy);
-  if (depth.status != Status::ok) {
-    out.status = depth.status;
-    return out;
-  }
+  if (depth.status != Status::ok) return failure<InteractionResult>(depth.status);
   for (int i = 0; i < 4; ++i) {
     out.L.block<2, 6>(2 * i, 0) = point_interaction_pixels(c, s.segment<2>(2 * i), depth.depth_m);
   }
@@ -85,24 +78,18 @@ InteractionResult squared_box_interaction(const Box& raw, const CameraIntrinsics
   InteractionResult out;
   if (!is_valid(c) || !std::isfinite(policy.min_depth_m) || !(policy.min_depth_m > 0.0) ||
       !std::isfinite(tolerance)) {
-    out.status = Status::invalid_parameters;
-    return out;
+    return failure<InteractionResult>(Status::invalid_parameters);
   }
   if (!std::isfinite(raw.u_min) || !std::isfinite(raw.v_min) || !std::isfinite(raw.u_max) ||
       !std::isfinite(raw.v_max)) {
-    out.status = Status::non_finite_input;
-    return out;
+    return failure<InteractionResult>(Status::non_finite_input);
   }
   if (!is_valid(raw)) {
-    out.status = Status::bad_depth;  // a degenerate box has no depth and no edges
-    return out;
+    return failure<InteractionResult>(Status::bad_depth);  // a degenerate box: no depth, no edges
   }
   const Box sq = square(raw);
   const DepthEstimate depth = estimate_depth(corner_features(sq), c, policy);
-  if (depth.status != Status::ok) {
-    out.status = depth.status;
-    return out;
-  }
+  if (depth.status != Status::ok) return failure<InteractionResult>(depth.status);
   const double z = depth.depth_m;
   const double um = 0.5 * (raw.u_min + raw.u_max), vm = 0.5 * (raw.v_min + raw.v_max);
   using Row = Eigen::Matrix<double, 1, 6>;

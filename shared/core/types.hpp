@@ -52,4 +52,12 @@ constexpr std::string_view to_string(Status s) {
   return names::enum_name(status_names, s);
 }
 
+// A failed computation's result: the zero (default) `Result` with status `s`.
+template <typename Result>
+Result failure(Status s) {
+  Result r;
+  r.status = s;
+  return r;
+}
+
 }  // namespace ildvs

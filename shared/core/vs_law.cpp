@@ -92,13 +92,9 @@ Twist large_projection_law(const CornerFeatures& e, const InteractionMatrix& L, 
 LawResult primary_law(const CornerFeatures& e, const InteractionMatrix& L, const Twist& sigma,
                       const LawParams& params) {
   LawResult r;
-  if (!is_valid(params)) {
-    r.status = Status::invalid_parameters;
-    return r;
-  }
+  if (!is_valid(params)) return failure<LawResult>(Status::invalid_parameters);
   if (!e.allFinite() || !L.allFinite() || !sigma.allFinite()) {
-    r.status = Status::non_finite_input;
-    return r;
+    return failure<LawResult>(Status::non_finite_input);
   }
   r.eta = e.norm();
   const Vector6d lte = L.transpose() * e;
@@ -123,14 +119,10 @@ LawResult translation_law(const CornerFeatures& e, const InteractionMatrix& L, c
                           const Eigen::Vector3d& omega, const LawParams& params,
                           const Eigen::Vector3d& hidden_v) {
   LawResult r;
-  if (!is_valid(params)) {
-    r.status = Status::invalid_parameters;
-    return r;
-  }
+  if (!is_valid(params)) return failure<LawResult>(Status::invalid_parameters);
   if (!e.allFinite() || !L.allFinite() || !sigma_v.allFinite() || !omega.allFinite() ||
       !hidden_v.allFinite()) {
-    r.status = Status::non_finite_input;
-    return r;
+    return failure<LawResult>(Status::non_finite_input);
   }
   const Eigen::Matrix<double, 8, 3> Lv = L.leftCols<3>();
   const CornerFeatures rotation_rate = L.rightCols<3>() * omega;  // ė caused by ω alone
