@@ -120,57 +120,89 @@ ILDVS_INLINE void apply_mask(const S* mask, long n, S* g) {
     g[t] = mask[t] > S(0) ? g[t] : S(0);
 }
 
-// G[k0 : k0 + C·L, b0 : b0 + NB] = Σ_i W[i, k0 …]ᵀ · D[i, b0 …], C vectors of k at a time.
-template <typename S, int C, int NB>
-ILDVS_INLINE void backward_block(const S* w, int out, int in, int k0, const S* d, S* g) {
+// The sums of outer products that backward() and weight_gradient() both are: Y[n, k] = Σ_t s_t[n] · v_t[k]
+// for the N rows n of Y and k < width, where v_t is row t of V (rows v_step apart) and s_t[n] = s[t·s_step +
+// n·s_stride]; Y's rows are y_step apart. backward(): t runs over W's rows (V = W) and n over the batch's
+// columns of D; weight_gradient(): t runs over the samples (V = X) and n over N outputs of D.
+template <typename S>
+struct OuterSum {
+  int terms;
+  int width;
+  const S* v;
+  long v_step;
+  const S* s;
+  long s_step;
+  long s_stride;
+  S* y;
+  long y_step;
+};
+
+// Y[0 … N, k0 : k0 + C·L], C vectors of k at a time.
+template <typename S, int N, int C>
+ILDVS_INLINE void outer_block(const OuterSum<S>& p, int k0) {
   using V = typename Vec<S>::type;
   constexpr int L = Vec<S>::lanes;
-  V acc[C][NB] = {};
-  for (int i = 0; i < out; ++i) {
-    const S* wi = w + static_cast<long>(i) * in + k0;
+  V acc[N][C] = {};
+  for (int t = 0; t < p.terms; ++t) {
+    const S* vt = p.v + t * p.v_step + k0;
     V a[C];
 #pragma GCC unroll 16
     for (int c = 0; c < C; ++c)
-      a[c] = load(wi + c * L);
+      a[c] = load(vt + c * L);
+    const S* st = p.s + t * p.s_step;
 #pragma GCC unroll 16
-    for (int j = 0; j < NB; ++j) {
-      const S s = d[j * out + i];
+    for (int n = 0; n < N; ++n) {
+      const S s = st[n * p.s_stride];
 #pragma GCC unroll 16
       for (int c = 0; c < C; ++c)
-        acc[c][j] += a[c] * s;
+        acc[n][c] += a[c] * s;
     }
   }
 #pragma GCC unroll 16
-  for (int j = 0; j < NB; ++j) {
+  for (int n = 0; n < N; ++n) {
 #pragma GCC unroll 16
     for (int c = 0; c < C; ++c)
-      store(g + j * in + k0 + c * L, acc[c][j]);
+      store(p.y + n * p.y_step + k0 + c * L, acc[n][c]);
   }
 }
 
-// C = 8 / NB vectors of k per pass: 8 independent accumulators.
-template <typename S, int NB>
-ILDVS_INLINE void backward_columns(const S* w, int out, int in, const S* d, S* g) {
+// All of Y: blocks of CMAX vectors of k, then of 2 (when CMAX > 2), then of 1, then the last k one by one.
+template <typename S, int N, int CMAX>
+ILDVS_INLINE void outer_sum(const OuterSum<S>& p) {
   constexpr int L = Vec<S>::lanes;
-  constexpr int C = NB == 1 ? 8 : NB == 2 ? 4 : 2;
   int k = 0;
-  for (; k + C * L <= in; k += C * L)
-    backward_block<S, C, NB>(w, out, in, k, d, g);
-  if constexpr (C > 2) {
-    for (; k + 2 * L <= in; k += 2 * L)
-      backward_block<S, 2, NB>(w, out, in, k, d, g);
+  for (; k + CMAX * L <= p.width; k += CMAX * L)
+    outer_block<S, N, CMAX>(p, k);
+  if constexpr (CMAX > 2) {
+    for (; k + 2 * L <= p.width; k += 2 * L)
+      outer_block<S, N, 2>(p, k);
   }
-  for (; k + L <= in; k += L)
-    backward_block<S, 1, NB>(w, out, in, k, d, g);
-  for (; k < in; ++k) {
+  for (; k + L <= p.width; k += L)
+    outer_block<S, N, 1>(p, k);
+  for (; k < p.width; ++k) {
 #pragma GCC unroll 16
-    for (int j = 0; j < NB; ++j) {
+    for (int n = 0; n < N; ++n) {
       S s = 0;
-      for (int i = 0; i < out; ++i)
-        s += w[static_cast<long>(i) * in + k] * d[j * out + i];
-      g[j * in + k] = s;
+      for (int t = 0; t < p.terms; ++t)
+        s += p.v[t * p.v_step + k] * p.s[t * p.s_step + n * p.s_stride];
+      p.y[n * p.y_step + k] = s;
     }
   }
+}
+
+// G[·, b0 : b0 + NB] = Wᵀ·D[·, b0 …]: C = 8 / NB vectors of k per pass, 8 independent accumulators.
+template <typename S, int NB>
+ILDVS_INLINE void backward_columns(const S* w, int out, int in, const S* d, S* g) {
+  constexpr int C = NB == 1 ? 8 : NB == 2 ? 4 : 2;
+  outer_sum<S, NB, C>({.terms = out,
+                       .width = in,
+                       .v = w,
+                       .v_step = in,
+                       .s = d,
+                       .s_step = 1,
+                       .s_stride = out,
+                       .y = g,
+                       .y_step = in});
 }
 
 template <typename S>
@@ -197,51 +229,18 @@ ILDVS_INLINE void backward_impl(const S* w, int out, int in, const S* d, int bat
   apply_mask(mask, static_cast<long>(in) * batch, g);
 }
 
-// dW[i0 : i0 + R, k0 : k0 + C·L] = Σ_n D[i0 …, n] · X[k0 …, n]ᵀ.
-template <typename S, int R, int C>
-ILDVS_INLINE void weight_block(const S* d, int out, const S* x, int in, int n, int i0, int k0, S* dw) {
-  using V = typename Vec<S>::type;
-  constexpr int L = Vec<S>::lanes;
-  V acc[R][C] = {};
-  for (int t = 0; t < n; ++t) {
-    V xv[C];
-#pragma GCC unroll 16
-    for (int c = 0; c < C; ++c)
-      xv[c] = load(x + static_cast<long>(t) * in + k0 + c * L);
-    const S* dt = d + static_cast<long>(t) * out + i0;
-#pragma GCC unroll 16
-    for (int r = 0; r < R; ++r) {
-      const S s = dt[r];
-#pragma GCC unroll 16
-      for (int c = 0; c < C; ++c)
-        acc[r][c] += xv[c] * s;
-    }
-  }
-#pragma GCC unroll 16
-  for (int r = 0; r < R; ++r) {
-#pragma GCC unroll 16
-    for (int c = 0; c < C; ++c)
-      store(dw + static_cast<long>(i0 + r) * in + k0 + c * L, acc[r][c]);
-  }
-}
-
+// dW[i0 : i0 + R, ·] = Σ_t D[i0 …, t] · X[·, t]ᵀ.
 template <typename S, int R>
 ILDVS_INLINE void weight_rows(const S* d, int out, const S* x, int in, int n, int i0, S* dw) {
-  constexpr int L = Vec<S>::lanes;
-  int k = 0;
-  for (; k + 2 * L <= in; k += 2 * L)
-    weight_block<S, R, 2>(d, out, x, in, n, i0, k, dw);
-  for (; k + L <= in; k += L)
-    weight_block<S, R, 1>(d, out, x, in, n, i0, k, dw);
-  for (; k < in; ++k) {
-#pragma GCC unroll 16
-    for (int r = 0; r < R; ++r) {
-      S s = 0;
-      for (int t = 0; t < n; ++t)
-        s += d[static_cast<long>(t) * out + i0 + r] * x[static_cast<long>(t) * in + k];
-      dw[static_cast<long>(i0 + r) * in + k] = s;
-    }
-  }
+  outer_sum<S, R, 2>({.terms = n,
+                      .width = in,
+                      .v = x,
+                      .v_step = in,
+                      .s = d + i0,
+                      .s_step = out,
+                      .s_stride = 1,
+                      .y = dw + static_cast<long>(i0) * in,
+                      .y_step = in});
 }
 
 template <typename S>
