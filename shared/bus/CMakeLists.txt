@@ -12,5 +12,5 @@ ildvs_library(ildvs_bus
 
 # The edge: SocketCAN and UDP transports, the `bus:` config section, and make_robot_bus() for the daemon.
 ildvs_library(ildvs_bus_io
-  SOURCES socket_receive.cpp socketcan_transport.cpp udp_transport.cpp free_udp_ports.cpp bus_config.cpp make_robot_bus.cpp
+  SOURCES socket_receive.cpp socket_transport.cpp socketcan_transport.cpp udp_transport.cpp free_udp_ports.cpp bus_config.cpp make_robot_bus.cpp
   DEPS ildvs_bus ildvs_config)

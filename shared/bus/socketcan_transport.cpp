@@ -26,66 +26,54 @@ SocketCanTransport::SocketCanTransport(const SocketCanOptions& o) : fd_(o.fd) {
   if (o.interface.empty() || o.interface.size() >= IFNAMSIZ) {
     throw std::runtime_error("socketcan: interface name '" + o.interface + "' is empty or too long");
   }
-  fd_socket_ = socket(PF_CAN, SOCK_RAW | SOCK_NONBLOCK | SOCK_CLOEXEC, CAN_RAW);
-  if (fd_socket_ < 0) {
+  socket_ = socket(PF_CAN, SOCK_RAW | SOCK_NONBLOCK | SOCK_CLOEXEC, CAN_RAW);
+  if (socket_ < 0) {
     fail(o.interface, "cannot open a CAN_RAW socket (no SocketCAN in this kernel? use backend: udp)", errno);
   }
-  try {
-    ifreq ifr{};
-    std::strncpy(ifr.ifr_name, o.interface.c_str(), IFNAMSIZ - 1);
-    if (ioctl(fd_socket_, SIOCGIFINDEX, &ifr) < 0) fail(o.interface, "no such CAN interface", errno);
-    const int index = ifr.ifr_ifindex;
-    if (o.fd) {
-      if (ioctl(fd_socket_, SIOCGIFMTU, &ifr) < 0) fail(o.interface, "cannot read the MTU", errno);
-      if (ifr.ifr_mtu != CANFD_MTU) {
-        throw std::runtime_error("socketcan " + o.interface +
-                                 ": can_fd is set but the interface is not CAN FD " + "capable (MTU " +
-                                 std::to_string(ifr.ifr_mtu) + ", CAN FD needs " + std::to_string(CANFD_MTU) +
-                                 ")");
-      }
-      const int on = 1;
-      if (setsockopt(fd_socket_, SOL_CAN_RAW, CAN_RAW_FD_FRAMES, &on, sizeof on) < 0) {
-        fail(o.interface, "cannot enable CAN FD frames", errno);
-      }
+  // From here on a throw closes the socket (~SocketTransport).
+  ifreq ifr{};
+  std::strncpy(ifr.ifr_name, o.interface.c_str(), IFNAMSIZ - 1);
+  if (ioctl(socket_, SIOCGIFINDEX, &ifr) < 0) fail(o.interface, "no such CAN interface", errno);
+  const int index = ifr.ifr_ifindex;
+  if (o.fd) {
+    if (ioctl(socket_, SIOCGIFMTU, &ifr) < 0) fail(o.interface, "cannot read the MTU", errno);
+    if (ifr.ifr_mtu != CANFD_MTU) {
+      throw std::runtime_error(
+          "socketcan " + o.interface + ": can_fd is set but the interface is not CAN FD " + "capable (MTU " +
+          std::to_string(ifr.ifr_mtu) + ", CAN FD needs " + std::to_string(CANFD_MTU) + ")");
     }
-    if (!o.filters.empty()) {
-      std::vector<can_filter> k;
-      for (const auto& f : o.filters) {
-        // The flag bits in the mask keep extended and remote frames out: the protocols use neither.
-        k.push_back({f.id, f.mask | CAN_EFF_FLAG | CAN_RTR_FLAG});
-      }
-      if (setsockopt(fd_socket_, SOL_CAN_RAW, CAN_RAW_FILTER, k.data(),
-                     static_cast<socklen_t>(k.size() * sizeof(can_filter))) < 0) {
-        fail(o.interface, "cannot set receive filters", errno);
-      }
+    const int on = 1;
+    if (setsockopt(socket_, SOL_CAN_RAW, CAN_RAW_FD_FRAMES, &on, sizeof on) < 0) {
+      fail(o.interface, "cannot enable CAN FD frames", errno);
     }
-    const can_err_mask_t err = o.error_classes;
-    if (setsockopt(fd_socket_, SOL_CAN_RAW, CAN_RAW_ERR_FILTER, &err, sizeof err) < 0) {
-      fail(o.interface, "cannot subscribe to error frames", errno);
-    }
-    const int own = o.receive_own ? 1 : 0;
-    if (setsockopt(fd_socket_, SOL_CAN_RAW, CAN_RAW_RECV_OWN_MSGS, &own, sizeof own) < 0) {
-      fail(o.interface, "cannot set CAN_RAW_RECV_OWN_MSGS", errno);
-    }
-    // Room for frames that arrive while the process is not scheduled (root may exceed rmem_max).
-    if (setsockopt(fd_socket_, SOL_SOCKET, SO_RCVBUFFORCE, &o.receive_buffer_bytes, sizeof(int)) < 0) {
-      setsockopt(fd_socket_, SOL_SOCKET, SO_RCVBUF, &o.receive_buffer_bytes, sizeof(int));
-    }
-    if (!detail::enable_receive_metadata(fd_socket_)) fail(o.interface, "cannot enable timestamps", errno);
-    sockaddr_can addr{};
-    addr.can_family = AF_CAN;
-    addr.can_ifindex = index;
-    if (bind(fd_socket_, reinterpret_cast<sockaddr*>(&addr), sizeof addr) < 0) {
-      fail(o.interface, "cannot bind", errno);
-    }
-  } catch (...) {
-    close(fd_socket_);
-    throw;
   }
-}
-
-SocketCanTransport::~SocketCanTransport() {
-  if (fd_socket_ >= 0) close(fd_socket_);
+  if (!o.filters.empty()) {
+    std::vector<can_filter> k;
+    for (const auto& f : o.filters) {
+      // The flag bits in the mask keep extended and remote frames out: the protocols use neither.
+      k.push_back({f.id, f.mask | CAN_EFF_FLAG | CAN_RTR_FLAG});
+    }
+    if (setsockopt(socket_, SOL_CAN_RAW, CAN_RAW_FILTER, k.data(),
+                   static_cast<socklen_t>(k.size() * sizeof(can_filter))) < 0) {
+      fail(o.interface, "cannot set receive filters", errno);
+    }
+  }
+  const can_err_mask_t err = o.error_classes;
+  if (setsockopt(socket_, SOL_CAN_RAW, CAN_RAW_ERR_FILTER, &err, sizeof err) < 0) {
+    fail(o.interface, "cannot subscribe to error frames", errno);
+  }
+  const int own = o.receive_own ? 1 : 0;
+  if (setsockopt(socket_, SOL_CAN_RAW, CAN_RAW_RECV_OWN_MSGS, &own, sizeof own) < 0) {
+    fail(o.interface, "cannot set CAN_RAW_RECV_OWN_MSGS", errno);
+  }
+  set_receive_buffer(o.receive_buffer_bytes);
+  if (!detail::enable_receive_metadata(socket_)) fail(o.interface, "cannot enable timestamps", errno);
+  sockaddr_can addr{};
+  addr.can_family = AF_CAN;
+  addr.can_ifindex = index;
+  if (bind(socket_, reinterpret_cast<sockaddr*>(&addr), sizeof addr) < 0) {
+    fail(o.interface, "cannot bind", errno);
+  }
 }
 
 TxResult SocketCanTransport::send(const CanFrame& f) noexcept {
@@ -101,7 +89,7 @@ TxResult SocketCanTransport::send(const CanFrame& f) noexcept {
     return TxResult::error;
   }
   std::memcpy(k.data, f.data.data(), f.len);
-  const ssize_t n = write(fd_socket_, &k, size);
+  const ssize_t n = write(socket_, &k, size);
   if (n == static_cast<ssize_t>(size)) return TxResult::sent;
   if (n < 0 && (errno == ENOBUFS || errno == EAGAIN)) return TxResult::queue_full;
   return TxResult::error;
@@ -109,7 +97,7 @@ TxResult SocketCanTransport::send(const CanFrame& f) noexcept {
 
 RxResult SocketCanTransport::receive(CanFrame& out) noexcept {
   canfd_frame k{};
-  const detail::Received r = detail::receive_with_metadata(fd_socket_, &k, sizeof k, stamps_);
+  const detail::Received r = detail::receive_with_metadata(socket_, &k, sizeof k, stamps_);
   if (r.bytes < 0) return (errno == EAGAIN || errno == EWOULDBLOCK) ? RxResult::empty : RxResult::error;
   if (r.has_drops) drops_ = r.drops;
   if (r.bytes != CAN_MTU && r.bytes != CANFD_MTU) return RxResult::error;
@@ -124,10 +112,6 @@ RxResult SocketCanTransport::receive(CanFrame& out) noexcept {
   std::memcpy(out.data.data(), k.data, out.len);
   out.stamp_ns = r.stamp_ns;
   return RxResult::frame;
-}
-
-bool SocketCanTransport::wait_readable(int timeout_ms) noexcept {
-  return detail::wait_readable(fd_socket_, timeout_ms);
 }
 
 }  // namespace ildvs::bus

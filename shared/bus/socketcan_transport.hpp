@@ -8,8 +8,7 @@
 #include <vector>
 
 #include "bus/bus_settings.hpp"
-#include "bus/frame_transport.hpp"
-#include "bus/socket_receive.hpp"
+#include "bus/socket_transport.hpp"
 
 namespace ildvs::bus {
 
@@ -22,27 +21,19 @@ struct SocketCanOptions {
   bool receive_own = false;  // CAN_RAW_RECV_OWN_MSGS (tests that check what went out)
 };
 
-class SocketCanTransport final : public FrameTransport {
+class SocketCanTransport final : public SocketTransport {
  public:
   // Throws std::runtime_error naming the interface and the system error (no such device, not CAN FD capable,
   // no AF_CAN in this kernel).
   explicit SocketCanTransport(const SocketCanOptions& options);
-  ~SocketCanTransport() override;
-  SocketCanTransport(const SocketCanTransport&) = delete;
-  SocketCanTransport& operator=(const SocketCanTransport&) = delete;
 
   TxResult send(const CanFrame& frame) noexcept override;
   RxResult receive(CanFrame& out) noexcept override;
-  bool wait_readable(int timeout_ms) noexcept override;
-  std::uint64_t receive_drops() const noexcept override { return drops_; }
   bool fd_capable() const noexcept override { return fd_; }
-  int native_handle() const noexcept { return fd_socket_; }
+  int native_handle() const noexcept { return socket_; }
 
  private:
-  int fd_socket_ = -1;
   bool fd_ = false;
-  std::uint64_t drops_ = 0;
-  detail::StampMapper stamps_;
 };
 
 }  // namespace ildvs::bus

@@ -3,7 +3,6 @@
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
-#include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
@@ -63,22 +62,14 @@ bool decode_datagram(const std::uint8_t* in, std::size_t size, CanFrame& out) {
 
 UdpTransport::UdpTransport(const UdpOptions& o) : options_(o) {
   const std::string where = "udp 127.0.0.1:" + std::to_string(o.local_port);
-  fd_ = socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
-  if (fd_ < 0) throw std::runtime_error(where + ": cannot open a socket: " + std::strerror(errno));
+  socket_ = socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
+  if (socket_ < 0) throw std::runtime_error(where + ": cannot open a socket: " + std::strerror(errno));
   const sockaddr_in local = loopback(o.local_port);
-  if (setsockopt(fd_, SOL_SOCKET, SO_RCVBUFFORCE, &o.receive_buffer_bytes, sizeof(int)) < 0) {
-    setsockopt(fd_, SOL_SOCKET, SO_RCVBUF, &o.receive_buffer_bytes, sizeof(int));
+  set_receive_buffer(o.receive_buffer_bytes);
+  if (!detail::enable_receive_metadata(socket_) ||
+      bind(socket_, reinterpret_cast<const sockaddr*>(&local), sizeof local) < 0) {
+    throw std::runtime_error(where + ": cannot bind: " + std::strerror(errno));  // ~SocketTransport closes
   }
-  if (!detail::enable_receive_metadata(fd_) ||
-      bind(fd_, reinterpret_cast<const sockaddr*>(&local), sizeof local) < 0) {
-    const int err = errno;
-    close(fd_);
-    throw std::runtime_error(where + ": cannot bind: " + std::strerror(err));
-  }
-}
-
-UdpTransport::~UdpTransport() {
-  if (fd_ >= 0) close(fd_);
 }
 
 TxResult UdpTransport::send(const CanFrame& f) noexcept {
@@ -87,7 +78,8 @@ TxResult UdpTransport::send(const CanFrame& f) noexcept {
   if (n == 0) return TxResult::error;
   const sockaddr_in peer = loopback(options_.peer_port);
   // Unconnected sendto: nobody listening yet is a frame nobody received, as on a bus, not an error.
-  const ssize_t r = sendto(fd_, buf, n, MSG_DONTWAIT, reinterpret_cast<const sockaddr*>(&peer), sizeof peer);
+  const ssize_t r =
+      sendto(socket_, buf, n, MSG_DONTWAIT, reinterpret_cast<const sockaddr*>(&peer), sizeof peer);
   if (r == static_cast<ssize_t>(n)) return TxResult::sent;
   if (r < 0 && (errno == ENOBUFS || errno == EAGAIN)) return TxResult::queue_full;
   if (r < 0 && errno == ECONNREFUSED) return TxResult::sent;
@@ -100,7 +92,7 @@ RxResult UdpTransport::receive(CanFrame& out) noexcept {
   for (int i = 0; i < 1024; ++i) {
     sockaddr_in source{};
     const detail::Received r =
-        detail::receive_with_metadata(fd_, buf, sizeof buf, stamps_, &source, sizeof source);
+        detail::receive_with_metadata(socket_, buf, sizeof buf, stamps_, &source, sizeof source);
     if (r.bytes < 0) {
       if (errno == EAGAIN || errno == EWOULDBLOCK) return RxResult::empty;
       if (errno == ECONNREFUSED) continue;
@@ -120,10 +112,6 @@ RxResult UdpTransport::receive(CanFrame& out) noexcept {
     }
   }
   return RxResult::empty;
-}
-
-bool UdpTransport::wait_readable(int timeout_ms) noexcept {
-  return detail::wait_readable(fd_, timeout_ms);
 }
 
 }  // namespace ildvs::bus

@@ -10,8 +10,7 @@
 #include <vector>
 
 #include "bus/bus_settings.hpp"
-#include "bus/frame_transport.hpp"
-#include "bus/socket_receive.hpp"
+#include "bus/socket_transport.hpp"
 
 namespace ildvs::bus {
 
@@ -29,27 +28,19 @@ struct UdpOptions {
   int receive_buffer_bytes = 1 << 20;
 };
 
-class UdpTransport final : public FrameTransport {
+class UdpTransport final : public SocketTransport {
  public:
   // Throws std::runtime_error naming the port and the system error (e.g. the port is in use).
   explicit UdpTransport(const UdpOptions& options);
-  ~UdpTransport() override;
-  UdpTransport(const UdpTransport&) = delete;
-  UdpTransport& operator=(const UdpTransport&) = delete;
 
   TxResult send(const CanFrame& frame) noexcept override;
   RxResult receive(CanFrame& out) noexcept override;
-  bool wait_readable(int timeout_ms) noexcept override;
-  std::uint64_t receive_drops() const noexcept override { return drops_; }
   std::uint64_t foreign_dropped() const noexcept override { return foreign_; }
   bool fd_capable() const noexcept override { return true; }
 
  private:
-  int fd_ = -1;
   UdpOptions options_;
-  std::uint64_t drops_ = 0;
   std::uint64_t foreign_ = 0;
-  detail::StampMapper stamps_;
 };
 
 }  // namespace ildvs::bus
