@@ -1,10 +1,7 @@
 // The DDS side of publishing: each frame's features sample, converted to the wire type once
 // (wire/features_wire.hpp), on rt/ildvs/features (topic, QoS and settings from shared/dds).
-#include <stdexcept>
-
-#include "dds/entity.hpp"
 #include "dds/error.hpp"
-#include "dds/settings.hpp"
+#include "dds_endpoint.hpp"
 #include "publisher.hpp"
 #include "wire/features_wire.hpp"
 
@@ -27,10 +24,7 @@ class DdsFeatureSink final : public FeatureSink {
                "rt/ildvs/features");
   }
 
-  std::string describe() const override {
-    return "DDS rt/ildvs/features (domain " + std::to_string(participant_.domain_id()) + ", settings " +
-           path_ + ")";
-  }
+  std::string describe() const override { return describe_dds("DDS rt/ildvs/features", participant_, path_); }
 
  private:
   std::string path_;
@@ -43,14 +37,7 @@ class DdsFeatureSink final : public FeatureSink {
 
 std::unique_ptr<FeatureSink> make_publisher(const PublishConfig& config) {
   if (config.kind == PublishConfig::Kind::none) return nullptr;
-  const std::string path = config.dds_settings.empty() ? dds::default_settings_path() : config.dds_settings;
-  try {
-    return std::make_unique<DdsFeatureSink>(path);
-  } catch (const config::ConfigError&) {
-    throw;  // already names the file, line and key
-  } catch (const std::exception& e) {
-    throw std::runtime_error("DDS publisher (settings " + path + "): " + e.what());
-  }
+  return make_dds_endpoint<DdsFeatureSink>("DDS publisher", config.dds_settings);
 }
 
 }  // namespace ildvs::perception

@@ -1,10 +1,8 @@
 #include "pose_feed.hpp"
 
-#include "config/yaml_config.hpp"
-#include "dds/entity.hpp"
 #include "dds/msgs.hpp"
-#include "dds/settings.hpp"
 #include "dds/wire_pose.hpp"
+#include "dds_endpoint.hpp"
 
 namespace ildvs::perception {
 namespace {
@@ -29,8 +27,7 @@ class StatusPoseFeed final : public PoseFeed {
   }
 
   std::string describe() const override {
-    return "pose from rt/ildvs/status (domain " + std::to_string(participant_.domain_id()) + ", settings " +
-           path_ + ")";
+    return describe_dds("pose from rt/ildvs/status", participant_, path_);
   }
 
  private:
@@ -53,14 +50,7 @@ class FixedPoseFeed final : public PoseFeed {
 }  // namespace
 
 std::unique_ptr<PoseFeed> make_status_pose_feed(const std::string& dds_settings_path) {
-  const std::string path = dds_settings_path.empty() ? dds::default_settings_path() : dds_settings_path;
-  try {
-    return std::make_unique<StatusPoseFeed>(path);
-  } catch (const config::ConfigError&) {
-    throw;  // already names the file, line and key
-  } catch (const std::exception& e) {
-    throw std::runtime_error("sim source: status reader (settings " + path + "): " + e.what());
-  }
+  return make_dds_endpoint<StatusPoseFeed>("sim source: status reader", dds_settings_path);
 }
 
 std::unique_ptr<PoseFeed> make_fixed_pose_feed(const Pose& base_T_ee) {
