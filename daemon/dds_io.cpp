@@ -37,13 +37,16 @@ DdsInput::~DdsInput() {
 }
 
 void DdsInput::start() {
-  thread_ = std::thread([this] { run(); });
+  // Without inputs the loop must not keep servoing: perception counts as dead (a fault while servoing) and
+  // the daemon shuts down through the gate.
+  thread_.start(
+      "DDS input thread", channels_, [this] { loop(); }, [this] { channels_.perception_alive.store(false); });
 }
 
 void DdsInput::stop() {
-  stop_.store(true);
+  thread_.request_stop();
   waitset_.wake();
-  if (thread_.joinable()) thread_.join();
+  thread_.join();
 }
 
 void DdsInput::take_features() {
@@ -118,21 +121,8 @@ void DdsInput::take_commands() {
   }
 }
 
-void DdsInput::run() {
-  try {
-    loop();
-  } catch (const std::exception& e) {
-    // Without inputs the loop must not keep servoing: perception counts as dead (a fault while servoing) and
-    // the daemon shuts down through the gate.
-    std::fprintf(stderr, "ildvs-controld: DDS input thread failed: %s\n", e.what());
-    channels_.perception_alive.store(false);
-    channels_.io_failed.store(true);
-    channels_.shutdown_requested.store(true);
-  }
-}
-
 void DdsInput::loop() {
-  while (!stop_.load()) {
+  while (!thread_.stop_requested()) {
     waitset_.wait(20ms);
     // The reader is attached for its liveliness and deadline statuses; left set, a status (a writer matched)
     // would wake the wait at once, every time: a busy loop at 100 % of a core while perception runs.
@@ -159,12 +149,12 @@ StatusPublisher::~StatusPublisher() {
 }
 
 void StatusPublisher::start() {
-  thread_ = std::thread([this] { run(); });
+  thread_.start("status thread", channels_, [this] { loop(); });
 }
 
 void StatusPublisher::stop() {
-  stop_.store(true);
-  if (thread_.joinable()) thread_.join();
+  thread_.request_stop();
+  thread_.join();
 }
 
 std::string StatusPublisher::summary() const {
@@ -215,16 +205,6 @@ void StatusPublisher::publish(const StatusSlot& s) {
   summary_ = line;
 }
 
-void StatusPublisher::run() {
-  try {
-    loop();
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "ildvs-controld: status thread failed: %s\n", e.what());
-    channels_.io_failed.store(true);
-    channels_.shutdown_requested.store(true);
-  }
-}
-
 void StatusPublisher::loop() {
   StatusSlot slot;
   for (;;) {
@@ -233,7 +213,7 @@ void StatusPublisher::loop() {
       publish(slot);
       any = true;
     }
-    if (stop_.load() && !any) break;
+    if (thread_.stop_requested() && !any) break;
     // The RT thread cannot wake anyone without a system call, so this non-RT thread polls: at 2 ms the added
     // status latency is far below the 10 ms status period.
     std::this_thread::sleep_for(2ms);

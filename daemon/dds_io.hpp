@@ -3,12 +3,10 @@
 // the status records the RT thread queues and logs every state transition and acknowledgement.
 #pragma once
 
-#include <atomic>
 #include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
-#include <thread>
 
 #include "channels.hpp"
 #include "command/command.hpp"
@@ -16,6 +14,7 @@
 #include "control/feature_screen.hpp"
 #include "control/feature_source.hpp"
 #include "dds/entity.hpp"
+#include "io_thread.hpp"
 
 namespace ildvs::controld {
 
@@ -28,7 +27,6 @@ class DdsInput {
   void stop();
 
  private:
-  void run();
   void loop();
   void take_features();
   void take_commands();
@@ -39,8 +37,7 @@ class DdsInput {
   dds::Reader<msg::Features> features_;
   dds::Reader<msg::Command> commands_;
   dds::WaitSet waitset_;
-  std::atomic<bool> stop_{false};
-  std::thread thread_;
+  IoThread thread_;
   control::FeatureSourceArbiter source_;
   // The reason of the current run of rejected samples (accepted when there is none): the log says why once
   // per run, since status carries only the count.
@@ -67,15 +64,13 @@ class StatusPublisher {
   std::string summary() const;
 
  private:
-  void run();
   void loop();
   void publish(const StatusSlot& s);
 
   Channels& channels_;
   std::function<void(const std::string&)> log_;
   dds::Writer<msg::Status> writer_;
-  std::atomic<bool> stop_{false};
-  std::thread thread_;
+  IoThread thread_;
   std::uint64_t seq_ = 0;
   std::uint64_t last_transition_ = 0;
   std::uint64_t last_ack_ = 0;
