@@ -43,6 +43,21 @@ void publish_counted(FeatureSink& sink, const FrameReport& report, LoopCounters&
   counters.lost += report.state == vision::TrackState::lost ? 1 : 0;
 }
 
+FrameLoop::TimedRead FrameLoop::read_frame(FrameSource& source, Frame& frame) {
+  last_error_.clear();
+  TimedRead r;
+  r.start_ns = clock::monotonic_ns();
+  r.result = source.read(frame);
+  r.end_ns = clock::monotonic_ns();
+  if (r.result.status == ReadStatus::error) {
+    ++counters_.read_errors;
+    last_error_ = r.result.error;
+  } else if (r.result.status == ReadStatus::frame) {
+    ++counters_.frames;
+  }
+  return r;
+}
+
 PerceptionLoop::PerceptionLoop(const PerceptionConfig& c, FrameSource& source, Detector& detector,
                                FeatureSink& sink, AnnotationWriter* annotation)
     : config_(c),
@@ -57,19 +72,14 @@ PerceptionLoop::PerceptionLoop(const PerceptionConfig& c, FrameSource& source, D
       height_(c.source.kind == SourceConfig::Kind::camera ? c.source.height : 0) {}
 
 PerceptionLoop::Step PerceptionLoop::step() {
-  last_error_.clear();
-  const std::int64_t t0 = clock::monotonic_ns();
-  const ReadResult read = source_.read(frame_);
+  const TimedRead timed = read_frame(source_, frame_);
+  const ReadResult& read = timed.result;
   if (read.status == ReadStatus::end) return Step::end;
-  const std::int64_t t1 = clock::monotonic_ns();
+  const std::int64_t t0 = timed.start_ns, t1 = timed.end_ns;
 
   std::vector<vision::Detection> detections;
   DetectorTiming timing;
-  if (read.status == ReadStatus::error) {
-    ++counters_.read_errors;
-    last_error_ = read.error;
-  } else {
-    ++counters_.frames;
+  if (read.status == ReadStatus::frame) {
     if (frame_.image.cols != width_ || frame_.image.rows != height_) {
       // A new image size (first frame, or a camera that delivers another mode): the NODE features normalise
       // by it, so the filter restarts with it.

@@ -49,6 +49,15 @@ class FrameLoop {
   const std::string& last_error() const { return last_error_; }
 
  protected:
+  struct TimedRead {
+    ReadResult result;
+    std::int64_t start_ns = 0;  // monotonic, around the read: the capture stage
+    std::int64_t end_ns = 0;
+  };
+  // A step's start: clears last_error_, reads the next frame into `frame` and times the read; counts the
+  // frame, or the read error (whose reason becomes last_error_).
+  TimedRead read_frame(FrameSource& source, Frame& frame);
+
   LoopCounters counters_;
   vision::LatencyStats latency_;
   FrameReport last_;

@@ -108,17 +108,14 @@ vision::TrackUpdate TrackingLoop::on_detection(DetectionResult r) {
 }
 
 FrameLoop::Step TrackingLoop::step() {
-  last_error_.clear();
-  const std::int64_t t0 = clock::monotonic_ns();
-  const ReadResult read = source_.read(frame_);
+  const TimedRead timed = read_frame(source_, frame_);
+  const ReadResult& read = timed.result;
   if (read.status == ReadStatus::end) return Step::end;
-  const std::int64_t t1 = clock::monotonic_ns();
+  const std::int64_t t0 = timed.start_ns, t1 = timed.end_ns;
 
   std::optional<vision::TrackUpdate> detected;  // the target tracker's update, when a detection finished
   std::optional<Box> box;
   if (read.status == ReadStatus::error) {
-    ++counters_.read_errors;
-    last_error_ = read.error;
     // No image: nothing to carry a box onto, and the target tracker counts a miss as in the synchronous loop.
     flow_.drop();
     history_.clear();
@@ -127,7 +124,6 @@ FrameLoop::Step TrackingLoop::step() {
     misses_ = u.misses;
     detected = u;
   } else {
-    ++counters_.frames;
     if (frame_.image.cols != width_ || frame_.image.rows != height_)
       restart(frame_.image.cols, frame_.image.rows);
     cv::cvtColor(frame_.image, gray_, cv::COLOR_BGR2GRAY);
