@@ -1,6 +1,7 @@
 # The libraries both processes and the tools link. Pure code first: core/ and sim/ do no I/O.
 add_subdirectory(clock)
 add_subdirectory(names)
+add_subdirectory(text)
 add_subdirectory(stats)
 add_subdirectory(rt)
 add_subdirectory(process)

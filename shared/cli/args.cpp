@@ -1,9 +1,10 @@
 #include "cli/args.hpp"
 
 #include <charconv>
-#include <cmath>
 #include <iostream>
 #include <sstream>
+
+#include "text/finite_number.hpp"
 
 namespace ildvs::cli {
 namespace {
@@ -36,17 +37,9 @@ ArgParser& ArgParser::add(Option o) {
 ArgParser& ArgParser::option(const std::string& name, double& value, const std::string& help) {
   return add(
       {name, "X", help, format_double(value), [&value](const std::string& t) -> std::optional<std::string> {
-         std::size_t used = 0;
-         double v = 0.0;
-         try {
-           v = std::stod(t, &used);
-         } catch (const std::exception&) {
-           used = 0;
-         }
-         if (used != t.size() || t.empty() || !std::isfinite(v)) {
-           return "expects a finite number, got '" + t + "'";
-         }
-         value = v;
+         const std::optional<double> v = text::finite_number(t);
+         if (!v) return "expects a finite number, got '" + t + "'";
+         value = *v;
          return std::nullopt;
        }});
 }

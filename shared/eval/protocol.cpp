@@ -6,6 +6,7 @@
 
 #include "core/frames.hpp"
 #include "core/so3.hpp"
+#include "text/finite_number.hpp"
 
 namespace ildvs::eval {
 namespace {
@@ -30,16 +31,9 @@ std::vector<std::string> split(const std::string& s, char sep) {
 }
 
 double number(const std::string& text, const std::string& item) {
-  std::size_t used = 0;
-  double v = 0.0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || text.empty() || !std::isfinite(v))
-    throw std::invalid_argument("position '" + item + "': '" + text + "' is not a number");
-  return v;
+  const std::optional<double> v = text::finite_number(text);
+  if (!v) throw std::invalid_argument("position '" + item + "': '" + text + "' is not a number");
+  return *v;
 }
 
 // "+15", "-3", "0": a signed whole number for labels.
