@@ -16,16 +16,16 @@
 
 #include "cli/args.hpp"
 #include "controld_config.hpp"
-#include "core/box_features.hpp"
 #include "core/frames.hpp"
 #include "dds/entity.hpp"
 #include "dds/wire_pose.hpp"
+#include "fault/scripted_features.hpp"
 #include "rt/periodic_wakeup.hpp"
-#include "sim/box_camera.hpp"
 
 namespace {
 
 using namespace ildvs;
+namespace fault = ildvs::tools::fault;
 using namespace std::chrono_literals;
 
 std::vector<double> parse_list(const std::string& text, std::size_t count, const char* what) {
@@ -122,25 +122,9 @@ int main(int argc, char** argv) {
       for (int i = 0; i < 4; ++i)
         scene.points_world[i] = object.points_world[i] + Eigen::Vector3d(t[0] + wobble, t[1], t[2]);
 
-      msg::Features f{};
-      f.camera_id = 0;
-      f.image_width = static_cast<std::uint32_t>(camera.width);
-      f.image_height = static_cast<std::uint32_t>(camera.height);
-      (void)msg::set_text(f.class_label, "cup");
+      msg::Features f =
+          fault::observed_sample(scene, camera, compose(measured, cfg.control.scheme.ee_T_cam), "cup");
       f.class_id = 41;
-      f.confidence = 0.9;
-      f.frames_in_filter = 1;
-      const auto corners = sim::observe_box(scene, camera, compose(measured, cfg.control.scheme.ee_T_cam));
-      f.valid = corners.has_value();
-      if (corners) {
-        const Box b = box_from_corners(*corners);
-        f.raw_box[0] = b.u_min;
-        f.raw_box[1] = b.v_min;
-        f.raw_box[2] = b.u_max;
-        f.raw_box[3] = b.v_max;
-        for (int i = 0; i < 8; ++i)
-          f.squared_corners[i] = f.filtered_corners[i] = (*corners)[i];
-      }
       const auto publish = [&](msg::Features& s) {
         s.seq = ++seq;
         s.stamp_ns = ildvs::clock::realtime_ns();

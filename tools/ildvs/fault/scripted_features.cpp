@@ -36,20 +36,15 @@ void ScriptedFeatures::inject(Mutation mutation, int count) {
   injection_left_ = count;
 }
 
-bool ScriptedFeatures::good_sample(msg::Features& f) {
-  msg::Status st{};
-  while (status_.take(st)) {
-    measured_ = dds::pose_from_wire(st.pose_measured);
-    have_pose_ = measured_.orientation.norm() > 0.5;
-  }
-  if (!have_pose_) return false;
-  f = msg::Features{};
-  f.image_width = static_cast<std::uint32_t>(scene_.camera.width);
-  f.image_height = static_cast<std::uint32_t>(scene_.camera.height);
-  (void)msg::set_text(f.class_label, "scripted");
+msg::Features observed_sample(const sim::PointScene& object, const CameraIntrinsics& camera,
+                              const Pose& base_T_cam, const char* class_label) {
+  msg::Features f{};
+  f.image_width = static_cast<std::uint32_t>(camera.width);
+  f.image_height = static_cast<std::uint32_t>(camera.height);
+  (void)msg::set_text(f.class_label, class_label);
   f.confidence = 0.9;
   f.frames_in_filter = 1;
-  const auto corners = sim::observe_box(scene_.object, scene_.camera, compose(measured_, scene_.ee_T_cam));
+  const auto corners = sim::observe_box(object, camera, base_T_cam);
   f.valid = corners.has_value();
   if (corners) {
     const Box b = box_from_corners(*corners);
@@ -60,6 +55,17 @@ bool ScriptedFeatures::good_sample(msg::Features& f) {
     for (int i = 0; i < 8; ++i)
       f.squared_corners[i] = f.filtered_corners[i] = (*corners)[i];
   }
+  return f;
+}
+
+bool ScriptedFeatures::good_sample(msg::Features& f) {
+  msg::Status st{};
+  while (status_.take(st)) {
+    measured_ = dds::pose_from_wire(st.pose_measured);
+    have_pose_ = measured_.orientation.norm() > 0.5;
+  }
+  if (!have_pose_) return false;
+  f = observed_sample(scene_.object, scene_.camera, compose(measured_, scene_.ee_T_cam), "scripted");
   return true;
 }
 

@@ -26,6 +26,12 @@ struct ScriptedScene {
   double rate_hz = 30.0;
 };
 
+// A detector's sample of `object` seen by `camera` at `base_T_cam`: its box and corners (squared and filtered
+// alike) when in view (valid), else an invalid sample; confidence 0.9, one frame in the filter. Sequence
+// number and stamps are left to the publisher. Also the integration tests' scripted perception's.
+msg::Features observed_sample(const sim::PointScene& object, const CameraIntrinsics& camera,
+                              const Pose& base_T_cam, const char* class_label);
+
 // Spoils a good sample; `previous` is the last sample published before it.
 using Mutation = std::function<void(msg::Features& sample, const msg::Features& previous)>;
 
