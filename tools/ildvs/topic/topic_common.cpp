@@ -6,6 +6,7 @@
 #include <atomic>
 #include <csignal>
 #include <cstdio>
+#include <stdexcept>
 
 namespace ildvs::tools::topic {
 namespace {
@@ -88,6 +89,49 @@ void MatchReporter::check(const dds::RawReader& reader) {
   std::fprintf(stderr, "%s: %s: %u writer(s) matched\n", program_.c_str(),
                std::string(reader.spec().dds_name).c_str(), n);
   std::fflush(stderr);
+}
+
+namespace {
+
+dds::Participant reading_participant(const ReadOptions& options, const std::string& verb) {
+  if (options.duration_s < 0) throw std::invalid_argument("--duration must be >= 0");
+  install_stop_handlers();
+  return dds::Participant(load_settings(options.dds), participant_name(verb), identity(options.dds));
+}
+
+}  // namespace
+
+void add_read_options(cli::ArgParser& args, ReadOptions& options) {
+  args.option("--duration", options.duration_s, "stop after this many seconds (0: until Ctrl-C)")
+      .option("--count", options.count, "stop after this many samples (0: no limit)");
+  add_dds_options(args, options.dds);
+  add_identity_option(args, options.dds, dds::Role::observer);
+}
+
+TopicReaders::TopicReaders(const ReadOptions& options, const std::string& verb,
+                           const std::vector<const dds::TopicSpec*>& topics, std::int32_t history_depth)
+    : participant_(reading_participant(options, verb)),
+      ws_(participant_),
+      matches_("ildvs topic " + verb),
+      duration_s_(options.duration_s) {
+  for (const auto* t : topics) {
+    readers_.push_back(std::make_unique<dds::RawReader>(
+        participant_, *t,
+        dds::with_history_depth(dds::topic_qos(t->id, participant_.qos_timings()), history_depth)));
+    ws_.attach(readers_.back()->data_condition(), static_cast<dds_attach_t>(readers_.size()));
+  }
+  end_ = std::chrono::steady_clock::now() + std::chrono::duration<double>(duration_s_);
+}
+
+bool TopicReaders::running() {
+  if (stop_requested()) return false;
+  for (const auto& r : readers_)
+    matches_.check(*r);
+  return !(duration_s_ > 0 && std::chrono::steady_clock::now() >= end_);
+}
+
+void TopicReaders::wait() {
+  ws_.wait(std::chrono::milliseconds(20));
 }
 
 std::string participant_name(const std::string& verb) {

@@ -2,6 +2,9 @@
 // with a helpful error, and SIGINT/SIGTERM handling for the long-running ones (echo, hz, record, replay).
 #pragma once
 
+#include <chrono>
+#include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -47,6 +50,33 @@ class MatchReporter {
   std::string program_;
   std::vector<std::uint32_t> counts_;
   std::vector<const dds::RawReader*> readers_;
+};
+
+// What the tools that read topics until Ctrl-C or --duration share (echo, hz, record): a participant of their
+// own (settings and identity from the options, named for `verb`), one reader a topic with a history of
+// `history_depth`, the wait between takes, and the matched-writer lines on stderr. Installs the stop
+// handlers.
+//   while (in.running()) { in.wait(); while (in.reader(0).take_raw(buffer)) ...; }
+class TopicReaders {
+ public:
+  TopicReaders(const DdsOptions& options, const std::string& verb,
+               const std::vector<const dds::TopicSpec*>& topics, std::int32_t history_depth,
+               double duration_s);
+
+  // False once Ctrl-C came or `duration_s` (0: no limit) has passed; reports changed writer matches first.
+  bool running();
+  // Up to 20 ms for a sample on any of the readers.
+  void wait();
+  std::size_t size() const { return readers_.size(); }
+  dds::RawReader& reader(std::size_t i) { return *readers_[i]; }
+
+ private:
+  dds::Participant participant_;
+  dds::WaitSet ws_;
+  std::vector<std::unique_ptr<dds::RawReader>> readers_;
+  MatchReporter matches_;
+  double duration_s_;
+  std::chrono::steady_clock::time_point end_;
 };
 
 // "<user>@<host> ildvs topic <verb>": the participant name shown by `ildvs topic list`.

@@ -1,7 +1,6 @@
 // `ildvs topic echo TOPIC`: prints every sample, as YAML-like blocks separated by "---" (like `ros2 topic
 // echo`) or, with --json, as one JSON object per line that decodes back to the exact sample
 // (sample_json.hpp).
-#include <chrono>
 #include <cstdio>
 #include <vector>
 
@@ -40,35 +39,21 @@ int echo_main(int argc, char** argv) {
   cli::ArgParser args("ildvs topic echo", "Print the samples of a topic as they arrive.");
   std::string topic_name;
   bool json = false;
-  std::uint64_t count = 0;
-  double duration = 0.0;
-  DdsOptions dds_options;
+  ReadOptions read;
   args.positional("TOPIC", topic_name, "features, command or status (or rt/ildvs/<name>)")
-      .flag("--json", json, "one JSON object per line (exact: decodes back to the same sample)")
-      .option("--count", count, "exit after this many samples (0: no limit)")
-      .option("--duration", duration, "exit after this many seconds (0: until Ctrl-C)");
-  add_dds_options(args, dds_options);
-  add_identity_option(args, dds_options, dds::Role::observer);
+      .flag("--json", json, "one JSON object per line (exact: decodes back to the same sample)");
+  add_read_options(args, read);
   if (auto rc = args.parse(argc, argv)) return *rc;
   const dds::TopicSpec* spec = lookup_topic("ildvs topic echo", topic_name);
   if (!spec) return 2;
-  if (duration < 0) throw std::invalid_argument("--duration must be >= 0");
 
-  install_stop_handlers();
-  dds::Participant participant(load_settings(dds_options), participant_name("echo"), identity(dds_options));
-  dds::RawReader reader(participant, *spec,
-                        dds::with_history_depth(dds::topic_qos(spec->id, participant.qos_timings()), 256));
-  dds::WaitSet ws(participant);
-  ws.attach(reader.data_condition(), 1);
+  TopicReaders in(read, "echo", {spec}, 256);
+  const std::uint64_t count = read.count;
   std::vector<unsigned char> sample(spec->layout->size);
-  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(duration);
   std::uint64_t printed = 0;
-  MatchReporter matches("ildvs topic echo");
-  while (!stop_requested() && (count == 0 || printed < count)) {
-    matches.check(reader);
-    if (duration > 0 && std::chrono::steady_clock::now() >= end) break;
-    ws.wait(std::chrono::milliseconds(20));
-    while ((count == 0 || printed < count) && reader.take_raw(sample.data())) {
+  while ((count == 0 || printed < count) && in.running()) {
+    in.wait();
+    while ((count == 0 || printed < count) && in.reader(0).take_raw(sample.data())) {
       if (json) {
         print_line(dds::sample_to_json_line(*spec->layout, sample.data()));
       } else {

@@ -36,55 +36,42 @@ int hz_main(int argc, char** argv) {
       "sequence numbers (since start).");
   args.epilog(
       "Periods are taken from the DDS source timestamps (the writers' clocks), so they show the publisher's\n"
-      "timing without this tool's own wake-up latency.");
+      "timing without this tool's own wake-up latency. A final report is printed at the end (--duration,\n"
+      "--count or Ctrl-C).");
   std::string topic_name;
-  double interval = 1.0, duration = 0.0;
-  std::uint64_t window = 1000, count = 0;
+  double interval = 1.0;
+  std::uint64_t window = 1000;
   bool json = false;
-  DdsOptions dds_options;
+  ReadOptions read;
   args.positional("TOPIC", topic_name, "features, command or status")
       .option("--interval", interval, "seconds between reports")
       .option("--window", window, "periods the rate and jitter are computed over")
-      .option("--duration", duration, "exit after this many seconds with a final report (0: until Ctrl-C)")
-      .option("--count", count, "exit after this many samples with a final report (0: no limit)")
       .flag("--json", json, "reports as JSON objects, one per line");
-  add_dds_options(args, dds_options);
-  add_identity_option(args, dds_options, dds::Role::observer);
+  add_read_options(args, read);
   if (auto rc = args.parse(argc, argv)) return *rc;
   const dds::TopicSpec* spec = lookup_topic("ildvs topic hz", topic_name);
   if (!spec) return 2;
-  if (!(interval > 0) || duration < 0 || window < 1) {
-    throw std::invalid_argument("--interval must be > 0, --duration >= 0 and --window >= 1");
-  }
+  if (!(interval > 0) || window < 1) throw std::invalid_argument("--interval must be > 0 and --window >= 1");
   const dds::FieldLayout* seq_field = spec->layout->find("seq");
 
-  install_stop_handlers();
-  dds::Participant participant(load_settings(dds_options), participant_name("hz"), identity(dds_options));
-  dds::RawReader reader(participant, *spec,
-                        dds::with_history_depth(dds::topic_qos(spec->id, participant.qos_timings()), 1024));
-  dds::WaitSet ws(participant);
-  ws.attach(reader.data_condition(), 1);
+  TopicReaders in(read, "hz", {spec}, 1024);
+  const std::uint64_t count = read.count;
   dds::RateMonitor monitor(window);
   std::vector<unsigned char> sample(spec->layout->size);
-  const auto start = std::chrono::steady_clock::now();
-  auto next_report = start + std::chrono::duration<double>(interval);
+  auto next_report = std::chrono::steady_clock::now() + std::chrono::duration<double>(interval);
   auto report = [&] {
     const auto r = monitor.report();
     print_line(json ? report_json(r) : std::string(spec->dds_name) + ": " + dds::format_report(r));
   };
-  MatchReporter matches("ildvs topic hz");
-  while (!stop_requested()) {
-    matches.check(reader);
-    const auto now = std::chrono::steady_clock::now();
-    if (duration > 0 && now - start >= std::chrono::duration<double>(duration)) break;
+  while (in.running()) {
     if (count > 0 && monitor.report().total_samples >= count) break;
-    if (now >= next_report) {
+    if (std::chrono::steady_clock::now() >= next_report) {
       if (monitor.report().total_samples > 0) report();
       next_report += std::chrono::duration<double>(interval);
     }
-    ws.wait(std::chrono::milliseconds(20));
+    in.wait();
     dds::SampleInfo info;
-    while (reader.take_raw(sample.data(), &info)) {
+    while (in.reader(0).take_raw(sample.data(), &info)) {
       std::uint64_t seq = 0;
       std::memcpy(&seq, sample.data() + seq_field->offset, sizeof seq);
       // The DDS source timestamp is the write time, free of this tool's wake-up latency.

@@ -76,20 +76,14 @@ int record_main(int argc, char** argv) {
                       "Record topics to a JSON Lines file until Ctrl-C, --duration or --count.");
   std::vector<std::string> topic_names;
   std::string out_path;
-  double duration = 0.0;
-  std::uint64_t count = 0;
   bool force = false;
-  DdsOptions dds_options;
+  ReadOptions read;
   args.rest("TOPIC", topic_names, "topics to record: features, command, status (or 'all')", 1)
       .option("-o", out_path, "output file (required; an existing file is not overwritten)")
-      .flag("--force", force, "replace an existing output file")
-      .option("--duration", duration, "stop after this many seconds (0: until Ctrl-C)")
-      .option("--count", count, "stop after this many samples in total (0: no limit)");
-  add_dds_options(args, dds_options);
-  add_identity_option(args, dds_options, dds::Role::observer);
+      .flag("--force", force, "replace an existing output file");
+  add_read_options(args, read);
   if (auto rc = args.parse(argc, argv)) return *rc;
   if (out_path.empty()) throw std::invalid_argument("-o FILE is required");
-  if (duration < 0) throw std::invalid_argument("--duration must be >= 0");
   std::vector<const dds::TopicSpec*> topics;
   for (const auto& name : topic_names) {
     if (name == "all") {
@@ -103,15 +97,8 @@ int record_main(int argc, char** argv) {
   }
 
   // Everything that can fail on bad input comes before the output file is touched.
-  install_stop_handlers();
-  dds::Participant participant(load_settings(dds_options), participant_name("record"), identity(dds_options));
-  dds::WaitSet ws(participant);
-  std::vector<std::unique_ptr<dds::RawReader>> readers;
-  for (const auto* t : topics) {
-    readers.push_back(std::make_unique<dds::RawReader>(
-        participant, *t, dds::with_history_depth(dds::topic_qos(t->id, participant.qos_timings()), 4096)));
-    ws.attach(readers.back()->data_condition(), static_cast<dds_attach_t>(readers.size()));
-  }
+  TopicReaders in(read, "record", topics, 4096);
+  const std::uint64_t count = read.count;
   RecordingFile out(out_path, force);
   out.line(dds::record_header_line(topics, ildvs::clock::realtime_ns()));
   out.flush(true);
@@ -126,19 +113,15 @@ int record_main(int argc, char** argv) {
   std::vector<Taken> batch;
   std::int64_t first_stamp = 0, last_t = 0;
   std::uint64_t written = 0;
-  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(duration);
-  MatchReporter matches("ildvs topic record");
-  while (!stop_requested() && (count == 0 || written < count)) {
-    for (const auto& r : readers)
-      matches.check(*r);
-    if (duration > 0 && std::chrono::steady_clock::now() >= end) break;
-    ws.wait(std::chrono::milliseconds(20));
+  while ((count == 0 || written < count) && in.running()) {
+    in.wait();
     batch.clear();
-    for (auto& r : readers) {
-      std::vector<unsigned char> sample(r->spec().layout->size);
+    for (std::size_t i = 0; i < in.size(); ++i) {
+      dds::RawReader& r = in.reader(i);
+      std::vector<unsigned char> sample(r.spec().layout->size);
       dds::SampleInfo info;
-      while (r->take_raw(sample.data(), &info))
-        batch.push_back({info.source_stamp_ns, &r->spec(), sample});
+      while (r.take_raw(sample.data(), &info))
+        batch.push_back({info.source_stamp_ns, &r.spec(), sample});
     }
     // Interleave topics by the writers' timestamps.
     std::stable_sort(batch.begin(), batch.end(),
