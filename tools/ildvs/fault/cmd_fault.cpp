@@ -5,7 +5,6 @@
 
 #include <chrono>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <set>
 #include <sstream>
@@ -18,6 +17,7 @@
 #include "fileio/atomic_file.hpp"
 #include "subcommands.hpp"
 #include "topic/topic_common.hpp"
+#include "verb_table.hpp"
 
 namespace ildvs::tools {
 namespace {
@@ -134,31 +134,18 @@ int run_main(int argc, char** argv) {
   return passed + skipped == static_cast<int>(runs.size()) ? 0 : 1;
 }
 
-void print_help(std::FILE* out) {
-  std::fprintf(out,
-               "usage: ildvs fault <verb> [options]   (ildvs fault <verb> --help for its options)\n\n"
-               "Fault injection over the real processes (docs/faults.md).\n\nverbs:\n"
-               "  list     the faults and what each must cause\n"
-               "  run      inject them, measure the reactions, write faults.md and faults.csv\n");
-}
+constexpr Verb kVerbs[] = {
+    {"list", "the faults and what each must cause", list_main},
+    {"run", "inject them, measure the reactions, write faults.md and faults.csv", run_main},
+};
 
 }  // namespace
 
 int fault_main(int argc, char** argv) {
-  if (argc < 2 || std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0) {
-    print_help(argc < 2 ? stderr : stdout);
-    return argc < 2 ? 2 : 0;
-  }
-  try {
-    if (std::strcmp(argv[1], "list") == 0) return list_main(argc - 1, argv + 1);
-    if (std::strcmp(argv[1], "run") == 0) return run_main(argc - 1, argv + 1);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "ildvs fault %s: %s\n", argv[1], e.what());
-    return 1;
-  }
-  std::fprintf(stderr, "ildvs fault: unknown verb '%s'\n", argv[1]);
-  print_help(stderr);
-  return 2;
+  return run_verb("fault",
+                  "usage: ildvs fault <verb> [options]   (ildvs fault <verb> --help for its options)\n\n"
+                  "Fault injection over the real processes (docs/faults.md).\n",
+                  kVerbs, argc, argv);
 }
 
 }  // namespace ildvs::tools
