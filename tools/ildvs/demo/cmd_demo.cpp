@@ -143,17 +143,9 @@ std::optional<std::string> demo_model(const Options& o, const std::string& demos
 
 DemoConfigFiles write_configs(const Options& o, const topic::DdsOptions& dds_options, const DemoInputs& task,
                               const std::string& out, const std::string& model) {
-  DemoConfigInputs in;
-  in.out_dir = out;
-  in.config_dir = o.source_dir + "/config";
-  in.dds_settings = dds_options.settings_path;
-  in.domain = dds_options.domain;
-  in.world_file = task.world_file;
-  in.world = task.world;
-  in.task = task.task;
-  in.class_name = o.task;
-  in.scheme = o.scheme;
-  in.sigma_split = o.sigma_split;
+  DemoConfigInputs in =
+      demo_config_inputs(out, o.source_dir, dds_options.settings_path, dds_options.domain, task.world_file,
+                         task.world, task.task, o.task, o.scheme, o.sigma_split);
   in.depth = o.depth;
   in.interaction = o.interaction;
   in.model_file = model;

@@ -123,17 +123,9 @@ std::vector<RunSpec> make_plan(const TaskSetup& setup, const PlanOptions& o) {
 void write_run_files(RunSpec& s, const TaskSetup& setup, const PlanOptions& o, const std::string& bus,
                      int udp_local_port, int udp_peer_port) {
   fs::create_directories(s.run_dir);
-  DemoConfigInputs in;
-  in.out_dir = s.run_dir;
-  in.config_dir = o.source_dir + "/config";
-  in.dds_settings = o.dds_settings;
-  in.domain = o.domain;
-  in.world_file = world_path(o, s.position_index);
-  in.world = world_for(setup, s.base_T_object);
-  in.task = setup.goal_demo;
-  in.class_name = o.task;
-  in.scheme = s.scheme;
-  in.sigma_split = o.sigma_split;
+  DemoConfigInputs in =
+      demo_config_inputs(s.run_dir, o.source_dir, o.dds_settings, o.domain, world_path(o, s.position_index),
+                         world_for(setup, s.base_T_object), setup.goal_demo, o.task, s.scheme, o.sigma_split);
   in.depth = o.depth;
   in.interaction = o.interaction;
   in.model_file = s.scheme == "dvs" ? "" : setup.model_file;

@@ -58,17 +58,8 @@ FaultEnv make_fault_env(const std::string& source_dir, const std::string& dds_se
 
 DemoConfigInputs fault_config_inputs(const FaultEnv& env, const std::string& dir, const std::string& scheme) {
   fs::create_directories(dir);
-  DemoConfigInputs in;
-  in.out_dir = dir;
-  in.config_dir = env.source_dir + "/config";
-  in.dds_settings = env.dds_settings;
-  in.domain = env.domain;
-  in.world_file = env.world_file;
-  in.world = env.world;
-  in.task = env.task;
-  in.class_name = "mouse";
-  in.scheme = scheme;
-  in.sigma_split = "paper";
+  DemoConfigInputs in = demo_config_inputs(dir, env.source_dir, env.dds_settings, env.domain, env.world_file,
+                                           env.world, env.task, "mouse", scheme, "paper");
   in.annotate = false;
   return in;
 }

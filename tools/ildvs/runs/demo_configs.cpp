@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
+#include <utility>
 
 #include "bus/bus_config.hpp"
 #include "controld_config.hpp"
@@ -66,6 +67,24 @@ bus::BusSettings simrobot_bus(const DemoConfigInputs& in, double rate_hz) {
 }
 
 }  // namespace
+
+DemoConfigInputs demo_config_inputs(std::string out_dir, const std::string& source_dir,
+                                    std::string dds_settings, int domain, std::string world_file,
+                                    sim::SimWorld world, demo::DemoTask task, std::string class_name,
+                                    std::string scheme, std::string sigma_split) {
+  DemoConfigInputs in;
+  in.out_dir = std::move(out_dir);
+  in.config_dir = source_dir + "/config";
+  in.dds_settings = std::move(dds_settings);
+  in.domain = domain;
+  in.world_file = std::move(world_file);
+  in.world = std::move(world);
+  in.task = std::move(task);
+  in.class_name = std::move(class_name);
+  in.scheme = std::move(scheme);
+  in.sigma_split = std::move(sigma_split);
+  return in;
+}
 
 DemoConfigFiles write_demo_configs(const DemoConfigInputs& in) {
   DemoConfigFiles f;

@@ -49,6 +49,14 @@ struct DemoConfigInputs {
   bool check_written = true;
 };
 
+// The inputs as every run starts them (`ildvs demo`, `evaluate`, `fault`): its folder, the templates in
+// `source_dir`/config, the DDS settings and domain, the world and the task, the object's class, the scheme
+// and the σ split; everything else as defaulted above, for the caller to set.
+DemoConfigInputs demo_config_inputs(std::string out_dir, const std::string& source_dir,
+                                    std::string dds_settings, int domain, std::string world_file,
+                                    sim::SimWorld world, demo::DemoTask task, std::string class_name,
+                                    std::string scheme, std::string sigma_split);
+
 struct DemoConfigFiles {
   std::string dds;
   std::string controld;
