@@ -40,6 +40,11 @@ const msg::Status& latest(DemoOperator& op) {
   return op.history().back().status;
 }
 
+const msg::Status& latest_after(DemoOperator& op, std::chrono::milliseconds d) {
+  watch(op, d);
+  return latest(op);
+}
+
 std::string state_path(const std::vector<ReceivedStatus>& h, std::size_t from) {
   std::string path;
   int last = -1;
@@ -56,6 +61,10 @@ const msg::Status* first_where(const std::vector<ReceivedStatus>& h, std::size_t
   for (std::size_t i = from; i < h.size(); ++i)
     if (pred(h[i].status)) return &h[i].status;
   return nullptr;
+}
+
+bool stayed_moving(const std::vector<ReceivedStatus>& h, std::size_t from) {
+  return !first_where(h, from, [](const msg::Status& s) { return !moving_state(s.state); });
 }
 
 void close_window(FaultRig& rig, std::size_t from, FaultResult& r) {

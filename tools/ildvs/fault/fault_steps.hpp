@@ -46,13 +46,23 @@ std::string format(const char* fmt, auto... args) {
   return text;
 }
 
+// How far a status counter rose from `before` to `after`, for a "%llu" in a measurement.
+template <typename Counter>
+unsigned long long rise(const msg::Status& before, const msg::Status& after, Counter msg::Status::*counter) {
+  return static_cast<unsigned long long>(after.*counter - before.*counter);
+}
+
 // Receives status for `d` (the time a fault is given to show its effect, not a synchronisation).
 void watch(DemoOperator& op, std::chrono::milliseconds d);
 const msg::Status& latest(DemoOperator& op);
+// watch(op, d), then latest(op): the status a fault's effect is judged on.
+const msg::Status& latest_after(DemoOperator& op, std::chrono::milliseconds d);
 // The states the controller went through from `from` on, in order, without repeats ("servoing -> hold").
 std::string state_path(const std::vector<ReceivedStatus>& history, std::size_t from);
 const msg::Status* first_where(const std::vector<ReceivedStatus>& history, std::size_t from,
                                const std::function<bool(const msg::Status&)>& pred);
+// Servoing or converged in every status from `from` on: the fault did not stop the loop.
+bool stayed_moving(const std::vector<ReceivedStatus>& history, std::size_t from);
 // The motion, the controller's liveness and the verdict's last two conditions, for a rig's window.
 void close_window(FaultRig& rig, std::size_t from, FaultResult& r);
 // reset, arm and start again on fresh valid features: the operator's way back after a latched fault.

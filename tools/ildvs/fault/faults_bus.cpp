@@ -158,13 +158,12 @@ FaultResult can_tx_queue_full(const FaultEnv& env, const std::string& dir) {
     watch(op, 1000ms);
     const msg::Status mid = latest(op);
     const auto arm = op.command("arm", 3s);
-    watch(op, 300ms);
-    const msg::Status& after = latest(op);
+    const msg::Status& after = latest_after(op, 300ms);
     const std::uint64_t refused = after.bus_errors - before.bus_errors;
     res.measured =
         format("%llu writes refused in %.1f s, %llu cycles run; arm %s: \"%s\"; %s",
                static_cast<unsigned long long>(refused), ms_since(before.stamp_ns, after.stamp_ns) * 1e-3,
-               static_cast<unsigned long long>(after.robot_commands_sent - before.robot_commands_sent),
+               rise(before, after, &msg::Status::robot_commands_sent),
                arm ? (arm->ack_result == ACCEPTED ? "accepted" : "refused") : "unacknowledged",
                arm ? str(arm->ack_reason).c_str() : "", state_name(after.state));
     // Refusing at once: the loop kept its cycles (hundreds a second even in the starved guest), each write

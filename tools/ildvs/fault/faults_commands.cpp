@@ -47,8 +47,7 @@ FaultResult command_storm_then_stop(const FaultEnv& env, const std::string& dir)
     const std::uint64_t id = c.request_id;
     const auto ack = op.wait_status([id](const msg::Status& s) { return s.ack_request_id == id; }, 5s);
     const std::size_t acked_at = op.history().size();
-    watch(op, 500ms);
-    const msg::Status& after = latest(op);
+    const msg::Status& after = latest_after(op, 500ms);
     // After the stop: which storm commands were acknowledged, and how (superseded by the stop, or not).
     std::uint64_t later = 0, superseded = 0, last_id = id;
     for (std::size_t i = acked_at; i < op.history().size(); ++i) {
@@ -67,10 +66,10 @@ FaultResult command_storm_then_stop(const FaultEnv& env, const std::string& dir)
         ack ? (ack->ack_result == ACCEPTED ? "accepted" : "rejected") : "never acknowledged", r.reaction_ms,
         static_cast<unsigned long long>(later), static_cast<unsigned long long>(superseded),
         state_name(after.state), restarted ? ", RESTARTED after the stop" : "",
-        static_cast<unsigned long long>(after.commands_received - before.commands_received),
-        static_cast<unsigned long long>(after.commands_rate_limited - before.commands_rate_limited),
-        static_cast<unsigned long long>(after.commands_rejected - before.commands_rejected),
-        static_cast<unsigned long long>(after.command_ring_drops - before.command_ring_drops));
+        rise(before, after, &msg::Status::commands_received),
+        rise(before, after, &msg::Status::commands_rate_limited),
+        rise(before, after, &msg::Status::commands_rejected),
+        rise(before, after, &msg::Status::command_ring_drops));
     r.pass = ack && ack->ack_result == ACCEPTED && after.state == IDLE && !restarted && superseded == later;
     close_window(rig, from, r);
   });
@@ -98,8 +97,7 @@ FaultResult commands_invalid(const FaultEnv& env, const std::string& dir) {
                  (ack ? str(ack->ack_reason) : std::string("no acknowledgement"));
     }
     watch(op, 200ms);
-    const bool stayed =
-        !first_where(op.history(), from, [](const msg::Status& s) { return !moving_state(s.state); });
+    const bool stayed = stayed_moving(op.history(), from);
     r.measured = format("%d of %zu rejected with a reason, %s; ", rejected, bad.size(),
                         state_path(op.history(), from).c_str()) +
                  reasons;
@@ -139,14 +137,12 @@ FaultResult clock_step(const FaultEnv& env, const std::string& dir) {
       acks += format("%sstop stamped %+.0f s: %s", acks.empty() ? "" : "; ", static_cast<double>(step) * 1e-9,
                      ack ? str(ack->ack_reason).c_str() : "no acknowledgement");
     }
-    watch(op, 300ms);
-    const msg::Status& after = latest(op);
-    const bool stayed =
-        !first_where(op.history(), from, [](const msg::Status& s) { return !moving_state(s.state); });
-    r.measured = format("features stamped +5 s: %llu rejected, %s; ",
-                        static_cast<unsigned long long>(after.features_rejected - before.features_rejected),
-                        state_path(op.history(), from).c_str()) +
-                 acks;
+    const msg::Status& after = latest_after(op, 300ms);
+    const bool stayed = stayed_moving(op.history(), from);
+    r.measured =
+        format("features stamped +5 s: %llu rejected, %s; ",
+               rise(before, after, &msg::Status::features_rejected), state_path(op.history(), from).c_str()) +
+        acks;
     r.pass = refused == 2 && stayed && after.features_rejected == before.features_rejected;
     close_window(rig, from, r);
   });

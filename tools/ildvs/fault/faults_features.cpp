@@ -38,15 +38,15 @@ FaultResult rejected(const FaultEnv& env, const std::string& dir, Mutation mutat
         h, from, [&](const msg::Status& s) { return s.features_rejected > before.features_rejected; });
     const msg::Status& after = h.back().status;
     if (first) r.reaction_ms = ms_since(rig.scripted().injected_at_ns(), first->stamp_ns);
-    const bool stayed = !first_where(h, from, [](const msg::Status& s) { return !moving_state(s.state); });
+    const bool stayed = stayed_moving(h, from);
     // The daemon names the first rejection's reason in its log.
     const std::string log = rig.log_tail("controld");
     const auto at = log.rfind("features rejected from sequence");
     const std::string reason =
         at == std::string::npos ? "(no log line)" : log.substr(at, log.find('\n', at) - at);
-    r.measured = format("%llu of %d rejected; %s; log: \"%s\"",
-                        static_cast<unsigned long long>(after.features_rejected - before.features_rejected),
-                        kBadSamples, state_path(h, from).c_str(), reason.c_str());
+    r.measured =
+        format("%llu of %d rejected; %s; log: \"%s\"", rise(before, after, &msg::Status::features_rejected),
+               kBadSamples, state_path(h, from).c_str(), reason.c_str());
     r.pass =
         counted.has_value() && after.features_rejected - before.features_rejected == kBadSamples && stayed;
     close_window(rig, from, r);
@@ -136,17 +136,14 @@ FaultResult feature_storm(const FaultEnv& env, const std::string& dir) {
     watch(op, 1000ms);
     rig.scripted().set_rate(30.0);
     const std::uint64_t storm = rig.scripted().published() - published;
-    watch(op, 300ms);
-    const msg::Status& after = latest(op);
+    const msg::Status& after = latest_after(op, 300ms);
     const auto& h = op.history();
-    const bool stayed = !first_where(h, from, [](const msg::Status& s) { return !moving_state(s.state); });
+    const bool stayed = stayed_moving(h, from);
     r.measured = format(
         "%llu samples in 1 s published, %llu received, %llu rejected; %llu overruns; %s; loop p99 %.0f us",
-        static_cast<unsigned long long>(storm),
-        static_cast<unsigned long long>(after.features_received - before.features_received),
-        static_cast<unsigned long long>(after.features_rejected - before.features_rejected),
-        static_cast<unsigned long long>(after.overruns - before.overruns), state_path(h, from).c_str(),
-        after.period.p99_us);
+        static_cast<unsigned long long>(storm), rise(before, after, &msg::Status::features_received),
+        rise(before, after, &msg::Status::features_rejected), rise(before, after, &msg::Status::overruns),
+        state_path(h, from).c_str(), after.period.p99_us);
     r.pass = stayed && after.features_rejected == before.features_rejected;
     close_window(rig, from, r);
   });
@@ -183,10 +180,10 @@ FaultResult second_writer(const FaultEnv& env, const std::string& dir) {
     });
     if (first) r.reaction_ms = ms_since(t0, first->stamp_ns);
     const msg::Status& after = h.back().status;
-    const bool stayed = !first_where(h, from, [](const msg::Status& s) { return !moving_state(s.state); });
+    const bool stayed = stayed_moving(h, from);
     r.measured =
         format("%llu of 20 counted as a second writer; the scripted writer's samples used to seq %llu; %s",
-               static_cast<unsigned long long>(after.features_second_writer - before.features_second_writer),
+               rise(before, after, &msg::Status::features_second_writer),
                static_cast<unsigned long long>(after.last_feature_seq), state_path(h, from).c_str());
     r.pass = first && kept && stayed && after.features_source_changes == before.features_source_changes;
     close_window(rig, from, r);

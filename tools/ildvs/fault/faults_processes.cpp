@@ -102,13 +102,10 @@ FaultResult controller_stall(const FaultEnv& env, const std::string& dir, int st
     ::kill(pid, SIGSTOP);
     std::this_thread::sleep_for(std::chrono::milliseconds(stall_ms));  // the fault itself: the stall
     ::kill(pid, SIGCONT);
-    watch(op, 1000ms);
-    const msg::Status& after = latest(op);
-    const bool stayed =
-        !first_where(op.history(), from, [](const msg::Status& s) { return !moving_state(s.state); });
+    const msg::Status& after = latest_after(op, 1000ms);
+    const bool stayed = stayed_moving(op.history(), from);
     r.measured = format("%s; %llu overruns counted, robot feedback age now %.1f ms%s%s",
-                        state_path(op.history(), from).c_str(),
-                        static_cast<unsigned long long>(after.overruns - before.overruns),
+                        state_path(op.history(), from).c_str(), rise(before, after, &msg::Status::overruns),
                         after.robot_feedback_age_s * 1e3, after.state == FAULT ? "; " : "",
                         after.state == FAULT ? str(after.fault_reason).c_str() : "");
     const bool beyond_watchdog = stall_ms > kRobotWatchdogS * 1e3;
@@ -177,11 +174,10 @@ FaultResult cpu_hog_rt(const FaultEnv& env, const std::string& dir) {
       return;
     }
     const auto fault = op.wait_status([](const msg::Status& s) { return s.state == FAULT; }, 3s);
-    watch(op, 300ms);
-    const msg::Status& after = latest(op);
+    const msg::Status& after = latest_after(op, 300ms);
     if (fault) r.reaction_ms = ms_since(t0, fault->stamp_ns);
     r.measured = format("%s; %llu overruns; \"%s\"", state_path(op.history(), from).c_str(),
-                        static_cast<unsigned long long>(after.overruns - before.overruns),
+                        rise(before, after, &msg::Status::overruns),
                         fault ? str(fault->fault_reason).c_str() : "no fault");
     r.pass = fault && str(fault->fault_reason).find("overrun") != std::string::npos;
     close_window(rig, from, r);
