@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "core/frames.hpp"
 #include "core/so3.hpp"
@@ -196,12 +197,21 @@ SceneObject prior_of(const SceneObject& truth) {
   return p;
 }
 
-TEST(SceneFit, RecoversABoxAndTheHandEyeFromExactBoxes) {
-  const Scene truth = scene_with(mouse_object(), 0.0);
+SceneFitOptions with_camera() {
   SceneFitOptions o;
   o.camera = kCamera;
-  const SceneFitResult fit =
-      fit_scene({{"mouse", mouse_views(truth, true_hand_eye(), 0.0, 1), prior_of(truth.object)}}, o);
+  return o;
+}
+
+// One task's fit from the mouse approaches to `truth` at the true hand-eye, from its shape's prior.
+SceneFitResult fit_one(const std::string& task, const Scene& truth, double noise_px, unsigned seed) {
+  return fit_scene({{task, mouse_views(truth, true_hand_eye(), noise_px, seed), prior_of(truth.object)}},
+                   with_camera());
+}
+
+TEST(SceneFit, RecoversABoxAndTheHandEyeFromExactBoxes) {
+  const Scene truth = scene_with(mouse_object(), 0.0);
+  const SceneFitResult fit = fit_one("mouse", truth, 0.0, 1);
   ASSERT_EQ(fit.tasks.size(), 1u);
   const SceneObject& got = fit.tasks[0].object;
   EXPECT_LT(fit.rms_px, 0.05);
@@ -220,10 +230,7 @@ TEST(SceneFit, RecoversABoxAndTheHandEyeFromExactBoxes) {
 TEST(SceneFit, NoisyBoxesGiveResidualsAtTheNoiseLevel) {
   // Uniform ±2 px noise has an rms of 2/√3 = 1.15 px: the fit explains everything else.
   const Scene truth = scene_with(mouse_object(), 0.0);
-  SceneFitOptions o;
-  o.camera = kCamera;
-  const SceneFitResult fit =
-      fit_scene({{"mouse", mouse_views(truth, true_hand_eye(), 2.0, 3), prior_of(truth.object)}}, o);
+  const SceneFitResult fit = fit_one("mouse", truth, 2.0, 3);
   EXPECT_LT(fit.rms_px, 1.25);
   EXPECT_GT(fit.rms_px, 0.9);
   EXPECT_LT((fit.tasks[0].object.position_m - truth.object.position_m).norm(), 0.01);
@@ -234,11 +241,7 @@ TEST(SceneFit, Cylinder) {
   SceneObject cylinder = mouse_object();
   cylinder.shape = ObjectShape::cylinder;
   cylinder.size_m = Eigen::Vector3d(0.08, 0.08, 0.10);
-  const Scene truth = scene_with(cylinder, 0.0);
-  SceneFitOptions o;
-  o.camera = kCamera;
-  const SceneFitResult fit =
-      fit_scene({{"can", mouse_views(truth, true_hand_eye(), 0.0, 1), prior_of(cylinder)}}, o);
+  const SceneFitResult fit = fit_one("can", scene_with(cylinder, 0.0), 0.0, 1);
   EXPECT_LT(fit.rms_px, 0.05);
   EXPECT_LT((fit.tasks[0].object.position_m - cylinder.position_m).norm(), 1e-3);
   EXPECT_NEAR(fit.tasks[0].object.size_m.x(), 0.08, 1e-3);
@@ -251,8 +254,7 @@ TEST(SceneFit, JointFitRecoversOneHandEyeTheTableAndBothObjects) {
   const Pose hand_eye = true_hand_eye();
   const double table = -0.01;
   const Scene mouse = scene_with(mouse_object(), table), cup = scene_with(cup_object(), table);
-  SceneFitOptions o;
-  o.camera = kCamera;
+  SceneFitOptions o = with_camera();
   o.table = TableFit::shared;
   o.yaw_starts = 4;
   const SceneFitResult fit =
@@ -289,8 +291,7 @@ TEST(SceneFit, TaskWeightsFollowEachTasksNoise) {
   other.position_m = Eigen::Vector2d(0.45, -0.15);
   other.yaw_rad = 0.3;
   const Scene a = scene_with(mouse_object(), 0.0), b = scene_with(other, 0.0);
-  SceneFitOptions o;
-  o.camera = kCamera;
+  SceneFitOptions o = with_camera();
   o.yaw_starts = 4;
   const SceneFitResult fit = fit_scene({{"clean", mouse_views(a, hand_eye, 0.3, 4), prior_of(a.object)},
                                         {"noisy", mouse_views(b, hand_eye, 6.0, 5), prior_of(b.object)}},
@@ -301,8 +302,7 @@ TEST(SceneFit, TaskWeightsFollowEachTasksNoise) {
 }
 
 TEST(SceneFit, RejectsBadInput) {
-  SceneFitOptions o;
-  o.camera = kCamera;
+  SceneFitOptions o = with_camera();
   EXPECT_THROW(fit_scene({}, o), std::invalid_argument);
   const Scene truth = scene_with(mouse_object(), 0.0);
   EXPECT_THROW(fit_scene({{"empty", {}, mouse_object()}}, o), std::invalid_argument);
