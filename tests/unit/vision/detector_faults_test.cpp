@@ -11,6 +11,13 @@ std::vector<Detection> one_box() {
   return {{Box{200, 150, 360, 270}, 41, 0.9f}};
 }
 
+// One frame of the injector on one_box() (class 41, a 640×480 image).
+std::vector<Detection> faulted_box(DetectorFaultInjector& f) {
+  auto d = one_box();
+  f.apply(d, 41, 640, 480);
+  return d;
+}
+
 TEST(DetectorFaults, NoFaultsLeaveTheDetectionsAlone) {
   DetectorFaultInjector f({});
   auto d = one_box();
@@ -28,8 +35,7 @@ TEST(DetectorFaults, JitterIsUnbiasedWithTheConfiguredSpread) {
   double sum = 0.0, sum2 = 0.0;
   const int n = 20000;
   for (int i = 0; i < n; ++i) {
-    auto d = one_box();
-    f.apply(d, 41, 640, 480);
+    const auto d = faulted_box(f);
     const double e = d[0].box.u_min - 200.0;
     sum += e;
     sum2 += e * e;
@@ -43,8 +49,7 @@ TEST(DetectorFaults, AspectJitterKeepsTheCentre) {
   DetectorFaults cfg;
   cfg.aspect_jitter = 0.1;
   DetectorFaultInjector f(cfg);
-  auto d = one_box();
-  f.apply(d, 41, 640, 480);
+  const auto d = faulted_box(f);
   EXPECT_NEAR(0.5 * (d[0].box.u_min + d[0].box.u_max), 280.0, 1e-9);
   EXPECT_NEAR(0.5 * (d[0].box.v_min + d[0].box.v_max), 210.0, 1e-9);
   EXPECT_NE(d[0].box.width(), 160.0);
@@ -60,8 +65,7 @@ TEST(DetectorFaults, DropoutsAndFalsePositivesHappenAtTheirRates) {
   int dropped = 0, extra = 0;
   const int n = 10000;
   for (int i = 0; i < n; ++i) {
-    auto d = one_box();
-    f.apply(d, 41, 640, 480);
+    const auto d = faulted_box(f);
     const bool has_true =
         std::any_of(d.begin(), d.end(), [](const Detection& x) { return x.box.u_min == 200.0; });
     dropped += has_true ? 0 : 1;
@@ -85,9 +89,7 @@ TEST(DetectorFaults, TheSameSeedGivesTheSameSequence) {
   cfg.seed = 99;
   DetectorFaultInjector a(cfg), b(cfg);
   for (int i = 0; i < 50; ++i) {
-    auto x = one_box(), y = one_box();
-    a.apply(x, 41, 640, 480);
-    b.apply(y, 41, 640, 480);
+    const auto x = faulted_box(a), y = faulted_box(b);
     ASSERT_EQ(x.size(), y.size());
     if (!x.empty()) {
       EXPECT_EQ(x[0].box.u_min, y[0].box.u_min);
