@@ -23,23 +23,46 @@ Outcome check_config(const std::string& name, const std::function<void(ConfigFil
   return {r.exit_code, r.err, r.out};
 }
 
-TEST(ControldConfig, ShippedConfigIsValidAndItsEffectiveConfigReadsBackTheSame) {
-  TempDir dir("config-roundtrip");
-  ConfigFiles files(dir, 1);
-  const std::string path = files.write();
-  const RunResult first = run({ILDVS_CONTROLD, "--config", path, "--print-config"}, 30s);
+// `edit` makes a configuration --check refuses: exit 2 and `message` in its stderr. The outcome, for more
+// checks.
+Outcome expect_refused(const std::string& name, const std::function<void(ConfigFiles&)>& edit,
+                       const std::string& message) {
+  SCOPED_TRACE(name);
+  Outcome r = check_config(name, edit);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.stderr_text.find(message), std::string::npos) << r.stderr_text;
+  return r;
+}
+
+// The same for a configuration with `key` set to `value`.
+Outcome expect_refused(const std::string& name, const std::string& key, const std::string& value,
+                       const std::string& message) {
+  return expect_refused(
+      name, [&](ConfigFiles& f) { f.set(key, value); }, message);
+}
+
+// --print-config of `files`, then of what it printed: the same but for the comment line naming the source.
+// `printed`: the first. Call it inside ASSERT_NO_FATAL_FAILURE.
+void expect_reads_back(TempDir& dir, ConfigFiles& files, std::string& printed) {
+  const RunResult first = run({ILDVS_CONTROLD, "--config", files.write(), "--print-config"}, 30s);
   ASSERT_EQ(first.exit_code, 0) << first.err;
-  const std::string effective = first.out;
-  EXPECT_NE(effective.find("rate_hz: 1000"), std::string::npos);
-  EXPECT_NE(effective.find("hold_decel_s: 0.5"), std::string::npos);
-  EXPECT_NE(effective.find("auto_resume: false"), std::string::npos);  // defaults are printed, not hidden
-  std::ofstream(dir.file("effective.yaml")) << effective;
+  printed = first.out;
+  std::ofstream(dir.file("effective.yaml")) << printed;
   const RunResult second =
       run({ILDVS_CONTROLD, "--config", dir.file("effective.yaml"), "--print-config"}, 30s);
   ASSERT_EQ(second.exit_code, 0) << second.err;
-  // The comment line names the source file; everything else must match.
-  const auto body = [](const std::string& s) { return s.substr(s.find('\n')); };
-  EXPECT_EQ(body(second.out), body(effective));
+  const auto body = [](const std::string& text) { return text.substr(text.find('\n')); };
+  EXPECT_EQ(body(second.out), body(printed));
+}
+
+TEST(ControldConfig, ShippedConfigIsValidAndItsEffectiveConfigReadsBackTheSame) {
+  TempDir dir("config-roundtrip");
+  ConfigFiles files(dir, 1);
+  std::string effective;
+  ASSERT_NO_FATAL_FAILURE(expect_reads_back(dir, files, effective));
+  EXPECT_NE(effective.find("rate_hz: 1000"), std::string::npos);
+  EXPECT_NE(effective.find("hold_decel_s: 0.5"), std::string::npos);
+  EXPECT_NE(effective.find("auto_resume: false"), std::string::npos);  // defaults are printed, not hidden
 }
 
 TEST(ControldConfig, ARobotBusSectionReadsBackTheSame) {
@@ -48,110 +71,74 @@ TEST(ControldConfig, ARobotBusSectionReadsBackTheSame) {
   files.set("bus",
             "{backend: udp, udp: {local_port: 47300, peer_port: 47301}, protocol: joint, can_fd: true,"
             " data_bitrate: 5000000}");
-  const RunResult first = run({ILDVS_CONTROLD, "--config", files.write(), "--print-config"}, 30s);
-  ASSERT_EQ(first.exit_code, 0) << first.err;
-  EXPECT_NE(first.out.find("protocol: joint"), std::string::npos) << first.out;
-  EXPECT_NE(first.out.find("node_ids: [1, 2, 3, 4, 5, 6, 7]"), std::string::npos)
-      << first.out;  // defaults shown
-  std::ofstream(dir.file("effective.yaml")) << first.out;
-  const RunResult second =
-      run({ILDVS_CONTROLD, "--config", dir.file("effective.yaml"), "--print-config"}, 30s);
-  ASSERT_EQ(second.exit_code, 0) << second.err;
-  const auto body = [](const std::string& s) { return s.substr(s.find('\n')); };
-  EXPECT_EQ(body(second.out), body(first.out));
+  std::string printed;
+  ASSERT_NO_FATAL_FAILURE(expect_reads_back(dir, files, printed));
+  EXPECT_NE(printed.find("protocol: joint"), std::string::npos) << printed;
+  EXPECT_NE(printed.find("node_ids: [1, 2, 3, 4, 5, 6, 7]"), std::string::npos) << printed;  // defaults shown
 }
 
 TEST(ControldConfig, ATablePlaneDepthTakesAHeightBelowTheBaseAndReadsBackTheSame) {
   TempDir dir("config-plane");
   ConfigFiles files(dir, 1);
   files.set("camera.depth", "{mode: table_plane, value_m: -0.25}");
-  const RunResult first = run({ILDVS_CONTROLD, "--config", files.write(), "--print-config"}, 30s);
-  ASSERT_EQ(first.exit_code, 0) << first.err;
-  EXPECT_NE(first.out.find("mode: table_plane"), std::string::npos) << first.out;
-  EXPECT_NE(first.out.find("value_m: -0.25"), std::string::npos) << first.out;
-  std::ofstream(dir.file("effective.yaml")) << first.out;
-  const RunResult second =
-      run({ILDVS_CONTROLD, "--config", dir.file("effective.yaml"), "--print-config"}, 30s);
-  ASSERT_EQ(second.exit_code, 0) << second.err;
+  std::string printed;
+  ASSERT_NO_FATAL_FAILURE(expect_reads_back(dir, files, printed));
+  EXPECT_NE(printed.find("mode: table_plane"), std::string::npos) << printed;
+  EXPECT_NE(printed.find("value_m: -0.25"), std::string::npos) << printed;
   // A length stays a length: the same value under object_size is refused, naming the key.
-  const auto r = check_config(
-      "size", [](ConfigFiles& f) { f.set("camera.depth", "{mode: object_size, value_m: -0.25}"); });
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.stderr_text.find("camera.depth.value_m: -0.25 is out of range"), std::string::npos)
-      << r.stderr_text;
+  expect_refused("size", "camera.depth", "{mode: object_size, value_m: -0.25}",
+                 "camera.depth.value_m: -0.25 is out of range");
 }
 
 TEST(ControldConfig, ABusThatCannotCarryTheCycleExits2WithTheNumbers) {
   // Seven CiA 402 drives on classic CAN at 1 kHz: commands, SYNC and feedback do not fit in 1 ms
   // (docs/design.md §4.2).
   const auto r =
-      check_config("bus-load", [](ConfigFiles& f) { f.set("bus", "{backend: udp, protocol: joint}"); });
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(
-      r.stderr_text.find("bus: the bus cannot carry this configuration: joint mode, 7 drives, classic CAN"),
-      std::string::npos)
-      << r.stderr_text;
+      expect_refused("bus-load", "bus", "{backend: udp, protocol: joint}",
+                     "bus: the bus cannot carry this configuration: joint mode, 7 drives, classic CAN");
   EXPECT_NE(r.stderr_text.find("% load, limit 90 %"), std::string::npos) << r.stderr_text;
 }
 
 TEST(ControldConfig, UnknownKeyExits2NamingIt) {
-  const auto r = check_config("unknown", [](ConfigFiles& f) { f.set("features.timeout_ms", "100"); });
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.stderr_text.find("features.timeout_ms: unknown key"), std::string::npos) << r.stderr_text;
+  const auto r = expect_refused("unknown", "features.timeout_ms", "100", "features.timeout_ms: unknown key");
   EXPECT_NE(r.stderr_text.find("controld.yaml:"), std::string::npos) << r.stderr_text;  // file:line
 }
 
 TEST(ControldConfig, WrongTypeExits2NamingTheKey) {
-  const auto r = check_config("type", [](ConfigFiles& f) { f.set("limits.linear.velocity_m_s", "fast"); });
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.stderr_text.find("limits.linear.velocity_m_s: expected a number, got 'fast'"),
-            std::string::npos)
-      << r.stderr_text;
+  expect_refused("type", "limits.linear.velocity_m_s", "fast",
+                 "limits.linear.velocity_m_s: expected a number, got 'fast'");
 }
 
 TEST(ControldConfig, NegativeRateExits2NamingTheKey) {
-  const auto r = check_config("rate", [](ConfigFiles& f) { f.set("loop.rate_hz", "-1000"); });
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.stderr_text.find("loop.rate_hz: -1000 is out of range"), std::string::npos) << r.stderr_text;
+  expect_refused("rate", "loop.rate_hz", "-1000", "loop.rate_hz: -1000 is out of range");
 }
 
 TEST(ControldConfig, InconsistentLimitsExit2NamingTheKey) {
-  const auto stop = check_config("stop", [](ConfigFiles& f) { f.set("limits.hold_decel_s", "0.1"); });
-  EXPECT_EQ(stop.exit_code, 2);
-  EXPECT_NE(stop.stderr_text.find("limits.hold_decel_s: 0.1 s is shorter than the worst-case stop time"),
-            std::string::npos)
-      << stop.stderr_text;
-  const auto box =
-      check_config("box", [](ConfigFiles& f) { f.set("limits.workspace.max_m", "[0.1, 0.5, 0.8]"); });
-  EXPECT_EQ(box.exit_code, 2);
-  EXPECT_NE(box.stderr_text.find("limits.workspace.max_m: element 0 must be greater than min_m"),
-            std::string::npos)
-      << box.stderr_text;
-  const auto axis = check_config(
-      "axis", [](ConfigFiles& f) { f.set("limits.angular.velocity_axis_rad_s", "[0.5, 0.9, 0.5]"); });
-  EXPECT_EQ(axis.exit_code, 2);
-  EXPECT_NE(
-      axis.stderr_text.find("limits.angular.velocity_axis_rad_s: element 1 (0.9) exceeds velocity_rad_s"),
-      std::string::npos)
-      << axis.stderr_text;
-  const auto law = check_config("law", [](ConfigFiles& f) { f.set("control.e1_px", "10"); });
-  EXPECT_EQ(law.exit_code, 2);
-  EXPECT_NE(law.stderr_text.find("control.e1_px: must be greater than e0_px"), std::string::npos)
-      << law.stderr_text;
+  const struct {
+    const char *name, *key, *value, *message;
+  } cases[] = {
+      {"stop", "limits.hold_decel_s", "0.1",
+       "limits.hold_decel_s: 0.1 s is shorter than the worst-case stop time"},
+      {"box", "limits.workspace.max_m", "[0.1, 0.5, 0.8]",
+       "limits.workspace.max_m: element 0 must be greater than min_m"},
+      {"axis", "limits.angular.velocity_axis_rad_s", "[0.5, 0.9, 0.5]",
+       "limits.angular.velocity_axis_rad_s: element 1 (0.9) exceeds velocity_rad_s"},
+      {"law", "control.e1_px", "10", "control.e1_px: must be greater than e0_px"},
+  };
+  for (const auto& c : cases)
+    expect_refused(c.name, c.key, c.value, c.message);
 }
 
 TEST(ControldConfig, MissingModelFileExits2NamingTheKey) {
-  const auto missing = check_config("model", [](ConfigFiles& f) {
-    f.set("node.model_file", "no-such-model.node");
-    f.set("control.scheme", "ildvs");
-  });
-  EXPECT_EQ(missing.exit_code, 2);
-  EXPECT_NE(missing.stderr_text.find("node.model_file: no such file"), std::string::npos)
-      << missing.stderr_text;
-  const auto none = check_config("model-none", [](ConfigFiles& f) { f.set("control.scheme", "ildvs"); });
-  EXPECT_EQ(none.exit_code, 2);
-  EXPECT_NE(none.stderr_text.find("control.scheme: scheme ildvs needs node.model_file"), std::string::npos)
-      << none.stderr_text;
+  expect_refused(
+      "model",
+      [](ConfigFiles& f) {
+        f.set("node.model_file", "no-such-model.node");
+        f.set("control.scheme", "ildvs");
+      },
+      "node.model_file: no such file");
+  expect_refused("model-none", "control.scheme", "ildvs",
+                 "control.scheme: scheme ildvs needs node.model_file");
 }
 
 TEST(ControldConfig, CorruptModelFileExits2WithTheLoadersReason) {
