@@ -57,6 +57,15 @@ ProcessRun run(const fs::path& dir, const std::string& yaml, const std::string& 
   return r;
 }
 
+// The detector section for a CenterNet model at `model` with the shipped class names: "detector:" on the
+// section's first line, "model:" on its third.
+std::string centernet_detector(const std::string& model) {
+  return "detector:\n"
+         "  kind: centernet\n"
+         "  model: " +
+         model + "\n  names: " + (repo_config_dir() / "coco.names").string() + "\n";
+}
+
 bool has(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
 }
@@ -130,15 +139,9 @@ TEST(PerceptionProcess, CheckAndPrintConfigAreTheOneCliOfBothProcesses) {
 TEST(PerceptionProcess, MissingModelFileIsAStartupErrorNamingKeyAndPath) {
   TempDir dir;
   fs::create_directories(dir.path() / "frames");
-  const ProcessRun r = run(dir.path(),
-                           "source: {kind: images, path: frames}\n"
-                           "detector:\n"
-                           "  kind: centernet\n"
-                           "  model: models/centernet.pb\n"
-                           "  names: " +
-                               (repo_config_dir() / "coco.names").string() +
-                               "\n"
-                               "target: {class: cup}\n");
+  const ProcessRun r =
+      run(dir.path(), "source: {kind: images, path: frames}\n" + centernet_detector("models/centernet.pb") +
+                          "target: {class: cup}\n");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_TRUE(has(r.err, "p.yaml:4: detector.model: '" + (dir.path() / "models/centernet.pb").string() +
                              "' does not exist or is not a file"))
@@ -149,12 +152,8 @@ TEST(PerceptionProcess, AModelFileThatIsNotAModelIsAStartupError) {
   TempDir dir;
   fs::create_directories(dir.path() / "frames");
   std::ofstream(dir.path() / "centernet.pb") << "not a protobuf";
-  const ProcessRun r = run(dir.path(),
-                           "source: {kind: images, path: frames}\n"
-                           "detector: {kind: centernet, model: centernet.pb, names: " +
-                               (repo_config_dir() / "coco.names").string() +
-                               "}\n"
-                               "target: {class: cup}\n");
+  const ProcessRun r = run(dir.path(), "source: {kind: images, path: frames}\n" +
+                                           centernet_detector("centernet.pb") + "target: {class: cup}\n");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_TRUE(has(r.err, (dir.path() / "centernet.pb").string() + ": cannot be loaded by OpenCV DNN"))
       << r.err;
@@ -388,8 +387,7 @@ TEST(PerceptionProcess, CenterNetOnTheVtestVideoTracksAPedestrian) {
   const ProcessRun r =
       run(dir.path(),
           "source: {kind: video, path: " + (sample_data_dir() / "vtest.avi").string() + "}\n" +
-              "detector: {kind: centernet, model: " + centernet_model().string() +
-              ", names: " + (repo_config_dir() / "coco.names").string() + "}\n" +
+              centernet_detector(centernet_model().string()) +
               "target: {class: person, min_confidence: 0.4}\n"
               "publish: {kind: none}\n"
               "output: {features_log: features.jsonl, annotate: images, annotate_path: annotated}\n",
