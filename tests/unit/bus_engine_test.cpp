@@ -174,6 +174,16 @@ TEST_P(PoseBusTest, UnrepresentableTargetIsRejectedNotSent) {
 INSTANTIATE_TEST_SUITE_P(ClassicAndFd, PoseBusTest, ::testing::Values(false, true),
                          [](const ::testing::TestParamInfo<bool>& p) { return p.param ? "fd" : "classic"; });
 
+// A hold at the robot's pose for 10 cycles: the drives booted and enabled, the arm at rest. The hold, to go
+// on.
+RobotCommand settled_hold(Rig& rig) {
+  RobotCommand hold;
+  hold.target = rig.robot->pose();
+  for (int k = 0; k < 10; ++k)
+    rig.cycle(hold);
+  return hold;
+}
+
 TEST(JointBus, StartsTheDrivesAndTracksACartesianPath) {
   Rig rig(test::joint_bus_settings());
   auto& robot = static_cast<robot_sim::JointRobot&>(*rig.robot);
@@ -207,10 +217,7 @@ TEST(JointBus, StartsTheDrivesAndTracksACartesianPath) {
 TEST(JointBus, EmergencyIsAFaultWithItsCodeAndResetRecovers) {
   Rig rig(test::joint_bus_settings());
   auto& robot = static_cast<robot_sim::JointRobot&>(*rig.robot);
-  RobotCommand hold;
-  hold.target = robot.pose();
-  for (int k = 0; k < 10; ++k)
-    rig.cycle(hold);
+  const RobotCommand hold = settled_hold(rig);
   ASSERT_EQ(rig.bus->health().faults, bus_fault_none);
   robot.inject_drive_fault(2, 0x2310, rig.out);
   rig.flush();
@@ -230,10 +237,7 @@ TEST(JointBus, EmergencyIsAFaultWithItsCodeAndResetRecovers) {
 
 TEST(JointBus, UnreachableTargetIsRejectedAndTheArmHolds) {
   Rig rig(test::joint_bus_settings());
-  RobotCommand hold;
-  hold.target = rig.robot->pose();
-  for (int k = 0; k < 10; ++k)
-    rig.cycle(hold);
+  const RobotCommand hold = settled_hold(rig);
   const auto before = static_cast<JointBus&>(*rig.bus).joint_targets();
   RobotCommand far = hold;
   far.enabled = true;
@@ -245,10 +249,7 @@ TEST(JointBus, UnreachableTargetIsRejectedAndTheArmHolds) {
 
 TEST(JointBus, SilentDrivesLoseHeartbeatAndFeedback) {
   Rig rig(test::joint_bus_settings());
-  RobotCommand hold;
-  hold.target = rig.robot->pose();
-  for (int k = 0; k < 10; ++k)
-    rig.cycle(hold);
+  const RobotCommand hold = settled_hold(rig);
   rig.robot->faults().silent = true;
   for (int k = 0; k < 350; ++k)
     rig.cycle(hold);
