@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "error_message.hpp"
 #include "kinematics/franka_panda.hpp"
 
 namespace ildvs::bus {
@@ -17,12 +18,7 @@ BusSettings parse(const std::string& yaml, double rate = 1000.0) {
 }
 
 std::string error_of(const std::string& yaml, double rate = 1000.0) {
-  try {
-    parse(yaml, rate);
-  } catch (const config::ConfigError& e) {
-    return e.what();
-  }
-  return "no error";
+  return test::error_message<config::ConfigError>([&] { parse(yaml, rate); }, "no error");
 }
 
 TEST(BusConfig, ShippedExampleParses) {

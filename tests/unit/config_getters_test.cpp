@@ -10,6 +10,7 @@
 #include "config/config_location.hpp"
 #include "config/yaml_config.hpp"
 #include "config/yaml_print.hpp"
+#include "error_message.hpp"
 
 namespace ildvs::config {
 namespace {
@@ -23,12 +24,7 @@ Node parse(const std::string& text) {
 // The message of the ConfigError `read` throws.
 template <typename F>
 std::string error_of(F read) {
-  try {
-    read();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "(no error)";
+  return test::error_message<ConfigError>(read);
 }
 
 TEST(ConfigGetters, IntegerInRange) {

@@ -12,6 +12,7 @@
 #include "bus/e2e.hpp"
 #include "bus/pose_protocol.hpp"
 #include "core/so3.hpp"
+#include "error_message.hpp"
 
 namespace ildvs::bus {
 namespace {
@@ -158,12 +159,7 @@ TEST(Dbc, ParseErrorsNameTheLine) {
 }
 
 std::string parse_error(const std::string& text) {
-  try {
-    dbc::parse(text, "x.dbc");
-  } catch (const dbc::DbcError& e) {
-    return e.what();
-  }
-  return "(no error)";
+  return test::error_message<dbc::DbcError>([&] { dbc::parse(text, "x.dbc"); });
 }
 
 // Numbers a hand-edited or hostile file can hold: a start bit of 2³²−1 used to wrap start + length to 0 and

@@ -10,6 +10,7 @@
 #include "dds/rate_stats.hpp"
 #include "dds/record_file.hpp"
 #include "dds/settings.hpp"
+#include "error_message.hpp"
 
 namespace ildvs::dds {
 namespace {
@@ -93,12 +94,7 @@ TEST(RecordFile, RoundTripsEntriesInOrder) {
 }
 
 std::string parse_error(const std::string& text) {
-  try {
-    parse_recording(text, "rec.jsonl");
-  } catch (const RecordError& e) {
-    return e.what();
-  }
-  return "(no error)";
+  return test::error_message<RecordError>([&] { parse_recording(text, "rec.jsonl"); });
 }
 
 // A recorder killed mid-write leaves an unterminated last line: skipped and reported, everything before kept.
@@ -188,12 +184,7 @@ class SettingsFile : public ::testing::Test {
     return (dir / "dds.yaml").string();
   }
   std::string error(const std::string& yaml) {
-    try {
-      load_settings(write(yaml));
-    } catch (const config::ConfigError& e) {
-      return e.what();
-    }
-    return "(no error)";
+    return test::error_message<config::ConfigError>([&] { load_settings(write(yaml)); });
   }
 };
 

@@ -9,6 +9,7 @@
 
 #include "dds/msgs.hpp"
 #include "dds/sample_json.hpp"
+#include "error_message.hpp"
 #include "support/random_sample.hpp"
 
 namespace ildvs::dds {
@@ -60,12 +61,9 @@ std::string decode_error(const StructLayout& layout, const std::function<void(Js
   std::vector<unsigned char> sample(layout.size, 0);
   Json j = sample_to_json(layout, sample.data());
   corrupt(j);
-  try {
+  return test::error_message<SampleError>([&] {
     sample_from_json(layout, j, sample.data(), std::string(layout.name == "Status_" ? "status" : "sample"));
-  } catch (const SampleError& e) {
-    return e.what();
-  }
-  return "(no error)";
+  });
 }
 
 TEST(DdsJson, DecodingErrorsNameTheField) {

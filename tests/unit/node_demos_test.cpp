@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/so3.hpp"
+#include "error_message.hpp"
 #include "node_train/demo_csv.hpp"
 #include "node_train/preprocess.hpp"
 
@@ -29,12 +30,7 @@ std::string two_demos(int n) {
 
 std::string error_of(const std::string& text) {
   std::istringstream in(text);
-  try {
-    parse_demo_csv(in, "demos.csv");
-  } catch (const DemoFormatError& e) {
-    return e.what();
-  }
-  return "";
+  return test::error_message<DemoFormatError>([&] { parse_demo_csv(in, "demos.csv"); }, "");
 }
 
 TEST(DemoCsv, LoadsTheShippedDemonstrations) {

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <limits>
 
+#include "error_message.hpp"
 #include "node/model.hpp"
 #include "node_test_model.hpp"
 
@@ -26,12 +27,7 @@ void reseal(Bytes& b) {
 }
 
 std::string decode_error(const Bytes& b) {
-  try {
-    decode_model(b, "m.node");
-  } catch (const ModelFormatError& e) {
-    return e.what();
-  }
-  return "";
+  return test::error_message<ModelFormatError>([&] { decode_model(b, "m.node"); }, "");
 }
 
 NodeModel sample_model() {
