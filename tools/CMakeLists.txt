@@ -5,6 +5,13 @@ target_include_directories(ildvs_tool_bus PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ildvs_tool_bus PUBLIC ildvs_bus_io ildvs_cli ildvs_rt ildvs_stats)
 ildvs_defaults(ildvs_tool_bus)
 
+# The DDS options every DDS tool shares (--dds-config, --domain, --identity): the `ildvs` commands and
+# ildvs-dds-latency.
+add_library(ildvs_tool_dds STATIC common/dds_options.cpp)
+target_include_directories(ildvs_tool_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ildvs_tool_dds PUBLIC ildvs_dds ildvs_cli)
+ildvs_defaults(ildvs_tool_dds)
+
 # What the closed-loop commands (`ildvs demo`, `ildvs evaluate`) are built from, as a library the tests link
 # too: run configs, the operator seat, process supervision, a live run over the real processes, the model
 # cache, and the evaluation's plan, run modes and report.
@@ -22,7 +29,7 @@ target_include_directories(ildvs_closed_loop_runs PUBLIC ${CMAKE_CURRENT_SOURCE_
 target_link_libraries(ildvs_closed_loop_runs PUBLIC
   ildvs_eval ildvs_controld_config ildvs_controld_shell ildvs_perception_config ildvs_perception ildvs_demo ildvs_dds ildvs_wire ildvs_node ildvs_sim_scene ildvs_plot ildvs_fileio
   ildvs_safety ildvs_detector_faults_config ildvs_process ildvs_rt
-  ildvs_cli yaml-cpp opencv_core)
+  ildvs_cli ildvs_tool_dds yaml-cpp opencv_core)
 ildvs_defaults(ildvs_closed_loop_runs)
 
 # `ildvs security`: DDS Security set-ups (CA, identities, signed documents) with Debian's OpenSSL (libcrypto),
@@ -59,7 +66,8 @@ target_compile_definitions(ildvs PRIVATE
 add_dependencies(ildvs ildvs-controld ildvs-perception ildvs-simrobot)
 
 # One-way features latency between two processes, for tools/scripts/bench-dds-latency.
-ildvs_executable(ildvs-dds-latency SOURCES dds_latency/dds_latency.cpp DEPS ildvs_dds ildvs_cli ildvs_rt ildvs_stats)
+ildvs_executable(ildvs-dds-latency SOURCES dds_latency/dds_latency.cpp
+  DEPS ildvs_dds ildvs_cli ildvs_rt ildvs_stats ildvs_tool_dds)
 
 # ildvs-simrobot: a simulated arm on the robot bus (both backends, both protocols, fault injection).
 ildvs_executable(ildvs-simrobot SOURCES simrobot/main.cpp DEPS ildvs_tool_bus ildvs_robot_sim)

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "cli/args.hpp"
+#include "common/dds_options.hpp"
 #include "dds/entity.hpp"
 #include "rt/periodic_wakeup.hpp"
 #include "stats/summary.hpp"
@@ -23,8 +24,7 @@ struct Options {
   std::string mode;
   double rate = 1000.0, timeout = 60.0;
   std::uint64_t count = 1000, warmup = 20;
-  int domain = -1;
-  std::string settings = dds::default_settings_path();
+  tools::DdsOptions dds_options;
   std::string qos = "features";
 };
 
@@ -40,14 +40,8 @@ dds::QosProfile qos_of(const Options& o, const dds::Participant& p) {
   return q;
 }
 
-dds::Settings settings_of(const Options& o) {
-  dds::Settings s = dds::load_settings(o.settings);
-  if (o.domain >= 0) s.domain_id = o.domain;
-  return s;
-}
-
 int run_sub(const Options& o) {
-  dds::Participant p(settings_of(o), "ildvs-dds-latency sub", dds::Role::controld);
+  dds::Participant p(tools::load_settings(o.dds_options), "ildvs-dds-latency sub", dds::Role::controld);
   dds::Reader<msg::Features> reader(p, qos_of(o, p));
   const std::uint64_t last = o.warmup + o.count;
   std::vector<double> latency_us;
@@ -78,7 +72,7 @@ int run_sub(const Options& o) {
 }
 
 int run_pub(const Options& o) {
-  dds::Participant p(settings_of(o), "ildvs-dds-latency pub", dds::Role::perception);
+  dds::Participant p(tools::load_settings(o.dds_options), "ildvs-dds-latency pub", dds::Role::perception);
   dds::Writer<msg::Features> writer(p, qos_of(o, p));
   if (!writer.wait_for_readers(1, std::chrono::seconds(10))) {
     std::fprintf(stderr, "ildvs-dds-latency pub: no subscriber within 10 s\n");
@@ -113,11 +107,10 @@ int main(int argc, char** argv) {
       .option("--count", o.count, "samples measured (after the warm-up)")
       .option("--warmup", o.warmup, "samples sent first and not measured (discovery settling)")
       .option("--timeout", o.timeout, "sub: give up after this many seconds")
-      .option("--domain", o.domain, "DDS domain id (-1: the settings file's)")
-      .option("--dds-config", o.settings, "DDS settings file")
       .choice("--qos", o.qos, {"features", "plain", "reliable"},
               "features: the topic's profile; plain: without deadline and liveliness; reliable: reliable "
               "delivery");
+  tools::add_dds_options(args, o.dds_options);
   if (auto rc = args.parse(argc, argv)) return *rc;
   try {
     if (o.mode == "sub") return run_sub(o);

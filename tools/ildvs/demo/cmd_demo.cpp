@@ -15,6 +15,7 @@
 #include <optional>
 
 #include "cli/args.hpp"
+#include "common/dds_options.hpp"
 #include "control/feature_screen.hpp"
 #include "dds/wire_pose.hpp"
 #include "demo/demo_report.hpp"
@@ -141,7 +142,7 @@ std::optional<std::string> demo_model(const Options& o, const std::string& demos
   return model;
 }
 
-DemoConfigFiles write_configs(const Options& o, const topic::DdsOptions& dds_options, const DemoInputs& task,
+DemoConfigFiles write_configs(const Options& o, const DdsOptions& dds_options, const DemoInputs& task,
                               const std::string& out, const std::string& model) {
   DemoConfigInputs in =
       demo_config_inputs(out, o.source_dir, dds_options.settings_path, dds_options.domain, task.world_file,
@@ -239,7 +240,7 @@ void write_plots(const Options& o, const demo::DemoTask& task, const DemoConfigF
 }
 
 // Sets up, servos, reports. Returns the exit code.
-int run(const Options& o, const topic::DdsOptions& dds_options) {
+int run(const Options& o, const DdsOptions& dds_options) {
   const std::optional<DemoInputs> task = load_task(o);
   if (!task) return 2;
   const std::string out = prepare_out_dir(o.out);
@@ -270,7 +271,7 @@ int run(const Options& o, const topic::DdsOptions& dds_options) {
 
 int demo_main(int argc, char** argv) {
   Options o;
-  topic::DdsOptions dds_options;
+  DdsOptions dds_options;
   cli::ArgParser args(
       "ildvs demo",
       "The whole closed loop on a real demonstration task: simulated camera -> ildvs-perception -> "
@@ -308,7 +309,7 @@ int demo_main(int argc, char** argv) {
       .epilog(
           "Exit codes: 0 converged without a fault and both processes exited cleanly, 1 otherwise, 2 bad "
           "arguments or input.");
-  topic::add_dds_options(args, dds_options);
+  add_dds_options(args, dds_options);
   if (auto code = args.parse(argc, argv)) return *code;
   if (o.demo < 0 || !(o.timeout_s > 0.0) || o.settle_s < 0.0) {
     std::fprintf(stderr, "ildvs demo: --demo must be >= 0, --timeout > 0, --settle >= 0\n");

@@ -12,6 +12,7 @@
 
 #include "cli/args.hpp"
 #include "cli/progress.hpp"
+#include "common/dds_options.hpp"
 #include "config/yaml_config.hpp"
 #include "control/feature_screen.hpp"
 #include "hil_run.hpp"
@@ -118,7 +119,7 @@ int evaluate_main(int argc, char** argv) {
   std::uint64_t seed = 1;
   double horizon_s = -1.0;
   bool print_config = false;
-  topic::DdsOptions dds_options;
+  DdsOptions dds_options;
   cli::ArgParser args(
       "ildvs evaluate",
       "The paper's comparison of DVS, IIL and IL-DVS (Table 1, its bar charts and eta over time) "
@@ -155,7 +156,7 @@ int evaluate_main(int argc, char** argv) {
       .epilog(
           "Exit codes: 0 every run completed, 1 a run failed (its row in runs.csv says why), 2 bad arguments "
           "or input.");
-  topic::add_dds_options(args, dds_options);
+  add_dds_options(args, dds_options);
   if (auto code = args.parse(argc, argv)) return *code;
 
   PlanOptions plan;

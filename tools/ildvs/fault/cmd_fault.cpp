@@ -11,6 +11,7 @@
 
 #include "cli/args.hpp"
 #include "cli/progress.hpp"
+#include "common/dds_options.hpp"
 #include "config/config_location.hpp"
 #include "fault_catalog.hpp"
 #include "fault_report.hpp"
@@ -42,7 +43,7 @@ int run_main(int argc, char** argv) {
   bool quick = false;
   std::string only, out;
   std::string source_dir = ILDVS_SOURCE_DIR;
-  topic::DdsOptions dds_options;
+  DdsOptions dds_options;
   cli::ArgParser args("ildvs fault run",
                       "Inject each fault into its own set of real processes, measure the reaction, write "
                       "faults.md and faults.csv.");
@@ -50,7 +51,7 @@ int run_main(int argc, char** argv) {
       .option("--only", only, "comma-separated fault names (ildvs fault list)")
       .option("--out", out, "output folder (required): the report and every fault's configs and logs")
       .option("--source-dir", source_dir, "the checkout (config/, data/demos)");
-  topic::add_dds_options(args, dds_options);
+  add_dds_options(args, dds_options);
   args.epilog(
       "Exit codes: 0 every fault met its expectation or could not be injected on this host (skipped, the\n"
       "reason said), 1 one did not (or its rig failed), 2 bad arguments.");

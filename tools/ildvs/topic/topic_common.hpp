@@ -1,4 +1,4 @@
-// What every `ildvs topic` subcommand shares: the DDS options (--dds-config, --domain), topic-name lookup
+// What every `ildvs topic` subcommand shares: the DDS options (common/dds_options.hpp), topic-name lookup
 // with a helpful error, and SIGINT/SIGTERM handling for the long-running ones (echo, hz, record, replay).
 #pragma once
 
@@ -9,25 +9,12 @@
 #include <vector>
 
 #include "cli/args.hpp"
+#include "common/dds_options.hpp"
 #include "dds/entity.hpp"
 #include "dds/settings.hpp"
 #include "dds/topics.hpp"
 
 namespace ildvs::tools::topic {
-
-struct DdsOptions {
-  std::string settings_path = dds::default_settings_path();
-  int domain = -1;                    // -1: the settings file's domain_id
-  std::string identity = "observer";  // the DDS Security role (--identity), when the settings enable security
-};
-
-void add_dds_options(cli::ArgParser& args, DdsOptions& options);
-// --identity ROLE for the tools that create their own participant: `default_role` is the one with the rights
-// the tool needs (observer for the read-only tools, operator for `pub`).
-void add_identity_option(cli::ArgParser& args, DdsOptions& options, dds::Role default_role);
-dds::Role identity(const DdsOptions& options);
-// Loads the settings file and applies --domain. Throws config::ConfigError (exit 2 in the callers).
-dds::Settings load_settings(const DdsOptions& options);
 
 // nullptr after printing "<program>: unknown topic 'x' (expected features, command, status)" to stderr.
 const dds::TopicSpec* lookup_topic(const std::string& program, const std::string& name);
