@@ -31,6 +31,16 @@ std::optional<Box> fake_box(const Pose& p) {
   return Box{100.0 + du, 100.0 + dv, 180.0 + du, 200.0 + dv};
 }
 
+// The cup demonstrations' perturbed starts as a 640×480 fake camera sees them.
+PerturbedStarts cup_starts(const PerturbationOptions& o, const BoxFromPose& box = fake_box) {
+  return perturbed_starts(cup_set(), 640, 480, box, o);
+}
+
+// The first sample of the demonstration `start` perturbs.
+const DemoSample& first_sample(const PerturbedStart& start) {
+  return cup_set().demos[static_cast<std::size_t>(start.demo)].samples.front();
+}
+
 Box recorded(const DemoSample& s) {
   return {s.bbox_normalised[0] * 640, s.bbox_normalised[1] * 480, s.bbox_normalised[2] * 640,
           s.bbox_normalised[3] * 480};
@@ -41,11 +51,11 @@ TEST(PerturbedStarts, AnUnperturbedStartIsTheDemonstrationsOwnFirstSample) {
   o.starts_per_demo = 3;
   o.position_radius_m = 0.0;
   o.angle_deg = 0.0;
-  const PerturbedStarts s = perturbed_starts(cup_set(), 640, 480, fake_box, o);
+  const PerturbedStarts s = cup_starts(o);
   ASSERT_EQ(s.starts.size(), 12u);
   EXPECT_EQ(s.rejected, 0);
   for (const auto& start : s.starts) {
-    const DemoSample& first = cup_set().demos[static_cast<std::size_t>(start.demo)].samples.front();
+    const DemoSample& first = first_sample(start);
     EXPECT_EQ(start.base_T_ee.position, first.position_m);
     EXPECT_NEAR(angle_between_deg(start.base_T_ee.orientation, first.orientation), 0.0, 1e-9);
     const Box r = recorded(first);
@@ -58,11 +68,11 @@ TEST(PerturbedStarts, OffsetsAreUniformInTheBallsAndTheBoxMovesWithThePose) {
   PerturbationOptions o;
   o.starts_per_demo = 500;
   o.seed = 7;
-  const PerturbedStarts s = perturbed_starts(cup_set(), 640, 480, fake_box, o);
+  const PerturbedStarts s = cup_starts(o);
   ASSERT_EQ(s.starts.size(), 2000u);
   double mean_cm = 0.0, mean_deg = 0.0, max_cm = 0.0, max_deg = 0.0;
   for (const auto& start : s.starts) {
-    const DemoSample& first = cup_set().demos[static_cast<std::size_t>(start.demo)].samples.front();
+    const DemoSample& first = first_sample(start);
     const double cm = 100.0 * (start.base_T_ee.position - first.position_m).norm();
     const double deg = angle_between_deg(start.base_T_ee.orientation, first.orientation);
     EXPECT_NEAR(cm, start.offset_cm, 1e-9);
@@ -83,11 +93,10 @@ TEST(PerturbedStarts, OffsetsAreUniformInTheBallsAndTheBoxMovesWithThePose) {
   EXPECT_GT(max_cm, 4.9);
   EXPECT_GT(max_deg, 14.7);
   // The same seed gives the same starts; another seed others.
-  const PerturbedStarts again = perturbed_starts(cup_set(), 640, 480, fake_box, o);
+  const PerturbedStarts again = cup_starts(o);
   EXPECT_EQ(again.starts[1234].base_T_ee.position, s.starts[1234].base_T_ee.position);
   o.seed = 8;
-  EXPECT_NE(perturbed_starts(cup_set(), 640, 480, fake_box, o).starts[0].base_T_ee.position,
-            s.starts[0].base_T_ee.position);
+  EXPECT_NE(cup_starts(o).starts[0].base_T_ee.position, s.starts[0].base_T_ee.position);
 }
 
 TEST(PerturbedStarts, StartsThatSeeNoObjectAreDrawnAgain) {
@@ -95,15 +104,15 @@ TEST(PerturbedStarts, StartsThatSeeNoObjectAreDrawnAgain) {
   PerturbationOptions o;
   o.starts_per_demo = 100;
   o.position_radius_m = 0.2;
-  const PerturbedStarts s = perturbed_starts(cup_set(), 640, 480, fake_box, o);
+  const PerturbedStarts s = cup_starts(o);
   EXPECT_EQ(s.starts.size(), 400u);
   EXPECT_GT(s.rejected, 10);
   for (const auto& start : s.starts)
     EXPECT_LE(start.base_T_ee.position.z(), 0.2);
   const BoxFromPose blind = [](const Pose&) -> std::optional<Box> { return std::nullopt; };
-  EXPECT_THROW(perturbed_starts(cup_set(), 640, 480, blind, o), std::invalid_argument);
+  EXPECT_THROW(cup_starts(o, blind), std::invalid_argument);
   o.starts_per_demo = 0;
-  EXPECT_THROW(perturbed_starts(cup_set(), 640, 480, fake_box, o), std::invalid_argument);
+  EXPECT_THROW(cup_starts(o), std::invalid_argument);
 }
 
 // A model whose flow is the linear attractor towards the task goal. Of the envelope only the position block
@@ -125,7 +134,7 @@ node::NodeModel attractor(double k_per_tau) {
 TEST(Robustness, AnAttractorReachesTheTaskGoalFromEveryStart) {
   PerturbationOptions po;
   po.starts_per_demo = 10;
-  const PerturbedStarts s = perturbed_starts(cup_set(), 640, 480, fake_box, po);
+  const PerturbedStarts s = cup_starts(po);
   RobustnessOptions ro;
   ro.common_goal = task_goal(cup_set());
   const node::NodeModel model = attractor(8.0);  // e^-8: the offsets shrink to 3e-4 by tau = 1
@@ -156,7 +165,7 @@ TEST(Robustness, AnAttractorReachesTheTaskGoalFromEveryStart) {
 TEST(Robustness, ARunawayFlowLeavesTheEnvelopeAndIsFlagged) {
   PerturbationOptions po;
   po.starts_per_demo = 5;
-  const PerturbedStarts s = perturbed_starts(cup_set(), 640, 480, fake_box, po);
+  const PerturbedStarts s = cup_starts(po);
   RobustnessOptions ro;
   ro.common_goal = task_goal(cup_set());
   const auto outcomes = run_starts(attractor(-3.0), cup_set(), s.starts, ro);
@@ -177,7 +186,7 @@ TEST(Robustness, ARunawayFlowLeavesTheEnvelopeAndIsFlagged) {
 TEST(Robustness, OutcomesDoNotDependOnThreadsOrPeriod) {
   PerturbationOptions po;
   po.starts_per_demo = 7;
-  const PerturbedStarts s = perturbed_starts(cup_set(), 640, 480, fake_box, po);
+  const PerturbedStarts s = cup_starts(po);
   RobustnessOptions one, three;
   one.threads = 1;
   three.threads = 3;
