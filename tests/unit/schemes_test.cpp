@@ -56,33 +56,46 @@ TEST(Schemes, IilPassesSigmaStraightThrough) {
   EXPECT_NEAR(out.law.eta, (in.features - in.desired).norm(), 1e-12);
 }
 
-TEST(Schemes, FullSplitKeepsTheNormRateAtMinusLambdaEta) {
-  const SchemeParams p = params(Scheme::ildvs, SigmaSplit::full);
-  const SchemeInput in = input(30.0);  // η ≈ 180 px > e1: pure large projection
+// Far from the goal (η ≈ 180 px > e1: pure large projection), with either split of σ: the error norm decays
+// at −λη as the law promises, and the output is the same motion in both frames.
+class LargeProjectionPhase : public ::testing::TestWithParam<SigmaSplit> {};
+
+TEST_P(LargeProjectionPhase, KeepsTheNormRateAtMinusLambdaEtaInBothFrames) {
+  const SchemeParams p = params(Scheme::ildvs, GetParam());
+  const SchemeInput in = input(30.0);
   const SchemeOutput out = compute_scheme(in, p);
   ASSERT_EQ(out.status, Status::ok);
   ASSERT_EQ(out.law.branch, LawBranch::large_projection);
   EXPECT_NEAR(eta_rate(out, p, in), -p.law.lambda * out.law.eta, 1e-9 * out.law.eta);
-  // σ went in as a camera twist, transformed with the hand-eye and the measured orientation.
-  EXPECT_LT((out.sigma_camera - base_to_camera(in.sigma_base, p.ee_T_cam, in.base_R_ee)).norm(), 1e-12);
-  // and the output is the same motion in both frames.
   EXPECT_LT((out.velocity_camera - base_to_camera(out.velocity_base, p.ee_T_cam, in.base_R_ee)).norm(),
             1e-12);
+}
+
+INSTANTIATE_TEST_SUITE_P(Schemes, LargeProjectionPhase,
+                         ::testing::Values(SigmaSplit::full, SigmaSplit::paper),
+                         [](const auto& info) { return info.param == SigmaSplit::full ? "full" : "paper"; });
+
+TEST(Schemes, FullSplitTransformsSigmaToTheCameraAndDiffersFromDvs) {
+  const SchemeParams p = params(Scheme::ildvs, SigmaSplit::full);
+  const SchemeInput in = input(30.0);  // large projection (LargeProjectionPhase)
+  const SchemeOutput out = compute_scheme(in, p);
+  ASSERT_EQ(out.status, Status::ok);
+  // σ went in as a camera twist, transformed with the hand-eye and the measured orientation.
+  EXPECT_LT((out.sigma_camera - base_to_camera(in.sigma_base, p.ee_T_cam, in.base_R_ee)).norm(), 1e-12);
   const SchemeOutput dvs = compute_scheme(in, params(Scheme::dvs, SigmaSplit::full));
   EXPECT_GT((out.velocity_base - dvs.velocity_base).norm(), 1e-3);
 }
 
-TEST(Schemes, PaperSplitSendsSigmasRotationAndStillDecaysTheNormAtMinusLambdaEta) {
+TEST(Schemes, PaperSplitSendsSigmasRotationAndCompensatesItsImageMotion) {
   const SchemeParams p = params(Scheme::ildvs, SigmaSplit::paper);
-  const SchemeInput in = input(30.0);  // η ≈ 180 px > e1: pure large projection
+  const SchemeInput in = input(30.0);  // large projection (LargeProjectionPhase)
   const SchemeOutput out = compute_scheme(in, p);
   ASSERT_EQ(out.status, Status::ok);
-  ASSERT_EQ(out.law.branch, LawBranch::large_projection);
   // The orientation is the NODE's: the commanded angular velocity is σ's, untouched.
   EXPECT_LT((out.velocity_base.tail<3>() - in.sigma_base.tail<3>()).norm(), 1e-12);
-  // The translation compensates the image motion of that rotation: the norm still decays at λ.
-  EXPECT_NEAR(eta_rate(out, p, in), -p.law.lambda * out.law.eta, 1e-9 * out.law.eta);
-  // Without the compensation (the authors drop the 6-D law's angular part) it would not.
+  // The translation compensates the image motion of that rotation (the norm still decays at λ:
+  // LargeProjectionPhase); without the compensation (the authors drop the 6-D law's angular part) it would
+  // not.
   SchemeOutput no_rotation = compute_scheme(
       [&] {
         SchemeInput i = in;
@@ -92,9 +105,6 @@ TEST(Schemes, PaperSplitSendsSigmasRotationAndStillDecaysTheNormAtMinusLambdaEta
       p);
   no_rotation.velocity_camera.tail<3>() = out.velocity_camera.tail<3>();
   EXPECT_GT(std::abs(eta_rate(no_rotation, p, in) + p.law.lambda * out.law.eta), 0.1 * out.law.eta);
-  // The same motion in both frames.
-  EXPECT_LT((out.velocity_camera - base_to_camera(out.velocity_base, p.ee_T_cam, in.base_R_ee)).norm(),
-            1e-12);
 }
 
 TEST(Schemes, PaperSplitKeepsSigmasRotationNearTheGoalWhereTheFullSplitLosesIt) {
