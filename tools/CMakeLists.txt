@@ -12,6 +12,13 @@ target_include_directories(ildvs_tool_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ildvs_tool_dds PUBLIC ildvs_dds ildvs_cli)
 ildvs_defaults(ildvs_tool_dds)
 
+# The fault suite's scripted features writer (ildvs/fault/scripted_features.hpp), also the integration tests'
+# scripted perception's source of samples.
+add_library(ildvs_scripted_features STATIC ildvs/fault/scripted_features.cpp)
+target_include_directories(ildvs_scripted_features PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/ildvs)
+target_link_libraries(ildvs_scripted_features PUBLIC ildvs_dds ildvs_sim ildvs_core ildvs_rt ildvs_clock)
+ildvs_defaults(ildvs_scripted_features)
+
 # What the closed-loop commands (`ildvs demo`, `ildvs evaluate`) are built from, as a library the tests link
 # too: run configs, the operator seat, process supervision, a live run over the real processes, the model
 # cache, and the evaluation's plan, run modes and report.
@@ -20,7 +27,7 @@ add_library(ildvs_closed_loop_runs STATIC
   ildvs/runs/live_run.cpp ildvs/runs/model_cache.cpp ildvs/topic/topic_common.cpp
   ildvs/evaluate/evaluate_config.cpp ildvs/evaluate/plan.cpp ildvs/evaluate/inprocess_run.cpp
   ildvs/evaluate/hil_run.cpp ildvs/evaluate/host_timing.cpp ildvs/evaluate/run_metrics.cpp ildvs/evaluate/report.cpp
-  ildvs/fault/scripted_features.cpp ildvs/fault/fault_rig.cpp ildvs/fault/motion_check.cpp
+  ildvs/fault/fault_rig.cpp ildvs/fault/motion_check.cpp
   ildvs/fault/fault_steps.cpp ildvs/fault/faults_features.cpp ildvs/fault/faults_processes.cpp
   ildvs/fault/faults_commands.cpp ildvs/fault/faults_bus.cpp ildvs/fault/faults_files.cpp
   ildvs/fault/fault_catalog.cpp ildvs/fault/fault_report.cpp)
@@ -29,7 +36,7 @@ target_include_directories(ildvs_closed_loop_runs PUBLIC ${CMAKE_CURRENT_SOURCE_
 target_link_libraries(ildvs_closed_loop_runs PUBLIC
   ildvs_eval ildvs_controld_config ildvs_controld_shell ildvs_perception_config ildvs_perception ildvs_demo ildvs_dds ildvs_wire ildvs_node ildvs_sim_scene ildvs_plot ildvs_fileio
   ildvs_safety ildvs_detector_faults_config ildvs_process ildvs_rt
-  ildvs_cli ildvs_tool_dds yaml-cpp opencv_core)
+  ildvs_cli ildvs_tool_dds ildvs_scripted_features yaml-cpp opencv_core)
 ildvs_defaults(ildvs_closed_loop_runs)
 
 # `ildvs security`: DDS Security set-ups (CA, identities, signed documents) with Debian's OpenSSL (libcrypto),

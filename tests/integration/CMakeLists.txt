@@ -14,9 +14,9 @@ target_compile_definitions(test_topic_tools PRIVATE
   ILDVS_TEST_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 
 # ildvs-controld with a scripted perception publisher (closed loop through DDS) and the test as operator.
-# Its features are the fault suite's scripted writer's (tools/ildvs/fault/scripted_features.hpp).
+# Its samples are the fault suite's scripted writer's (tools/ildvs/fault/scripted_features.hpp).
 ildvs_executable(scripted_perception SOURCES scripted_perception.cpp
-  DEPS ildvs_closed_loop_runs ildvs_controld_shell ildvs_sim ildvs_cli)
+  DEPS ildvs_controld_shell ildvs_sim ildvs_cli ildvs_scripted_features)
 
 function(ildvs_controld_test name)
   ildvs_test(${name} SOURCES ${ARGN} DEPS ildvs_dds ildvs_node ildvs_test_support yaml-cpp LABELS integration)

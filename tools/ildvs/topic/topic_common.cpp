@@ -91,7 +91,8 @@ TopicReaders::TopicReaders(const ReadOptions& options, const std::string& verb,
         dds::with_history_depth(dds::topic_qos(t->id, participant_.qos_timings()), history_depth)));
     ws_.attach(readers_.back()->data_condition(), static_cast<dds_attach_t>(readers_.size()));
   }
-  end_ = std::chrono::steady_clock::now() + std::chrono::duration<double>(duration_s_);
+  end_ = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                std::chrono::duration<double>(duration_s_));
 }
 
 bool TopicReaders::running() {

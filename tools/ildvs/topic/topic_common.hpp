@@ -39,18 +39,25 @@ class MatchReporter {
   std::vector<const dds::RawReader*> readers_;
 };
 
-// What the tools that read topics until Ctrl-C or --duration share (echo, hz, record): a participant of their
-// own (settings and identity from the options, named for `verb`), one reader a topic with a history of
-// `history_depth`, the wait between takes, and the matched-writer lines on stderr. Installs the stop
-// handlers.
+// What the tools that read topics until Ctrl-C, --duration or --count share (echo, hz, record): their
+// options, a participant of their own (settings and identity from the options, named for `verb`), one reader
+// a topic with a history of `history_depth`, the wait between takes, and the matched-writer lines on stderr.
 //   while (in.running()) { in.wait(); while (in.reader(0).take_raw(buffer)) ...; }
+struct ReadOptions {
+  DdsOptions dds;
+  double duration_s = 0.0;  // 0: until Ctrl-C
+  std::uint64_t count = 0;  // samples; 0: no limit (the tool counts them)
+};
+// --duration, --count, the DDS options and --identity (observer).
+void add_read_options(cli::ArgParser& args, ReadOptions& options);
+
 class TopicReaders {
  public:
-  TopicReaders(const DdsOptions& options, const std::string& verb,
-               const std::vector<const dds::TopicSpec*>& topics, std::int32_t history_depth,
-               double duration_s);
+  // Installs the stop handlers. Throws std::invalid_argument for a negative --duration.
+  TopicReaders(const ReadOptions& options, const std::string& verb,
+               const std::vector<const dds::TopicSpec*>& topics, std::int32_t history_depth);
 
-  // False once Ctrl-C came or `duration_s` (0: no limit) has passed; reports changed writer matches first.
+  // False once Ctrl-C came or --duration (0: no limit) has passed; reports changed writer matches first.
   bool running();
   // Up to 20 ms for a sample on any of the readers.
   void wait();
