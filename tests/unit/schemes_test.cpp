@@ -73,7 +73,9 @@ TEST_P(LargeProjectionPhase, KeepsTheNormRateAtMinusLambdaEtaInBothFrames) {
 
 INSTANTIATE_TEST_SUITE_P(Schemes, LargeProjectionPhase,
                          ::testing::Values(SigmaSplit::full, SigmaSplit::paper),
-                         [](const auto& info) { return info.param == SigmaSplit::full ? "full" : "paper"; });
+                         [](const ::testing::TestParamInfo<SigmaSplit>& split) {
+                           return split.param == SigmaSplit::full ? "full" : "paper";
+                         });
 
 TEST(Schemes, FullSplitTransformsSigmaToTheCameraAndDiffersFromDvs) {
   const SchemeParams p = params(Scheme::ildvs, SigmaSplit::full);
