@@ -5,19 +5,20 @@
 
 #include <chrono>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <set>
 #include <sstream>
 
 #include "cli/args.hpp"
 #include "cli/progress.hpp"
+#include "common/dds_options.hpp"
 #include "config/config_location.hpp"
 #include "fault_catalog.hpp"
 #include "fault_report.hpp"
 #include "fileio/atomic_file.hpp"
 #include "subcommands.hpp"
 #include "topic/topic_common.hpp"
+#include "verb_table.hpp"
 
 namespace ildvs::tools {
 namespace {
@@ -42,7 +43,7 @@ int run_main(int argc, char** argv) {
   bool quick = false;
   std::string only, out;
   std::string source_dir = ILDVS_SOURCE_DIR;
-  topic::DdsOptions dds_options;
+  DdsOptions dds_options;
   cli::ArgParser args("ildvs fault run",
                       "Inject each fault into its own set of real processes, measure the reaction, write "
                       "faults.md and faults.csv.");
@@ -50,7 +51,7 @@ int run_main(int argc, char** argv) {
       .option("--only", only, "comma-separated fault names (ildvs fault list)")
       .option("--out", out, "output folder (required): the report and every fault's configs and logs")
       .option("--source-dir", source_dir, "the checkout (config/, data/demos)");
-  topic::add_dds_options(args, dds_options);
+  add_dds_options(args, dds_options);
   args.epilog(
       "Exit codes: 0 every fault met its expectation or could not be injected on this host (skipped, the\n"
       "reason said), 1 one did not (or its rig failed), 2 bad arguments.");
@@ -134,31 +135,18 @@ int run_main(int argc, char** argv) {
   return passed + skipped == static_cast<int>(runs.size()) ? 0 : 1;
 }
 
-void print_help(std::FILE* out) {
-  std::fprintf(out,
-               "usage: ildvs fault <verb> [options]   (ildvs fault <verb> --help for its options)\n\n"
-               "Fault injection over the real processes (docs/faults.md).\n\nverbs:\n"
-               "  list     the faults and what each must cause\n"
-               "  run      inject them, measure the reactions, write faults.md and faults.csv\n");
-}
+constexpr Verb kVerbs[] = {
+    {"list", "the faults and what each must cause", list_main},
+    {"run", "inject them, measure the reactions, write faults.md and faults.csv", run_main},
+};
 
 }  // namespace
 
 int fault_main(int argc, char** argv) {
-  if (argc < 2 || std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0) {
-    print_help(argc < 2 ? stderr : stdout);
-    return argc < 2 ? 2 : 0;
-  }
-  try {
-    if (std::strcmp(argv[1], "list") == 0) return list_main(argc - 1, argv + 1);
-    if (std::strcmp(argv[1], "run") == 0) return run_main(argc - 1, argv + 1);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "ildvs fault %s: %s\n", argv[1], e.what());
-    return 1;
-  }
-  std::fprintf(stderr, "ildvs fault: unknown verb '%s'\n", argv[1]);
-  print_help(stderr);
-  return 2;
+  return run_verb("fault",
+                  "usage: ildvs fault <verb> [options]   (ildvs fault <verb> --help for its options)\n\n"
+                  "Fault injection over the real processes (docs/faults.md).\n",
+                  kVerbs, argc, argv);
 }
 
 }  // namespace ildvs::tools

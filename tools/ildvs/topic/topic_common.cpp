@@ -6,6 +6,7 @@
 #include <atomic>
 #include <csignal>
 #include <cstdio>
+#include <stdexcept>
 
 namespace ildvs::tools::topic {
 namespace {
@@ -17,35 +18,6 @@ void on_signal(int) {
 }
 
 }  // namespace
-
-void add_dds_options(cli::ArgParser& args, DdsOptions& options) {
-  args.option("--dds-config", options.settings_path, "DDS settings file (domain, Cyclone XML, QoS timings)")
-      .option("--domain", options.domain, "DDS domain id, overriding the settings file (-1: keep it)");
-}
-
-void add_identity_option(cli::ArgParser& args, DdsOptions& options, dds::Role default_role) {
-  options.identity = std::string(dds::role_name(default_role));
-  std::vector<std::string> roles;
-  for (dds::Role r : dds::kAllRoles)
-    roles.emplace_back(dds::role_name(r));
-  args.choice("--identity", options.identity, roles,
-              "DDS Security identity to speak as (used when the settings enable security)");
-}
-
-dds::Role identity(const DdsOptions& options) {
-  const auto role = dds::parse_role(options.identity);
-  if (!role) throw std::invalid_argument("--identity must be one of " + dds::role_names());
-  return *role;
-}
-
-dds::Settings load_settings(const DdsOptions& options) {
-  dds::Settings s = dds::load_settings(options.settings_path);
-  if (options.domain >= 0) {
-    if (options.domain > 232) throw std::invalid_argument("--domain must be in [0, 232]");
-    s.domain_id = options.domain;
-  }
-  return s;
-}
 
 const dds::TopicSpec* lookup_topic(const std::string& program, const std::string& name) {
   const dds::TopicSpec* t = dds::find_topic(name);
@@ -88,6 +60,50 @@ void MatchReporter::check(const dds::RawReader& reader) {
   std::fprintf(stderr, "%s: %s: %u writer(s) matched\n", program_.c_str(),
                std::string(reader.spec().dds_name).c_str(), n);
   std::fflush(stderr);
+}
+
+namespace {
+
+dds::Participant reading_participant(const ReadOptions& options, const std::string& verb) {
+  if (options.duration_s < 0) throw std::invalid_argument("--duration must be >= 0");
+  install_stop_handlers();
+  return dds::Participant(load_settings(options.dds), participant_name(verb), identity(options.dds));
+}
+
+}  // namespace
+
+void add_read_options(cli::ArgParser& args, ReadOptions& options) {
+  args.option("--duration", options.duration_s, "stop after this many seconds (0: until Ctrl-C)")
+      .option("--count", options.count, "stop after this many samples (0: no limit)");
+  add_dds_options(args, options.dds);
+  add_identity_option(args, options.dds, dds::Role::observer);
+}
+
+TopicReaders::TopicReaders(const ReadOptions& options, const std::string& verb,
+                           const std::vector<const dds::TopicSpec*>& topics, std::int32_t history_depth)
+    : participant_(reading_participant(options, verb)),
+      ws_(participant_),
+      matches_("ildvs topic " + verb),
+      duration_s_(options.duration_s) {
+  for (const auto* t : topics) {
+    readers_.push_back(std::make_unique<dds::RawReader>(
+        participant_, *t,
+        dds::with_history_depth(dds::topic_qos(t->id, participant_.qos_timings()), history_depth)));
+    ws_.attach(readers_.back()->data_condition(), static_cast<dds_attach_t>(readers_.size()));
+  }
+  end_ = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                std::chrono::duration<double>(duration_s_));
+}
+
+bool TopicReaders::running() {
+  if (stop_requested()) return false;
+  for (const auto& r : readers_)
+    matches_.check(*r);
+  return !(duration_s_ > 0 && std::chrono::steady_clock::now() >= end_);
+}
+
+void TopicReaders::wait() {
+  ws_.wait(std::chrono::milliseconds(20));
 }
 
 std::string participant_name(const std::string& verb) {

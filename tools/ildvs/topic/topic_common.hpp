@@ -1,30 +1,20 @@
-// What every `ildvs topic` subcommand shares: the DDS options (--dds-config, --domain), topic-name lookup
+// What every `ildvs topic` subcommand shares: the DDS options (common/dds_options.hpp), topic-name lookup
 // with a helpful error, and SIGINT/SIGTERM handling for the long-running ones (echo, hz, record, replay).
 #pragma once
 
+#include <chrono>
+#include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "cli/args.hpp"
+#include "common/dds_options.hpp"
 #include "dds/entity.hpp"
 #include "dds/settings.hpp"
 #include "dds/topics.hpp"
 
 namespace ildvs::tools::topic {
-
-struct DdsOptions {
-  std::string settings_path = dds::default_settings_path();
-  int domain = -1;                    // -1: the settings file's domain_id
-  std::string identity = "observer";  // the DDS Security role (--identity), when the settings enable security
-};
-
-void add_dds_options(cli::ArgParser& args, DdsOptions& options);
-// --identity ROLE for the tools that create their own participant: `default_role` is the one with the rights
-// the tool needs (observer for the read-only tools, operator for `pub`).
-void add_identity_option(cli::ArgParser& args, DdsOptions& options, dds::Role default_role);
-dds::Role identity(const DdsOptions& options);
-// Loads the settings file and applies --domain. Throws config::ConfigError (exit 2 in the callers).
-dds::Settings load_settings(const DdsOptions& options);
 
 // nullptr after printing "<program>: unknown topic 'x' (expected features, command, status)" to stderr.
 const dds::TopicSpec* lookup_topic(const std::string& program, const std::string& name);
@@ -47,6 +37,40 @@ class MatchReporter {
   std::string program_;
   std::vector<std::uint32_t> counts_;
   std::vector<const dds::RawReader*> readers_;
+};
+
+// What the tools that read topics until Ctrl-C, --duration or --count share (echo, hz, record): their
+// options, a participant of their own (settings and identity from the options, named for `verb`), one reader
+// a topic with a history of `history_depth`, the wait between takes, and the matched-writer lines on stderr.
+//   while (in.running()) { in.wait(); while (in.reader(0).take_raw(buffer)) ...; }
+struct ReadOptions {
+  DdsOptions dds;
+  double duration_s = 0.0;  // 0: until Ctrl-C
+  std::uint64_t count = 0;  // samples; 0: no limit (the tool counts them)
+};
+// --duration, --count, the DDS options and --identity (observer).
+void add_read_options(cli::ArgParser& args, ReadOptions& options);
+
+class TopicReaders {
+ public:
+  // Installs the stop handlers. Throws std::invalid_argument for a negative --duration.
+  TopicReaders(const ReadOptions& options, const std::string& verb,
+               const std::vector<const dds::TopicSpec*>& topics, std::int32_t history_depth);
+
+  // False once Ctrl-C came or --duration (0: no limit) has passed; reports changed writer matches first.
+  bool running();
+  // Up to 20 ms for a sample on any of the readers.
+  void wait();
+  std::size_t size() const { return readers_.size(); }
+  dds::RawReader& reader(std::size_t i) { return *readers_[i]; }
+
+ private:
+  dds::Participant participant_;
+  dds::WaitSet ws_;
+  std::vector<std::unique_ptr<dds::RawReader>> readers_;
+  MatchReporter matches_;
+  double duration_s_;
+  std::chrono::steady_clock::time_point end_;
 };
 
 // "<user>@<host> ildvs topic <verb>": the participant name shown by `ildvs topic list`.
