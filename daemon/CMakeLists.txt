@@ -10,7 +10,8 @@ find_package(nlohmann_json 3 REQUIRED)  # the timing report
 add_library(ildvs_controld_config STATIC controld_config.cpp bus_section.cpp)
 target_include_directories(ildvs_controld_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ildvs_controld_config PUBLIC
-  ildvs_control ildvs_bus ildvs_config ildvs_camera_config ildvs_command ildvs_dds ildvs_node ildvs_safety yaml-cpp)
+  ildvs_control ildvs_bus ildvs_bus_io ildvs_config ildvs_camera_config ildvs_command ildvs_dds ildvs_node ildvs_safety
+  yaml-cpp)
 ildvs_defaults(ildvs_controld_config)
 
 add_library(ildvs_controld_shell STATIC
