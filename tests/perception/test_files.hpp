@@ -6,28 +6,15 @@
 
 #include <cstdlib>
 #include <filesystem>
-#include <random>
 #include <string>
+
+#include "support/temp_dir.hpp"
 
 namespace ildvs::perception {
 
-class TempDir {
- public:
-  TempDir() {
-    std::random_device rd;
-    path_ = std::filesystem::temp_directory_path() / ("ildvs-perception-test-" + std::to_string(rd()));
-    std::filesystem::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  const std::filesystem::path& path() const { return path_; }
-
- private:
-  std::filesystem::path path_;
+// Each test's scratch directory (tests/support/temp_dir.hpp).
+struct TempDir : test::TempDir {
+  TempDir() : test::TempDir("ildvs-perception-test") {}
 };
 
 // Set by CMake: third_party_models (tools/fetch-models), opencv-doc's sample data, the repo's config/.

@@ -13,7 +13,7 @@ ildvs_test(test_config_roundtrip SOURCES config_roundtrip_test.cpp demo_configs_
 target_compile_definitions(test_config_roundtrip PRIVATE ILDVS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(test_config_roundtrip PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 ildvs_test(test_eval SOURCES eval_test.cpp DEPS ildvs_eval LABELS unit)
-ildvs_test(test_plot SOURCES plot_file_test.cpp DEPS ildvs_plot opencv_imgcodecs LABELS unit)
+ildvs_test(test_plot SOURCES plot_file_test.cpp DEPS ildvs_plot ildvs_test_headers opencv_imgcodecs LABELS unit)
 ildvs_test(test_sim SOURCES closed_loop_test.cpp scene_fit_test.cpp DEPS ildvs_sim LABELS unit)
 # The simulated camera: scene geometry against hand-computed projections, rendered pixels against it.
 ildvs_test(test_sim_render SOURCES sim_scene_test.cpp DEPS ildvs_sim_render opencv_imgproc LABELS unit)

@@ -6,7 +6,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <random>
 
 #include "bus/bus_config.hpp"
 #include "config/yaml_config.hpp"
@@ -15,6 +14,7 @@
 #include "evaluate/evaluate_config.hpp"
 #include "sim/scene_file.hpp"
 #include "support/same_fields.hpp"
+#include "support/temp_dir.hpp"
 
 namespace ildvs {
 namespace {
@@ -23,20 +23,8 @@ namespace fs = std::filesystem;
 
 const fs::path kConfig = ILDVS_SOURCE_DIR "/config";
 
-class TempDir {
- public:
-  TempDir()
-      : path_(fs::temp_directory_path() / ("ildvs-roundtrip-" + std::to_string(std::random_device{}()))) {
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  fs::path path_;
+struct TempDir : test::TempDir {
+  TempDir() : test::TempDir("ildvs-roundtrip") {}
 };
 
 std::string write(const std::string& path, const std::string& text) {

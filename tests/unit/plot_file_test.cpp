@@ -1,7 +1,6 @@
 // The pictures tools write (demo.png, bars.png, ...) are written whole or not at all: a PNG a viewer or a
 // report can open, of the figure's size, with no temporary left beside it, and a failure that names the path.
 #include <gtest/gtest.h>
-#include <stdlib.h>
 
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
@@ -9,24 +8,12 @@
 #include <string>
 
 #include "plot/plot.hpp"
+#include "support/temp_dir.hpp"
 
 namespace ildvs::plot {
 namespace {
 
 namespace fs = std::filesystem;
-
-// A fresh directory under gtest's temporary directory, removed at the end of the test.
-struct ScratchDir {
-  fs::path path;
-  ScratchDir() {
-    std::string pattern = (fs::path(testing::TempDir()) / "ildvs_plot_XXXXXX").string();
-    path = ::mkdtemp(pattern.data()) ? fs::path(pattern) : fs::path();
-  }
-  ~ScratchDir() {
-    std::error_code ignored;
-    fs::remove_all(path, ignored);
-  }
-};
 
 Figure figure_of(int panels) {
   Figure f;
@@ -55,9 +42,8 @@ std::size_t entries_in(const fs::path& dir) {
 }
 
 TEST(SavePng, WritesAPngOfTheFiguresSizeAndReplacesAPreviousOneWhole) {
-  ScratchDir dir;
-  ASSERT_FALSE(dir.path.empty());
-  const fs::path png = dir.path / "figure.png";
+  const test::TempDir dir("ildvs-plot");
+  const fs::path png = dir.path() / "figure.png";
   save_png(figure_of(1), png.string());
   cv::Mat first = cv::imread(png.string());
   ASSERT_FALSE(first.empty());
@@ -67,13 +53,12 @@ TEST(SavePng, WritesAPngOfTheFiguresSizeAndReplacesAPreviousOneWhole) {
   cv::Mat second = cv::imread(png.string());
   ASSERT_FALSE(second.empty());
   EXPECT_EQ(second.rows, 32 + 2 * 120);
-  EXPECT_EQ(entries_in(dir.path), 1u) << "no temporary left beside the picture";
+  EXPECT_EQ(entries_in(dir.path()), 1u) << "no temporary left beside the picture";
 }
 
 TEST(SavePng, AFailedWriteNamesThePathAndLeavesNothing) {
-  ScratchDir dir;
-  ASSERT_FALSE(dir.path.empty());
-  const fs::path missing = dir.path / "no-such-dir" / "figure.png";
+  const test::TempDir dir("ildvs-plot");
+  const fs::path missing = dir.path() / "no-such-dir" / "figure.png";
   try {
     save_png(figure_of(1), missing.string());
     FAIL() << "expected an error";
@@ -81,11 +66,11 @@ TEST(SavePng, AFailedWriteNamesThePathAndLeavesNothing) {
     EXPECT_NE(std::string(e.what()).find(missing.string()), std::string::npos) << e.what();
   }
   // A directory where the picture should go: the rename fails, the directory stays, the temporary is removed.
-  const fs::path taken = dir.path / "taken.png";
+  const fs::path taken = dir.path() / "taken.png";
   fs::create_directories(taken / "inside");
   EXPECT_THROW(save_png(figure_of(1), taken.string()), std::runtime_error);
   EXPECT_TRUE(fs::is_directory(taken / "inside"));
-  EXPECT_EQ(entries_in(dir.path), 1u) << "only the directory that was there";
+  EXPECT_EQ(entries_in(dir.path()), 1u) << "only the directory that was there";
 }
 
 }  // namespace
