@@ -5,7 +5,9 @@
 
 loop:
   rate_hz: 1000               # control rate; the robot is commanded every period
-  overrun_fault_streak: 20    # this many consecutive cycles started more than one period late: fault
+  max_late_periods: 3         # a cycle that starts more than this many periods after its deadline: fault
+  overrun_fault_count: 20     # this many cycles started more than one period late ...
+  overrun_window_s: 1.0       # ... within this long: fault (docs/design.md §5.3)
 
 rt:
   priority: 80                # SCHED_FIFO priority of the control thread only (1..99; 0: SCHED_OTHER); SCHED_OTHER if not permitted
@@ -69,6 +71,8 @@ features:
 robot:
   feedback_timeout_s: 0.02    # no robot feedback for this long while active: fault
   max_tracking_error_m: 0.05  # commanded vs measured position beyond this: fault
+  measured_speed_window_s: 0.05  # the measured motion's mean speed over this window ...
+  measured_speed_margin: 0.2  # ... above (1 + this) x the limits' velocity: fault (the robot, not the command)
 
 limits:                       # the safety gate (docs/design.md §5); far below the Panda's own limits
   linear:
@@ -84,6 +88,7 @@ limits:                       # the safety gate (docs/design.md §5); far below 
   workspace:                  # box the end-effector target stays in, robot base frame
     min_m: [0.2, -0.5, 0.05]
     max_m: [0.8, 0.5, 0.8]
+    fault_margin_m: 0.01      # the measured position further than this outside the box: fault
   wall_brake_fraction: 0.5    # approach walls no faster than braking at this fraction of the acceleration limit
   hold_decel_s: 0.5           # hold and stop reach zero velocity within this (checked against the limits above)
 

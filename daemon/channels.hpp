@@ -33,6 +33,8 @@ struct CommandSlot {
   control::ReasonText error;         // why it was rejected
   control::FixedText<64> sender;     // the operator who sent it (Command_.sender): one at a time
   std::uint64_t arrival = 0;         // the DDS thread's count of commands taken: the order they came in
+  std::int64_t age_ns = 0;           // receiver's CLOCK_REALTIME − the sender's stamp (negative: ahead)
+  bool stamp_out_of_range = false;   // only a stop is applied with such a stamp (its age is reported)
 };
 
 // The acknowledgement of the last command, as status reports it.

@@ -76,6 +76,13 @@ void ControlLoop::apply(const CommandSlot& c) noexcept {
                  c.command);
   ack_.result = a.accepted ? 1 : 2;
   ack_.reason = a.text;
+  if (c.stamp_out_of_range) {
+    // Only a stop gets here with such a stamp: applied, and the acknowledgement says how far off it was.
+    const double age_s = static_cast<double>(c.age_ns) * 1e-9;
+    ack_.reason.append(" (stamped ")
+        .append(age_s < 0.0 ? -age_s : age_s, 3)
+        .append(age_s < 0.0 ? " s in the future)" : " s old)");
+  }
   if (!a.accepted) channels_.counters.commands_rejected.fetch_add(1, std::memory_order_relaxed);
   authority_.applied(c.verb, c.sender.view(), a.accepted);
 }
@@ -106,12 +113,7 @@ bool ControlLoop::cycle(const Tick& tick) noexcept {
   if (last_start_ns_ != 0) stats_.period.record(t0 - last_start_ns_);
   last_start_ns_ = t0;
   if (window_start_ns_ == 0) window_start_ns_ = t0;
-  if (tick.overrun) {
-    ++overruns_;
-    ++streak_;
-  } else {
-    streak_ = 0;
-  }
+  if (tick.overrun) ++overruns_;
 
   if (!shutdown_started_ && channels_.shutdown_requested.load(std::memory_order_relaxed)) {
     controller_.shutdown();
@@ -141,9 +143,11 @@ bool ControlLoop::cycle(const Tick& tick) noexcept {
   in.features_present = features_.present;
   in.features = features_.sample;
   in.perception_alive = channels_.perception_alive.load(std::memory_order_relaxed);
+  in.features_source_changes = channels_.counters.features_source_changes.load(std::memory_order_relaxed);
   in.feedback_new = bus_.poll(in.feedback);
   in.bus = bus_.health();
-  in.overrun_streak = streak_;
+  in.late_ns = tick.late_ns;
+  in.overrun = tick.overrun;
 
   const std::int64_t s0 = clock::monotonic_ns();
   const control::CycleOutput out = controller_.step(in);

@@ -49,7 +49,6 @@ class ControlLoop {
   command::CommandAuthority authority_;  // one operator at a time (docs/design.md §5.5)
   std::uint64_t cycles_ = 0;
   std::uint64_t overruns_ = 0;
-  std::uint32_t streak_ = 0;
   std::int64_t last_start_ns_ = 0;
   std::int64_t window_start_ns_ = 0;
   std::uint64_t last_transition_ = ~0ull;

@@ -148,6 +148,8 @@ void read_limits(const Node& root, ControldConfig& c) {
   const Node ws = n.child("workspace");
   g.workspace.min = ws.vector3("min_m");
   g.workspace.max = ws.vector3("max_m");
+  c.control.workspace_fault_margin_m =
+      ws.number_or("fault_margin_m", c.control.workspace_fault_margin_m, 0.0, 1.0);
   for (int i = 0; i < 3; ++i) {
     if (!(g.workspace.max[i] > g.workspace.min[i])) {
       ws.fail("max_m", "element " + std::to_string(i) + " must be greater than min_m's: inconsistent limits");
@@ -189,8 +191,21 @@ ControldConfig load_config(const std::string& path) {
 
   const Node loop = root.child("loop");
   c.control.rate_hz = loop.number("rate_hz", 1.0, 10000.0);
-  c.control.overrun_fault_streak = static_cast<std::uint32_t>(
-      loop.integer_or("overrun_fault_streak", static_cast<int>(c.control.overrun_fault_streak), 1, 1000000));
+  if (loop.has("overrun_fault_streak")) {
+    loop.fail("overrun_fault_streak",
+              "replaced by max_late_periods (one late cycle) and overrun_fault_count within overrun_window_s "
+              "(docs/design.md §5.3): a streak of consecutive overruns could be dodged by one on-time cycle");
+  }
+  auto& timing = c.control.timing;
+  const double period_ns = 1e9 / c.control.rate_hz;
+  const double late_periods =
+      loop.number_or("max_late_periods", static_cast<double>(timing.max_late_ns) / period_ns, 1.0, 1e6);
+  timing.max_late_ns = std::llround(late_periods * period_ns);
+  timing.overrun_count = static_cast<std::uint32_t>(
+      loop.integer_or("overrun_fault_count", static_cast<int>(timing.overrun_count), 1,
+                      static_cast<int>(control::TimingWatch::max_overrun_count)));
+  timing.window_ns = std::llround(
+      loop.number_or("overrun_window_s", static_cast<double>(timing.window_ns) * 1e-9, 1e-3, 60.0) * 1e9);
 
   if (const auto rt = root.optional_child("rt")) {
     c.rt.priority = rt->integer_or("priority", c.rt.priority, 0, 99);
@@ -218,6 +233,10 @@ ControldConfig load_config(const std::string& path) {
   c.control.feedback_timeout_s = robot.number("feedback_timeout_s", 1e-4, 10.0);
   c.control.max_tracking_error_m =
       robot.number_or("max_tracking_error_m", c.control.max_tracking_error_m, 1e-4, 10.0);
+  c.control.measured_speed_window_s =
+      robot.number_or("measured_speed_window_s", c.control.measured_speed_window_s, 1e-3, 1.0);
+  c.control.measured_speed_margin =
+      robot.number_or("measured_speed_margin", c.control.measured_speed_margin, 0.0, 1e3);
   if (c.control.feedback_timeout_s < c.control.period_s()) {
     robot.fail("feedback_timeout_s",
                "shorter than one control period (" + number_text(c.control.period_s()) + " s)");
@@ -259,8 +278,11 @@ std::string config_yaml(const ControldConfig& c, const std::string& header) {
   config::start_config_text(out);
   out << YAML::BeginMap;
   out << YAML::Key << "loop" << YAML::Value << YAML::BeginMap << YAML::Key << "rate_hz" << YAML::Value
-      << c.control.rate_hz << YAML::Key << "overrun_fault_streak" << YAML::Value
-      << c.control.overrun_fault_streak << YAML::EndMap;
+      << c.control.rate_hz << YAML::Key << "max_late_periods" << YAML::Value
+      << static_cast<double>(c.control.timing.max_late_ns) * c.control.rate_hz * 1e-9 << YAML::Key
+      << "overrun_fault_count" << YAML::Value << c.control.timing.overrun_count << YAML::Key
+      << "overrun_window_s" << YAML::Value << static_cast<double>(c.control.timing.window_ns) * 1e-9
+      << YAML::EndMap;
   out << YAML::Key << "rt" << YAML::Value << YAML::BeginMap << YAML::Key << "priority" << YAML::Value
       << c.rt.priority << YAML::Key << "cpu" << YAML::Value << c.rt.cpu << YAML::Key << "lock_memory"
       << YAML::Value << c.rt.lock_memory << YAML::Key << "prefault_stack_kib" << YAML::Value
@@ -300,7 +322,9 @@ std::string config_yaml(const ControldConfig& c, const std::string& header) {
       << YAML::Key << "auto_resume" << YAML::Value << c.control.auto_resume << YAML::EndMap;
   out << YAML::Key << "robot" << YAML::Value << YAML::BeginMap << YAML::Key << "feedback_timeout_s"
       << YAML::Value << c.control.feedback_timeout_s << YAML::Key << "max_tracking_error_m" << YAML::Value
-      << c.control.max_tracking_error_m << YAML::EndMap;
+      << c.control.max_tracking_error_m << YAML::Key << "measured_speed_window_s" << YAML::Value
+      << c.control.measured_speed_window_s << YAML::Key << "measured_speed_margin" << YAML::Value
+      << c.control.measured_speed_margin << YAML::EndMap;
   const auto& g = c.control.gate;
   const auto emit_motion = [&](const char* name, const safety::MotionLimits& m, const char* u, const char* au,
                                const char* ju) {
@@ -315,7 +339,8 @@ std::string config_yaml(const ControldConfig& c, const std::string& header) {
   emit_motion("angular", g.angular, "rad_s", "rad_s2", "rad_s3");
   out << YAML::Key << "workspace" << YAML::Value << YAML::BeginMap << YAML::Key << "min_m" << YAML::Value
       << YAML::Flow << vec(g.workspace.min) << YAML::Key << "max_m" << YAML::Value << YAML::Flow
-      << vec(g.workspace.max) << YAML::EndMap;
+      << vec(g.workspace.max) << YAML::Key << "fault_margin_m" << YAML::Value
+      << c.control.workspace_fault_margin_m << YAML::EndMap;
   out << YAML::Key << "wall_brake_fraction" << YAML::Value << g.wall_brake_fraction << YAML::Key
       << "hold_decel_s" << YAML::Value << c.control.hold_decel_s << YAML::EndMap;
   out << YAML::Key << "status" << YAML::Value << YAML::BeginMap << YAML::Key << "rate_hz" << YAML::Value

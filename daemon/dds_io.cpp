@@ -1,6 +1,7 @@
 #include "dds_io.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 
 #include "bus/fault_names.hpp"
@@ -117,6 +118,13 @@ void DdsInput::take_commands() {
                    static_cast<unsigned long long>(run_rate_limited_));
       run_rate_limited_ = 0;
     }
+    if (slot.valid && slot.verb == command::Verb::stop && slot.stamp_out_of_range) {
+      // Never a reason to refuse a stop (docs/design.md §5.5), but the operator's clock is worth a look.
+      const double age_s = static_cast<double>(slot.age_ns) * 1e-9;
+      std::fprintf(stderr,
+                   "ildvs-controld: stop from '%s' stamped %.3f s %s (sender's clock is off): applied\n",
+                   slot.sender.c_str(), std::abs(age_s), age_s < 0.0 ? "in the future" : "old");
+    }
     enqueue_command(channels_, slot, ++commands_taken_);
   }
 }
@@ -129,9 +137,12 @@ void DdsInput::loop() {
     features_.clear_status_changes();
     take_features();
     take_commands();
-    // Liveliness from DDS itself (lease expiry of the perception writer), and the deadline misses.
+    // Liveliness from DDS itself (lease expiry or deletion of a features writer), and of the source itself:
+    // another writer alive beside a dead source (a tool, a stray perception) is not the perception the
+    // controller listens to. A dead source's writer is unmatched once its lease expires; a takeover by a new
+    // source is seen by the controller through features_source_changes.
     const dds::LivelinessState l = features_.liveliness();
-    alive_ = l.alive_writers > 0;
+    alive_ = l.alive_writers > 0 && (source_.source() == 0 || features_.matches_writer(source_.source()));
     channels_.perception_alive.store(alive_, std::memory_order_relaxed);
     channels_.counters.feature_deadline_misses.store(features_.deadline_misses(), std::memory_order_relaxed);
   }

@@ -49,6 +49,8 @@ CommandSlot command_from_wire(const msg::Command& w, std::int64_t realtime_now_n
     slot.valid = true;
     slot.verb = r.command->verb;
     slot.command = r.command->command;
+    slot.age_ns = r.command->age_ns;
+    slot.stamp_out_of_range = r.command->stamp_out_of_range;
   } else {
     slot.error.append(r.error);
   }
@@ -77,6 +79,7 @@ void status_to_wire(const StatusSlot& slot, const InputCounters& counters, std::
   out.alpha = c.alpha;
   vector_to<8>(c.error, out.error_px);
   vector_to<6>(c.twist_cmd, out.twist_cmd);
+  vector_to<6>(c.acceleration_cmd, out.accel_cmd);
   vector_to<6>(c.sigma_base, out.sigma);
   pose_to(c.measured, out.pose_measured);
   pose_to(c.commanded, out.pose_commanded);
@@ -97,6 +100,9 @@ void status_to_wire(const StatusSlot& slot, const InputCounters& counters, std::
   out.feature_age_s = c.feature_age_s;
   out.features_valid = c.features_valid;
   out.robot_feedback_age_s = c.feedback_age_s;
+  out.measured_speed[0] = c.measured_speed.linear_m_s;
+  out.measured_speed[1] = c.measured_speed.angular_rad_s;
+  out.overruns_in_window = c.overruns_in_window;
   out.perception_alive = c.perception_alive;
   out.feature_deadline_misses = counters.feature_deadline_misses.load(std::memory_order_relaxed);
   out.features_received = counters.features_received.load(std::memory_order_relaxed);

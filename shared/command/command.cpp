@@ -166,6 +166,31 @@ ValidationResult parse_set_desired(const CommandText& t, const std::vector<std::
   return with(t, Verb::set_desired, SetDesired{corner_features(box)});
 }
 
+// The verb's arguments; the stamp has been judged.
+ValidationResult validate_arguments(const CommandText& t, Verb verb, const ValidationLimits& limits) {
+  const auto words = split_words(t.args);
+  switch (verb) {
+    case Verb::arm:
+    case Verb::start:
+    case Verb::stop:
+    case Verb::reset:
+      if (!words.empty()) {
+        return fail(std::string(to_string(verb)) + ": takes no arguments, got " + quoted(trim(t.args)));
+      }
+      if (verb == Verb::arm) return with(t, verb, Arm{});
+      if (verb == Verb::start) return with(t, verb, Start{});
+      if (verb == Verb::stop) return with(t, verb, Stop{});
+      return with(t, verb, Reset{});
+    case Verb::set_scheme:
+      return parse_set_scheme(t, words);
+    case Verb::set_target:
+      return parse_set_target(t);
+    case Verb::set_desired:
+      return parse_set_desired(t, words, limits);
+  }
+  return fail("unreachable");
+}
+
 }  // namespace
 
 std::string_view to_string(Verb verb) {
@@ -200,35 +225,24 @@ ValidationResult validate_command(const CommandText& t, std::int64_t now_ns, con
   }
   const std::int64_t age_ns = clock::elapsed_ns(now_ns, t.stamp_ns);
   const double age_s = static_cast<double>(age_ns) * 1e-9;
-  if (age_ns > limits.max_age_ns) {
-    return fail(std::string(to_string(*verb)) + ": command is " + number_text(age_s) + " s old (at most " +
-                number_text(static_cast<double>(limits.max_age_ns) * 1e-9) + " s): not applied");
+  const bool too_old = age_ns > limits.max_age_ns;
+  const bool too_new = clock::elapsed_ns(t.stamp_ns, now_ns) > limits.max_future_ns;
+  if (*verb != Verb::stop) {
+    if (too_old) {
+      return fail(std::string(to_string(*verb)) + ": command is " + number_text(age_s) + " s old (at most " +
+                  number_text(static_cast<double>(limits.max_age_ns) * 1e-9) + " s): not applied");
+    }
+    if (too_new) {
+      return fail(std::string(to_string(*verb)) + ": command is stamped " + number_text(-age_s) +
+                  " s in the future (sender's clock is off): not applied");
+    }
   }
-  if (clock::elapsed_ns(t.stamp_ns, now_ns) > limits.max_future_ns) {
-    return fail(std::string(to_string(*verb)) + ": command is stamped " + number_text(-age_s) +
-                " s in the future (sender's clock is off): not applied");
+  ValidationResult r = validate_arguments(t, *verb, limits);
+  if (r.command) {
+    r.command->age_ns = age_ns;
+    r.command->stamp_out_of_range = too_old || too_new;
   }
-  const auto words = split_words(t.args);
-  switch (*verb) {
-    case Verb::arm:
-    case Verb::start:
-    case Verb::stop:
-    case Verb::reset:
-      if (!words.empty()) {
-        return fail(std::string(to_string(*verb)) + ": takes no arguments, got " + quoted(trim(t.args)));
-      }
-      if (*verb == Verb::arm) return with(t, *verb, Arm{});
-      if (*verb == Verb::start) return with(t, *verb, Start{});
-      if (*verb == Verb::stop) return with(t, *verb, Stop{});
-      return with(t, *verb, Reset{});
-    case Verb::set_scheme:
-      return parse_set_scheme(t, words);
-    case Verb::set_target:
-      return parse_set_target(t);
-    case Verb::set_desired:
-      return parse_set_desired(t, words, limits);
-  }
-  return fail("unreachable");
+  return r;
 }
 
 }  // namespace ildvs::command

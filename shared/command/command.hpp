@@ -57,7 +57,10 @@ struct CommandText {
 
 struct ValidationLimits {
   // Commands are reliable and transient-local, so a restarted controller may receive old ones: reject those
-  // older than this, and those stamped further ahead than `max_future_ns` (a wrong clock).
+  // older than this, and those stamped further ahead than `max_future_ns` (a wrong clock). Never a stop: an
+  // operator laptop with a clock 3 s behind, or an NTP step on the robot PC, must not make a stop "not
+  // applied" while the robot moves (docs/design.md §5.5). A stop's age is reported (ValidatedCommand::age_ns)
+  // for the log, never a reason to refuse it.
   std::int64_t max_age_ns = 2'000'000'000;
   std::int64_t max_future_ns = 500'000'000;
   // Image size for set_desired bounds; 0 skips the check (size not yet known).
@@ -70,6 +73,11 @@ struct ValidatedCommand {
   std::uint64_t seq = 0;
   Verb verb = Verb::arm;
   Command command;
+  // The receiver's clock minus the sender's stamp (negative: stamped in the future), saturated.
+  std::int64_t age_ns = 0;
+  // The stamp was outside [now − max_age, now + max_future]: refused for any verb but a stop, which is
+  // applied anyway; the daemon logs it.
+  bool stamp_out_of_range = false;
 };
 
 struct ValidationResult {

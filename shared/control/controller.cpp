@@ -1,5 +1,6 @@
 #include "control/controller.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "bus/fault_names.hpp"
@@ -39,7 +40,10 @@ Controller::Controller(const ControllerConfig& config, SigmaSource* sigma)
     : config_(config),
       sigma_(sigma),
       gate_(config.gate, config.period_s()),
-      poses_(static_cast<std::size_t>(std::ceil(config.pose_history_s * config.rate_hz)) + 2) {
+      poses_(static_cast<std::size_t>(std::ceil(config.pose_history_s * config.rate_hz)) + 2),
+      robot_poses_(
+          static_cast<std::size_t>(std::ceil(4.0 * config.measured_speed_window_s * config.rate_hz)) + 4),
+      timing_(config.timing) {
   status_.scheme = config.scheme.scheme;
   status_.split = config.scheme.split;
   status_.transition = {State::idle, State::idle, Reason::startup, {}, 0, 0};
@@ -111,12 +115,17 @@ Ack Controller::arm() {
 }
 
 bool Controller::restart_sigma() {
-  if (!needs_sigma(status_.scheme)) return true;
+  if (!needs_sigma(status_.scheme)) {
+    sigma_restart_needed_ = false;
+    return true;
+  }
   if (sigma_ == nullptr) return false;
   const Box box = box_from_corners(features_.filtered_corners);
   const NodeFeatures f0 = node_features(box, static_cast<double>(config_.scheme.camera.width),
                                         static_cast<double>(config_.scheme.camera.height));
-  return sigma_->reset(f0, feedback_.measured);
+  if (!sigma_->reset(f0, feedback_.measured)) return false;  // still needed: resume stays refused
+  sigma_restart_needed_ = false;
+  return true;
 }
 
 Ack Controller::start() {
@@ -130,14 +139,22 @@ Ack Controller::start() {
   if (needs_sigma(status_.scheme) && sigma_ == nullptr)
     return refuse("scheme needs a NODE model and none is loaded");
   if (!restart_sigma()) return refuse("NODE integrator refused the measured start state");
+  session_source_changes_ = source_changes_;
   transition(State::servoing, Reason::start_command);
   return accept("servoing");
 }
 
+// A stop is accepted in every state (docs/design.md §5.5): whoever sends it must learn that the robot is, or
+// is being brought, to rest, never "refused". In idle and fault the robot is already decelerating or at rest,
+// and a fault stays latched (only reset clears it).
 Ack Controller::stop() {
   const State s = status_.state;
-  if (s == State::idle) return refuse("already idle");
-  if (s == State::fault) return refuse("in fault: reset first");
+  if (s == State::fault) {
+    return accept(gate_.at_rest() ? "in fault, at rest (reset clears the fault)"
+                                  : "in fault, decelerating to rest (reset clears the fault)");
+  }
+  if (s == State::idle)
+    return accept(gate_.at_rest() ? "already idle, at rest" : "idle, decelerating to rest");
   transition(State::idle, Reason::stop_command);
   return accept("stopping: decelerating to idle");
 }
@@ -155,19 +172,26 @@ Ack Controller::reset() {
   return accept("bus faults cleared");
 }
 
+// Outside servoing a new scheme or s* is taken, and the NODE starts again from the measured state before
+// servoing resumes (by start or auto_resume): its belief was integrated for the old task, or not at all while
+// DVS ran.
 Ack Controller::set_scheme(Scheme scheme, std::optional<SigmaSplit> split) {
   if (status_.state == State::servoing) return refuse("not while servoing: stop first");
   if (needs_sigma(scheme) && sigma_ == nullptr) return refuse("scheme needs a NODE model and none is loaded");
   status_.scheme = scheme;
   if (split) status_.split = *split;
-  return accept("scheme set");
+  sigma_restart_needed_ = true;
+  return accept(status_.state == State::hold ? "scheme set: the NODE restarts when servoing resumes"
+                                             : "scheme set");
 }
 
 Ack Controller::set_desired(const CornerFeatures& desired) {
   if (status_.state == State::servoing) return refuse("not while servoing: stop first");
   if (!desired.allFinite()) return refuse("desired features not finite");
   config_.desired = desired;
-  return accept("desired features set");
+  sigma_restart_needed_ = true;
+  return accept(status_.state == State::hold ? "desired features set: the NODE restarts when servoing resumes"
+                                             : "desired features set");
 }
 
 void Controller::shutdown() {
@@ -177,10 +201,94 @@ void Controller::shutdown() {
 
 // --- the cycle ---
 
-void Controller::watchdogs(const CycleInput& in) {
+// The loop's own timing first: after a stall every other watchdog sees the stall's consequences (old
+// feedback, a robot that drifted), and the operator should read the cause.
+bool Controller::timing_watchdog(const CycleInput& in) {
+  const TimingVerdict v = timing_.record(now_ns_, in.late_ns, in.overrun);
+  status_.overruns_in_window = timing_.overruns_in_window(now_ns_);
   const State s = status_.state;
   const bool active = s == State::armed || s == State::servoing || s == State::converged || s == State::hold;
-  if (!active) return;
+  if (!active || v == TimingVerdict::ok) return false;
+  ReasonText detail;
+  if (v == TimingVerdict::late_cycle) {
+    detail = against_limit("started", static_cast<double>(in.late_ns) * 1e-3, 0, "after its deadline >",
+                           static_cast<double>(config_.timing.max_late_ns) * 1e-3, 0, "us");
+    latch_fault(Reason::late_cycle, detail.view());
+  } else {
+    detail.append_int(status_.overruns_in_window)
+        .append(" overruns within ")
+        .append(static_cast<double>(config_.timing.window_ns) * 1e-9, 3)
+        .append(" s (limit ")
+        .append_int(config_.timing.overrun_count)
+        .append(")");
+    latch_fault(Reason::overrun_rate, detail.view());
+  }
+  return true;
+}
+
+// What the robot does, measured, against what it may do: its speed against the gate's velocity limits and its
+// position against the workspace. Judged whenever the robot is enabled: a stop ramp is motion too.
+bool Controller::motion_watchdogs() {
+  if (!robot_enabled_ || !have_feedback_) return false;
+  const auto window = static_cast<std::int64_t>(config_.measured_speed_window_s * 1e9);
+  const auto received = measured_speed(poses_, feedback_.stamp_ns, feedback_.measured, window);
+  const auto robot =
+      measured_speed(robot_poses_, robot_time_ns(feedback_.sequence), feedback_.measured, window);
+  if (received || robot) {
+    // The slower of the two clocks' readings: a burst compresses the reception clock, a lost feedback the
+    // robot's (where the bus does not count it); a real overspeed shows on both. Where one clock's window is
+    // not filled yet (the robot's counter restarted), the other alone.
+    const MeasuredSpeed none{INFINITY, INFINITY};
+    const MeasuredSpeed& a = received ? *received : none;
+    const MeasuredSpeed& b = robot ? *robot : none;
+    const MeasuredSpeed speed{std::min(a.linear_m_s, b.linear_m_s),
+                              std::min(a.angular_rad_s, b.angular_rad_s)};
+    status_.measured_speed = speed;
+    const double factor = 1.0 + config_.measured_speed_margin;
+    const double linear_limit = factor * config_.gate.linear.velocity_norm;
+    const double angular_limit = factor * config_.gate.angular.velocity_norm;
+    if (speed.linear_m_s > linear_limit) {
+      latch_fault(Reason::measured_overspeed,
+                  against_limit("linear", speed.linear_m_s, 3, ">", linear_limit, 3, "m/s").view());
+      return true;
+    }
+    if (speed.angular_rad_s > angular_limit) {
+      latch_fault(Reason::measured_overspeed,
+                  against_limit("angular", speed.angular_rad_s, 3, ">", angular_limit, 3, "rad/s").view());
+      return true;
+    }
+  }
+  const safety::Workspace& box = config_.gate.workspace;
+  const Eigen::Vector3d& p = feedback_.measured.position;
+  const Eigen::Vector3d outside = (box.min - p).cwiseMax(p - box.max).cwiseMax(0.0);
+  if (outside.maxCoeff() > config_.workspace_fault_margin_m) {
+    Eigen::Index axis = 0;
+    outside.maxCoeff(&axis);
+    ReasonText detail;
+    detail.append(std::string_view("xyz").substr(static_cast<std::size_t>(axis), 1))
+        .append(" ")
+        .append(p[axis], 4)
+        .append(" m is ")
+        .append(outside[axis], 4)
+        .append(" m outside [")
+        .append(box.min[axis], 3)
+        .append(", ")
+        .append(box.max[axis], 3)
+        .append("]");
+    latch_fault(Reason::workspace_left, detail.view());
+    return true;
+  }
+  return false;
+}
+
+void Controller::watchdogs(const CycleInput& in) {
+  if (timing_watchdog(in)) return;
+  const State s = status_.state;
+  const bool active = s == State::armed || s == State::servoing || s == State::converged || s == State::hold;
+  if (!active) {
+    if (s == State::idle) motion_watchdogs();  // a stop ramp is motion too
+    return;
+  }
   ReasonText detail;
   if (in.feedback_new && !pose_finite(in.feedback.measured)) {
     latch_fault(Reason::non_finite, "robot feedback pose");
@@ -194,6 +302,13 @@ void Controller::watchdogs(const CycleInput& in) {
         against_limit("feedback age", feedback_age, 3, ">", config_.feedback_timeout_s, 3, "s").view());
     return;
   }
+  // Feedback read in this cycle may have been received after the cycle's start, never a period later: a
+  // stamp further ahead is a clock the timeout above cannot judge.
+  if (feedback_age < -config_.period_s()) {
+    latch_fault(Reason::feedback_from_future,
+                against_limit("feedback age", feedback_age, 4, "<", -config_.period_s(), 4, "s").view());
+    return;
+  }
   if (in.bus.faults != bus::bus_fault_none) {
     // Names, not bits, for the operator reading status; fault_name() does not allocate.
     for (std::uint32_t bit = 1; bit != 0; bit <<= 1) {
@@ -202,16 +317,17 @@ void Controller::watchdogs(const CycleInput& in) {
     latch_fault(Reason::bus_fault, detail.view());
     return;
   }
-  if (in.overrun_streak >= config_.overrun_fault_streak) {
-    detail.append_int(in.overrun_streak).append(" consecutive overruns");
-    latch_fault(Reason::overrun_streak, detail.view());
-    return;
-  }
   // In hold too: a dead perception process ends the servoing session (it cannot resume by itself).
   if ((s == State::servoing || s == State::hold) && !in.perception_alive) {
     latch_fault(Reason::liveliness_lost, "features writer not alive");
     return;
   }
+  if ((s == State::servoing || s == State::hold) && in.features_source_changes != session_source_changes_) {
+    latch_fault(Reason::liveliness_lost,
+                "features source changed: the writer the session started with fell silent");
+    return;
+  }
+  if (motion_watchdogs()) return;
   const double tracking = (gate_.target().position - feedback_.measured.position).norm();
   if (tracking > config_.max_tracking_error_m) {
     latch_fault(Reason::tracking_error,
@@ -365,10 +481,15 @@ CycleOutput Controller::step(const CycleInput& in) {
     feedback_ = in.feedback;
     have_feedback_ = true;
     poses_.push(in.feedback.stamp_ns, in.feedback.measured);
+    // A counter that went back (the robot restarted) starts the robot's clock afresh.
+    if (in.feedback.sequence <= last_robot_sequence_) robot_poses_.clear();
+    last_robot_sequence_ = in.feedback.sequence;
+    robot_poses_.push(robot_time_ns(in.feedback.sequence), in.feedback.measured);
   }
   features_present_ = in.features_present;
   if (in.features_present) features_ = in.features;
   status_.perception_alive = in.perception_alive;
+  source_changes_ = in.features_source_changes;
   bus_faults_ = in.bus.faults;
 
   watchdogs(in);
@@ -388,8 +509,10 @@ CycleOutput Controller::step(const CycleInput& in) {
              status_.transition.reason != Reason::node_envelope) {
     // The hold paused the imitation (the NODE is not stepped while holding); resuming continues it where it
     // stopped. Restarting it from the measured state would begin the demonstrated motion again from wherever
-    // the robot stopped, once per brief perception stall.
-    transition(State::servoing, Reason::features_resumed);
+    // the robot stopped, once per brief perception stall. Unless the task changed meanwhile (set_scheme,
+    // set_desired): then the NODE starts again from the measured state, and without a NODE that accepts it
+    // the robot stays in hold.
+    if (!sigma_restart_needed_ || restart_sigma()) transition(State::servoing, Reason::features_resumed);
   }
 
   Twist request = Twist::Zero();
@@ -409,10 +532,12 @@ CycleOutput Controller::step(const CycleInput& in) {
     // next arm starts from where the robot really is.
     if (have_feedback_) gate_.reset(feedback_.measured);
     robot_enabled_ = false;
+    status_.acceleration_cmd.setZero();
     status_.gate_flags = 0;
     status_.gate_scale = 1.0;
   } else {
     const safety::GateOutput g = gate_.step(request);
+    status_.acceleration_cmd = g.acceleration_base;
     status_.gate_flags = g.flags;
     status_.gate_scale = g.scale;
     if (s == State::servoing && g.flags != safety::gate_none) ++status_.gate_interventions;

@@ -28,15 +28,18 @@
 // RT-safe: step() and the command methods allocate nothing, lock nothing and do no I/O.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <optional>
 
 #include "bus/robot_bus.hpp"
 #include "control/feature_screen.hpp"
 #include "control/fixed_text.hpp"
+#include "control/measured_motion.hpp"
 #include "control/pose_history.hpp"
 #include "control/sigma_source.hpp"
 #include "control/state.hpp"
+#include "control/timing_watch.hpp"
 #include "core/schemes.hpp"
 #include "safety/safety_gate.hpp"
 
@@ -50,10 +53,17 @@ struct ControllerConfig {
   double converge_eta_px = 2.0;                     // η below this ...
   double converge_dwell_s = 0.5;                    // ... for this long: converged
   bool auto_resume = false;                         // hold → servoing when features are fresh again
-  double hold_decel_s = 0.5;                // the gate must stop within this (checked against its limits)
-  double feedback_timeout_s = 0.02;         // robot feedback older than this: fault
-  std::uint32_t overrun_fault_streak = 20;  // this many consecutive overruns: fault
-  double max_tracking_error_m = 0.05;       // commanded vs measured position: fault beyond this
+  double hold_decel_s = 0.5;           // the gate must stop within this (checked against its limits)
+  double feedback_timeout_s = 0.02;    // robot feedback older than this: fault
+  TimingLimits timing;                 // a late cycle, or too many overruns in a window: fault
+  double max_tracking_error_m = 0.05;  // commanded vs measured position: fault beyond this
+  // The measured motion against the gate's velocity limits: the mean speed over this window above
+  // (1 + margin) times the limit is a fault (measured_motion.hpp).
+  double measured_speed_window_s = 0.05;
+  double measured_speed_margin = 0.2;
+  // The measured position further than this outside the workspace box: fault (the gate keeps the target
+  // inside; the robot lagging or overshooting it by more is not the gate's to fix).
+  double workspace_fault_margin_m = 0.01;
   // Move the features with the camera's measured motion since the time they describe
   // (filtered_capture_mono_ns).
   bool predict_features = true;
@@ -75,11 +85,15 @@ struct CycleInput {
   std::int64_t now_ns = 0;        // CLOCK_MONOTONIC at the start of the cycle
   bool features_present = false;  // false until the first accepted sample
   FeatureSample features;         // the newest accepted sample (possibly old: its age is checked here)
-  bool perception_alive = false;  // DDS liveliness of the features writer
-  bool feedback_new = false;      // the bus delivered feedback this cycle
+  bool perception_alive = false;  // DDS liveliness of the features source (control/feature_source.hpp)
+  // How often another features writer took over as the source (the previous one fell silent): a change
+  // while servoing or holding means the perception the session started with is gone.
+  std::uint64_t features_source_changes = 0;
+  bool feedback_new = false;  // the bus delivered feedback this cycle
   bus::RobotFeedback feedback;
   bus::BusHealth bus;
-  std::uint32_t overrun_streak = 0;  // consecutive cycles that started more than one period late
+  std::int64_t late_ns = 0;  // how long after its deadline this cycle started (rt::Tick::late_ns)
+  bool overrun = false;      // more than one period late
 };
 
 struct Transition {
@@ -122,10 +136,13 @@ struct ControlStatus {
   std::uint64_t prediction_misses = 0;  // cycles the pose history could not cover the reference time
   std::uint32_t gate_flags = 0;
   double gate_scale = 1.0;
-  std::uint64_t gate_interventions = 0;  // cycles in which the gate changed what the law asked for
-  double feature_age_s = -1.0;           // -1: no features yet
-  bool features_valid = false;           // the newest sample measured the target (false: lost, or none yet)
-  double feedback_age_s = -1.0;          // -1: no feedback yet
+  std::uint64_t gate_interventions = 0;    // cycles in which the gate changed what the law asked for
+  double feature_age_s = -1.0;             // -1: no features yet
+  bool features_valid = false;             // the newest sample measured the target (false: lost, or none yet)
+  double feedback_age_s = -1.0;            // -1: no feedback yet
+  MeasuredSpeed measured_speed;            // the robot's mean speed over measured_speed_window_s
+  std::uint32_t overruns_in_window = 0;    // overruns within timing.window_ns
+  Twist acceleration_cmd = Twist::Zero();  // the gate's commanded acceleration this cycle
   bool perception_alive = false;
   std::uint64_t last_feature_seq = 0;
   std::uint64_t robot_commands_sent = 0;
@@ -173,16 +190,29 @@ class Controller {
   Ack refuse(std::string_view why) const;
   Ack accept(std::string_view what) const;
   void watchdogs(const CycleInput& in);
+  bool timing_watchdog(const CycleInput& in);
+  bool motion_watchdogs();
+  bool resume_sigma();
   Twist servo();
   bool restart_sigma();
   bool uses_features() const { return status_.scheme != Scheme::iil; }
   CornerFeatures predicted_features();
   Twist belief_tracking(const Pose& belief, bool position) const;
+  // The robot's feedback counter as time: one control period per count (the robot answers every cycle).
+  std::int64_t robot_time_ns(std::uint64_t sequence) const {
+    return static_cast<std::int64_t>(sequence) * std::llround(1e9 / config_.rate_hz);
+  }
 
   ControllerConfig config_;
   SigmaSource* sigma_;
   safety::SafetyGate gate_;
   PoseHistory poses_;
+  // The same poses on the robot's own clock (its feedback counter, one per robot cycle) for the
+  // measured-motion watchdog: a burst of feedback that arrives at once after a stall on the way (a loaded VM,
+  // a switch) carries many robot cycles under nearly one reception stamp, which on the reception clock alone
+  // reads as speed.
+  PoseHistory robot_poses_;
+  std::uint64_t last_robot_sequence_ = 0;
   ControlStatus status_;
   std::int64_t now_ns_ = 0;
   bool have_feedback_ = false;
@@ -194,6 +224,12 @@ class Controller {
   std::uint64_t command_sequence_ = 0;
   bool bus_reset_pending_ = false;
   std::uint32_t bus_faults_ = bus::bus_fault_none;
+  TimingWatch timing_;
+  // σ must start again from the measured state before servoing resumes: the scheme or s* changed since the
+  // NODE last ran (set_scheme/set_desired outside servoing), so its belief describes another task.
+  bool sigma_restart_needed_ = false;
+  std::uint64_t session_source_changes_ = 0;  // CycleInput::features_source_changes when servoing started
+  std::uint64_t source_changes_ = 0;          // the latest one seen
 };
 
 }  // namespace ildvs::control

@@ -1,5 +1,7 @@
 #include "dds/entity.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cstdio>
 #include <ctime>
 #include <map>
@@ -184,6 +186,17 @@ LivelinessState RawReader::liveliness() const {
   const auto st = read_status(dds_get_liveliness_changed_status, reader_.handle(),
                               "dds_get_liveliness_changed_status", spec_->dds_name);
   return {static_cast<std::int32_t>(st.alive_count), static_cast<std::int32_t>(st.not_alive_count)};
+}
+
+bool RawReader::matches_writer(std::uint64_t publication_handle) const {
+  std::array<dds_instance_handle_t, 32> handles{};
+  const dds_return_t n = check(dds_get_matched_publications(reader_.handle(), handles.data(), handles.size()),
+                               "dds_get_matched_publications", spec_->dds_name);
+  const auto seen = std::min(static_cast<std::size_t>(n), handles.size());
+  // More writers than the array holds: the unseen ones may include it, so it counts as matched.
+  return static_cast<std::size_t>(n) > handles.size() ||
+         std::find(handles.begin(), handles.begin() + static_cast<std::ptrdiff_t>(seen),
+                   publication_handle) != handles.begin() + static_cast<std::ptrdiff_t>(seen);
 }
 
 std::uint64_t RawReader::deadline_misses() const {

@@ -113,6 +113,9 @@ class RawReader {
   // Blocks until at least `count` writers matched, or the timeout passed (returns false).
   bool wait_for_writers(std::uint32_t count, std::chrono::nanoseconds timeout) const;
   LivelinessState liveliness() const;
+  // Whether the writer with this publication handle (SampleInfo::writer) is still matched: a writer whose
+  // process died is unmatched once its participant's lease expires, whatever other writers live on.
+  bool matches_writer(std::uint64_t publication_handle) const;
   std::uint64_t deadline_misses() const;  // total requested-deadline-missed count
   // Resets the reader's status flags (matched, liveliness, deadline; the counts stay readable). A WaitSet
   // that has the reader itself attached returns at once for as long as a flag is set: call this after each

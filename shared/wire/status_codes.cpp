@@ -30,7 +30,8 @@ static_assert(std::size(split_codes) == all_splits.size());
 static_assert(control::fault_non_finite == ildvs_msgs_msg_Status_Constants_FAULT_NON_FINITE);
 static_assert(control::fault_feedback_timeout ==
               ildvs_msgs_msg_Status_Constants_FAULT_ROBOT_FEEDBACK_TIMEOUT);
-static_assert(control::fault_overrun_streak == ildvs_msgs_msg_Status_Constants_FAULT_OVERRUN_STREAK);
+static_assert(control::fault_loop_timing == ildvs_msgs_msg_Status_Constants_FAULT_LOOP_TIMING);
+static_assert(control::fault_measured_motion == ildvs_msgs_msg_Status_Constants_FAULT_MEASURED_MOTION);
 static_assert(control::fault_bus == ildvs_msgs_msg_Status_Constants_FAULT_BUS_ERROR);
 static_assert(control::fault_liveliness_lost ==
               ildvs_msgs_msg_Status_Constants_FAULT_PERCEPTION_LIVELINESS_LOST);

@@ -69,8 +69,9 @@ constexpr std::optional<SigmaSplit> split_from_wire(std::uint8_t code) {
 
 // The fault bits are defined once, on the wire; control::FaultBit mirrors them (status_codes.cpp asserts it).
 inline constexpr std::uint32_t known_fault_bits =
-    control::fault_non_finite | control::fault_feedback_timeout | control::fault_overrun_streak |
-    control::fault_bus | control::fault_liveliness_lost | control::fault_workspace | control::fault_internal;
+    control::fault_non_finite | control::fault_feedback_timeout | control::fault_loop_timing |
+    control::fault_bus | control::fault_liveliness_lost | control::fault_workspace |
+    control::fault_measured_motion | control::fault_internal;
 // nullopt when `bits` holds a bit no fault has.
 constexpr std::optional<std::uint32_t> fault_bits_from_wire(std::uint32_t bits) {
   if ((bits & ~known_fault_bits) != 0) return std::nullopt;

@@ -72,8 +72,9 @@ class ControldRig {
         .set("camera.ee_T_cam.quaternion_wxyz", "[1.0, 0.0, 0.0, 0.0]")
         .set("control.lambda", "1.0")
         .set("control.converge_dwell_s", "0.3")
-        .set("loop.overrun_fault_streak", "200")  // shared CI machines: do not fault on scheduling noise
-        .set("rt.lock_memory", "false")           // sanitizer builds map terabytes of shadow memory
+        .set("loop.max_late_periods", "250")  // shared VMs freeze for up to 100 ms (docs/faults.md)
+        .set("loop.overrun_fault_count", "1000")
+        .set("rt.lock_memory", "false")  // sanitizer builds map terabytes of shadow memory
         .set("bus.loopback.initial_position_m", list(start_pose().position))
         .set("bus.loopback.initial_quaternion_wxyz", list(start_pose().orientation));
     if (edit) edit(files_);
@@ -250,6 +251,9 @@ TEST(ControldProcess, IlDvsWithANodeModelConvergesAndReachesTheGoalOrientation) 
   ControldRig rig("ildvs", [&](ConfigFiles& f) {
     f.set("node.model_file", model_path).set("control.scheme", "ildvs").set("control.desired_from", "model");
     f.erase("control.desired_box_px");
+    // A host freeze longer than the features timeout holds (seen at load 10); this test is about where the
+    // run ends, so it resumes by itself, the imitation continuing where it paused.
+    f.set("features.auto_resume", "true");
   });
   rig.start_daemon();
   rig.start_perception();
@@ -340,6 +344,26 @@ TEST(ControldProcess, ASecondFeaturesWriterIsRefusedAndCannotLockPerceptionOut) 
   EXPECT_LT(later->feature_age_s, 0.1);
   EXPECT_EQ(later->features_source_changes, 0u);
   EXPECT_TRUE(rig.daemon().wait_for_stderr("from a second features writer", 2s)) << rig.daemon_log();
+}
+
+// The perception the session started with dies while another features writer lives on (a tool, a stray
+// perception): DDS still counts a writer alive, but not the source. The session ends as for any lost
+// perception; it never goes on with the other writer's boxes.
+TEST(ControldProcess, TheSourceDyingBesideALiveSecondWriterIsLivelinessLost) {
+  ControldRig rig("source-dies");
+  rig.start_daemon();
+  rig.start_perception();
+  rig.arm_and_start();
+  ASSERT_TRUE(rig.op().wait_for([](const msg::Status& s) { return s.perception_alive; }, 5s));
+  auto intruder = rig.start_other_perception({});
+  ASSERT_TRUE(rig.op().wait_for([](const msg::Status& s) { return s.features_second_writer >= 5; }, 10s))
+      << rig.daemon_log();
+  rig.perception().signal(SIGKILL);
+  const auto fault = rig.op().wait_state(FAULT, 5s);
+  ASSERT_TRUE(fault) << rig.daemon_log();
+  EXPECT_EQ(fault->fault_bits, ildvs_msgs_msg_Status_Constants_FAULT_PERCEPTION_LIVELINESS_LOST);
+  EXPECT_NE(std::string(fault->fault_reason).find("perception liveliness lost"), std::string::npos)
+      << fault->fault_reason;
 }
 
 TEST(ControldProcess, NanOutOfRangeOldAndFutureFeaturesAreRejectedAndCounted) {

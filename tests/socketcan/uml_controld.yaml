@@ -3,7 +3,9 @@
 # simulated robot (on a robot PC the arm is another machine).
 loop:
   rate_hz: 1000               # control rate; the robot is commanded every period
-  overrun_fault_streak: 20    # this many consecutive cycles started more than one period late: fault
+  max_late_periods: 200       # the starved one-CPU guest: its daemon is never armed, only idle (config/controld.yaml: 3)
+  overrun_fault_count: 1000   # this many cycles started more than one period late ...
+  overrun_window_s: 1.0       # ... within this long: fault (docs/design.md §5.3)
 
 rt:
   priority: 0                 # SCHED_FIFO priority of the control thread only (1..99; 0: SCHED_OTHER); SCHED_OTHER if not permitted

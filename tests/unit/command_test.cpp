@@ -119,12 +119,37 @@ TEST(Command, StaleAndFutureCommandsAreNotApplied) {
   EXPECT_TRUE(run("start", "", kNow + 400'000'000).ok());
 }
 
+// A stop acts whatever its stamp: a laptop whose clock is 3 s behind, or an NTP step on the robot PC, must
+// not make it "not applied" while the robot moves. Its age is carried for the log.
+TEST(Command, AStopIsValidWhateverItsStampAndCarriesItsAge) {
+  const auto old = run("stop", "", kNow - 3'000'000'000);
+  ASSERT_TRUE(old.ok()) << old.error;
+  EXPECT_EQ(old.command->verb, Verb::stop);
+  EXPECT_EQ(old.command->age_ns, 3'000'000'000);
+  EXPECT_TRUE(old.command->stamp_out_of_range);
+  const auto future = run("stop", "", kNow + 5'000'000'000);
+  ASSERT_TRUE(future.ok()) << future.error;
+  EXPECT_EQ(future.command->age_ns, -5'000'000'000);
+  EXPECT_TRUE(future.command->stamp_out_of_range);
+  const auto fresh = run("stop", "", kNow - 1'000'000);
+  ASSERT_TRUE(fresh.ok());
+  EXPECT_FALSE(fresh.command->stamp_out_of_range);
+  // Still a well-formed stop: arguments are an error, as for every verb.
+  expect_error(run("stop", "now", kNow - 3'000'000'000), "stop: takes no arguments, got 'now'");
+}
+
 // Stamps at the ends of the int64 range: their age does not fit in an int64 (UBSan reports the wrap in the
 // old arithmetic); saturated, they are simply very old or very far ahead.
 TEST(Command, StampsAtTheEndsOfTheRangeAreOldOrFutureNotWrapped) {
-  expect_error(run("stop", "", std::numeric_limits<std::int64_t>::min()), "stop: command is ");
-  expect_error(run("stop", "", std::numeric_limits<std::int64_t>::min()), "s old");
-  expect_error(run("stop", "", std::numeric_limits<std::int64_t>::max()), "in the future");
+  expect_error(run("start", "", std::numeric_limits<std::int64_t>::min()), "start: command is ");
+  expect_error(run("start", "", std::numeric_limits<std::int64_t>::min()), "s old");
+  expect_error(run("start", "", std::numeric_limits<std::int64_t>::max()), "in the future");
+  const auto oldest = run("stop", "", std::numeric_limits<std::int64_t>::min());
+  ASSERT_TRUE(oldest.ok());
+  EXPECT_EQ(oldest.command->age_ns, std::numeric_limits<std::int64_t>::max());
+  const auto newest = run("stop", "", std::numeric_limits<std::int64_t>::max());
+  ASSERT_TRUE(newest.ok());
+  EXPECT_LT(newest.command->age_ns, 0);
 }
 
 TEST(Command, VerbNamesRoundTrip) {

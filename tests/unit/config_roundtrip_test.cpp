@@ -90,9 +90,11 @@ void expect_same(const controld::ControldConfig& a, const controld::ControldConf
                              NF(control.scheme.law.primary), NF(control.scheme.depth.kind),
                              NF(control.scheme.depth.value), NF(control.scheme.depth.min_depth_m)});
   // The state machine's watchdogs and the NODE's pull.
-  test::expect_same_numbers({NF(control.overrun_fault_streak), NF(control.feature_timeout_s),
-                             NF(control.converge_eta_px), NF(control.converge_dwell_s),
-                             NF(control.auto_resume), NF(control.hold_decel_s),
+  test::expect_same_numbers({NF(control.timing.max_late_ns), NF(control.timing.overrun_count),
+                             NF(control.timing.window_ns), NF(control.measured_speed_window_s),
+                             NF(control.measured_speed_margin), NF(control.workspace_fault_margin_m)});
+  test::expect_same_numbers({NF(control.feature_timeout_s), NF(control.converge_eta_px),
+                             NF(control.converge_dwell_s), NF(control.auto_resume), NF(control.hold_decel_s),
                              NF(control.feedback_timeout_s), NF(control.max_tracking_error_m),
                              NF(control.predict_features), NF(control.belief_gain_per_s),
                              NF(control.belief_position_gain_per_s), NF(control.gate.wall_brake_fraction)});

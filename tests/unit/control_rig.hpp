@@ -105,9 +105,12 @@ class ControlRig {
     in.features_present = features_present_;
     in.features = features_;
     in.perception_alive = perception_alive;
+    in.features_source_changes = features_source_changes;
     in.feedback_new = robot_.poll(in.feedback);
     in.bus = robot_.health();
-    in.overrun_streak = overrun_streak;
+    in.late_ns = late_ns_;
+    in.overrun = late_ns_ > period_ns();
+    late_ns_ = 0;
     const control::CycleOutput out = controller_.step(in);
     past_.push_back({g_sim_now_ns, robot_.measured()});
     while (past_.size() > 20000)
@@ -115,6 +118,12 @@ class ControlRig {
     last_command = out.command;
     robot_.send(out.command);
     if (out.bus_reset) robot_.reset();
+  }
+
+  // The RT thread stalls for `ns`: the clock (and the robot) move on, and the next cycle starts that late.
+  void stall(std::int64_t ns) {
+    g_sim_now_ns += ns;
+    late_ns_ = ns;
   }
 
   // Runs until pred() or max_s simulated seconds; true when pred() became true.
@@ -152,7 +161,7 @@ class ControlRig {
   double features_lag_s = 0.0;
   bool target_lost = false;
   bool perception_alive = true;
-  std::uint32_t overrun_streak = 0;
+  std::uint64_t features_source_changes = 0;  // another features writer took over as the source
   std::int64_t frame_period_ns = 33'333'333;
   std::function<void(FeatureSample&)> tamper;
   control::Verdict last_verdict = control::Verdict::accepted;
@@ -183,6 +192,7 @@ class ControlRig {
   FeatureSample features_;
   std::uint64_t camera_sequence_ = 0;
   std::uint64_t accepted_sequence_ = 0;
+  std::int64_t late_ns_ = 0;
   std::int64_t next_frame_ns_ = 0;
 };
 

@@ -289,6 +289,46 @@ TEST(ControlLoop, TakesCommandsFromOneOperatorAtATimeAndAStopFromAnyone) {
   EXPECT_EQ(channels->counters.commands_rejected.load(), 3u);
 }
 
+// A stop from a sender whose clock is far off acts like any stop (docs/design.md §5.5): from the wire sample
+// through validation, its lane and the controller, and its acknowledgement says how far off the stamp was.
+// Any other verb with such a stamp is refused.
+TEST(ControlLoop, AStopStampedFarOffStillStopsAndItsAckSaysHowFar) {
+  LoopbackLoop rig;
+  for (int i = 0; i < 5; ++i)
+    rig.cycle();
+  std::uint64_t arrival = 0;
+  StatusSlot last;
+  const std::int64_t now = 1'700'000'000'000'000'000;
+  const auto send = [&](const char* verb, std::int64_t stamp, std::uint64_t id) {
+    msg::Command c{};
+    c.seq = id;
+    c.request_id = id;
+    c.stamp_ns = stamp;
+    (void)msg::set_text(c.verb, verb);
+    (void)msg::set_text(c.sender, "laptop-with-a-slow-clock");
+    enqueue_command(*rig.channels, command_from_wire(c, now, {}), ++arrival);
+    rig.cycle();
+    StatusSlot st;
+    while (rig.channels->status.try_pop(st))
+      last = st;
+    EXPECT_EQ(last.ack.request_id, id);
+  };
+  send("arm", now, 1);
+  ASSERT_EQ(rig.loop.controller().state(), control::State::armed);
+  send("start", now - 5'000'000'000, 2);
+  EXPECT_EQ(last.ack.result, 2u) << "an old start is refused";
+  send("stop", now - 5'000'000'000, 3);
+  EXPECT_EQ(last.ack.result, 1u);
+  EXPECT_EQ(rig.loop.controller().state(), control::State::idle);
+  EXPECT_EQ(last.ack.reason.view(), "stopping: decelerating to idle (stamped 5.000 s old)");
+  send("arm", now, 4);
+  ASSERT_EQ(rig.loop.controller().state(), control::State::armed);
+  send("stop", now + 3'000'000'000, 5);
+  EXPECT_EQ(last.ack.result, 1u);
+  EXPECT_EQ(rig.loop.controller().state(), control::State::idle);
+  EXPECT_EQ(last.ack.reason.view(), "stopping: decelerating to idle (stamped 3.000 s in the future)");
+}
+
 // The DDS thread's rate limit: a burst passes, the rest is dropped until the bucket refills; a valid stop is
 // always admitted, an invalid one is an ordinary command.
 TEST(CommandLanes, TheRateLimitDropsAFloodButNeverAStop) {

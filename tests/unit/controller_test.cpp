@@ -179,6 +179,23 @@ TEST(Controller, LivelinessLostWhileServoingLatchesAFaultThatResetClears) {
   EXPECT_TRUE(rig.controller().arm().accepted);
 }
 
+// Another writer taking over as the features source means the perception this session started with fell
+// silent: the session ends as for lost liveliness, although a writer (the new one) is alive.
+TEST(Controller, AFeaturesSourceChangeWhileServoingEndsTheSession) {
+  ControlRig rig;
+  rig.features_source_changes = 3;  // changes before the session are no concern
+  arm_and_start(rig);
+  rig.run_for(0.2);
+  EXPECT_EQ(rig.controller().state(), State::servoing);
+  rig.features_source_changes = 4;
+  rig.cycle();
+  EXPECT_EQ(rig.controller().state(), State::fault);
+  EXPECT_EQ(rig.status().fault_bits, fault_liveliness_lost);
+  EXPECT_EQ(rig.status().fault_reason.view(),
+            "perception liveliness lost: features source changed: the writer the session started with fell "
+            "silent");
+}
+
 TEST(Controller, RobotFeedbackTimeoutFaults) {
   ControlRig rig;
   arm_and_start(rig);
@@ -197,32 +214,77 @@ TEST(Controller, RobotFeedbackTimeoutFaults) {
   EXPECT_LE(after, rig.controller().config().feedback_timeout_s + 0.002);
 }
 
-TEST(Controller, BusFaultAndOverrunStreakFault) {
-  {
-    ControlRig rig;
-    arm_and_start(rig);
-    bus::LoopbackRobotConfig faulty;
-    faulty.initial = rig.robot().measured();
-    faulty.fault_after_s = 0.0;
-    rig.robot() = bus::LoopbackRobot(faulty, &test::sim_clock);
-    rig.run_for(0.01);
-    EXPECT_EQ(rig.controller().state(), State::fault);
-    EXPECT_EQ(rig.status().fault_bits, fault_bus);
-    // The reason names the bus fault bits (operators read status, not bit masks).
-    EXPECT_NE(std::string(rig.status().fault_reason.view()).find(": robot_emergency"), std::string::npos)
-        << rig.status().fault_reason.view();
-  }
-  {
-    ControlRig rig;
-    arm_and_start(rig);
-    rig.overrun_streak = rig.controller().config().overrun_fault_streak - 1;
-    rig.run_for(0.05);
-    EXPECT_EQ(rig.controller().state(), State::servoing);
-    rig.overrun_streak += 1;
+TEST(Controller, ABusFaultIsLatchedWithItsName) {
+  ControlRig rig;
+  arm_and_start(rig);
+  bus::LoopbackRobotConfig faulty;
+  faulty.initial = rig.robot().measured();
+  faulty.fault_after_s = 0.0;
+  rig.robot() = bus::LoopbackRobot(faulty, &test::sim_clock);
+  rig.run_for(0.01);
+  EXPECT_EQ(rig.controller().state(), State::fault);
+  EXPECT_EQ(rig.status().fault_bits, fault_bus);
+  // The reason names the bus fault bits (operators read status, not bit masks).
+  EXPECT_NE(std::string(rig.status().fault_reason.view()).find(": robot_emergency"), std::string::npos)
+      << rig.status().fault_reason.view();
+}
+
+// One long stall of the RT thread is a fault of its own, although the loopback robot (like any robot that
+// streams its feedback) answers at once after it, so no other watchdog sees anything wrong.
+TEST(Controller, ASingleLateCycleFaultsWhateverTheFeedbackDoes) {
+  ControlRig rig;
+  arm_and_start(rig);
+  rig.run_for(0.2);
+  const std::int64_t bound = rig.controller().config().timing.max_late_ns;
+  rig.stall(bound - 500'000);  // within the bound: an overrun, counted, nothing more
+  rig.cycle();
+  EXPECT_EQ(rig.controller().state(), State::servoing);
+  EXPECT_EQ(rig.status().overruns_in_window, 1u);
+  rig.run_for(0.05);
+  rig.stall(bound + 1'000'000);
+  rig.cycle();
+  EXPECT_EQ(rig.controller().state(), State::fault);
+  EXPECT_EQ(rig.status().transition.reason, Reason::late_cycle);
+  EXPECT_EQ(rig.status().fault_bits, fault_loop_timing);
+  EXPECT_GE(rig.status().feedback_age_s, 0.0);  // the robot's feedback was fresh: only the timing says it
+  EXPECT_LT(rig.status().feedback_age_s, rig.controller().config().feedback_timeout_s);
+  EXPECT_EQ(rig.status().fault_reason.view(),
+            "control cycle started late: started 4000 us after its deadline > 3000 us");
+}
+
+// Overruns need not be consecutive to fault: one on-time cycle between late ones used to reset the streak, so
+// a hog that left gaps could make half the cycles late forever.
+TEST(Controller, OverrunsWithGapsBetweenThemFaultOnceTooManyFallInTheWindow) {
+  ControlRig rig;
+  arm_and_start(rig);
+  rig.run_for(0.2);
+  const auto& t = rig.controller().config().timing;
+  const std::int64_t one_and_a_half = 3 * rig.period_ns() / 2;
+  for (std::uint32_t i = 0; i + 1 < t.overrun_count; ++i) {
+    rig.stall(one_and_a_half);
     rig.cycle();
-    EXPECT_EQ(rig.controller().state(), State::fault);
-    EXPECT_EQ(rig.status().transition.reason, Reason::overrun_streak);
+    rig.run_for(0.01);  // on time in between
   }
+  EXPECT_EQ(rig.controller().state(), State::servoing);
+  EXPECT_EQ(rig.status().overruns_in_window, t.overrun_count - 1);
+  rig.stall(one_and_a_half);
+  rig.cycle();
+  EXPECT_EQ(rig.controller().state(), State::fault);
+  EXPECT_EQ(rig.status().transition.reason, Reason::overrun_rate);
+  EXPECT_EQ(rig.status().fault_reason.view(), "deadline overruns: 20 overruns within 1.000 s (limit 20)");
+}
+
+TEST(Controller, OverrunsSpreadWiderThanTheWindowDoNotFault) {
+  ControlRig rig;
+  arm_and_start(rig);
+  const auto& t = rig.controller().config().timing;
+  for (std::uint32_t i = 0; i < 2 * t.overrun_count; ++i) {
+    rig.stall(3 * rig.period_ns() / 2);
+    rig.cycle();
+    rig.run_for(0.06);  // 20 of them take 1.2 s, longer than the 1 s window
+  }
+  EXPECT_NE(rig.controller().state(), State::fault) << rig.status().fault_reason.view();
+  EXPECT_LT(rig.status().overruns_in_window, t.overrun_count);
 }
 
 TEST(Controller, StopDeceleratesThenDisables) {
@@ -233,10 +295,58 @@ TEST(Controller, StopDeceleratesThenDisables) {
   EXPECT_TRUE(rig.controller().stop().accepted);
   rig.cycle();
   EXPECT_EQ(rig.controller().state(), State::idle);
-  EXPECT_TRUE(rig.last_command.enabled);  // still braking
+  EXPECT_TRUE(rig.last_command.enabled);        // still braking
+  const Ack braking = rig.controller().stop();  // a second stop during the ramp
+  EXPECT_TRUE(braking.accepted);
+  EXPECT_EQ(braking.text.view(), "idle, decelerating to rest");
   ASSERT_TRUE(rig.run_until([&] { return !rig.last_command.enabled; }, 1.0));
   EXPECT_TRUE(rig.controller().at_rest());
-  EXPECT_FALSE(rig.controller().stop().accepted);  // already idle
+  const Ack idle = rig.controller().stop();
+  EXPECT_TRUE(idle.accepted);
+  EXPECT_EQ(idle.text.view(), "already idle, at rest");
+}
+
+// A stop is never refused, whatever the state: whoever sends it learns the robot is being stopped.
+TEST(Controller, AStopIsAcceptedInEveryState) {
+  {
+    ControlRig rig;
+    rig.run_for(0.1);
+    EXPECT_TRUE(rig.controller().stop().accepted);  // idle
+    ASSERT_TRUE(rig.controller().arm().accepted);
+    rig.cycle();
+    EXPECT_TRUE(rig.controller().stop().accepted);  // armed
+    EXPECT_EQ(rig.controller().state(), State::idle);
+  }
+  {
+    ControlRig rig;
+    arm_and_start(rig);
+    rig.run_for(0.2);
+    rig.camera_on = false;
+    ASSERT_TRUE(rig.run_until_state(State::hold, 1.0));
+    EXPECT_TRUE(rig.controller().stop().accepted);  // hold
+    EXPECT_EQ(rig.controller().state(), State::idle);
+  }
+  {
+    ControlRig rig;
+    arm_and_start(rig);
+    ASSERT_TRUE(rig.run_until_state(State::converged, 10.0));
+    EXPECT_TRUE(rig.controller().stop().accepted);  // converged
+    EXPECT_EQ(rig.controller().state(), State::idle);
+  }
+  {
+    ControlRig rig;
+    arm_and_start(rig);
+    rig.run_for(0.2);
+    rig.perception_alive = false;
+    rig.cycle();
+    ASSERT_EQ(rig.controller().state(), State::fault);
+    const Ack ack = rig.controller().stop();  // fault: accepted, the fault stays latched
+    EXPECT_TRUE(ack.accepted);
+    EXPECT_EQ(ack.text.view(), "in fault, decelerating to rest (reset clears the fault)");
+    rig.cycle();
+    EXPECT_EQ(rig.controller().state(), State::fault);
+    EXPECT_NE(rig.status().fault_bits, fault_none);
+  }
 }
 
 TEST(Controller, SchemesNeedingTheNodeAreRefusedWithoutAModel) {
@@ -255,6 +365,7 @@ class FakeSigma final : public SigmaSource {
     f0_ = f0;
     belief_ = base_T_ee;
     steps_ = 0;
+    ++resets;
     return true;
   }
   SigmaSample step(double dt) noexcept override {
@@ -277,11 +388,49 @@ class FakeSigma final : public SigmaSource {
   int finished_after = -1;  // steps after which the imitation is over (σ zero, finished)
   int outside_after = -1;   // steps after which the belief is outside its envelope
   NodeFeatures f0_ = NodeFeatures::Zero();
+  int resets = 0;
 
  private:
   Pose belief_;
   int steps_ = 0;
 };
+
+// A scheme or s* set while holding makes the NODE start again from the measured state when servoing resumes,
+// by start or by auto_resume: DVS, hold, set_scheme ildvs, resume must not step a belief nobody reset.
+TEST(Controller, ASchemeSetInHoldRestartsTheNodeOnResume) {
+  FakeSigma sigma;
+  auto cfg = test::rig_config();
+  cfg.auto_resume = true;
+  ControlRig rig(cfg, &sigma);
+  arm_and_start(rig);  // DVS: the NODE is not started
+  EXPECT_EQ(sigma.resets, 0);
+  rig.run_for(0.2);
+  rig.camera_on = false;
+  ASSERT_TRUE(rig.run_until_state(State::hold, 1.0));
+  const Ack ack = rig.controller().set_scheme(Scheme::ildvs, SigmaSplit::paper);
+  ASSERT_TRUE(ack.accepted);
+  EXPECT_EQ(ack.text.view(), "scheme set: the NODE restarts when servoing resumes");
+  rig.camera_on = true;
+  ASSERT_TRUE(rig.run_until_state(State::servoing, 0.3));
+  EXPECT_EQ(rig.status().transition.reason, Reason::features_resumed);
+  EXPECT_EQ(sigma.resets, 1);
+  // From the measured view at the resume, not the view of the first start.
+  const CornerFeatures& c = rig.features().filtered_corners;
+  EXPECT_NEAR(sigma.f0_[0], 100.0 * c[0] / 640.0, 0.5);
+  // A plain stall and resume continues the imitation where it paused: no restart.
+  rig.camera_on = false;
+  ASSERT_TRUE(rig.run_until_state(State::hold, 1.0));
+  rig.camera_on = true;
+  ASSERT_TRUE(rig.run_until_state(State::servoing, 0.3));
+  EXPECT_EQ(sigma.resets, 1);
+  // set_desired in hold restarts it too.
+  rig.camera_on = false;
+  ASSERT_TRUE(rig.run_until_state(State::hold, 1.0));
+  ASSERT_TRUE(rig.controller().set_desired(rig.controller().config().desired).accepted);
+  rig.camera_on = true;
+  ASSERT_TRUE(rig.run_until_state(State::servoing, 0.3));
+  EXPECT_EQ(sigma.resets, 2);
+}
 
 TEST(Controller, IlDvsStartsTheNodeFromTheMeasuredStateAndFaultsOnNonFiniteSigma) {
   FakeSigma sigma;
@@ -430,6 +579,107 @@ TEST(Controller, PredictionKeepsTheDecayAtLambdaWhenTheFeaturesLag) {
   EXPECT_NEAR(rate[0], 1.0, 0.3) << "with prediction";
   EXPECT_GT(std::abs(rate[1] - 1.0), 0.3)
       << "without prediction the lag alone spoils it (" << rate[1] << "/s)";
+}
+
+// The measured motion is watched, not only the commanded one: a robot that moves faster than the gate's
+// limits allow (here: its measured pose jumps 2 cm, as a wrong joint reading or a runaway drive would show)
+// faults, although every commanded twist was within the limits.
+TEST(Controller, MeasuredMotionOverTheLimitsFaults) {
+  ControlRig rig;
+  arm_and_start(rig);
+  rig.run_for(0.3);
+  ASSERT_EQ(rig.controller().state(), State::servoing);
+  // Servoing at the gate's limits is within them, measured too.
+  EXPECT_LE(rig.status().measured_speed.linear_m_s, rig.controller().config().gate.linear.velocity_norm);
+  bus::LoopbackRobotConfig jumped;
+  jumped.initial = rig.robot().measured();
+  jumped.initial.position.x() += 0.02;
+  rig.robot() = bus::LoopbackRobot(jumped, &test::sim_clock);
+  ASSERT_TRUE(rig.run_until_state(State::fault, 0.01));
+  EXPECT_EQ(rig.status().transition.reason, Reason::measured_overspeed);
+  EXPECT_EQ(rig.status().fault_bits, fault_measured_motion);
+  EXPECT_GT(rig.status().measured_speed.linear_m_s, 1.2 * 0.25);
+  EXPECT_LE(rig.status().twist_cmd.head<3>().norm(), 0.25 * (1 + 1e-9));
+}
+
+// Feedback that arrives in a burst (the robot answered a backlog of cycles at once after a stall on the way)
+// carries many robot cycles under one reception stamp: on the robot's own counter it is the motion it was,
+// and the watchdog does not read it as speed. A jump within one robot cycle is overspeed on both clocks.
+TEST(Controller, ABurstOfFeedbackIsJudgedOnTheRobotsClockAndAJumpOnBoth) {
+  Controller c(test::rig_config(), nullptr);
+  std::int64_t now = 1'000'000'000;
+  std::uint64_t sequence = 0;
+  Pose p = test::start_pose();
+  const auto cycle = [&](std::int64_t dt_ns, std::uint64_t counts, double dx_m) {
+    now += dt_ns;
+    sequence += counts;
+    p.position.x() += dx_m;
+    CycleInput in;
+    in.now_ns = now;
+    in.feedback_new = true;
+    in.feedback.sequence = sequence;
+    in.feedback.stamp_ns = now;
+    in.feedback.measured = p;
+    c.step(in);
+  };
+  for (int i = 0; i < 20; ++i)
+    cycle(1'000'000, 1, 0.0);
+  ASSERT_TRUE(c.arm().accepted);
+  for (int i = 0; i < 100; ++i)
+    cycle(1'000'000, 1, 0.0002);  // 0.2 m/s, by itself
+  EXPECT_EQ(c.state(), State::armed);
+  EXPECT_NEAR(c.status().measured_speed.linear_m_s, 0.2, 1e-6);
+  cycle(1'000'000, 100, 0.02);  // 100 cycles of the same motion, received within 1 ms
+  EXPECT_EQ(c.state(), State::armed) << c.status().fault_reason.view();
+  for (int i = 0; i < 10; ++i)
+    cycle(1'000'000, 1, 0.0002);
+  EXPECT_EQ(c.state(), State::armed) << c.status().fault_reason.view();
+  cycle(1'000'000, 1, 0.02);  // 2 cm in one robot cycle and one millisecond
+  EXPECT_EQ(c.state(), State::fault);
+  EXPECT_EQ(c.status().transition.reason, Reason::measured_overspeed);
+}
+
+TEST(Controller, TheMeasuredPositionLeavingTheWorkspaceFaults) {
+  auto cfg = test::rig_config();
+  cfg.measured_speed_margin = 1e3;  // only the workspace is judged here
+  cfg.max_tracking_error_m = 10.0;
+  ControlRig rig(cfg);
+  arm_and_start(rig);
+  rig.run_for(0.1);
+  bus::LoopbackRobotConfig outside;
+  outside.initial = rig.robot().measured();
+  outside.initial.position.z() = cfg.gate.workspace.max.z() + 0.005;  // within the 10 mm margin
+  rig.robot() = bus::LoopbackRobot(outside, &test::sim_clock);
+  rig.cycle();
+  rig.cycle();
+  EXPECT_NE(rig.controller().state(), State::fault) << rig.status().fault_reason.view();
+  outside.initial.position.z() = cfg.gate.workspace.max.z() + 0.02;
+  rig.robot() = bus::LoopbackRobot(outside, &test::sim_clock);
+  rig.cycle();
+  rig.cycle();
+  ASSERT_EQ(rig.controller().state(), State::fault);
+  EXPECT_EQ(rig.status().transition.reason, Reason::workspace_left);
+  EXPECT_EQ(rig.status().fault_bits, fault_workspace);
+  EXPECT_EQ(rig.status().fault_reason.view(),
+            "robot outside the workspace: z -0.0800 m is 0.0200 m outside [-0.800, -0.100]");
+}
+
+std::int64_t clock_ahead() noexcept {
+  return test::g_sim_now_ns + 10'000'000;
+}
+
+// Feedback stamped after the cycle that reads it has no age the timeout can judge: a wrong bus clock is a
+// fault, not "fresh" feedback forever.
+TEST(Controller, FeedbackStampedInTheFutureFaults) {
+  ControlRig rig;
+  arm_and_start(rig);
+  rig.run_for(0.1);
+  bus::LoopbackRobotConfig ahead;
+  ahead.initial = rig.robot().measured();
+  rig.robot() = bus::LoopbackRobot(ahead, &clock_ahead);
+  rig.cycle();
+  ASSERT_EQ(rig.controller().state(), State::fault);
+  EXPECT_EQ(rig.status().transition.reason, Reason::feedback_from_future);
 }
 
 TEST(Controller, ShutdownDeceleratesToRest) {

@@ -200,7 +200,7 @@ TEST(DdsSchema, IdlParsesIntoTheFourStructs) {
   EXPECT_EQ(idl.structs.at("Features_").size(), 16u);
   EXPECT_EQ(idl.structs.at("Command_").size(), 6u);
   EXPECT_EQ(idl.structs.at("Status_").front(), (Field{"uint64", "seq", 0}));
-  EXPECT_EQ(idl.structs.at("Status_").at(26), (Field{"TimingStats_", "period", 0}));
+  EXPECT_EQ(idl.structs.at("Status_").at(27), (Field{"TimingStats_", "period", 0}));
   EXPECT_EQ(idl.constants.at("Status_").at(0), (Constant{"uint8", "STATE_IDLE", "0"}));
 }
 

@@ -18,9 +18,9 @@ RunResult failed_with(std::uint32_t fault_bits) {
 
 TEST(EvaluateHostTiming, AFeedbackTimeoutOrAnOverrunStreakAloneVoidsTheRun) {
   EXPECT_TRUE(voided_by_host_timing(failed_with(control::fault_feedback_timeout)));
-  EXPECT_TRUE(voided_by_host_timing(failed_with(control::fault_overrun_streak)));
+  EXPECT_TRUE(voided_by_host_timing(failed_with(control::fault_loop_timing)));
   EXPECT_TRUE(
-      voided_by_host_timing(failed_with(control::fault_feedback_timeout | control::fault_overrun_streak)));
+      voided_by_host_timing(failed_with(control::fault_feedback_timeout | control::fault_loop_timing)));
 }
 
 TEST(EvaluateHostTiming, TheSchemesOwnFaultsAreNeverVoided) {

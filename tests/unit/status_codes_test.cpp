@@ -53,7 +53,7 @@ TEST(StatusCodes, FaultBitsOutsideTheKnownOnesAreRejected) {
   EXPECT_EQ(fault_bits_from_wire(control::fault_bus | control::fault_internal),
             control::fault_bus | control::fault_internal);
   EXPECT_EQ(fault_bits_from_wire(known_fault_bits), known_fault_bits);
-  EXPECT_FALSE(fault_bits_from_wire(1u << 6).has_value());
+  EXPECT_FALSE(fault_bits_from_wire(1u << 7).has_value());
   EXPECT_FALSE(fault_bits_from_wire(control::fault_bus | (1u << 30)).has_value());
 }
 

@@ -136,6 +136,8 @@ DemoConfigFiles write_demo_configs(const DemoConfigInputs& in) {
   c.model_file = in.model_file;
   // A transient perception stall (this is a shared machine) holds and then resumes instead of ending the run.
   c.control.auto_resume = true;
+  c.control.timing.max_late_ns = std::llround(std::max(in.max_late_s, in.bus_feedback_timeout_s) * 1e9);
+  c.control.timing.overrun_count = in.overrun_fault_count;
   if (in.rt_priority >= 0) c.rt.priority = in.rt_priority;
   if (in.rt_cpu >= 0) c.rt.cpu = in.rt_cpu;
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = Eigen::Vector3d::Constant(-1e9);

@@ -5,6 +5,7 @@
 // so every process's configuration can be read back and re-run by hand.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -38,6 +39,12 @@ struct DemoConfigInputs {
   // > 0: both robot feedback watchdogs on the UDP or SocketCAN bus (robot.feedback_timeout_s and
   // bus.feedback_timeout_ms; else the template's)
   double bus_feedback_timeout_s = 0.0;
+  // The loop's timing watchdog for a run on a workstation or a shared VM without an RT kernel, where the
+  // robot PC's bound (config/controld.yaml: 3 periods) would fault on the host's scheduling rather than on
+  // ildvs: a cycle later than this (or than the bus feedback watchdog above, whichever is longer) is a fault,
+  // and so are this many overruns within the template's window. The run's controld.yaml says what was used.
+  double max_late_s = 0.25;
+  std::uint32_t overrun_fault_count = 500;
   int rt_priority = -1;  // ≥ 0: rt.priority (0: SCHED_OTHER, for a one-CPU guest); else the template's
   int rt_cpu = -1;       // ≥ 0: rt.cpu, the CPU the control thread is pinned to; else the template's
   vision::DetectorFaults faults;     // injected by perception (off unless any() is true)

@@ -4,7 +4,9 @@
 
 loop:
   rate_hz: 1000               # control rate; the robot is commanded every period
-  overrun_fault_streak: 20    # this many consecutive cycles started more than one period late: fault
+  max_late_periods: 3         # a cycle that starts more than this many periods after its deadline: fault
+  overrun_fault_count: 20     # this many cycles started more than one period late ...
+  overrun_window_s: 1.0       # ... within this long: fault (docs/design.md §5.3)
 
 rt:
   priority: 80                # SCHED_FIFO priority of the control thread only (1..99; 0: SCHED_OTHER); SCHED_OTHER if not permitted

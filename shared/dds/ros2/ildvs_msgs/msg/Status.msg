@@ -12,10 +12,11 @@ uint8 SPLIT_PAPER=0
 uint8 SPLIT_FULL=1
 uint32 FAULT_NON_FINITE=1
 uint32 FAULT_ROBOT_FEEDBACK_TIMEOUT=2
-uint32 FAULT_OVERRUN_STREAK=4
+uint32 FAULT_LOOP_TIMING=4
 uint32 FAULT_BUS_ERROR=8
 uint32 FAULT_PERCEPTION_LIVELINESS_LOST=16
 uint32 FAULT_WORKSPACE=32
+uint32 FAULT_MEASURED_MOTION=64
 uint32 FAULT_INTERNAL=2147483648
 uint8 ACK_NONE=0
 uint8 ACK_ACCEPTED=1
@@ -33,6 +34,7 @@ float64 eta_px
 float64 alpha
 float64[8] error_px
 float64[6] twist_cmd            # commanded end-effector base twist (v [m/s], w [rad/s])
+float64[6] accel_cmd            # the gate's commanded acceleration of that twist
 float64[6] sigma                # NODE secondary task, end-effector base twist
 float64[7] pose_measured        # x y z [m] qw qx qy qz
 float64[7] pose_commanded
@@ -50,9 +52,11 @@ uint64 gate_interventions
 TimingStats period
 TimingStats compute
 uint64 overruns
+uint32 overruns_in_window       # within loop.overrun_window_s
 float64 feature_age_s
 bool features_valid
 float64 robot_feedback_age_s
+float64[2] measured_speed       # the robot's measured mean speed [m/s], [rad/s]
 bool perception_alive
 uint64 feature_deadline_misses
 uint64 features_received
