@@ -29,7 +29,8 @@ add_library(ildvs_closed_loop_runs STATIC
   ildvs/evaluate/hil_run.cpp ildvs/evaluate/host_timing.cpp ildvs/evaluate/run_metrics.cpp ildvs/evaluate/report.cpp
   ildvs/fault/fault_rig.cpp ildvs/fault/motion_check.cpp
   ildvs/fault/fault_steps.cpp ildvs/fault/faults_features.cpp ildvs/fault/faults_processes.cpp
-  ildvs/fault/faults_commands.cpp ildvs/fault/faults_bus.cpp ildvs/fault/faults_files.cpp
+  ildvs/fault/faults_commands.cpp ildvs/fault/faults_stops.cpp ildvs/fault/faults_bus.cpp
+  ildvs/fault/faults_files.cpp
   ildvs/fault/fault_catalog.cpp ildvs/fault/fault_report.cpp)
 # Includes name their folder under ildvs/ ("runs/live_run.hpp", "evaluate/plan.hpp").
 target_include_directories(ildvs_closed_loop_runs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/ildvs)

@@ -54,11 +54,30 @@ add_test(NAME demo_closed_loop COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/demo_test.sh 
 # features; every process in it has its own sanitizer-covered tests.
 set_tests_properties(demo_closed_loop PROPERTIES LABELS "integration;no_sanitizer" TIMEOUT 240)
 
-# `ildvs fault run --quick`: every quick fault against the real processes. Not under the sanitizers (LABELS
-# no_sanitizer), like the demo: perception's rendering under ASan starves the features the rigs wait for.
-add_test(NAME fault_suite COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fault_suite_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-# RUN_SERIAL: the rigs hold the robot to 100 ms watchdogs; a parallel training run must not be what trips them.
-set_tests_properties(fault_suite PROPERTIES LABELS "integration;no_sanitizer" TIMEOUT 600 RUN_SERIAL TRUE)
+# `ildvs fault run --quick`, one ctest a fault (fault.NAME), each against its own real processes: a fault that
+# cannot be injected on this host (no vcan, no SCHED_FIFO) shows as skipped with its reason, never as passed.
+# fault_suite checks that this list is `ildvs fault list --quick` and the command's bad input. Not under the
+# sanitizers (LABELS no_sanitizer), like the demo: perception's rendering under ASan starves the features the
+# rigs wait for. RUN_SERIAL: one rig at a time, none beside a training run (the verdicts hold under load, the
+# timing bounds of the rigs are 250 ms; serial keeps the suite's wall time predictable).
+set(ILDVS_QUICK_FAULTS
+  features_nan features_inf box_out_of_range box_degenerate seq_duplicate seq_out_of_order sample_replayed
+  stamp_old stamp_future seq_jump_ahead feature_storm second_writer features_stall
+  perception_sigkill perception_sigstop perception_restart
+  controller_stall_5ms controller_stall_50ms controller_stall_400ms rt_single_long_stall cpu_hog_rt
+  command_storm_then_stop commands_invalid clock_step
+  stop_stamped_old stop_stamped_future stop_from_unknown_sender signal_twice_during_ramp
+  robot_feedback_loss robot_counter_corrupt robot_checksum_corrupt can_bus_off can_error_passive can_tx_queue_full
+  startup_bad_config startup_corrupt_model recording_torn recording_disk_full)
+foreach(fault IN LISTS ILDVS_QUICK_FAULTS)
+  add_test(NAME fault.${fault}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fault_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${fault})
+  set_tests_properties(fault.${fault} PROPERTIES LABELS "integration;no_sanitizer;fault" TIMEOUT 120
+    RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
+endforeach()
+add_test(NAME fault_suite
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fault_suite_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${ILDVS_QUICK_FAULTS})
+set_tests_properties(fault_suite PROPERTIES LABELS "integration;fault" TIMEOUT 60)
 
 # cmake --install into a staging root, then sysusers, tmpfiles, unit verification and the ExecStartPre checks there.
 add_test(NAME installed_system

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <set>
@@ -25,16 +26,27 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// Nothing failed, but a fault could not be injected here: not a pass (ctest's SKIP_RETURN_CODE).
+constexpr int kSkippedExit = 77;
+
 int list_main(int argc, char** argv) {
-  bool quick = false;
+  bool quick = false, names = false;
   cli::ArgParser args("ildvs fault list", "The faults `ildvs fault run` injects and what each must cause.");
-  args.flag("--quick", quick, "only those of `run --quick`");
+  args.flag("--quick", quick, "only those of `run --quick`")
+      .flag("--names", names,
+            "only the names, one a line (for scripts: the suite's ctest list is checked on it)");
   if (auto code = args.parse(argc, argv)) return *code;
   for (const auto& f : fault::all_faults()) {
     if (quick && !f.quick) continue;
-    std::printf("%-24s %-10s %s%s\n%-24s %-10s -> %s\n", std::string(f.name).c_str(),
+    if (names) {
+      std::printf("%s\n", std::string(f.name).c_str());
+      continue;
+    }
+    char bound[48] = "";
+    if (!std::isnan(f.bound_ms)) std::snprintf(bound, sizeof bound, " (within %.0f ms)", f.bound_ms);
+    std::printf("%-24s %-10s %s%s\n%-24s %-10s -> %s%s\n", std::string(f.name).c_str(),
                 std::string(f.group).c_str(), std::string(f.injects).c_str(),
-                f.quick ? "" : "  (not in --quick)", "", "", std::string(f.expected).c_str());
+                f.quick ? "" : "  (not in --quick)", "", "", std::string(f.expected).c_str(), bound);
   }
   return 0;
 }
@@ -53,8 +65,9 @@ int run_main(int argc, char** argv) {
       .option("--source-dir", source_dir, "the checkout (config/, data/demos)");
   add_dds_options(args, dds_options);
   args.epilog(
-      "Exit codes: 0 every fault met its expectation or could not be injected on this host (skipped, the\n"
-      "reason said), 1 one did not (or its rig failed), 2 bad arguments.");
+      "Exit codes: 0 every fault met its expectation, 1 one did not (or its rig failed), 77 none failed but\n"
+      "some could not be injected on this host (skipped, the reason said: ctest's SKIP_RETURN_CODE), 2 bad\n"
+      "arguments.");
   if (auto code = args.parse(argc, argv)) return *code;
   if (out.empty()) {
     std::fprintf(stderr, "ildvs fault run: --out DIR is required\n");
@@ -97,6 +110,7 @@ int run_main(int argc, char** argv) {
     fs::remove_all(dir);
     const auto t0 = std::chrono::steady_clock::now();
     fault::FaultRun run{f, f->run(env, dir), 0.0};
+    fault::judge_reaction_time(*f, run.result);
     run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const fault::FaultResult& r = run.result;
     const std::string v = fault::verdict(r);
@@ -132,7 +146,8 @@ int run_main(int argc, char** argv) {
   std::printf("ildvs fault run: %d of %zu faults met their expectation, %d skipped; %s/faults.md\n", passed,
               runs.size(), skipped, out_dir.c_str());
   if (topic::stop_requested()) return 1;
-  return passed + skipped == static_cast<int>(runs.size()) ? 0 : 1;
+  if (passed + skipped != static_cast<int>(runs.size())) return 1;
+  return skipped > 0 ? kSkippedExit : 0;
 }
 
 constexpr Verb kVerbs[] = {

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 #include <span>
 #include <string>
 #include <string_view>
@@ -26,6 +27,9 @@ struct FaultResult {
   std::string skipped;      // why the fault could not be injected here (a privilege, a kernel feature)
 };
 
+// A fault whose reaction is not timed (a start-up refusal, a file check, "nothing happens").
+inline constexpr double kUntimed = std::numeric_limits<double>::quiet_NaN();
+
 struct Fault {
   std::string_view name;
   std::string_view group;     // features | perception | commands | robot | controller | files
@@ -33,8 +37,15 @@ struct Fault {
   std::string_view expected;  // what must follow
   bool quick;                 // part of `--quick` (CI)
   FaultResult (*run)(const FaultEnv& env, const std::string& dir);
+  // The reaction must come within this long of the injection (FaultResult::reaction_ms), or the fault
+  // fails: a watchdog that fires eventually is not one an integrator can sign off. kUntimed: none to time.
+  double bound_ms = kUntimed;
 };
 
 std::span<const Fault> all_faults();
+
+// The verdict's time bound: a timed fault without a measured reaction, or with one past its bound, fails,
+// and `measured` says so. Called once per run, after the fault's own checks.
+void judge_reaction_time(const Fault& fault, FaultResult& result);
 
 }  // namespace ildvs::tools::fault

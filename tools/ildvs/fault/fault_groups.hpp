@@ -11,6 +11,7 @@ namespace ildvs::tools::fault {
 std::span<const Fault> features_faults();
 std::span<const Fault> process_faults();
 std::span<const Fault> command_faults();
+std::span<const Fault> stop_faults();
 std::span<const Fault> bus_faults();
 std::span<const Fault> file_faults();
 

@@ -16,14 +16,23 @@ std::string reaction(const FaultResult& r) {
   return text;
 }
 
+std::string bound(const Fault& f) {
+  if (std::isnan(f.bound_ms)) return "";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.0f", f.bound_ms);
+  return text;
+}
+
 std::string motion(const FaultResult& r) {
   if (!r.motion_judged) return "";
   const MotionPeaks& p = r.motion.peaks;
-  char text[200];
+  char text[320];
   std::snprintf(text, sizeof text,
-                "v %.3f m/s, w %.3f rad/s, a %.2f m/s^2, alpha %.2f rad/s^2, jerk~ %.0f m/s^3%s",
+                "commanded v %.3f m/s, w %.3f rad/s, a %.2f m/s^2, alpha %.2f rad/s^2, jerk %.1f m/s^3, %.1f "
+                "rad/s^3; measured v %.3f m/s, w %.3f rad/s, a %.2f m/s^2%s",
                 p.linear_velocity, p.angular_velocity, p.linear_acceleration, p.angular_acceleration,
-                p.linear_jerk, r.motion.within ? "" : " EXCEEDED");
+                p.linear_jerk, p.angular_jerk, p.measured_linear_velocity, p.measured_angular_velocity,
+                p.measured_linear_acceleration, r.motion.within ? "" : " EXCEEDED");
   return text;
 }
 
@@ -66,15 +75,15 @@ std::string report_markdown(const std::vector<FaultRun>& runs, const std::string
     << passed << " of " << runs.size() << " faults met their expectation"
     << (skipped > 0 ? ", " + std::to_string(skipped) + " could not be injected on this host (skipped)" : "")
     << ".\n\n"
-    << "| fault | injected | expected | measured | reaction [ms] | commanded motion (peaks) | controller "
-       "alive | "
-       "recovery | result |\n"
-    << "|---|---|---|---|---|---|---|---|---|\n";
+    << "| fault | injected | expected | measured | reaction [ms] | bound [ms] | motion (peaks) | controller "
+       "alive | recovery | result |\n"
+    << "|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : runs) {
     const FaultResult& x = r.result;
     o << "| " << r.fault->name << " | " << cell(std::string(r.fault->injects)) << " | "
       << cell(std::string(r.fault->expected)) << " | " << cell(measured(x).substr(0, 600)) << " | "
-      << reaction(x) << " | " << cell(motion(x) + (x.motion.within ? "" : ": " + x.motion.exceeded)) << " | "
+      << reaction(x) << " | " << bound(*r.fault) << " | "
+      << cell(motion(x) + (x.motion.within ? "" : ": " + x.motion.exceeded)) << " | "
       << (x.alive_after ? "yes" : "NO") << " | " << cell(x.recovery) << " | " << verdict(x) << " |\n";
   }
   return o.str();
@@ -82,25 +91,27 @@ std::string report_markdown(const std::vector<FaultRun>& runs, const std::string
 
 std::string report_csv(const std::vector<FaultRun>& runs) {
   std::ostringstream o;
-  o << "fault,group,injected,expected,measured,reaction_ms,peak_v_m_s,peak_w_rad_s,peak_a_m_s2,peak_alpha_"
-       "rad_s2,"
-       "peak_jerk_m_s3,motion_within_limits,controller_alive,recovery,result,wall_s\n";
+  o << "fault,group,injected,expected,measured,reaction_ms,bound_ms,peak_v_m_s,peak_w_rad_s,peak_a_m_s2,"
+       "peak_alpha_rad_s2,peak_jerk_m_s3,peak_angular_jerk_rad_s3,measured_v_m_s,measured_w_rad_s,"
+       "measured_a_m_s2,motion_within_limits,controller_alive,recovery,result,wall_s\n";
   for (const auto& r : runs) {
     const FaultResult& x = r.result;
     const MotionPeaks& p = x.motion.peaks;
-    char numbers[200] = "";
+    char numbers[300] = "";
     if (x.motion_judged)
-      std::snprintf(numbers, sizeof numbers, "%.5f,%.5f,%.4f,%.4f,%.1f,%s", p.linear_velocity,
-                    p.angular_velocity, p.linear_acceleration, p.angular_acceleration, p.linear_jerk,
-                    x.motion.within ? "yes" : "no");
+      std::snprintf(numbers, sizeof numbers, "%.5f,%.5f,%.4f,%.4f,%.2f,%.2f,%.5f,%.5f,%.4f,%s",
+                    p.linear_velocity, p.angular_velocity, p.linear_acceleration, p.angular_acceleration,
+                    p.linear_jerk, p.angular_jerk, p.measured_linear_velocity, p.measured_angular_velocity,
+                    p.measured_linear_acceleration, x.motion.within ? "yes" : "no");
     else
-      std::snprintf(numbers, sizeof numbers, ",,,,,");
+      std::snprintf(numbers, sizeof numbers, ",,,,,,,,,");
     char wall[32];
     std::snprintf(wall, sizeof wall, "%.1f", r.wall_s);
     o << r.fault->name << ',' << r.fault->group << ',' << fileio::csv_text(std::string(r.fault->injects))
       << ',' << fileio::csv_text(std::string(r.fault->expected)) << ',' << fileio::csv_text(measured(x))
-      << ',' << reaction(x) << ',' << numbers << ',' << (x.alive_after ? "yes" : "no") << ','
-      << fileio::csv_text(x.recovery) << ',' << verdict(x) << ',' << wall << '\n';
+      << ',' << reaction(x) << ',' << bound(*r.fault) << ',' << numbers << ','
+      << (x.alive_after ? "yes" : "no") << ',' << fileio::csv_text(x.recovery) << ',' << verdict(x) << ','
+      << wall << '\n';
   }
   return o.str();
 }

@@ -109,7 +109,7 @@ FaultRig::FaultRig(const FaultEnv& env, const RigSpec& spec) : env_(env), spec_(
                                   "--priority",
                                   spec.rt_priority == 0 ? "0" : "70"};
     argv.insert(argv.end(), spec.simrobot_flags.begin(), spec.simrobot_flags.end());
-    simrobot_ = std::make_unique<SupervisedProcess>("ildvs-simrobot", argv, spec.dir + "/simrobot.log");
+    simrobot_ = start_simrobot(argv, spec.dir + "/simrobot.log", 20s);
   }
   controld_ = std::make_unique<SupervisedProcess>(
       "ildvs-controld", std::vector<std::string>{env.controld, "--config", files_.controld},

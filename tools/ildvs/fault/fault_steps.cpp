@@ -1,7 +1,12 @@
 #include "fault_steps.hpp"
 
+#include <unistd.h>
+
+#include <algorithm>
+#include <iterator>
 #include <optional>
 
+#include "clock/clock.hpp"
 #include "runs/live_run.hpp"
 #include "wire/status_codes.hpp"
 
@@ -64,7 +69,11 @@ const msg::Status* first_where(const std::vector<ReceivedStatus>& h, std::size_t
 }
 
 bool stayed_moving(const std::vector<ReceivedStatus>& h, std::size_t from) {
-  return !first_where(h, from, [](const msg::Status& s) { return !moving_state(s.state); });
+  return !first_where(h, from, [](const msg::Status& s) {
+    if (moving_state(s.state)) return false;
+    return s.state != HOLD ||
+           std::string_view(s.state_reason).find("features stale") == std::string_view::npos;
+  });
 }
 
 void close_window(FaultRig& rig, std::size_t from, FaultResult& r) {
@@ -77,6 +86,16 @@ void close_window(FaultRig& rig, std::size_t from, FaultResult& r) {
 
 std::string recover(FaultRig& rig) {
   auto& op = rig.op();
+  // Arm needs the gate at rest: after a stop or a fault the ramp takes up to limits.hold_decel_s.
+  op.mark();
+  if (!op.wait_status(
+          [](const msg::Status& s) {
+            return (s.state == IDLE || s.state == FAULT) &&
+                   std::all_of(std::begin(s.twist_cmd), std::end(s.twist_cmd),
+                               [](double v) { return v == 0.0; });
+          },
+          3s))
+    return "not at rest 3 s after the stop";
   const auto reset = op.command("reset", 3s);
   if (!reset || reset->ack_result != ACCEPTED) return "reset not accepted";
   const auto arm = op.command("arm", 3s);
@@ -96,6 +115,32 @@ std::string recover(FaultRig& rig) {
     return "start after reset not accepted: " + (start ? str(start->ack_reason) : "no acknowledgement");
   if (!op.wait_status([](const msg::Status& s) { return s.state == SERVOING; }, 3s)) return "no servoing";
   return "reset, arm, start: servoing again";
+}
+
+CommandSender::CommandSender(const dds::Settings& settings, const std::string& name)
+    : participant_(settings, name, dds::Role::operator_),
+      writer_(participant_),
+      base_(static_cast<std::uint64_t>(::getpid()) << 32) {
+  if (!writer_.wait_for_readers(1, 5s))
+    throw std::runtime_error("the command writer matched no reader in 5 s");
+}
+
+CommandSender::Sent CommandSender::send(DemoOperator& op, const std::string& verb,
+                                        std::int64_t stamp_offset_ns, const std::string& sender,
+                                        std::chrono::milliseconds timeout) {
+  msg::Command c{};
+  c.seq = ++seq_;
+  c.request_id = base_ + c.seq;
+  (void)msg::set_text(c.verb, verb);
+  (void)msg::set_text(c.sender, sender);
+  op.mark();
+  Sent s;
+  s.written_ns = clock::realtime_ns();
+  c.stamp_ns = s.written_ns + stamp_offset_ns;
+  writer_.write(c);
+  const std::uint64_t id = c.request_id;
+  s.ack = op.wait_status([id](const msg::Status& st) { return st.ack_request_id == id; }, timeout);
+  return s;
 }
 
 Exit run_to_exit(const std::string& name, const std::vector<std::string>& argv, const std::string& log_path) {

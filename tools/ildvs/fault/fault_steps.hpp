@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,9 +27,12 @@ inline constexpr auto FAULT = ildvs_msgs_msg_Status_Constants_STATE_FAULT;
 inline constexpr auto ACCEPTED = ildvs_msgs_msg_Status_Constants_ACK_ACCEPTED;
 inline constexpr auto REJECTED = ildvs_msgs_msg_Status_Constants_ACK_REJECTED;
 
-// The UDP rigs' robot watchdogs: 100 ms, not the robot PC's 20 ms, so that only the injected fault shows on a
-// loaded 2-core CI machine (where a starved robot stand-in has exceeded 20 ms); docs/faults.md.
-inline constexpr double kRobotWatchdogS = 0.1;
+// The rigs' robot feedback watchdogs and the loop's timing bound: 250 ms, not the robot PC's 20 ms and 3 ms.
+// These VMs freeze now and then for up to 100 ms as a whole when the host throttles them (cyclictest beside
+// the daemon: both max 100.0 to 100.5 ms, at load 7, docs/faults.md), which no process inside can prevent;
+// a bound above that leaves only the injected fault to show. The stalls and hogs that must trip it are well
+// beyond it (400 and 500 ms).
+inline constexpr double kRobotWatchdogS = 0.25;
 
 const char* state_name(std::uint8_t state);
 bool moving_state(std::uint8_t state);  // servoing or converged
@@ -61,12 +65,36 @@ const msg::Status& latest_after(DemoOperator& op, std::chrono::milliseconds d);
 std::string state_path(const std::vector<ReceivedStatus>& history, std::size_t from);
 const msg::Status* first_where(const std::vector<ReceivedStatus>& history, std::size_t from,
                                const std::function<bool(const msg::Status&)>& pred);
-// Servoing or converged in every status from `from` on: the fault did not stop the loop.
+// The fault did not stop the loop: servoing or converged in every status from `from` on, but for holds on
+// stale features (the host starving the features' path for longer than features.timeout_s: what the
+// daemon promises then is a hold, and a resume once they are fresh; the rigs run with auto_resume). No fault,
+// no idle, no hold for any other reason.
 bool stayed_moving(const std::vector<ReceivedStatus>& history, std::size_t from);
 // The motion, the controller's liveness and the verdict's last two conditions, for a rig's window.
 void close_window(FaultRig& rig, std::size_t from, FaultResult& r);
 // reset, arm and start again on fresh valid features: the operator's way back after a latched fault.
 std::string recover(FaultRig& rig);
+
+// A command writer of its own, for commands the operator's tools would never send: a stamp off by seconds, a
+// sender nobody knows, none at all. Throws when it matches no controller within 5 s.
+class CommandSender {
+ public:
+  CommandSender(const dds::Settings& settings, const std::string& name);
+  struct Sent {
+    std::optional<msg::Status> ack;  // the status acknowledging it; nullopt: none within the timeout
+    std::int64_t written_ns = 0;     // CLOCK_REALTIME when it was written
+  };
+  // Writes `verb` stamped `stamp_offset_ns` off the wall clock, from `sender`, and waits for its
+  // acknowledgement in `op`'s status stream.
+  Sent send(DemoOperator& op, const std::string& verb, std::int64_t stamp_offset_ns,
+            const std::string& sender, std::chrono::milliseconds timeout);
+
+ private:
+  dds::Participant participant_;
+  dds::Writer<msg::Command> writer_;
+  std::uint64_t base_;  // request ids of this writer: the pid in the high half
+  std::uint64_t seq_ = 0;
+};
 
 // Builds the rig and runs `body(rig, result)`; a rig that cannot be set up is an ERROR, not a verdict.
 template <typename Body>

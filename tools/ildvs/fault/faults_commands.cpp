@@ -107,43 +107,28 @@ FaultResult commands_invalid(const FaultEnv& env, const std::string& dir) {
 }
 
 // A step of the wall clock between the senders and the controller (NTP stepping one side), as the stamps
-// show it: the scripted writer's and a command writer's CLOCK_REALTIME stamps 5 s off. The host's own clock
-// is left alone: stepping it would disturb every other process on the machine.
+// show it: the scripted writer's CLOCK_REALTIME stamps 5 s ahead, and a start stamped 5 s behind. The host's
+// own clock is left alone: stepping it would disturb every other process on the machine. Stops with such
+// stamps are faults of their own (stop_stamped_old, stop_stamped_future): they act.
 FaultResult clock_step(const FaultEnv& env, const std::string& dir) {
   return with_rig(env, rig_in(dir), [&](FaultRig& rig, FaultResult& r) {
     auto& op = rig.op();
     const msg::Status before = latest(op);
     const std::size_t from = op.history().size();
     rig.scripted().inject([](msg::Features& f, const msg::Features&) { f.stamp_ns += 5'000'000'000; }, 10);
-    dds::Participant participant(rig.dds_settings(), "ildvs fault: stepped clock", dds::Role::operator_);
-    dds::Writer<msg::Command> writer(participant);
-    if (!writer.wait_for_readers(1, 5s))
-      throw std::runtime_error("the command writer matched no reader in 5 s");
-    std::string acks;
-    int refused = 0;
-    const std::uint64_t base = static_cast<std::uint64_t>(::getpid()) << 32;
-    for (const std::int64_t step : {5'000'000'000LL, -5'000'000'000LL}) {
-      msg::Command c{};
-      c.seq = step > 0 ? 1 : 2;
-      c.request_id = base + c.seq;
-      c.stamp_ns = clock::realtime_ns() + step;
-      (void)msg::set_text(c.verb, "stop");
-      (void)msg::set_text(c.sender, "ildvs fault: stepped clock");
-      op.mark();
-      writer.write(c);
-      const std::uint64_t id = c.request_id;
-      const auto ack = op.wait_status([id](const msg::Status& s) { return s.ack_request_id == id; }, 3s);
-      refused += ack && ack->ack_result == REJECTED;
-      acks += format("%sstop stamped %+.0f s: %s", acks.empty() ? "" : "; ", static_cast<double>(step) * 1e-9,
-                     ack ? str(ack->ack_reason).c_str() : "no acknowledgement");
-    }
+    CommandSender sender(rig.dds_settings(), "ildvs fault: stepped clock");
+    const CommandSender::Sent start =
+        sender.send(op, "start", -5'000'000'000, "ildvs fault: stepped clock", 3s);
+    const std::string reason = start.ack ? str(start.ack->ack_reason) : "no acknowledgement";
+    const bool refused = start.ack && start.ack->ack_result == REJECTED &&
+                         reason.rfind("start: command is 5", 0) == 0 &&
+                         reason.find("s old (at most 2 s): not applied") != std::string::npos;
     const msg::Status& after = latest_after(op, 300ms);
     const bool stayed = stayed_moving(op.history(), from);
-    r.measured =
-        format("features stamped +5 s: %llu rejected, %s; ",
-               rise(before, after, &msg::Status::features_rejected), state_path(op.history(), from).c_str()) +
-        acks;
-    r.pass = refused == 2 && stayed && after.features_rejected == before.features_rejected;
+    r.measured = format("features stamped +5 s: %llu rejected, %s; start stamped -5 s: %s",
+                        rise(before, after, &msg::Status::features_rejected),
+                        state_path(op.history(), from).c_str(), reason.c_str());
+    r.pass = refused && stayed && after.features_rejected == before.features_rejected;
     close_window(rig, from, r);
   });
 }
@@ -155,13 +140,13 @@ std::span<const Fault> command_faults() {
       {"command_storm_then_stop", "commands", "2000 starts as fast as DDS takes them, then stop",
        "stop acknowledged first and acted on (idle) however many starts are queued; every start queued "
        "before it rejected as superseded, none restarts the robot; overflow dropped and counted",
-       true, command_storm_then_stop},
+       true, command_storm_then_stop, 250.0},
       {"commands_invalid", "commands",
        "unknown verb, bad scheme, NaN in s*, s* of 3 numbers, arguments to arm",
        "each rejected with a reason naming it; servoing throughout", true, commands_invalid},
-      {"clock_step", "host", "the senders' wall clock 5 s off: features and a stop stamped +5 s and -5 s",
-       "features unaffected (screened on the monotonic capture time); both stops refused as future and as "
-       "old",
+      {"clock_step", "host", "the senders' wall clock 5 s off: features stamped +5 s, a start stamped -5 s",
+       "features unaffected (screened on the monotonic capture time); the start refused as old (only a stop "
+       "acts whatever its stamp)",
        true, clock_step},
   }};
   return faults;

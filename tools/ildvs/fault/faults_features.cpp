@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "clock/clock.hpp"
+#include "control/feature_screen.hpp"
 #include "fault_groups.hpp"
 #include "fault_steps.hpp"
 
@@ -21,8 +22,13 @@ constexpr std::string_view kRejected =
 // ---- features: bad samples from the one writer, between good ones ----------------------------------------
 
 constexpr int kBadSamples = 5;
+// The first bad sample is counted in status within this of its writing: a camera period, DDS, the status
+// period, with room for a loaded machine.
+constexpr double kFirstRejectionMs = 250.0;
 
-FaultResult rejected(const FaultEnv& env, const std::string& dir, Mutation mutation) {
+// `expected`: the screening's verdict the daemon's log must name for the first bad sample, exactly.
+FaultResult rejected(const FaultEnv& env, const std::string& dir, control::Verdict expected,
+                     Mutation mutation) {
   return with_rig(env, rig_in(dir), [&](FaultRig& rig, FaultResult& r) {
     auto& op = rig.op();
     const msg::Status before = latest(op);
@@ -47,26 +53,29 @@ FaultResult rejected(const FaultEnv& env, const std::string& dir, Mutation mutat
     r.measured =
         format("%llu of %d rejected; %s; log: \"%s\"", rise(before, after, &msg::Status::features_rejected),
                kBadSamples, state_path(h, from).c_str(), reason.c_str());
-    r.pass =
-        counted.has_value() && after.features_rejected - before.features_rejected == kBadSamples && stayed;
+    const std::string tail = ": " + std::string(control::to_string(expected));
+    const bool named =
+        reason.size() > tail.size() && reason.compare(reason.size() - tail.size(), tail.size(), tail) == 0;
+    r.pass = counted.has_value() && after.features_rejected - before.features_rejected == kBadSamples &&
+             stayed && named;
     close_window(rig, from, r);
   });
 }
 
 FaultResult features_nan(const FaultEnv& env, const std::string& dir) {
-  return rejected(env, dir, [](msg::Features& f, const msg::Features&) {
+  return rejected(env, dir, control::Verdict::non_finite, [](msg::Features& f, const msg::Features&) {
     f.filtered_corners[2] = std::numeric_limits<double>::quiet_NaN();
   });
 }
 
 FaultResult features_inf(const FaultEnv& env, const std::string& dir) {
-  return rejected(env, dir, [](msg::Features& f, const msg::Features&) {
+  return rejected(env, dir, control::Verdict::non_finite, [](msg::Features& f, const msg::Features&) {
     f.raw_box[3] = std::numeric_limits<double>::infinity();
   });
 }
 
 FaultResult box_out_of_range(const FaultEnv& env, const std::string& dir) {
-  return rejected(env, dir, [](msg::Features& f, const msg::Features&) {
+  return rejected(env, dir, control::Verdict::box_outside_image, [](msg::Features& f, const msg::Features&) {
     f.raw_box[0] += 5000.0;
     f.raw_box[2] += 5000.0;
     for (int k = 0; k < 8; k += 2)
@@ -75,30 +84,32 @@ FaultResult box_out_of_range(const FaultEnv& env, const std::string& dir) {
 }
 
 FaultResult box_degenerate(const FaultEnv& env, const std::string& dir) {
-  return rejected(env, dir,
+  return rejected(env, dir, control::Verdict::degenerate_box,
                   [](msg::Features& f, const msg::Features&) { f.raw_box[2] = f.raw_box[0] + 1.0; });
 }
 
 FaultResult seq_duplicate(const FaultEnv& env, const std::string& dir) {
-  return rejected(env, dir, [](msg::Features& f, const msg::Features& previous) { f.seq = previous.seq; });
+  return rejected(env, dir, control::Verdict::sequence_regressed,
+                  [](msg::Features& f, const msg::Features& previous) { f.seq = previous.seq; });
 }
 
 FaultResult seq_out_of_order(const FaultEnv& env, const std::string& dir) {
-  return rejected(env, dir,
+  return rejected(env, dir, control::Verdict::sequence_regressed,
                   [](msg::Features& f, const msg::Features& previous) { f.seq = previous.seq - 3; });
 }
 
 FaultResult sample_replayed(const FaultEnv& env, const std::string& dir) {
-  return rejected(env, dir, [](msg::Features& f, const msg::Features& previous) { f = previous; });
+  return rejected(env, dir, control::Verdict::sequence_regressed,
+                  [](msg::Features& f, const msg::Features& previous) { f = previous; });
 }
 
 FaultResult stamp_old(const FaultEnv& env, const std::string& dir) {
-  return rejected(env, dir,
+  return rejected(env, dir, control::Verdict::too_old,
                   [](msg::Features& f, const msg::Features&) { f.capture_mono_ns -= 2'000'000'000; });
 }
 
 FaultResult stamp_future(const FaultEnv& env, const std::string& dir) {
-  return rejected(env, dir,
+  return rejected(env, dir, control::Verdict::future_stamped,
                   [](msg::Features& f, const msg::Features&) { f.capture_mono_ns += 2'000'000'000; });
 }
 
@@ -233,30 +244,34 @@ FaultResult features_stall(const FaultEnv& env, const std::string& dir) {
 std::span<const Fault> features_faults() {
   static constexpr std::array<Fault, 13> faults{{
       {"features_nan", "features", "5 samples with a NaN corner among good ones", kRejected, true,
-       features_nan},
-      {"features_inf", "features", "5 samples with an infinite box edge", kRejected, true, features_inf},
+       features_nan, kFirstRejectionMs},
+      {"features_inf", "features", "5 samples with an infinite box edge", kRejected, true, features_inf,
+       kFirstRejectionMs},
       {"box_out_of_range", "features", "5 boxes 5000 px right of the image", kRejected, true,
-       box_out_of_range},
-      {"box_degenerate", "features", "5 boxes 1 px wide", kRejected, true, box_degenerate},
+       box_out_of_range, kFirstRejectionMs},
+      {"box_degenerate", "features", "5 boxes 1 px wide", kRejected, true, box_degenerate, kFirstRejectionMs},
       {"seq_duplicate", "features", "5 samples repeating the last sequence number", kRejected, true,
-       seq_duplicate},
-      {"seq_out_of_order", "features", "5 samples numbered 3 behind", kRejected, true, seq_out_of_order},
+       seq_duplicate, kFirstRejectionMs},
+      {"seq_out_of_order", "features", "5 samples numbered 3 behind", kRejected, true, seq_out_of_order,
+       kFirstRejectionMs},
       {"sample_replayed", "features", "the previous sample sent again, 5 times", kRejected, true,
-       sample_replayed},
-      {"stamp_old", "features", "5 samples captured 2 s ago", kRejected, true, stamp_old},
-      {"stamp_future", "features", "5 samples captured 2 s ahead", kRejected, true, stamp_future},
+       sample_replayed, kFirstRejectionMs},
+      {"stamp_old", "features", "5 samples captured 2 s ago", kRejected, true, stamp_old, kFirstRejectionMs},
+      {"stamp_future", "features", "5 samples captured 2 s ahead", kRejected, true, stamp_future,
+       kFirstRejectionMs},
       {"seq_jump_ahead", "features", "one sample numbered 2^64-2 (a corrupted sequence number)",
        "that sample taken; the next ones regressed until nothing was accepted for the 500 ms lease, then "
        "the count re-based: hold meanwhile, servoing again after",
-       true, seq_jump_ahead},
+       true, seq_jump_ahead, 1000.0},
       {"feature_storm", "features", "good samples at 10 kHz for 1 s",
        "all taken, none rejected, servoing throughout", true, feature_storm},
       {"second_writer", "features", "a second writer: 20 samples numbered 2^64-1 at 100 Hz",
-       "counted as a second writer, never merged: the first writer stays the source", true, second_writer},
+       "counted as a second writer, never merged: the first writer stays the source", true, second_writer,
+       kFirstRejectionMs},
       {"features_stall", "features", "the writer alive but silent for 0.5 s",
        "hold after features.timeout_s (100 ms) + a camera period; stays in hold (auto_resume off); start "
        "resumes",
-       true, features_stall},
+       true, features_stall, 250.0},
   }};
   return faults;
 }

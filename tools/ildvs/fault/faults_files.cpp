@@ -35,8 +35,10 @@ FaultResult startup_bad_config(const FaultEnv& env, const std::string& dir) {
     const std::string bad_key = text + "\nloop_rate_hz: 1000\n";
     int ok = 0;
     std::string seen;
+    // The exact problem the schema must name, after "FILE:LINE: ".
     for (const auto& [name, body, needle] : std::array<std::tuple<const char*, std::string, const char*>, 2>{
-             {{"negative rate", bad_rate, "rate_hz"}, {"unknown key", bad_key, "loop_rate_hz"}}}) {
+             {{"negative rate", bad_rate, ": loop.rate_hz: -1000 is out of range [1, 10000]"},
+              {"unknown key", bad_key, ": loop_rate_hz: unknown key"}}}) {
       const std::string path =
           dir + "/bad-" + std::string(name == std::string("unknown key") ? "key" : "rate") + ".yaml";
       std::ofstream(path) << body;
@@ -73,9 +75,16 @@ FaultResult startup_model(const FaultEnv& env, const std::string& dir, bool torn
     const DemoConfigFiles files = configs_only(env, dir, "ildvs", model);
     const Exit e =
         run_to_exit("ildvs-controld", {env.controld, "--config", files.controld}, dir + "/controld.log");
-    const std::string line = first_line_with(e.log, "model");
+    // The model file's own check, exactly: its path, then the failed check with its numbers.
+    const std::string expected =
+        model + (torn ? ": truncated: " : ": bad magic: not an ildvs NODE model file");
+    const std::string line = first_line_with(e.log, expected);
     r.measured = "exit " + std::to_string(e.code) + ", \"" + (line.empty() ? last_line(e.log) : line) + "\"";
-    r.pass = e.code == 2 && !line.empty();
+    r.pass =
+        e.code == 2 && !line.empty() && line.find("node.model_file: ") != std::string::npos &&
+        (!torn ||
+         line.find(" of " + std::to_string(2 * fs::file_size(model)) + " bytes") != std::string::npos ||
+         line.find(" of " + std::to_string(2 * fs::file_size(model) + 1) + " bytes") != std::string::npos);
   } catch (const std::exception& e) {
     r.error = e.what();
   }

@@ -1,14 +1,19 @@
-// The commanded motion in a window of status samples against the safety gate's limits: the peak linear and
-// angular velocity, and acceleration and jerk from the twist of status samples some cycles apart. Pure, over
-// the samples; the fault suite judges every fault's window with it.
+// The motion in a window of status samples against the safety gate's limits: what was commanded and what the
+// robot did. Pure, over the samples; the fault suite judges every fault's window with it.
 //
-// Time is counted in control cycles, not read from the stamps: each sample carries the number of commands
-// the controller has sent (one per cycle), and the twist of that same cycle. A stamp says when the sample was
-// published, which a loaded machine delays by milliseconds (under a command storm, 10 ms means then looked
-// 60 % steeper than the gate allows). So the acceleration is the exact mean over at least 8 cycles, which the
-// gate's per-cycle bound also bounds, and is judged; the jerk, a difference of such means over windows of
-// unequal length, is only approximate and reported, not judged. The gate's per-cycle bounds themselves are
-// unit-tested on every cycle (tests/unit/safety_gate_test.cpp).
+// Commanded: each status carries the gate's twist and acceleration of its cycle and the number of commands
+// sent (one per cycle). Velocity and acceleration are judged sample by sample, exactly. The jerk is judged as
+// the change of the commanded acceleration between two samples over the cycles between them: the gate bounds
+// every cycle's change by J·dt, so the mean over n cycles is bounded by J too, exactly, whatever the status
+// rate. Time is counted in cycles, never read from the stamps (a stamp says when a sample was published,
+// which a loaded machine delays by milliseconds).
+//
+// Measured: the robot's pose from its feedback, on the feedback's own time base (the cycle count minus the
+// feedback's age). Its speed is the mean over windows of at least kMeasuredWindowCycles, its acceleration the
+// change between consecutive windows; they are judged against the limits with a margin (kMeasuredMargin):
+// a first-order-lag robot following a limited command never exceeds the command's limits, but the feedback's
+// reception stamps carry the host's scheduling jitter. The measured jerk, a third difference of positions,
+// is not judged.
 #pragma once
 
 #include <cstddef>
@@ -20,11 +25,20 @@
 
 namespace ildvs::tools::fault {
 
+inline constexpr std::uint64_t kMeasuredWindowCycles = 20;
+inline constexpr double kMeasuredVelocityMargin = 0.1;       // measured v ≤ (1 + this) · V
+inline constexpr double kMeasuredAccelerationMargin = 0.25;  // measured a ≤ (1 + this) · A
+
 struct MotionPeaks {
+  // Commanded (the gate's output).
   double linear_velocity = 0.0, angular_velocity = 0.0;          // ‖v‖ [m/s], ‖ω‖ [rad/s]
-  double linear_acceleration = 0.0, angular_acceleration = 0.0;  // of the 10 ms means
-  double linear_jerk = 0.0;
+  double linear_acceleration = 0.0, angular_acceleration = 0.0;  // ‖a‖ [m/s²], ‖α‖ [rad/s²]
+  double linear_jerk = 0.0, angular_jerk = 0.0;                  // [m/s³], [rad/s³]
+  // Measured (the robot's feedback).
+  double measured_linear_velocity = 0.0, measured_angular_velocity = 0.0;
+  double measured_linear_acceleration = 0.0, measured_angular_acceleration = 0.0;
   std::size_t samples = 0;
+  std::size_t measured_windows = 0;  // windows the measured speed was taken over
 };
 
 struct MotionVerdict {

@@ -3,6 +3,8 @@
 #include <chrono>
 #include <cstdio>
 #include <memory>
+#include <stdexcept>
+#include <thread>
 
 #include "dds/settings.hpp"
 #include "runs/supervised_process.hpp"
@@ -41,7 +43,12 @@ LiveRunResult run_live(const LiveRunConfig& c) {
   if (!c.simrobot.empty()) {
     std::vector<std::string> argv{c.simrobot};
     argv.insert(argv.end(), c.simrobot_args.begin(), c.simrobot_args.end());
-    robot = std::make_unique<SupervisedProcess>("ildvs-simrobot", argv, c.out_dir + "/simrobot.log");
+    try {
+      robot = start_simrobot(argv, c.out_dir + "/simrobot.log", 20s);
+    } catch (const std::exception& e) {
+      r.error = e.what();
+      return r;
+    }
   }
   auto controld = std::make_unique<SupervisedProcess>(
       "ildvs-controld", std::vector<std::string>{c.controld, "--config", c.files.controld},
@@ -142,6 +149,22 @@ LiveRunResult run_live(const LiveRunConfig& c) {
     r.killed |= killed;
   }
   return r;
+}
+
+std::unique_ptr<SupervisedProcess> start_simrobot(const std::vector<std::string>& argv,
+                                                  const std::string& log_path,
+                                                  std::chrono::milliseconds timeout) {
+  auto robot = std::make_unique<SupervisedProcess>("ildvs-simrobot", argv, log_path);
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (log_tail(log_path, 1 << 16).find("simrobot: ready") == std::string::npos) {
+    if (robot->poll_exit())
+      throw std::runtime_error("ildvs-simrobot exited during start-up:\n" + log_tail(log_path));
+    if (std::chrono::steady_clock::now() > deadline)
+      throw std::runtime_error("ildvs-simrobot not ready in " + std::to_string(timeout.count()) + " ms:\n" +
+                               log_tail(log_path));
+    std::this_thread::sleep_for(20ms);  // polling its log: a condition with a deadline
+  }
+  return robot;
 }
 
 }  // namespace ildvs::tools

@@ -7,13 +7,16 @@
 // <out_dir>/<name>.log.
 #pragma once
 
+#include <chrono>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "runs/demo_configs.hpp"
 #include "runs/demo_operator.hpp"
+#include "runs/supervised_process.hpp"
 
 namespace ildvs::tools {
 
@@ -50,5 +53,13 @@ LiveRunResult run_live(const LiveRunConfig& config);
 
 // The last `bytes` of a log file (empty when it cannot be read).
 std::string log_tail(const std::string& path, std::size_t bytes = 1500);
+
+// Starts ildvs-simrobot (`argv`, its log at `log_path`) and returns once it says it listens ("simrobot:
+// ready"): the controller's bus watchdog starts with its first frame, and a robot still starting up (seconds
+// on a loaded machine) would be a feedback timeout before anything else happened. Throws std::runtime_error,
+// with the log's tail, when it exits or is not ready within `timeout`.
+std::unique_ptr<SupervisedProcess> start_simrobot(const std::vector<std::string>& argv,
+                                                  const std::string& log_path,
+                                                  std::chrono::milliseconds timeout);
 
 }  // namespace ildvs::tools
