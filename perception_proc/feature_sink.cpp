@@ -11,8 +11,8 @@ namespace {
 
 class JsonLinesSink final : public FeatureSink {
  public:
-  explicit JsonLinesSink(std::string path) : path_(std::move(path)), file_(std::fopen(path_.c_str(), "w")) {
-    if (!file_) throw std::runtime_error(path_ + ": cannot open the features log for writing");
+  JsonLinesSink(std::string path, std::uint64_t max_bytes) : path_(std::move(path)), max_bytes_(max_bytes) {
+    open();
   }
   ~JsonLinesSink() override { std::fclose(file_); }
   JsonLinesSink(const JsonLinesSink&) = delete;
@@ -23,15 +23,37 @@ class JsonLinesSink final : public FeatureSink {
     // than failing the line.
     const std::string line =
         to_json(r).dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
+    if (size_ > 0 && size_ + line.size() > max_bytes_) rotate();
     if (std::fwrite(line.data(), 1, line.size(), file_) != line.size() || std::fflush(file_) != 0) {
       throw std::runtime_error(path_ + ": write failed");
     }
+    size_ += line.size();
   }
   std::string describe() const override { return "features log " + path_; }
 
  private:
+  // Appends: a restarted perception keeps the lines of the run before it (which the operator may be reading
+  // to see why it stopped).
+  void open() {
+    file_ = std::fopen(path_.c_str(), "a");
+    if (!file_) throw std::runtime_error(path_ + ": cannot open the features log for appending");
+    const long at = std::ftell(file_);
+    size_ = at > 0 ? static_cast<std::uint64_t>(at) : 0;
+  }
+  // Whole lines only: the file is closed after a complete line, then renamed.
+  void rotate() {
+    std::fclose(file_);
+    file_ = nullptr;
+    const std::string older = path_ + ".1";
+    if (std::rename(path_.c_str(), older.c_str()) != 0)
+      throw std::runtime_error(path_ + ": cannot rotate the features log to " + older);
+    open();
+  }
+
   std::string path_;
-  std::FILE* file_;
+  std::uint64_t max_bytes_;
+  std::FILE* file_ = nullptr;
+  std::uint64_t size_ = 0;
 };
 
 class FanOutSink final : public FeatureSink {
@@ -102,8 +124,8 @@ nlohmann::ordered_json to_json(const FrameReport& r) {
   return out;
 }
 
-std::unique_ptr<FeatureSink> make_json_lines_sink(const std::string& path) {
-  return std::make_unique<JsonLinesSink>(path);
+std::unique_ptr<FeatureSink> make_json_lines_sink(const std::string& path, std::uint64_t max_bytes) {
+  return std::make_unique<JsonLinesSink>(path, max_bytes);
 }
 
 std::unique_ptr<FeatureSink> make_fan_out_sink(std::vector<std::unique_ptr<FeatureSink>> sinks) {

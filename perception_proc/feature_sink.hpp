@@ -49,7 +49,10 @@ class FeatureSink {
 
 // One JSON object per line (to_json); the file is created (truncated) at construction. Throws
 // std::runtime_error when it cannot be opened.
-std::unique_ptr<FeatureSink> make_json_lines_sink(const std::string& path);
+// Appends to `path` (a restart keeps the previous run's lines); at `max_bytes` the file becomes `path`.1,
+// replacing an older one, and a new file starts: a robot PC's disk never fills with it, and the latest lines
+// are always in `path`.
+std::unique_ptr<FeatureSink> make_json_lines_sink(const std::string& path, std::uint64_t max_bytes);
 // Publishes to several sinks in order.
 std::unique_ptr<FeatureSink> make_fan_out_sink(std::vector<std::unique_ptr<FeatureSink>> sinks);
 

@@ -98,7 +98,8 @@ int main(int argc, char** argv) {
     std::vector<std::unique_ptr<FeatureSink>> sinks;
     if (auto publisher = make_publisher(config.publish)) sinks.push_back(std::move(publisher));
     if (!config.output.features_log.empty())
-      sinks.push_back(make_json_lines_sink(config.output.features_log));
+      sinks.push_back(make_json_lines_sink(
+          config.output.features_log, static_cast<std::uint64_t>(config.output.features_log_max_mb * 1e6)));
     sink = make_fan_out_sink(std::move(sinks));
     const double fps = config.source.kind == SourceConfig::Kind::camera ? config.source.fps
                        : config.source.pace_fps > 0                     ? config.source.pace_fps

@@ -184,6 +184,7 @@ OutputConfig read_output(const Node& n) {
     o.desired_corners = g;
   }
   o.features_log = n.path_or("features_log", o.features_log);
+  o.features_log_max_mb = n.number_or("features_log_max_mb", o.features_log_max_mb, 0.001, 1e6);
   return o;
 }
 
@@ -366,6 +367,7 @@ std::string config_yaml(const PerceptionConfig& c, const std::string& header) {
     key("desired_corners") << YAML::Flow
                            << std::vector<double>(o.desired_corners->begin(), o.desired_corners->end());
   key("features_log") << o.features_log;
+  key("features_log_max_mb") << o.features_log_max_mb;
   out << YAML::EndMap;
 
   key("publish") << YAML::BeginMap;

@@ -90,6 +90,7 @@ struct OutputConfig {
   int annotate_every = 1;                                // write every n-th frame
   std::optional<std::array<double, 8>> desired_corners;  // G1..G4 drawn on annotated frames
   std::string features_log;                              // optional JSON-lines log of every published sample
+  double features_log_max_mb = 64.0;  // at this size the log becomes FILE.1 (the previous .1 dropped)
 };
 
 struct PublishConfig {

@@ -68,6 +68,52 @@ TEST(FeaturesLog, IsTheWireJsonWithTheTrackerStateAndTheError) {
   EXPECT_EQ(back.filtered_corners[2], 1.0 / 3.0);
 }
 
+// The features log appends (a restarted perception keeps the lines of the run before, which tell why it
+// stopped) and, at its size limit, becomes FILE.1 with whole lines only, so a robot PC's disk never fills.
+TEST(FeaturesLog, AppendsAcrossRestartsAndRotatesAtItsSizeWithWholeLines) {
+  TempDir dir;
+  const std::string path = (dir.path() / "features.jsonl").string();
+  const auto lines_of = [](const std::string& p) {
+    std::ifstream in(p);
+    std::vector<std::string> lines;
+    for (std::string l; std::getline(in, l);)
+      lines.push_back(l);
+    return lines;
+  };
+  FrameReport r;
+  r.features.valid = true;
+  const std::size_t line_bytes = to_json(r).dump().size() + 1;
+  {
+    auto sink = make_json_lines_sink(path, 100 * line_bytes);
+    for (int i = 0; i < 3; ++i) {
+      r.features.seq = static_cast<std::uint64_t>(i + 1);
+      sink->publish(r);
+    }
+  }
+  {
+    auto restarted = make_json_lines_sink(path, 100 * line_bytes);
+    r.features.seq = 4;
+    restarted->publish(r);
+  }
+  EXPECT_EQ(lines_of(path).size(), 4u) << "the restart kept the first run's three lines";
+  {
+    // Room for 5 lines a file: the 4 there plus one, then a new file.
+    auto sink = make_json_lines_sink(path, 5 * line_bytes);
+    for (int i = 0; i < 3; ++i) {
+      r.features.seq = static_cast<std::uint64_t>(5 + i);
+      sink->publish(r);
+    }
+  }
+  const auto older = lines_of(path + ".1");
+  const auto newer = lines_of(path);
+  ASSERT_EQ(older.size(), 5u);
+  ASSERT_EQ(newer.size(), 2u);
+  EXPECT_EQ(nlohmann::json::parse(older.back())["seq"], 5);
+  EXPECT_EQ(nlohmann::json::parse(newer.front())["seq"], 6);
+  for (const auto& l : older)
+    EXPECT_TRUE(nlohmann::json::accept(l)) << "a torn line: " << l;
+}
+
 TEST(PerceptionOverDds, TheProcessPublishesFeaturesThatARealSubscriberReceives) {
   TempDir dir;
   const int domain = test::test_domain_id();
