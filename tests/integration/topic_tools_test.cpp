@@ -14,6 +14,7 @@
 #include <random>
 #include <thread>
 
+#include "clock/clock.hpp"
 #include "dds/entity.hpp"
 #include "dds/record_file.hpp"
 #include "dds/sample_json.hpp"
@@ -162,14 +163,32 @@ dds::Recording record_irregular_traffic(const std::string& path,
   return dds::read_recording(path);
 }
 
+// The samples of one topic, in the order recorded. DDS orders samples per writer: two topics' samples that
+// arrive while the recorder is descheduled (these VMs freeze for up to 100 ms) may be taken in either order
+// across topics, never within one.
+std::vector<const dds::RecordEntry*> of_topic(const dds::Recording& r, dds::TopicId topic) {
+  std::vector<const dds::RecordEntry*> out;
+  for (const auto& e : r.entries)
+    if (e.topic->id == topic) out.push_back(&e);
+  return out;
+}
+
 TEST(TopicTools, RecordThenReplayPreservesContentOrderAndPacing) {
   const std::string original_path = temp_path("original.jsonl"), replayed_path = temp_path("replayed.jsonl");
   std::vector<std::vector<unsigned char>> sent;
   const dds::Recording original = record_irregular_traffic(original_path, sent);
   ASSERT_EQ(original.entries.size(), sent.size());
-  for (std::size_t i = 0; i < sent.size(); ++i) {
-    EXPECT_EQ(original.entries[i].sample, sent[i])
-        << "recorded sample " << i << " differs from what was sent";
+  // What was sent, by topic (every third sample was status), against what was recorded, by topic.
+  for (const auto topic : {dds::TopicId::features, dds::TopicId::status}) {
+    const auto recorded = of_topic(original, topic);
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < sent.size(); ++i) {
+      if ((i % 3 == 2) != (topic == dds::TopicId::status)) continue;
+      ASSERT_LT(k, recorded.size());
+      EXPECT_EQ(recorded[k]->sample, sent[i]) << "recorded sample " << i << " differs from what was sent";
+      ++k;
+    }
+    EXPECT_EQ(k, recorded.size());
   }
 
   ChildProcess rec(tool({"record", "features", "status", "-o", replayed_path, "--count",
@@ -181,12 +200,13 @@ TEST(TopicTools, RecordThenReplayPreservesContentOrderAndPacing) {
   const dds::Recording replayed = dds::read_recording(replayed_path);
   ASSERT_EQ(replayed.entries.size(), original.entries.size());
   std::vector<double> error_ms;
-  for (std::size_t i = 0; i < original.entries.size(); ++i) {
-    const auto& a = original.entries[i];
-    const auto& b = replayed.entries[i];
-    EXPECT_EQ(a.topic, b.topic) << "entry " << i;
-    EXPECT_EQ(a.sample, b.sample) << "entry " << i;
-    error_ms.push_back(std::abs(static_cast<double>(b.t_ns - a.t_ns)) * 1e-6);
+  for (const auto topic : {dds::TopicId::features, dds::TopicId::status}) {
+    const auto a = of_topic(original, topic), b = of_topic(replayed, topic);
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      EXPECT_EQ(a[i]->sample, b[i]->sample) << "entry " << i;
+      error_ms.push_back(std::abs(static_cast<double>(b[i]->t_ns - a[i]->t_ns)) * 1e-6);
+    }
   }
   std::vector<double> sorted = error_ms;
   std::sort(sorted.begin(), sorted.end());
@@ -203,6 +223,42 @@ TEST(TopicTools, RecordThenReplayPreservesContentOrderAndPacing) {
       static_cast<double>(replayed.entries.back().t_ns - replayed.entries.front().t_ns) * 1e-6;
   std::printf("span: recorded %.1f ms, replayed %.1f ms\n", original_span_ms, replayed_span_ms);
   EXPECT_GT(replayed_span_ms, 0.5 * original_span_ms);
+  std::filesystem::remove(original_path);
+  std::filesystem::remove(replayed_path);
+}
+
+// `replay --restamp`, as docs/dds.md documents it: features recorded with stamps of long ago go out stamped
+// now (a controller would reject them as old otherwise), their spacing kept.
+TEST(TopicTools, ReplayRestampShiftsTheFeatureStampsToNow) {
+  const std::string original_path = temp_path("old.jsonl"), replayed_path = temp_path("restamped.jsonl");
+  {
+    dds::Participant p(test::test_dds_settings(), "test old features", dds::Role::perception);
+    ChildProcess rec(tool({"record", "features", "-o", original_path, "--count", "5"}));
+    dds::Writer<msg::Features> features(p);
+    expect_matched(features, rec);
+    for (int i = 0; i < 5; ++i) {
+      msg::Features f{};
+      f.seq = static_cast<std::uint64_t>(i + 1);
+      f.stamp_ns = 1'000'000'000 + i * 33'000'000;  // 1970
+      f.capture_mono_ns = 5'000'000 + i * 33'000'000;
+      features.write(f);
+    }
+    ASSERT_EQ(rec.wait(20s), 0) << rec.stderr_text();
+  }
+  ChildProcess rec(tool({"record", "features", "-o", replayed_path, "--count", "5"}));
+  const auto replay = test::run(tool({"replay", original_path, "--restamp", "--wait", "10"}));
+  ASSERT_EQ(replay.exit_code, 0) << replay.err;
+  ASSERT_EQ(rec.wait(20s), 0) << rec.stderr_text();
+  const dds::Recording replayed = dds::read_recording(replayed_path);
+  ASSERT_EQ(replayed.entries.size(), 5u);
+  const auto stamp = [](const dds::RecordEntry& e) {
+    msg::Features f{};
+    std::memcpy(&f, e.sample.data(), sizeof f);
+    return f.stamp_ns;
+  };
+  const std::int64_t now = ildvs::clock::realtime_ns();
+  EXPECT_LT(std::abs(stamp(replayed.entries.front()) - now), 60'000'000'000) << "not restamped to now";
+  EXPECT_EQ(stamp(replayed.entries[4]) - stamp(replayed.entries[0]), 4 * 33'000'000) << "spacing kept";
   std::filesystem::remove(original_path);
   std::filesystem::remove(replayed_path);
 }

@@ -157,6 +157,9 @@ int replay_main(int argc, char** argv) {
   DdsOptions dds_options;
   args.positional("FILE", path, "a recording from `ildvs topic record`")
       .option("--speed", speed, "time scale: 2 plays twice as fast")
+      .flag("--restamp", restamp,
+            "shift the features' and status stamps to now (a controller rejects features captured long "
+            "ago); commands keep theirs")
       .option("--wait", wait, "seconds to wait for a subscriber on every recorded topic before starting")
       .option("--settle", settle,
               "seconds between the subscribers matching and the first sample. Discovery is asymmetric: the "
