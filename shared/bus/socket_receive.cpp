@@ -3,6 +3,7 @@
 #include <poll.h>
 #include <sys/socket.h>
 
+#include <algorithm>
 #include <cstring>
 #include <ctime>
 
@@ -64,8 +65,13 @@ Received receive_with_metadata(int fd, void* buffer, std::size_t size, StampMapp
     if (c->cmsg_type == SO_TIMESTAMPNS) {
       timespec kernel{};
       std::memcpy(&kernel, CMSG_DATA(c), sizeof kernel);
-      r.stamp_ns =
-          stamps.to_monotonic(static_cast<std::int64_t>(kernel.tv_sec) * 1'000'000'000 + kernel.tv_nsec);
+      // A frame cannot have been received after it is read: a CLOCK_REALTIME step between two of the
+      // mapper's offset measurements (NTP on a robot PC; the guest's clocks in user-mode Linux, seen 53 to
+      // 75 ms ahead) would otherwise stamp it in the future, where the controller's watchdog cannot judge
+      // its age.
+      r.stamp_ns = std::min(
+          stamps.to_monotonic(static_cast<std::int64_t>(kernel.tv_sec) * 1'000'000'000 + kernel.tv_nsec),
+          clock::monotonic_ns());
       stamped = true;
     } else if (c->cmsg_type == SO_RXQ_OVFL) {
       std::memcpy(&r.drops, CMSG_DATA(c), sizeof r.drops);
