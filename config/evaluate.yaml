@@ -28,9 +28,10 @@ inprocess:
   workers: 2                   # runs in parallel (one per core)
 
 hil:                          # --mode hil: the real processes, in real time, on the local host
-  feedback_timeout_s: 0.05    # the controller's robot-feedback watchdog over the UDP bus (config/controld.yaml: 0.02
-                              # for the robot PC, which a loaded host without an RT kernel misses: docs/paper.md)
-                              # (0: keep controld.yaml's)
+  feedback_timeout_s: 0.25    # the controller's and the bus's robot-feedback watchdogs over the UDP bus
+                              # (config/controld.yaml: 0.02 for the robot PC). A loaded VM without an RT kernel
+                              # misses 20 ms, and these VMs freeze for up to 100 ms as a whole (docs/faults.md):
+                              # at 0.05 the robot's start-up feedback timed out before arm (0: keep controld.yaml's)
 
 drop:                         # the cup task's success (Table 1): the object falls from the release point onto the
                               # cup's opening (its centre, radius and rim: config/sim/cup.yaml, object.opening)

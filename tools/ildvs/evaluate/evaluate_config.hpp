@@ -26,7 +26,7 @@ struct EvaluateConfig {
   double perception_latency_s = 0.025;
   int workers = 2;
   // hil: the controller's robot-feedback watchdog over the UDP bus (0: config/controld.yaml's own).
-  double hil_feedback_timeout_s = 0.05;
+  double hil_feedback_timeout_s = 0.25;
   double object_radius_m = 0.012;
   Eigen::Vector3d tool_offset_m = Eigen::Vector3d::Zero();
 };
